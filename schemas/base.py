@@ -1,0 +1,48 @@
+"""Base models shared by every message on the bus.
+
+Invariants:
+- every model crossing a process boundary forbids unknown fields, so a typo in a producer is an
+  error at the consumer, never a silently ignored field;
+- times are integers in nanoseconds (``*_ns``) or floats in seconds (``*_s``); lengths in metres
+  (``*_m``); angles in radians (``*_rad``) unless a name says otherwise.
+"""
+
+from __future__ import annotations
+
+import time
+
+from pydantic import BaseModel, ConfigDict, Field
+
+__all__ = ["Header", "Message", "Wire", "now_ns"]
+
+
+def now_ns() -> int:
+    """Wall-clock time in integer nanoseconds since the Unix epoch."""
+    return time.time_ns()
+
+
+class Wire(BaseModel):
+    """Base of every model that crosses a process boundary."""
+
+    model_config = ConfigDict(extra="forbid", frozen=False, validate_assignment=False)
+
+
+class Header(Wire):
+    """Provenance of one message.
+
+    ``seq`` counts messages per publisher from 0; ``stamp_ns`` is when the payload was produced
+    (sim time for simulator state, wall time otherwise, as the topic documents).
+    """
+
+    stamp_ns: int = Field(default_factory=now_ns, ge=0)
+    cell: str = Field(min_length=1)
+    run_id: str | None = None
+    episode_id: str | None = None
+    seq: int = Field(default=0, ge=0)
+    source: str = Field(min_length=1)
+
+
+class Message(Wire):
+    """A bus message: a header plus a typed body defined by the subclass."""
+
+    header: Header

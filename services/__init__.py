@@ -1,0 +1,1 @@
+"""Zero2Skill services: one package per service, each its own process."""
