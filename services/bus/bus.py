@@ -329,11 +329,15 @@ class Bus:
 
     # --- pub/sub -------------------------------------------------------------------------
     def publisher(self, key: str, model: type[M]) -> Publisher[M]:
-        pub = self._check_open().declare_publisher(key)
+        """Control messages on ``key``: reliable, and blocking (never dropped) under congestion."""
+        pub = self._check_open().declare_publisher(
+            key, congestion_control=zenoh.CongestionControl.BLOCK
+        )
         self._entities.append(pub)
         return Publisher(self, key, model, pub)
 
     def frame_publisher(self, key: str, meta_type: type[M]) -> FramePublisher[M]:
+        """Sensor frames on ``key``: dropped rather than queued when the network is congested."""
         pub = self._check_open().declare_publisher(
             key, congestion_control=zenoh.CongestionControl.DROP
         )
@@ -346,7 +350,9 @@ class Bus:
         session = self._check_open()
         bridge: AsyncBridge[zenoh.Sample] = AsyncBridge(self.loop, maxsize, overflow)
         sub = Subscription(key, decode, bridge)
-        sub._sub = session.declare_subscriber(key, bridge.push)
+        sub._sub = session.declare_subscriber(
+            key, zenoh.handlers.Callback(bridge.push, indirect=False)
+        )
         self._closables.append(sub)
         return sub
 
@@ -425,7 +431,9 @@ class Bus:
             finally:
                 query.drop()
 
-        queryable = session.declare_queryable(key, _QueryDispatch(answer, loop))
+        queryable = session.declare_queryable(
+            key, zenoh.handlers.Callback(_QueryDispatch(answer, loop), indirect=False)
+        )
         self._entities.append(queryable)
 
     def _reply_error(
@@ -472,16 +480,22 @@ class Bus:
             if not fut.done():
                 fut.set_result(value)
 
+        answered = False
+
         def on_reply(reply: zenoh.Reply) -> None:  # Zenoh thread
-            loop.call_soon_threadsafe(settle, reply)
+            nonlocal answered
+            if not answered:  # the first reply wins; later ones (if any) are ignored
+                answered = True
+                loop.call_soon_threadsafe(settle, reply)
 
         def on_done() -> None:  # Zenoh thread, after the last reply
-            loop.call_soon_threadsafe(settle, None)
+            if not answered:
+                loop.call_soon_threadsafe(settle, None)
 
         start = time.monotonic()
         session.get(
             key,
-            zenoh.handlers.Callback(on_reply, on_done),
+            zenoh.handlers.Callback(on_reply, on_done, indirect=False),
             payload=encode_model(request),
             timeout=timeout,
             target=zenoh.QueryTarget.BEST_MATCHING,
@@ -540,7 +554,9 @@ class Bus:
                 loop.call_soon_threadsafe(watcher._apply, joined, service)
 
         watcher._sub = session.liveliness().declare_subscriber(
-            topics.alive_any(self.cell), on_sample, history=True
+            topics.alive_any(self.cell),
+            zenoh.handlers.Callback(on_sample, indirect=False),
+            history=True,
         )
         self._closables.append(watcher)
         return watcher
@@ -555,9 +571,15 @@ class _QueryDispatch:
         loop: asyncio.AbstractEventLoop,
     ) -> None:
         self._answer, self._loop = answer, loop
+        self._tasks: set[asyncio.Task[None]] = set()
 
     def __call__(self, query: zenoh.Query) -> None:  # Zenoh thread
         try:
-            asyncio.run_coroutine_threadsafe(self._answer(query), self._loop)
+            self._loop.call_soon_threadsafe(self._start, query)
         except RuntimeError:  # loop closed: the process is going down
             query.drop()
+
+    def _start(self, query: zenoh.Query) -> None:  # loop thread
+        task = self._loop.create_task(self._answer(query))
+        self._tasks.add(task)  # keep a strong reference until it is done
+        task.add_done_callback(self._tasks.discard)

@@ -1,0 +1,19 @@
+"""``python -m bench``: run every benchmark and print its tables."""
+
+from __future__ import annotations
+
+import asyncio
+import sys
+
+from bench import bus
+
+
+def main() -> int:
+    which = set(sys.argv[1:])
+    if not which or "bus" in which:
+        asyncio.run(bus.main())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
