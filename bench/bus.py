@@ -42,7 +42,8 @@ async def _rpc(bus: Bus, n: int) -> tuple[list[float], list[float]]:
         t = time.perf_counter()
         replies = list(bus.session.get(raw_key, payload=payload))
         raw.append(time.perf_counter() - t)
-        assert replies and replies[0].ok is not None
+        assert replies
+        assert replies[0].ok is not None
     return typed, raw
 
 
