@@ -397,12 +397,13 @@ class Bus:
         self,
         key: str,
         request_type: type[Req],
-        handler: Callable[[Req], Awaitable[BaseModel]],
+        handler: Callable[[Req], Awaitable[BaseModel | Frame[Any]]],
     ) -> None:
         """Answer queries on ``key`` with ``await handler(request)``.
 
-        A request that does not validate, or a handler that raises, gets a typed
-        :class:`RpcErrorReply`; the handler itself only ever sees valid requests.
+        The reply is a pydantic model (JSON) or a :class:`Frame` (binary, for sensor data;
+        the caller uses :meth:`call_frame`). A request that does not validate, or a handler
+        that raises, gets a typed :class:`RpcErrorReply`; the handler only sees valid requests.
         """
         session = self._check_open()
         loop = self.loop
@@ -427,7 +428,8 @@ class Bus:
                     log.exception("handler %s failed", key)
                     self._reply_error(query, method, RpcErrorKind.handler_error, exc)
                     return
-                query.reply(query.key_expr, encode_model(reply))
+                body = encode_frame(reply) if isinstance(reply, Frame) else encode_model(reply)
+                query.reply(query.key_expr, body)
             finally:
                 query.drop()
 
@@ -471,6 +473,41 @@ class Bus:
         Raises :class:`RpcUnavailableError` (nobody serves ``key``), :class:`RpcTimeoutError`
         (no reply within ``timeout_s``) or :class:`RpcRemoteError` (a typed error reply).
         """
+        body = await self._request(key, request, timeout_s)
+        try:
+            return decode_model(reply_type, body)
+        except DecodeError as exc:
+            raise self._undecodable(key, exc) from exc
+
+    async def call_frame(
+        self,
+        key: str,
+        request: BaseModel,
+        meta_type: type[M],
+        *,
+        timeout_s: float | None = None,
+    ) -> Frame[M]:
+        """Like :meth:`call`, for a handler that replies with a binary :class:`Frame`."""
+        body = await self._request(key, request, timeout_s)
+        try:
+            return decode_frame(meta_type, body)
+        except DecodeError as exc:
+            raise self._undecodable(key, exc) from exc
+
+    @staticmethod
+    def _undecodable(key: str, exc: DecodeError) -> RpcRemoteError:
+        parts = key.split("/")
+        return RpcRemoteError(
+            key,
+            RpcErrorReply(
+                kind=RpcErrorKind.handler_error,
+                service=parts[2] if len(parts) > 2 else key,
+                method=parts[-1],
+                message=f"reply does not decode: {exc}",
+            ),
+        )
+
+    async def _request(self, key: str, request: BaseModel, timeout_s: float | None) -> bytes:
         session = self._check_open()
         timeout = self.settings.rpc_timeout_s if timeout_s is None else timeout_s
         loop = self.loop
@@ -509,18 +546,7 @@ class Bus:
                 raise RpcUnavailableError(key, "no service answers this key (is it running?)")
             raise RpcTimeoutError(key, timeout)
         if reply.ok is not None:
-            try:
-                return decode_model(reply_type, reply.ok.payload.to_bytes())
-            except DecodeError as exc:
-                raise RpcRemoteError(
-                    key,
-                    RpcErrorReply(
-                        kind=RpcErrorKind.handler_error,
-                        service=key.split("/")[2],
-                        method=key.rsplit("/", 1)[-1],
-                        message=f"reply does not decode: {exc}",
-                    ),
-                ) from exc
+            return bytes(reply.ok.payload.to_bytes())
         err_bytes = reply.err.payload.to_bytes() if reply.err is not None else b""
         try:
             err = decode_model(RpcErrorReply, err_bytes)
@@ -528,10 +554,11 @@ class Bus:
             text = err_bytes.decode(errors="replace")
             if "timeout" in text.lower():
                 raise RpcTimeoutError(key, timeout) from None
+            parts = key.split("/")
             err = RpcErrorReply(
                 kind=RpcErrorKind.handler_error,
-                service=key.split("/")[2],
-                method=key.rsplit("/", 1)[-1],
+                service=parts[2] if len(parts) > 2 else key,
+                method=parts[-1],
                 message=text or "error reply without a reason",
             )
         raise RpcRemoteError(key, err)

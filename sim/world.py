@@ -1,0 +1,391 @@
+"""The physics of the work cell: MuJoCo model, seeded placements, stepping, rendering, truth.
+
+Pure logic: no bus. The sim driver service (``sim.service``) binds it to Zenoh; tests and the
+in-process benchmark call it directly.
+
+Invariants: arm joint order is ``ARM_JOINTS`` per arm, left then right; gripper values are the
+opening of each finger in metres; rendered depth is metres along the optical axis (OpenCV camera
+convention for the extrinsics: x right, y down, z forward).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from schemas.sim import (
+    Arm,
+    ContainmentState,
+    FailureKnobs,
+    GroundTruth,
+    ObjectPlacement,
+    ObjectState,
+    SceneReset,
+)
+from sim.model import ARM_JOINTS, ARMS, CATEGORIES, GRIPPER_MAX_M, scene_path
+
+__all__ = ["HOME_RAD", "ContainerBox", "SimWorld", "SimWorldError"]
+
+# Home posture of each arm (rad): folded up and back, gripper pointing down, out of the way of
+# the head camera's view of the table.
+HOME_RAD = (0.0, 0.25, -0.9, 0.0, 0.75, 0.0)
+
+# Where objects may be placed on the table (world frame, m), clear of the arms' pedestals.
+PLACE_X_M = (0.16, 0.48)
+PLACE_Y_M = (-0.40, 0.40)
+
+# Phrases the embedded segmenter knows for each object; the first is the category name.
+VOCABULARY: dict[str, list[str]] = {
+    "banana": ["banana", "yellow banana"],
+    "grape": ["grape", "grapes", "grape bunch", "bunch of grapes", "purple grapes"],
+    "pepper": ["pepper", "bell pepper", "red pepper"],
+    "chili": ["chili", "chilli", "chili pepper", "red chili", "small red pepper"],
+    "avocado": ["avocado", "dark green avocado"],
+    "gourd": ["gourd", "green gourd", "bottle gourd", "light green gourd"],
+    "carambola": ["carambola", "star fruit", "starfruit", "yellow star fruit"],
+    "plate": ["plate", "white plate", "small plate", "toy plate"],
+}
+
+
+class SimWorldError(Exception):
+    """A scene that cannot be built or a request the world cannot honour."""
+
+
+@dataclass(frozen=True, slots=True)
+class ContainerBox:
+    """The inner volume of an open container, world frame (m)."""
+
+    name: str
+    x: tuple[float, float]
+    y: tuple[float, float]
+    floor_z: float
+    rim_z: float
+
+    def contains(self, p: np.ndarray) -> np.ndarray:
+        return (
+            (p[:, 0] > self.x[0])
+            & (p[:, 0] < self.x[1])
+            & (p[:, 1] > self.y[0])
+            & (p[:, 1] < self.y[1])
+            & (p[:, 2] > self.floor_z - 0.005)
+            & (p[:, 2] < self.rim_z)
+        )
+
+
+class SimWorld:
+    """One MuJoCo work cell: a scene, its objects, two arms, cameras, and failure knobs."""
+
+    def __init__(self, reset: SceneReset | None = None, *, width: int = 640, height: int = 480):
+        self.width, self.height = width, height
+        self._renderers: dict[tuple[int, int], mujoco.Renderer] = {}
+        self.reset(reset or SceneReset())
+
+    # --- building ------------------------------------------------------------------------
+    def reset(self, request: SceneReset) -> None:
+        unknown = [o for o in request.objects if o not in CATEGORIES]
+        if unknown:
+            raise SimWorldError(f"unknown objects {unknown}; known: {', '.join(CATEGORIES)}")
+        if len(set(request.objects)) != len(request.objects):
+            raise SimWorldError("each object may be placed once")
+        self.request = request
+        self.knobs: FailureKnobs = request.knobs
+        spec = mujoco.MjSpec.from_file(str(scene_path(request.scene)))
+        for ob in request.knobs.obstacles:
+            spec.worldbody.add_geom(
+                name=f"obstacle_{ob.name}",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                pos=list(ob.center_m),
+                size=list(ob.half_size_m),
+                rgba=[0.5, 0.5, 0.55, 1],
+            )
+        try:
+            self.model = spec.compile()
+        except ValueError as exc:
+            raise SimWorldError(f"scene {request.scene} does not compile: {exc}") from exc
+        for r in self._renderers.values():
+            r.close()
+        self._renderers.clear()
+        self.data = mujoco.MjData(self.model)
+        self._index()
+        self.objects = list(request.objects)
+        rng = np.random.default_rng(request.seed)
+        placements = request.placements or self.sample_placements(rng, self.objects)
+        self._place(placements, rng)
+        for arm in ARMS:
+            self.set_arm_target(Arm(arm), np.array(HOME_RAD), GRIPPER_MAX_M)
+            self.data.qpos[self._arm_qpos[arm]] = HOME_RAD
+        mujoco.mj_forward(self.model, self.data)
+        self.step_for(0.4)
+
+    def _index(self) -> None:
+        m = self.model
+        self._arm_qpos = {a: [m.jnt_qposadr[m.joint(f"{a}_{j}").id] for j in ARM_JOINTS] for a in ARMS}
+        self._arm_dof = {a: [m.jnt_dofadr[m.joint(f"{a}_{j}").id] for j in ARM_JOINTS] for a in ARMS}
+        self._arm_ctrl = {a: [m.actuator(f"{a}_{j}").id for j in ARM_JOINTS] for a in ARMS}
+        self._grip_ctrl = {a: m.actuator(f"{a}_gripper").id for a in ARMS}
+        self._grip_qpos = {a: m.jnt_qposadr[m.joint(f"{a}_finger_left").id] for a in ARMS}
+        self._obj_body = {c: m.body(c).id for c in CATEGORIES}
+        self._obj_qpos = {c: m.jnt_qposadr[m.joint(c).id] for c in CATEGORIES}
+        self._obj_dof = {c: m.jnt_dofadr[m.joint(c).id] for c in CATEGORIES}
+        self.seg_id = {c: i + 1 for i, c in enumerate(CATEGORIES)}
+        geom_body = m.geom_bodyid
+        self._geom_label = np.zeros(m.ngeom + 1, dtype=np.int32)
+        for c, b in self._obj_body.items():
+            self._geom_label[np.where(geom_body == b)[0]] = self.seg_id[c]
+        self.containers = self._find_containers()
+        self._obj_points = {c: self._body_sample_points(self._obj_body[c]) for c in CATEGORIES}
+
+    def _find_containers(self) -> dict[str, ContainerBox]:
+        m = self.model
+        out: dict[str, ContainerBox] = {}
+        names = [m.body(i).name for i in range(m.nbody)]
+        for name in names:
+            try:
+                floor = m.geom(f"{name}_floor")
+            except KeyError:
+                continue
+            body_pos = m.body(name).pos
+            xp, xn = m.geom(f"{name}_wall_xp"), m.geom(f"{name}_wall_xn")
+            yp, yn = m.geom(f"{name}_wall_yp"), m.geom(f"{name}_wall_yn")
+            out[name] = ContainerBox(
+                name=name,
+                x=(body_pos[0] + xn.pos[0] + xn.size[0], body_pos[0] + xp.pos[0] - xp.size[0]),
+                y=(body_pos[1] + yn.pos[1] + yn.size[1], body_pos[1] + yp.pos[1] - yp.size[1]),
+                floor_z=float(body_pos[2] + floor.pos[2] + floor.size[2]),
+                rim_z=float(body_pos[2] + xp.pos[2] + xp.size[2]),
+            )
+        return out
+
+    def _body_sample_points(self, body: int) -> np.ndarray:
+        """Points filling the body's geoms, in the body frame (for containment tests)."""
+        m = self.model
+        pts = []
+        g = np.linspace(-0.8, 0.8, 5)
+        cube = np.stack(np.meshgrid(g, g, g, indexing="ij"), -1).reshape(-1, 3)
+        for gid in np.where(m.geom_bodyid == body)[0]:
+            size = m.geom_size[gid]
+            gtype = m.geom_type[gid]
+            if gtype == mujoco.mjtGeom.mjGEOM_BOX:
+                local = cube * size
+            elif gtype == mujoco.mjtGeom.mjGEOM_ELLIPSOID:
+                local = cube[np.linalg.norm(cube, axis=1) <= 0.85] * size
+            elif gtype == mujoco.mjtGeom.mjGEOM_SPHERE:
+                local = cube[np.linalg.norm(cube, axis=1) <= 0.85] * size[0]
+            elif gtype == mujoco.mjtGeom.mjGEOM_CYLINDER:
+                c = cube[np.linalg.norm(cube[:, :2], axis=1) <= 0.85]
+                local = c * np.array([size[0], size[0], size[1]])
+            elif gtype == mujoco.mjtGeom.mjGEOM_CAPSULE:
+                c = cube[np.linalg.norm(cube[:, :2], axis=1) <= 0.85]
+                local = c * np.array([size[0], size[0], size[1] + size[0]])
+            else:
+                continue
+            rot = np.zeros(9)
+            mujoco.mju_quat2Mat(rot, m.geom_quat[gid])
+            pts.append(local @ rot.reshape(3, 3).T + m.geom_pos[gid])
+        return np.concatenate(pts) if pts else np.zeros((1, 3))
+
+    # --- placements ----------------------------------------------------------------------
+    def footprint_radius(self, name: str) -> float:
+        pts = self._obj_points[name]
+        return float(np.max(np.linalg.norm(pts[:, :2], axis=1))) * 1.15
+
+    def sample_placements(
+        self, rng: np.random.Generator, objects: list[str]
+    ) -> list[ObjectPlacement]:
+        """Non-overlapping seeded placements on the table, clear of containers."""
+        placed: list[tuple[float, float, float]] = []
+        out: list[ObjectPlacement] = []
+        for name in objects:
+            r = self.footprint_radius(name)
+            for _ in range(500):
+                x = float(rng.uniform(*PLACE_X_M))
+                y = float(rng.uniform(*PLACE_Y_M))
+                if self._clear_of_containers(x, y, r + 0.02) and all(
+                    math.hypot(x - px, y - py) > r + pr + 0.03 for px, py, pr in placed
+                ):
+                    break
+            else:
+                raise SimWorldError(f"no free spot for {name} on the table")
+            placed.append((x, y, r))
+            out.append(ObjectPlacement(name=name, x_m=x, y_m=y, yaw_rad=float(rng.uniform(-np.pi, np.pi))))
+        return out
+
+    def _clear_of_containers(self, x: float, y: float, margin: float) -> bool:
+        return all(
+            not (c.x[0] - margin < x < c.x[1] + margin and c.y[0] - margin < y < c.y[1] + margin)
+            for c in self.containers.values()
+        )
+
+    def _place(self, placements: list[ObjectPlacement], rng: np.random.Generator) -> None:
+        d = self.data
+        by_name = {p.name: p for p in placements}
+        missing = [o for o in self.objects if o not in by_name]
+        if missing:
+            raise SimWorldError(f"placements missing for {missing}")
+        for i, name in enumerate(CATEGORIES):
+            adr = self._obj_qpos[name]
+            if name in by_name:
+                p = by_name[name]
+                noise = rng.normal(0, self.knobs.reset_noise_m, 2) if self.knobs.reset_noise_m else (0, 0)
+                bottom = float(np.min(self._obj_points[name][:, 2])) * 1.25
+                d.qpos[adr : adr + 3] = (p.x_m + noise[0], p.y_m + noise[1], -bottom + 0.003)
+                d.qpos[adr + 3 : adr + 7] = (math.cos(p.yaw_rad / 2), 0, 0, math.sin(p.yaw_rad / 2))
+            else:  # out of the scene, resting on the floor under the table
+                d.qpos[adr : adr + 3] = (0.9 + 0.15 * (i % 4), -0.3 + 0.2 * (i // 4), -0.70)
+                d.qpos[adr + 3 : adr + 7] = (1, 0, 0, 0)
+            d.qvel[self._obj_dof[name] : self._obj_dof[name] + 6] = 0
+
+    def place_objects(self, placements: list[ObjectPlacement], seed: int = 0) -> None:
+        """Teleport objects to a layout (a physical reset by a person), then let them settle."""
+        self._place(placements, np.random.default_rng(seed))
+        mujoco.mj_forward(self.model, self.data)
+        self.step_for(0.3)
+
+    # --- stepping ------------------------------------------------------------------------
+    @property
+    def time_s(self) -> float:
+        return float(self.data.time)
+
+    @property
+    def dt_s(self) -> float:
+        return float(self.model.opt.timestep)
+
+    def set_arm_target(self, arm: Arm, q: np.ndarray, gripper_m: float) -> None:
+        self.data.ctrl[self._arm_ctrl[arm.value]] = q
+        self.data.ctrl[self._grip_ctrl[arm.value]] = float(np.clip(gripper_m, 0, GRIPPER_MAX_M))
+
+    def step_for(self, seconds: float) -> int:
+        n = max(1, round(seconds / self.model.opt.timestep))
+        mujoco.mj_step(self.model, self.data, n)
+        return n
+
+    def arm_q(self, arm: Arm) -> np.ndarray:
+        return self.data.qpos[self._arm_qpos[arm.value]].copy()
+
+    def arm_qvel(self, arm: Arm) -> np.ndarray:
+        return self.data.qvel[self._arm_dof[arm.value]].copy()
+
+    def gripper_m(self, arm: Arm) -> float:
+        return float(self.data.qpos[self._grip_qpos[arm.value]])
+
+    def joint_names(self) -> list[str]:
+        return [f"{a}_{j}" for a in ARMS for j in ARM_JOINTS] + [f"{a}_gripper" for a in ARMS]
+
+    def joint_positions(self) -> list[float]:
+        q = [float(v) for a in ARMS for v in self.arm_q(Arm(a))]
+        return q + [self.gripper_m(Arm(a)) for a in ARMS]
+
+    def joint_velocities(self) -> list[float]:
+        return [float(v) for a in ARMS for v in self.arm_qvel(Arm(a))]
+
+    def T_world_base(self, arm: Arm) -> np.ndarray:
+        body = self.data.body(f"{arm.value}_base_link")
+        T = np.eye(4)
+        T[:3, :3] = body.xmat.reshape(3, 3)
+        T[:3, 3] = body.xpos
+        return T
+
+    # --- cameras -------------------------------------------------------------------------
+    def _renderer(self, width: int, height: int) -> mujoco.Renderer:
+        key = (width, height)
+        if key not in self._renderers:
+            self._renderers[key] = mujoco.Renderer(self.model, height, width)
+        return self._renderers[key]
+
+    def camera_intrinsics(self, camera: str, width: int, height: int) -> tuple[float, float, float, float]:
+        fovy = math.radians(float(self.model.cam_fovy[self.model.camera(camera).id]))
+        fy = (height / 2) / math.tan(fovy / 2)
+        return fy, fy, width / 2, height / 2
+
+    def T_world_cam(self, camera: str) -> np.ndarray:
+        """OpenCV-convention camera pose: MuJoCo's camera frame flipped about x."""
+        cam = self.data.camera(camera)
+        T = np.eye(4)
+        T[:3, :3] = cam.xmat.reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])
+        T[:3, 3] = cam.xpos
+        return T
+
+    def render(
+        self, camera: str, *, depth: bool = False, segmentation: bool = False,
+        width: int | None = None, height: int | None = None,
+    ) -> dict[str, np.ndarray]:
+        w, h = width or self.width, height or self.height
+        r = self._renderer(w, h)
+        r.update_scene(self.data, camera)
+        out = {"rgb": r.render().copy()}
+        if depth:
+            r.enable_depth_rendering()
+            r.update_scene(self.data, camera)
+            z = r.render().astype(np.float32)
+            r.disable_depth_rendering()
+            bias = self.knobs.head_depth_bias_mm / 1000.0 if camera == "head" else 0.0
+            if bias:
+                z = np.where(z > 0, np.maximum(z - bias, 1e-3), 0).astype(np.float32)
+            out["depth_m"] = z
+        if segmentation:
+            r.enable_segmentation_rendering()
+            r.update_scene(self.data, camera)
+            seg = r.render()
+            r.disable_segmentation_rendering()
+            ids, types = seg[:, :, 0], seg[:, :, 1]
+            is_geom = (types == int(mujoco.mjtObj.mjOBJ_GEOM)) & (ids >= 0)
+            label = np.zeros(ids.shape, dtype=np.int32)
+            label[is_geom] = self._geom_label[ids[is_geom]]
+            out["segmentation"] = label
+        return out
+
+    # --- ground truth (evaluation only) --------------------------------------------------
+    def object_world_points(self, name: str) -> np.ndarray:
+        body = self.data.body(name)
+        return self._obj_points[name] @ body.xmat.reshape(3, 3).T + body.xpos
+
+    def object_state(self, name: str) -> ObjectState:
+        body = self.data.body(name)
+        pts = self.object_world_points(name)
+        best, frac = None, 0.0
+        for c in self.containers.values():
+            f = float(np.mean(c.contains(pts)))
+            if f > frac:
+                best, frac = c.name, f
+        pos = body.xpos
+        on_table = bool(
+            best is None and pos[2] < 0.08 and PLACE_X_M[0] - 0.2 < pos[0] < 0.7 and abs(pos[1]) < 0.6
+        )
+        return ObjectState(
+            name=name,
+            position_m=(float(pos[0]), float(pos[1]), float(pos[2])),
+            quat_wxyz=tuple(float(v) for v in body.xquat),  # type: ignore[arg-type]
+            on_table=on_table,
+            container=best if frac > 0.05 else None,
+            fraction_inside=round(frac, 3) if frac > 0.05 else 0.0,
+        )
+
+    def ground_truth(self) -> GroundTruth:
+        states = [self.object_state(o) for o in self.objects]
+        containers = []
+        for c in self.containers:
+            inside = [s for s in states if s.container == c]
+            containers.append(
+                ContainmentState(
+                    container=c,
+                    fully_inside=[s.name for s in inside if s.fraction_inside >= 0.97],
+                    partly_inside=[s.name for s in inside if s.fraction_inside < 0.97],
+                )
+            )
+        return GroundTruth(sim_time_s=self.time_s, objects=states, containers=containers)
+
+    def vocabulary(self) -> dict[str, list[str]]:
+        gaps = set(self.knobs.segmentation_gaps)
+        return {
+            name: [p for p in phrases if not (name in gaps and p == name)]
+            for name, phrases in VOCABULARY.items()
+            if name in self.objects
+        }
+
+    def close(self) -> None:
+        for r in self._renderers.values():
+            r.close()
+        self._renderers.clear()
