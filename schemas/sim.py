@@ -26,10 +26,13 @@ __all__ = [
     "ObjectPlacement",
     "ObjectState",
     "Obstacle",
+    "PlaceRequest",
     "SceneInfo",
     "SceneInfoRequest",
     "SceneReset",
     "SceneState",
+    "SegmentationMeta",
+    "SegmentationRequest",
 ]
 
 
@@ -77,6 +80,13 @@ class SceneReset(Wire):
     seed: int = 0
     placements: list[ObjectPlacement] | None = None  # explicit, instead of seeded
     knobs: FailureKnobs = Field(default_factory=FailureKnobs)
+
+
+class PlaceRequest(Wire):
+    """Teleport objects to a layout: a person putting things back by hand."""
+
+    placements: list[ObjectPlacement] = Field(min_length=1)
+    seed: int = 0  # seeds the scenario's reset noise, if any
 
 
 class ObjectState(Wire):
@@ -164,3 +174,19 @@ class ExecutionResult(Wire):
     max_tracking_error_rad: float
     sim_time_s: float
     steps: int
+
+
+class SegmentationRequest(Wire):
+    """The renderer's object-id image of the head camera for the scene as it is now (sim only:
+    the embedded segmentation backend stands on it)."""
+
+    camera: str = "head"
+
+
+class SegmentationMeta(Wire):
+    """Meta of a segmentation frame; array ``segmentation`` int32 (H, W), 0 = background."""
+
+    camera: str
+    sim_time_s: float
+    labels: dict[int, str]
+    vocabulary: dict[str, list[str]]

@@ -29,8 +29,8 @@ from sim.model import ARM_JOINTS, ARMS, CATEGORIES, GRIPPER_MAX_M, scene_path
 
 __all__ = ["HOME_RAD", "ContainerBox", "SimWorld", "SimWorldError"]
 
-# Home posture of each arm (rad): folded up and back, gripper pointing down, out of the way of
-# the head camera's view of the table.
+# Home posture of each arm (rad): folded up and back with the gripper forward, clear of the
+# head camera's view of the table.
 HOME_RAD = (0.0, 0.25, -0.9, 0.0, 0.75, 0.0)
 
 # Where objects may be placed on the table (world frame, m), clear of the arms' pedestals.
@@ -122,8 +122,12 @@ class SimWorld:
 
     def _index(self) -> None:
         m = self.model
-        self._arm_qpos = {a: [m.jnt_qposadr[m.joint(f"{a}_{j}").id] for j in ARM_JOINTS] for a in ARMS}
-        self._arm_dof = {a: [m.jnt_dofadr[m.joint(f"{a}_{j}").id] for j in ARM_JOINTS] for a in ARMS}
+        self._arm_qpos = {
+            a: [m.jnt_qposadr[m.joint(f"{a}_{j}").id] for j in ARM_JOINTS] for a in ARMS
+        }
+        self._arm_dof = {
+            a: [m.jnt_dofadr[m.joint(f"{a}_{j}").id] for j in ARM_JOINTS] for a in ARMS
+        }
         self._arm_ctrl = {a: [m.actuator(f"{a}_{j}").id for j in ARM_JOINTS] for a in ARMS}
         self._grip_ctrl = {a: m.actuator(f"{a}_gripper").id for a in ARMS}
         self._grip_qpos = {a: m.jnt_qposadr[m.joint(f"{a}_finger_left").id] for a in ARMS}
@@ -210,7 +214,9 @@ class SimWorld:
             else:
                 raise SimWorldError(f"no free spot for {name} on the table")
             placed.append((x, y, r))
-            out.append(ObjectPlacement(name=name, x_m=x, y_m=y, yaw_rad=float(rng.uniform(-np.pi, np.pi))))
+            out.append(
+                ObjectPlacement(name=name, x_m=x, y_m=y, yaw_rad=float(rng.uniform(-np.pi, np.pi)))
+            )
         return out
 
     def _clear_of_containers(self, x: float, y: float, margin: float) -> bool:
@@ -229,7 +235,11 @@ class SimWorld:
             adr = self._obj_qpos[name]
             if name in by_name:
                 p = by_name[name]
-                noise = rng.normal(0, self.knobs.reset_noise_m, 2) if self.knobs.reset_noise_m else (0, 0)
+                noise = (
+                    rng.normal(0, self.knobs.reset_noise_m, 2)
+                    if self.knobs.reset_noise_m
+                    else (0, 0)
+                )
                 bottom = float(np.min(self._obj_points[name][:, 2])) * 1.25
                 d.qpos[adr : adr + 3] = (p.x_m + noise[0], p.y_m + noise[1], -bottom + 0.003)
                 d.qpos[adr + 3 : adr + 7] = (math.cos(p.yaw_rad / 2), 0, 0, math.sin(p.yaw_rad / 2))
@@ -295,7 +305,9 @@ class SimWorld:
             self._renderers[key] = mujoco.Renderer(self.model, height, width)
         return self._renderers[key]
 
-    def camera_intrinsics(self, camera: str, width: int, height: int) -> tuple[float, float, float, float]:
+    def camera_intrinsics(
+        self, camera: str, width: int, height: int
+    ) -> tuple[float, float, float, float]:
         fovy = math.radians(float(self.model.cam_fovy[self.model.camera(camera).id]))
         fy = (height / 2) / math.tan(fovy / 2)
         return fy, fy, width / 2, height / 2
@@ -309,8 +321,13 @@ class SimWorld:
         return T
 
     def render(
-        self, camera: str, *, depth: bool = False, segmentation: bool = False,
-        width: int | None = None, height: int | None = None,
+        self,
+        camera: str,
+        *,
+        depth: bool = False,
+        segmentation: bool = False,
+        width: int | None = None,
+        height: int | None = None,
     ) -> dict[str, np.ndarray]:
         w, h = width or self.width, height or self.height
         r = self._renderer(w, h)
@@ -352,7 +369,10 @@ class SimWorld:
                 best, frac = c.name, f
         pos = body.xpos
         on_table = bool(
-            best is None and pos[2] < 0.08 and PLACE_X_M[0] - 0.2 < pos[0] < 0.7 and abs(pos[1]) < 0.6
+            best is None
+            and pos[2] < 0.08
+            and PLACE_X_M[0] - 0.2 < pos[0] < 0.7
+            and abs(pos[1]) < 0.6
         )
         return ObjectState(
             name=name,

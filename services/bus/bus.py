@@ -115,6 +115,11 @@ class FramePublisher(Generic[M]):
     def header(self, **context: Any) -> Header:
         return self._bus.header(seq=self._seq, **context)
 
+    @property
+    def has_subscribers(self) -> bool:
+        """Whether anyone subscribes to this key now (lets a camera skip unwatched renders)."""
+        return bool(self._pub.matching_status.matching)
+
     def put(self, frame: Frame[M]) -> None:
         if not isinstance(frame.meta, self.meta_type):
             raise TypeError(f"{self.key} carries {self.meta_type.__name__} frames")

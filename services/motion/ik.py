@@ -92,7 +92,10 @@ class ArmIK:
             res = self._solve_from(start, target, mode, pos_tol_m, rot_tol_rad, max_iter)
             if res.ok:
                 return res
-            if best is None or (res.pos_err_m, res.rot_err_rad) < (best.pos_err_m, best.rot_err_rad):
+            if best is None or (res.pos_err_m, res.rot_err_rad) < (
+                best.pos_err_m,
+                best.rot_err_rad,
+            ):
                 best = res
         assert best is not None
         return best
@@ -139,7 +142,9 @@ class ArmIK:
         return IKResult(q, ok, pe, re, max_iter)
 
     @staticmethod
-    def _step(J: np.ndarray, e_pos: np.ndarray, e_rot: np.ndarray, mode: IKMode, lam2: float) -> np.ndarray:
+    def _step(
+        J: np.ndarray, e_pos: np.ndarray, e_rot: np.ndarray, mode: IKMode, lam2: float
+    ) -> np.ndarray:
         n = J.shape[1]
         if mode is IKMode.pose:
             e = np.concatenate([e_pos, e_rot])

@@ -21,7 +21,9 @@
   <default>
     <default class="piper">
       <joint damping="2.0" armature="0.05" frictionloss="0.05"/>
-      <geom type="capsule" rgba="0.82 0.82 0.85 1" contype="1" conaffinity="1" group="2"/>
+      <!-- contype 2 / conaffinity 1: the arm collides with the world (contype 1) but never
+           with itself, so neighbouring links need no exclude list -->
+      <geom type="capsule" rgba="0.82 0.82 0.85 1" contype="2" conaffinity="1" group="2"/>
       <position kp="400" forcerange="-40 40" ctrllimited="true"/>
       <default class="wrist">
         <joint damping="0.6" armature="0.02"/>
@@ -77,19 +79,6 @@
       </body>
     </body>
   </worldbody>
-
-  <contact>
-    <exclude body1="link6" body2="finger_left"/>
-    <exclude body1="link6" body2="finger_right"/>
-    <exclude body1="finger_left" body2="finger_right"/>
-    <exclude body1="base_link" body2="link1"/>
-    <exclude body1="link1" body2="link2"/>
-    <exclude body1="link2" body2="link3"/>
-    <exclude body1="link3" body2="link4"/>
-    <exclude body1="link4" body2="link5"/>
-    <exclude body1="link5" body2="link6"/>
-    <exclude body1="link4" body2="link6"/>
-  </contact>
 
   <equality>
     <joint name="finger_coupling" joint1="finger_right" joint2="finger_left" polycoef="0 1 0 0 0"

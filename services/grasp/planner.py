@@ -1,0 +1,96 @@
+"""From a perception frame to one grasp: sampling, the filter chain, reachability, flange pose.
+
+Pure logic (no bus): the grasp service and the in-process benchmark both call
+:func:`plan_grasp`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from schemas.manipulation import GraspFailure, GraspPlan, PerceptionMeta
+from schemas.sim import Arm
+from services.bus.codec import Frame
+from services.grasp.filters import approach_rerank, canonicalize_camera_up, mask_projection, nms
+from services.grasp.gripper import gripper_geometry
+from services.grasp.sampler import SamplerConfig, sample_grasps
+from services.motion.ik import ArmIK, IKMode
+
+__all__ = ["PRE_GRASP_BACKOFF_M", "plan_grasp", "tcp_to_flange"]
+
+PRE_GRASP_BACKOFF_M = 0.08  # pre-grasp: this far back along the approach
+MAX_IK_CHECKS = 12
+MAX_APPROACH_JOINT_STEP_RAD = 0.6
+
+
+def tcp_to_flange(T_base_tcp: np.ndarray) -> np.ndarray:
+    T = np.eye(4)
+    T[2, 3] = -gripper_geometry().tcp_offset_m
+    return T_base_tcp @ T
+
+
+def plan_grasp(
+    frame: Frame[PerceptionMeta],
+    arm: Arm,
+    T_world_base: np.ndarray,
+    ik: ArmIK,
+    home_rad: np.ndarray,
+    depth_offset_m: float = 0.0,
+    cfg: SamplerConfig | None = None,
+) -> GraspPlan:
+    meta = frame.meta
+    plan = GraspPlan(text_prompt=meta.text_prompt, arm=arm, detection=meta.detection,
+                     depth_offset_m=depth_offset_m)
+    if meta.detection is None:
+        plan.failure = GraspFailure.no_mask
+        plan.reason = f"the segmenter found nothing for {meta.text_prompt!r}"
+        return plan
+    points = frame.arrays["points_m"]
+    mask = frame.arrays["mask"]
+    on_target = mask.reshape(-1)[frame.arrays["pixel"]]
+    target = points[on_target]
+    T_world_cam = np.asarray(meta.T_world_cam)
+    cands = sample_grasps(points, target, T_world_cam[:3, 3], cfg)
+    plan.candidates = cands.sampled
+    plan.after_collision = cands.collision_free
+    if cands.sampled == 0:
+        plan.failure = GraspFailure.no_candidates
+        plan.reason = f"too few points on {meta.text_prompt!r} to sample grasps"
+        return plan
+    if len(cands) == 0:
+        plan.failure = GraspFailure.all_in_collision
+        plan.reason = f"all {cands.sampled} grasp frames collide with the scene"
+        return plan
+    cands = mask_projection(cands, mask, meta.intrinsics, T_world_cam)
+    plan.after_mask = len(cands)
+    if len(cands) == 0:
+        plan.failure = GraspFailure.no_candidates
+        plan.reason = "no collision-free grasp centre projects into the object's mask"
+        return plan
+    cands = nms(cands)
+    cands = canonicalize_camera_up(cands, T_world_base)
+    cands = approach_rerank(cands, T_world_base)
+    T_base_world = np.linalg.inv(T_world_base)
+    for i in range(min(MAX_IK_CHECKS, len(cands))):
+        T_world_tcp = np.eye(4)
+        T_world_tcp[:3, :3] = cands.rotations[i]
+        T_world_tcp[:3, 3] = cands.positions[i] + cands.rotations[i][:, 2] * depth_offset_m
+        T_base_tcp = T_base_world @ T_world_tcp
+        pre = T_base_tcp.copy()
+        pre[:3, 3] -= T_base_tcp[:3, 2] * PRE_GRASP_BACKOFF_M
+        r_pre = ik.solve(pre, home_rad, restarts=2)
+        if not r_pre.ok:
+            continue
+        r = ik.solve(T_base_tcp, r_pre.q, restarts=2)
+        # the straight approach must not need a branch flip (it would sweep through the scene)
+        if not r.ok or float(np.max(np.abs(r.q - r_pre.q))) > MAX_APPROACH_JOINT_STEP_RAD:
+            continue
+        plan.T_base_tcp = T_base_tcp.tolist()
+        plan.T_base_flange = tcp_to_flange(T_base_tcp).tolist()
+        plan.width_m = float(cands.widths[i])
+        plan.grasp_depth_m = float(cands.depths[i])
+        plan.score = float(cands.scores[i])
+        return plan
+    plan.failure = GraspFailure.unreachable
+    plan.reason = f"the {arm.value} arm cannot reach any of the top {min(MAX_IK_CHECKS, len(cands))} grasps"
+    return plan

@@ -1,0 +1,152 @@
+"""The report's pick-and-place phase chain (Appendix A, execution and motion phases).
+
+home -> pre-grasp -> approach -> close -> lift 0.20 m -> transport to (x, y) -> lower 0.13 m
+-> release -> retract 0.08 m -> home. IK is solved once per phase (each phase seeded with the
+previous one's solution) and cached; lift, transport, lower and retract are position-first,
+because a table-mounted arm cannot keep the gripper straight down over its whole reach.
+Joint targets are sampled at 30 Hz on a minimum-jerk profile.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from dataclasses import dataclass
+
+import numpy as np
+
+from services.motion.ik import ArmIK, IKMode, IKResult
+from sim.model import GRIPPER_MAX_M
+
+__all__ = [
+    "LIFT_M",
+    "LOWER_M",
+    "RETRACT_M",
+    "IKCache",
+    "Phase",
+    "PhaseChainError",
+    "min_jerk",
+    "plan_phase_chain",
+]
+
+LIFT_M = 0.20
+LOWER_M = 0.13
+RETRACT_M = 0.08
+RATE_HZ = 30.0
+MAX_JOINT_SPEED_RAD_S = 1.2
+MIN_PHASE_S = 0.6
+
+
+class PhaseChainError(Exception):
+    def __init__(self, phase: str, message: str) -> None:
+        super().__init__(f"{phase}: {message}")
+        self.phase = phase
+
+
+@dataclass(frozen=True, slots=True)
+class Phase:
+    name: str
+    q: np.ndarray  # joint target at the end of the phase
+    gripper_m: float  # finger opening commanded during the phase
+    settle_s: float = 0.0
+    duration_s: float | None = None  # None: from the joint distance
+
+
+class IKCache:
+    """Solutions keyed by (pose rounded to 0.1 mm / 1e-4, mode); the report's "solved once"."""
+
+    def __init__(self, ik: ArmIK, size: int = 256) -> None:
+        self.ik = ik
+        self._cache: OrderedDict[tuple[object, ...], IKResult] = OrderedDict()
+        self.size = size
+        self.hits = 0
+
+    def solve(self, T: np.ndarray, seed: np.ndarray, mode: IKMode) -> IKResult:
+        key = (tuple(np.round(np.asarray(T)[:3].ravel(), 4)), mode)
+        if key in self._cache:
+            self.hits += 1
+            self._cache.move_to_end(key)
+            return self._cache[key]
+        res = self.ik.solve(T, seed, mode=mode)
+        self._cache[key] = res
+        if len(self._cache) > self.size:
+            self._cache.popitem(last=False)
+        return res
+
+
+def min_jerk(q0: np.ndarray, q1: np.ndarray, duration_s: float, rate_hz: float = RATE_HZ) -> np.ndarray:
+    """(N, 6) joint targets at ``rate_hz`` from q0 (exclusive) to q1 (inclusive)."""
+    n = max(1, int(np.ceil(duration_s * rate_hz)))
+    s = np.arange(1, n + 1) / n
+    blend = 10 * s**3 - 15 * s**4 + 6 * s**5
+    return q0[None, :] + blend[:, None] * (q1 - q0)[None, :]
+
+
+def phase_duration(q0: np.ndarray, q1: np.ndarray) -> float:
+    # a min-jerk profile peaks at 1.875x its mean speed
+    return max(MIN_PHASE_S, 1.875 * float(np.max(np.abs(q1 - q0))) / MAX_JOINT_SPEED_RAD_S)
+
+
+def _translated(T: np.ndarray, dz: float = 0.0, xy: tuple[float, float] | None = None) -> np.ndarray:
+    out = np.array(T, dtype=float)
+    if xy is not None:
+        out[0, 3], out[1, 3] = xy
+    out[2, 3] += dz
+    return out
+
+
+def _top_down(T_grasp: np.ndarray) -> np.ndarray:
+    """Orientation for transport/place: approach straight down, jaws at the grasp's yaw."""
+    y = np.array(T_grasp[:3, 1], dtype=float)
+    y[2] = 0.0
+    if np.linalg.norm(y) < 1e-6:
+        y = np.array([0.0, 1.0, 0.0])
+    y /= np.linalg.norm(y)
+    z = np.array([0.0, 0.0, -1.0])
+    x = np.cross(y, z)
+    T = np.eye(4)
+    T[:3, :3] = np.stack([x, y, z], axis=1)
+    T[:3, 3] = T_grasp[:3, 3]
+    return T
+
+
+def plan_phase_chain(
+    cache: IKCache,
+    T_base_tcp: np.ndarray,
+    pre_grasp_backoff_m: float,
+    place_xy_m: tuple[float, float],
+    home_rad: np.ndarray,
+) -> list[Phase]:
+    """Joint targets of every phase; raises :class:`PhaseChainError` naming the phase whose
+    pose the arm cannot reach. Nothing moves here."""
+    T_grasp = np.asarray(T_base_tcp, dtype=float)
+    pre = T_grasp.copy()
+    pre[:3, 3] -= T_grasp[:3, 2] * pre_grasp_backoff_m
+    lifted = _translated(T_grasp, dz=LIFT_M)
+    carry = _top_down(lifted)
+    transport = _translated(carry, xy=place_xy_m)
+    lower = _translated(transport, dz=-LOWER_M)
+    retract = _translated(lower, dz=RETRACT_M)
+    opened, closed = GRIPPER_MAX_M, 0.0
+    steps: list[tuple[str, np.ndarray | None, IKMode, float, float]] = [
+        ("pre_grasp", pre, IKMode.pose, opened, 0.2),
+        ("approach", T_grasp, IKMode.pose, opened, 0.4),
+        ("close", None, IKMode.pose, closed, 0.5),
+        ("lift", lifted, IKMode.position_first, closed, 0.0),
+        ("transport", transport, IKMode.position_first, closed, 0.2),
+        ("lower", lower, IKMode.position_first, closed, 0.2),
+        ("release", None, IKMode.pose, opened, 0.4),
+        ("retract", retract, IKMode.position_first, opened, 0.0),
+    ]
+    phases = [Phase("home", np.asarray(home_rad, dtype=float), opened)]
+    q = phases[0].q
+    for name, T, mode, grip, settle in steps:
+        if T is None:
+            phases.append(Phase(name, q, grip, settle, duration_s=0.3))
+            continue
+        res = cache.solve(T, q, mode)
+        if not res.ok:
+            raise PhaseChainError(name, f"pose unreachable ({res.describe()})")
+        q = res.q
+        phases.append(Phase(name, q, grip, settle))
+    phases.append(Phase("home", np.asarray(home_rad, dtype=float), opened))
+    return phases

@@ -1,0 +1,167 @@
+"""The task interface: a sequence of pick-and-place quintuples, diligent or lazy.
+
+Each task is the report's ``(text_prompt, arm, x_place_m, y_place_m, depth_offset_m)``.
+Workspace guards check every task before any motion; then both arms go home once, and for each
+task a grasp is planned (a fresh capture in ``diligent`` mode, the first capture reused in
+``lazy`` mode), the phase chain is solved and executed with a reach check after every phase.
+A failed task reports the phase that failed and why, and the arm backs off and goes home.
+
+Pure logic over two protocols, so the same runner drives the bus services and the in-process
+benchmark.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Protocol
+
+import numpy as np
+
+from schemas.manipulation import (
+    GraspPlan,
+    GraspRequest,
+    PickPlaceTask,
+    ScheduleMode,
+    TaskBatch,
+    TaskBatchResult,
+    TaskResult,
+    TaskStatus,
+)
+from schemas.sim import Arm, ExecutionResult, JointTrajectory
+from schemas.workspace import GUARDS, WorkspaceGuards
+from services.grasp.planner import PRE_GRASP_BACKOFF_M
+from services.motion.ik import ArmIK, IKMode
+from services.motion.phases import (
+    RETRACT_M,
+    IKCache,
+    Phase,
+    PhaseChainError,
+    min_jerk,
+    phase_duration,
+    plan_phase_chain,
+)
+from sim.model import GRIPPER_MAX_M
+
+__all__ = ["Executor", "GraspSource", "GuardViolation", "TaskRunner"]
+
+REACH_TOL_RAD = 0.03  # free arm
+REACH_TOL_LOADED_RAD = 0.06  # carrying an object
+HELD_MIN_M = 0.0015  # per-finger opening below this after closing: nothing between the jaws
+LOADED_PHASES = {"lift", "transport", "lower"}
+
+
+class GuardViolation(Exception):
+    """A task outside the workspace guards; nothing moved."""
+
+
+class GraspSource(Protocol):
+    async def plan(self, req: GraspRequest) -> GraspPlan: ...
+
+
+class Executor(Protocol):
+    async def execute(self, traj: JointTrajectory) -> ExecutionResult: ...
+
+    async def arm_state(self, arm: Arm) -> tuple[np.ndarray, float]:
+        """Measured (joint positions, finger opening) of ``arm``."""
+        ...
+
+
+class TaskRunner:
+    def __init__(
+        self,
+        grasps: GraspSource,
+        executor: Executor,
+        home_rad: np.ndarray,
+        guards: WorkspaceGuards = GUARDS,
+    ) -> None:
+        self.grasps = grasps
+        self.executor = executor
+        self.home = np.asarray(home_rad, dtype=float)
+        self.guards = guards
+        self.ik = {arm: IKCache(ArmIK()) for arm in Arm}
+
+    def check_guards(self, tasks: list[PickPlaceTask]) -> None:
+        problems = []
+        for i, t in enumerate(tasks):
+            for v in self.guards.violations(t.x_place_m, t.y_place_m, t.depth_offset_m):
+                problems.append(f"tasks[{i}].{v}")
+        if problems:
+            raise GuardViolation("rejected before any motion: " + "; ".join(problems))
+
+    async def run(self, batch: TaskBatch) -> TaskBatchResult:
+        self.check_guards(batch.tasks)
+        start = time.monotonic()
+        for arm in Arm:
+            await self._move(arm, Phase("home", self.home, GRIPPER_MAX_M), batch.real_time)
+        results = []
+        for i, task in enumerate(batch.tasks):
+            fresh = batch.mode is ScheduleMode.diligent or i == 0
+            results.append(await self.run_task(task, fresh, batch.real_time))
+        done = sum(r.status is TaskStatus.completed for r in results)
+        return TaskBatchResult(results=results, completed=done, wall_time_s=time.monotonic() - start)
+
+    async def run_task(self, task: PickPlaceTask, fresh: bool, real_time: bool = False) -> TaskResult:
+        self.check_guards([task])
+        plan = await self.grasps.plan(
+            GraspRequest(
+                text_prompt=task.text_prompt, arm=task.arm,
+                depth_offset_m=task.depth_offset_m, fresh=fresh,
+            )
+        )
+        if plan.failure is not None or plan.T_base_tcp is None:
+            return TaskResult(task=task, status=TaskStatus.failed, failed_phase="grasp_planning",
+                              reason=f"{plan.failure}: {plan.reason}", grasp=plan)
+        try:
+            phases = plan_phase_chain(
+                self.ik[task.arm], np.asarray(plan.T_base_tcp), PRE_GRASP_BACKOFF_M,
+                (task.x_place_m, task.y_place_m), self.home,
+            )
+        except PhaseChainError as exc:
+            return TaskResult(task=task, status=TaskStatus.failed, failed_phase=exc.phase,
+                              reason=str(exc), grasp=plan)
+        sim_t = 0.0
+        for phase in phases:
+            res = await self._move(task.arm, phase, real_time)
+            sim_t = res.sim_time_s
+            problem = self._check(phase, res)
+            if problem:
+                await self._recover(task.arm, real_time)
+                return TaskResult(task=task, status=TaskStatus.failed, failed_phase=phase.name,
+                                  reason=problem, grasp=plan, sim_time_s=sim_t)
+        return TaskResult(task=task, status=TaskStatus.completed, grasp=plan, sim_time_s=sim_t)
+
+    def _check(self, phase: Phase, res: ExecutionResult) -> str | None:
+        err = float(np.max(np.abs(np.asarray(res.final_rad) - phase.q)))
+        tol = REACH_TOL_LOADED_RAD if phase.name in LOADED_PHASES else REACH_TOL_RAD
+        if err > tol:
+            return f"arm did not reach the {phase.name} target (joint error {err:.3f} rad)"
+        if phase.name == "close" and res.final_gripper_m < HELD_MIN_M:
+            return "the gripper closed on nothing (grasp missed)"
+        if phase.name in LOADED_PHASES and res.final_gripper_m < HELD_MIN_M:
+            return f"the object slipped out of the gripper during {phase.name}"
+        return None
+
+    async def _move(self, arm: Arm, phase: Phase, real_time: bool) -> ExecutionResult:
+        q0, g0 = await self.executor.arm_state(arm)
+        duration = phase.duration_s or phase_duration(q0, phase.q)
+        points = min_jerk(q0, phase.q, duration)
+        grip = np.full(len(points), phase.gripper_m)
+        if phase.gripper_m != g0 and np.allclose(q0, phase.q, atol=1e-3):
+            grip = g0 + (phase.gripper_m - g0) * np.linspace(1 / len(points), 1, len(points))
+        return await self.executor.execute(
+            JointTrajectory(
+                arm=arm, positions_rad=points.tolist(), gripper_m=grip.tolist(),
+                settle_s=phase.settle_s, phase=phase.name, real_time=real_time,
+            )
+        )
+
+    async def _recover(self, arm: Arm, real_time: bool) -> None:
+        """Open, back off straight up, go home: the arm is free for the next task."""
+        q, _ = await self.executor.arm_state(arm)
+        ik = self.ik[arm].ik
+        T = ik.fk(q)
+        T[2, 3] += RETRACT_M
+        up = ik.solve(T, q, mode=IKMode.position_first, restarts=0)
+        if up.ok:
+            await self._move(arm, Phase("recover", up.q, GRIPPER_MAX_M, duration_s=0.6), real_time)
+        await self._move(arm, Phase("home", self.home, GRIPPER_MAX_M), real_time)

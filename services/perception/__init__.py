@@ -1,0 +1,1 @@
+"""Perception: head RGB-D capture, segmentation by text prompt, colored point clouds."""

@@ -1,0 +1,49 @@
+"""Settings of the sim driver service (environment prefix ``Z2S_SIM_``)."""
+
+from __future__ import annotations
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from sim.model import CATEGORIES, scenes
+
+__all__ = ["SimSettings"]
+
+
+class SimSettings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="Z2S_SIM_", extra="ignore")
+
+    # Scene at start-up (sim/assets/scene_<scene>.xml); a reset RPC may change it.
+    scene: str = "basket"
+    # Objects placed at start-up, comma-separated category names.
+    objects: str = "banana,pepper,avocado"
+    # Seed of the start-up placement.
+    seed: int = 0
+    # Pace the simulation to wall-clock time (False: as fast as it can).
+    real_time: bool = False
+    # Camera and joint-state publish rates while the arms are idle (wall-clock Hz).
+    idle_camera_hz: float = Field(default=10.0, gt=0, le=60)
+    idle_joint_hz: float = Field(default=30.0, gt=0, le=200)
+    # Camera publish rate while an arm moves (sim-time Hz): the recorded video rate.
+    motion_camera_hz: float = Field(default=10.0, gt=0, le=60)
+    # Wrist camera resolution (the head camera is 640x480 RGB-D).
+    wrist_width_px: int = Field(default=320, gt=0)
+    wrist_height_px: int = Field(default=240, gt=0)
+
+    @field_validator("scene")
+    @classmethod
+    def _known_scene(cls, v: str) -> str:
+        if v not in scenes():
+            raise ValueError(f"unknown scene {v!r}; choose one of {', '.join(scenes())}")
+        return v
+
+    @field_validator("objects")
+    @classmethod
+    def _known_objects(cls, v: str) -> str:
+        bad = [o for o in v.split(",") if o.strip() and o.strip() not in CATEGORIES]
+        if bad:
+            raise ValueError(f"unknown objects {bad}; known: {', '.join(CATEGORIES)}")
+        return v
+
+    def object_list(self) -> list[str]:
+        return [o.strip() for o in self.objects.split(",") if o.strip()]

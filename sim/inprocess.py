@@ -1,0 +1,70 @@
+"""The manipulation chain wired in one process around a :class:`SimWorld` (no bus).
+
+Used by tests of the pure logic and by the benchmark that compares the bus chain with the
+same chain called in-process. The bus services use the same logic modules.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from schemas.manipulation import GraspPlan, GraspRequest
+from schemas.sensors import CameraIntrinsics
+from schemas.sim import Arm, ExecutionResult, JointTrajectory
+from services.grasp.planner import plan_grasp
+from services.motion.ik import ArmIK
+from services.perception.pipeline import perception_frame
+from services.perception.segmentation import VocabularySegmenter
+from sim.world import HOME_RAD, SimWorld
+
+__all__ = ["WorldExecutor", "WorldGrasps"]
+
+
+class WorldExecutor:
+    def __init__(self, world: SimWorld) -> None:
+        self.world = world
+
+    async def execute(self, traj: JointTrajectory) -> ExecutionResult:
+        w = self.world
+        steps, max_err = 0, 0.0
+        for q, g in zip(traj.positions_rad, traj.gripper_m, strict=True):
+            w.set_arm_target(traj.arm, np.asarray(q), g)
+            steps += w.step_for(traj.dt_s)
+        if traj.settle_s:
+            steps += w.step_for(traj.settle_s)
+        return ExecutionResult(
+            arm=traj.arm, final_rad=[float(v) for v in w.arm_q(traj.arm)],
+            final_gripper_m=w.gripper_m(traj.arm), max_tracking_error_rad=max_err,
+            sim_time_s=w.time_s, steps=steps,
+        )
+
+    async def arm_state(self, arm: Arm) -> tuple[np.ndarray, float]:
+        return self.world.arm_q(arm), self.world.gripper_m(arm)
+
+
+class WorldGrasps:
+    """Perception (embedded segmentation, open3d cloud) and grasp planning on the world."""
+
+    def __init__(self, world: SimWorld, min_score: float = 0.5) -> None:
+        self.world = world
+        self.min_score = min_score
+        self.ik = ArmIK()
+        self._frame: dict[str, np.ndarray] | None = None
+
+    async def plan(self, req: GraspRequest) -> GraspPlan:
+        w = self.world
+        if req.fresh or self._frame is None:
+            self._frame = w.render("head", depth=True, segmentation=True)
+        f = self._frame
+        seg = VocabularySegmenter()
+        seg.update(f["segmentation"], {v: k for k, v in w.seg_id.items() if k in w.objects},
+                   w.vocabulary())
+        fx, fy, cx, cy = w.camera_intrinsics("head", w.width, w.height)
+        intr = CameraIntrinsics(width_px=w.width, height_px=w.height, fx_px=fx, fy_px=fy,
+                                cx_px=cx, cy_px=cy)
+        frame = perception_frame(
+            req.text_prompt, f["rgb"], f["depth_m"], intr, w.T_world_cam("head"),
+            await seg.segment(f["rgb"], req.text_prompt), self.min_score,
+        )
+        return plan_grasp(frame, req.arm, w.T_world_base(req.arm), self.ik, np.array(HOME_RAD),
+                          req.depth_offset_m)

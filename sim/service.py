@@ -1,0 +1,253 @@
+"""The sim driver service: steps the MuJoCo work cell and exposes it on the bus as a robot.
+
+Publishes ``sim/joint_states`` and ``sim/camera/{head,left_wrist,right_wrist}``; serves
+``sim/rpc/{reset,execute,place,scene_info,ground_truth,segment}``. Joint trajectories arrive
+as 30 Hz targets and are executed point by point; the loop yields between points so other
+calls stay responsive. Ground truth and segmentation are simulation-only endpoints.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import time
+
+import numpy as np
+
+from schemas import topics
+from schemas.base import Header
+from schemas.sensors import CameraFrameMeta, CameraIntrinsics, JointState
+from schemas.sim import (
+    Arm,
+    ArmInfo,
+    CameraInfo,
+    ExecutionResult,
+    GroundTruth,
+    GroundTruthRequest,
+    JointTrajectory,
+    PlaceRequest,
+    SceneInfo,
+    SceneInfoRequest,
+    SceneReset,
+    SceneState,
+    SegmentationMeta,
+    SegmentationRequest,
+)
+from services.bus import Bus, Frame, Rejected
+from sim.config import SimSettings
+from sim.model import ARM_JOINTS, ARMS
+from sim.world import HOME_RAD, SimWorld, SimWorldError
+
+__all__ = ["SimService"]
+
+CAMERAS = ("head", "left_wrist", "right_wrist")
+
+
+class SimService:
+    def __init__(self, bus: Bus, settings: SimSettings, world: SimWorld | None = None) -> None:
+        self.bus = bus
+        self.settings = settings
+        self.world = world or SimWorld(
+            SceneReset(scene=settings.scene, objects=settings.object_list(), seed=settings.seed)
+        )
+        self._lock = asyncio.Lock()
+        self._moving = False
+        self._last_camera_sim_s = -1.0
+
+    async def setup(self) -> None:
+        cell = self.bus.cell
+        self.joint_pub = self.bus.publisher(topics.joint_states(cell), JointState)
+        self.cam_pubs = {
+            c: self.bus.frame_publisher(topics.camera(cell, c), CameraFrameMeta) for c in CAMERAS
+        }
+        serve = self.bus.serve
+        serve(topics.rpc(cell, "sim", "reset"), SceneReset, self.reset)
+        serve(topics.rpc(cell, "sim", "execute"), JointTrajectory, self.execute)
+        serve(topics.rpc(cell, "sim", "place"), PlaceRequest, self.place)
+        serve(topics.rpc(cell, "sim", "scene_info"), SceneInfoRequest, self.scene_info)
+        serve(topics.rpc(cell, "sim", "ground_truth"), GroundTruthRequest, self.ground_truth)
+        serve(topics.rpc(cell, "sim", "segment"), SegmentationRequest, self.segment)
+
+    async def run(self) -> None:
+        cam_period = 1.0 / self.settings.idle_camera_hz
+        joint_period = 1.0 / self.settings.idle_joint_hz
+        next_cam = time.monotonic()
+        while True:
+            t0 = time.monotonic()
+            if not self._moving:
+                async with self._lock:
+                    self.world.step_for(joint_period)  # the scene lives on at wall-clock pace
+                    self.publish_joints(moving=False)
+                    if t0 >= next_cam:
+                        self.publish_cameras()
+                        next_cam = t0 + cam_period
+            await asyncio.sleep(max(0.0, joint_period - (time.monotonic() - t0)))
+
+    # --- publishing ----------------------------------------------------------------------
+    def _header(self, seq: int) -> Header:
+        return self.bus.header(seq=seq, stamp_ns=int(self.world.time_s * 1e9))
+
+    def publish_joints(self, moving: bool) -> None:
+        w = self.world
+        self.joint_pub.put(
+            JointState(
+                header=self._header(self.joint_pub._seq),
+                names=w.joint_names(),
+                position_rad=w.joint_positions(),
+                velocity_rad_s=w.joint_velocities(),
+                moving=moving,
+            )
+        )
+
+    def publish_cameras(self) -> None:
+        w = self.world
+        for cam, pub in self.cam_pubs.items():
+            if cam in w.knobs.silent_cameras or not pub.has_subscribers:
+                continue
+            if cam == "head":
+                arrays = w.render(cam, depth=True)
+                width, height = w.width, w.height
+            else:
+                width, height = self.settings.wrist_width_px, self.settings.wrist_height_px
+                arrays = w.render(cam, width=width, height=height)
+            fx, fy, cx, cy = w.camera_intrinsics(cam, width, height)
+            meta = CameraFrameMeta(
+                header=self._header(pub._seq),
+                camera=cam,
+                intrinsics=CameraIntrinsics(
+                    width_px=width, height_px=height, fx_px=fx, fy_px=fy, cx_px=cx, cy_px=cy
+                ),
+                T_world_cam=w.T_world_cam(cam).tolist(),
+            )
+            pub.put(Frame(meta, arrays))
+        self._last_camera_sim_s = w.time_s
+
+    # --- RPC handlers --------------------------------------------------------------------
+    async def reset(self, req: SceneReset) -> SceneState:
+        async with self._lock:
+            try:
+                self.world.reset(req)
+            except SimWorldError as exc:
+                raise Rejected(str(exc)) from exc
+            self.publish_cameras()
+            return self._state()
+
+    async def place(self, req: PlaceRequest) -> SceneState:
+        async with self._lock:
+            try:
+                self.world.place_objects(req.placements, req.seed)
+            except SimWorldError as exc:
+                raise Rejected(str(exc)) from exc
+            return self._state()
+
+    def _state(self) -> SceneState:
+        w = self.world
+        return SceneState(
+            scene=w.request.scene,
+            seed=w.request.seed,
+            sim_time_s=w.time_s,
+            objects=[w.object_state(o) for o in w.objects],
+        )
+
+    async def execute(self, traj: JointTrajectory) -> ExecutionResult:
+        if len(traj.gripper_m) != len(traj.positions_rad):
+            raise Rejected("gripper_m and positions_rad must have one entry per point")
+        if any(len(p) != len(ARM_JOINTS) for p in traj.positions_rad):
+            raise Rejected(f"each point needs {len(ARM_JOINTS)} joint positions")
+        w = self.world
+        cam_period = 1.0 / self.settings.motion_camera_hz
+        real_time = traj.real_time or self.settings.real_time
+        async with self._lock:
+            self._moving = True
+            try:
+                max_err, steps = 0.0, 0
+                start_wall, start_sim = time.monotonic(), w.time_s
+                for i, (q, g) in enumerate(zip(traj.positions_rad, traj.gripper_m, strict=True)):
+                    target = np.asarray(q)
+                    w.set_arm_target(traj.arm, target, g)
+                    steps += w.step_for(traj.dt_s)
+                    if i > 0:  # tracking error against the previous target (one-step lag)
+                        err = np.abs(w.arm_q(traj.arm) - np.asarray(traj.positions_rad[i - 1]))
+                        max_err = max(max_err, float(err.max()))
+                    self.publish_joints(moving=True)
+                    if w.time_s - self._last_camera_sim_s >= cam_period - 1e-9:
+                        self.publish_cameras()
+                    if real_time:
+                        lag = (w.time_s - start_sim) - (time.monotonic() - start_wall)
+                        await asyncio.sleep(max(0.0, lag))
+                    else:
+                        await asyncio.sleep(0)
+                if traj.settle_s > 0:
+                    n = max(1, round(traj.settle_s / traj.dt_s))
+                    for _ in range(n):
+                        steps += w.step_for(traj.dt_s)
+                        self.publish_joints(moving=True)
+                        if w.time_s - self._last_camera_sim_s >= cam_period - 1e-9:
+                            self.publish_cameras()
+                        await asyncio.sleep(0)
+                self.publish_joints(moving=False)
+                return ExecutionResult(
+                    arm=traj.arm,
+                    final_rad=[float(v) for v in w.arm_q(traj.arm)],
+                    final_gripper_m=w.gripper_m(traj.arm),
+                    max_tracking_error_rad=max_err,
+                    sim_time_s=w.time_s,
+                    steps=steps,
+                )
+            finally:
+                self._moving = False
+
+    async def scene_info(self, _req: SceneInfoRequest) -> SceneInfo:
+        w = self.world
+        return SceneInfo(
+            scene=w.request.scene,
+            arms=[
+                ArmInfo(
+                    arm=Arm(a),
+                    joint_names=list(ARM_JOINTS),
+                    T_world_base=w.T_world_base(Arm(a)).tolist(),
+                    home_rad=list(HOME_RAD),
+                )
+                for a in ARMS
+            ],
+            cameras=[
+                CameraInfo(
+                    name="head",
+                    width_px=w.width,
+                    height_px=w.height,
+                    fovy_deg=float(w.model.cam_fovy[w.model.camera("head").id]),
+                    has_depth=True,
+                ),
+                *[
+                    CameraInfo(
+                        name=c,
+                        width_px=self.settings.wrist_width_px,
+                        height_px=self.settings.wrist_height_px,
+                        fovy_deg=float(w.model.cam_fovy[w.model.camera(c).id]),
+                        has_depth=False,
+                    )
+                    for c in CAMERAS[1:]
+                ],
+            ],
+            containers=sorted(w.containers),
+            objects=list(w.objects),
+            segmentation_labels={v: k for k, v in w.seg_id.items() if k in w.objects},
+            vocabulary=w.vocabulary(),
+            knobs=w.knobs,
+        )
+
+    async def ground_truth(self, _req: GroundTruthRequest) -> GroundTruth:
+        return self.world.ground_truth()
+
+    async def segment(self, req: SegmentationRequest) -> Frame[SegmentationMeta]:
+        w = self.world
+        if req.camera != "head":
+            raise Rejected("segmentation is rendered for the head camera only")
+        async with self._lock:
+            seg = w.render("head", segmentation=True)["segmentation"]
+        meta = SegmentationMeta(
+            camera="head",
+            sim_time_s=w.time_s,
+            labels={v: k for k, v in w.seg_id.items() if k in w.objects},
+            vocabulary=w.vocabulary(),
+        )
+        return Frame(meta, {"segmentation": seg})
