@@ -29,7 +29,7 @@ $(STAMP): pyproject.toml
 	@touch $(STAMP)
 
 run: setup
-	$(BIN)/honcho -f deploy/Procfile -d . start
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(BIN)/honcho -f deploy/Procfile -d . start
 
 up: run
 

@@ -91,6 +91,7 @@ class GraspPlan(Wire):
     after_collision: int = 0
     after_mask: int = 0
     detection: Detection | None = None
+    capture_seq: int = -1  # which head frame the plan was made on
 
 
 class PickPlaceTask(Wire):

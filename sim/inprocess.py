@@ -33,9 +33,12 @@ class WorldExecutor:
         if traj.settle_s:
             steps += w.step_for(traj.settle_s)
         return ExecutionResult(
-            arm=traj.arm, final_rad=[float(v) for v in w.arm_q(traj.arm)],
-            final_gripper_m=w.gripper_m(traj.arm), max_tracking_error_rad=max_err,
-            sim_time_s=w.time_s, steps=steps,
+            arm=traj.arm,
+            final_rad=[float(v) for v in w.arm_q(traj.arm)],
+            final_gripper_m=w.gripper_m(traj.arm),
+            max_tracking_error_rad=max_err,
+            sim_time_s=w.time_s,
+            steps=steps,
         )
 
     async def arm_state(self, arm: Arm) -> tuple[np.ndarray, float]:
@@ -57,14 +60,22 @@ class WorldGrasps:
             self._frame = w.render("head", depth=True, segmentation=True)
         f = self._frame
         seg = VocabularySegmenter()
-        seg.update(f["segmentation"], {v: k for k, v in w.seg_id.items() if k in w.objects},
-                   w.vocabulary())
-        fx, fy, cx, cy = w.camera_intrinsics("head", w.width, w.height)
-        intr = CameraIntrinsics(width_px=w.width, height_px=w.height, fx_px=fx, fy_px=fy,
-                                cx_px=cx, cy_px=cy)
-        frame = perception_frame(
-            req.text_prompt, f["rgb"], f["depth_m"], intr, w.T_world_cam("head"),
-            await seg.segment(f["rgb"], req.text_prompt), self.min_score,
+        seg.update(
+            f["segmentation"], {v: k for k, v in w.seg_id.items() if k in w.objects}, w.vocabulary()
         )
-        return plan_grasp(frame, req.arm, w.T_world_base(req.arm), self.ik, np.array(HOME_RAD),
-                          req.depth_offset_m)
+        fx, fy, cx, cy = w.camera_intrinsics("head", w.width, w.height)
+        intr = CameraIntrinsics(
+            width_px=w.width, height_px=w.height, fx_px=fx, fy_px=fy, cx_px=cx, cy_px=cy
+        )
+        frame = perception_frame(
+            req.text_prompt,
+            f["rgb"],
+            f["depth_m"],
+            intr,
+            w.T_world_cam("head"),
+            await seg.segment(f["rgb"], req.text_prompt),
+            self.min_score,
+        )
+        return plan_grasp(
+            frame, req.arm, w.T_world_base(req.arm), self.ik, np.array(HOME_RAD), req.depth_offset_m
+        )

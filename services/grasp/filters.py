@@ -20,7 +20,10 @@ __all__ = ["approach_rerank", "canonicalize_camera_up", "mask_projection", "nms"
 
 
 def mask_projection(
-    c: GraspCandidates, mask: np.ndarray, intr: CameraIntrinsics, T_world_cam: np.ndarray,
+    c: GraspCandidates,
+    mask: np.ndarray,
+    intr: CameraIntrinsics,
+    T_world_cam: np.ndarray,
     dilate_px: int = 3,
 ) -> GraspCandidates:
     if len(c) == 0:
@@ -31,14 +34,16 @@ def mask_projection(
     for i, (u, v) in enumerate(uv):
         if not np.isfinite(u) or not np.isfinite(v):
             continue
-        ui, vi = int(round(u)), int(round(v))
+        ui, vi = round(u), round(v)
         u0, u1 = max(0, ui - dilate_px), min(w, ui + dilate_px + 1)
         v0, v1 = max(0, vi - dilate_px), min(h, vi + dilate_px + 1)
         keep[i] = u0 < u1 and v0 < v1 and bool(mask[v0:v1, u0:u1].any())
     return c.take(np.nonzero(keep)[0])
 
 
-def nms(c: GraspCandidates, dist_m: float = 0.015, angle_rad: float = np.radians(30)) -> GraspCandidates:
+def nms(
+    c: GraspCandidates, dist_m: float = 0.015, angle_rad: float = np.radians(30)
+) -> GraspCandidates:
     """Best first; drop a grasp within ``dist_m`` and ``angle_rad`` of a better one."""
     order = np.argsort(-c.scores, kind="stable")
     kept: list[int] = []
@@ -67,11 +72,16 @@ def canonicalize_camera_up(c: GraspCandidates, T_world_base: np.ndarray) -> Gras
     R = c.rotations.copy()
     R[flip, :, 0] *= -1
     R[flip, :, 1] *= -1
-    return GraspCandidates(R, c.positions, c.widths, c.depths, c.scores, c.sampled, c.collision_free)
+    return GraspCandidates(
+        R, c.positions, c.widths, c.depths, c.scores, c.sampled, c.collision_free
+    )
 
 
 def approach_rerank(
-    c: GraspCandidates, T_world_base: np.ndarray, reference_height_m: float = 0.40, blend: float = 0.5
+    c: GraspCandidates,
+    T_world_base: np.ndarray,
+    reference_height_m: float = 0.40,
+    blend: float = 0.5,
 ) -> GraspCandidates:
     """Blend the score with alignment to the ray from an elevated point above the base."""
     if len(c) == 0:
@@ -82,5 +92,7 @@ def approach_rerank(
     align = np.einsum("nj,nj->n", c.rotations[:, :, 2], desired)
     score = (1 - blend) * c.scores + blend * (align + 1) / 2
     order = np.argsort(-score, kind="stable")
-    ranked = GraspCandidates(c.rotations, c.positions, c.widths, c.depths, score, c.sampled, c.collision_free)
+    ranked = GraspCandidates(
+        c.rotations, c.positions, c.widths, c.depths, score, c.sampled, c.collision_free
+    )
     return ranked.take(order)

@@ -14,7 +14,7 @@ from services.bus.codec import Frame
 from services.grasp.filters import approach_rerank, canonicalize_camera_up, mask_projection, nms
 from services.grasp.gripper import gripper_geometry
 from services.grasp.sampler import SamplerConfig, sample_grasps
-from services.motion.ik import ArmIK, IKMode
+from services.motion.ik import ArmIK
 
 __all__ = ["PRE_GRASP_BACKOFF_M", "plan_grasp", "tcp_to_flange"]
 
@@ -39,8 +39,13 @@ def plan_grasp(
     cfg: SamplerConfig | None = None,
 ) -> GraspPlan:
     meta = frame.meta
-    plan = GraspPlan(text_prompt=meta.text_prompt, arm=arm, detection=meta.detection,
-                     depth_offset_m=depth_offset_m)
+    plan = GraspPlan(
+        text_prompt=meta.text_prompt,
+        arm=arm,
+        detection=meta.detection,
+        depth_offset_m=depth_offset_m,
+        capture_seq=meta.capture_seq,
+    )
     if meta.detection is None:
         plan.failure = GraspFailure.no_mask
         plan.reason = f"the segmenter found nothing for {meta.text_prompt!r}"
@@ -92,5 +97,7 @@ def plan_grasp(
         plan.score = float(cands.scores[i])
         return plan
     plan.failure = GraspFailure.unreachable
-    plan.reason = f"the {arm.value} arm cannot reach any of the top {min(MAX_IK_CHECKS, len(cands))} grasps"
+    plan.reason = (
+        f"the {arm.value} arm cannot reach any of the top {min(MAX_IK_CHECKS, len(cands))} grasps"
+    )
     return plan

@@ -51,8 +51,13 @@ class GraspCandidates:
 
     def take(self, idx: np.ndarray) -> GraspCandidates:
         return GraspCandidates(
-            self.rotations[idx], self.positions[idx], self.widths[idx], self.depths[idx],
-            self.scores[idx], self.sampled, self.collision_free,
+            self.rotations[idx],
+            self.positions[idx],
+            self.widths[idx],
+            self.depths[idx],
+            self.scores[idx],
+            self.sampled,
+            self.collision_free,
         )
 
 
@@ -122,8 +127,8 @@ def sample_grasps(
     if len(obj) < cfg.min_points_between:
         return empty
     pick = rng.choice(len(obj), size=min(cfg.samples, len(obj)), replace=False)
-    rots, counts = _frames(normals[pick], cfg)
-    S, F = rots.shape[:2]
+    rots, _ = _frames(normals[pick], cfg)
+    F = rots.shape[1]
     R = rots.reshape(-1, 3, 3)
     anchor = np.repeat(obj[pick], F, axis=0)
     valid = ~np.isnan(R[:, 0, 0])
@@ -168,7 +173,10 @@ def sample_grasps(
                 ok &= wid < 2 * y0 - 0.004
                 # contact normals near each jaw should be parallel to the closing axis
                 ny = np.abs(np.einsum("mi,ni->nm", normals, Rt[:, :, 1]))
-                near = between & ((rel_o[..., 1] < ymin[:, None] + 0.005) | (rel_o[..., 1] > ymax[:, None] - 0.005))
+                near = between & (
+                    (rel_o[..., 1] < ymin[:, None] + 0.005)
+                    | (rel_o[..., 1] > ymax[:, None] - 0.005)
+                )
                 anti = np.nansum(np.where(near, ny, 0), axis=1) / np.maximum(near.sum(axis=1), 1)
                 cen = 1 - np.abs((ymin + ymax) / 2) / y0
             idx = np.arange(sl.start, sl.stop)[ok]

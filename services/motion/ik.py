@@ -39,7 +39,8 @@ class IKResult:
     iterations: int
 
     def describe(self) -> str:
-        return f"pos err {self.pos_err_m * 1000:.1f} mm, rot err {np.degrees(self.rot_err_rad):.1f} deg"
+        rot_deg = np.degrees(self.rot_err_rad)
+        return f"pos err {self.pos_err_m * 1000:.1f} mm, rot err {rot_deg:.1f} deg"
 
 
 class ArmIK:

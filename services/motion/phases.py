@@ -73,7 +73,9 @@ class IKCache:
         return res
 
 
-def min_jerk(q0: np.ndarray, q1: np.ndarray, duration_s: float, rate_hz: float = RATE_HZ) -> np.ndarray:
+def min_jerk(
+    q0: np.ndarray, q1: np.ndarray, duration_s: float, rate_hz: float = RATE_HZ
+) -> np.ndarray:
     """(N, 6) joint targets at ``rate_hz`` from q0 (exclusive) to q1 (inclusive)."""
     n = max(1, int(np.ceil(duration_s * rate_hz)))
     s = np.arange(1, n + 1) / n
@@ -86,7 +88,9 @@ def phase_duration(q0: np.ndarray, q1: np.ndarray) -> float:
     return max(MIN_PHASE_S, 1.875 * float(np.max(np.abs(q1 - q0))) / MAX_JOINT_SPEED_RAD_S)
 
 
-def _translated(T: np.ndarray, dz: float = 0.0, xy: tuple[float, float] | None = None) -> np.ndarray:
+def _translated(
+    T: np.ndarray, dz: float = 0.0, xy: tuple[float, float] | None = None
+) -> np.ndarray:
     out = np.array(T, dtype=float)
     if xy is not None:
         out[0, 3], out[1, 3] = xy

@@ -98,27 +98,46 @@ class TaskRunner:
             fresh = batch.mode is ScheduleMode.diligent or i == 0
             results.append(await self.run_task(task, fresh, batch.real_time))
         done = sum(r.status is TaskStatus.completed for r in results)
-        return TaskBatchResult(results=results, completed=done, wall_time_s=time.monotonic() - start)
+        return TaskBatchResult(
+            results=results, completed=done, wall_time_s=time.monotonic() - start
+        )
 
-    async def run_task(self, task: PickPlaceTask, fresh: bool, real_time: bool = False) -> TaskResult:
+    async def run_task(
+        self, task: PickPlaceTask, fresh: bool, real_time: bool = False
+    ) -> TaskResult:
         self.check_guards([task])
         plan = await self.grasps.plan(
             GraspRequest(
-                text_prompt=task.text_prompt, arm=task.arm,
-                depth_offset_m=task.depth_offset_m, fresh=fresh,
+                text_prompt=task.text_prompt,
+                arm=task.arm,
+                depth_offset_m=task.depth_offset_m,
+                fresh=fresh,
             )
         )
         if plan.failure is not None or plan.T_base_tcp is None:
-            return TaskResult(task=task, status=TaskStatus.failed, failed_phase="grasp_planning",
-                              reason=f"{plan.failure}: {plan.reason}", grasp=plan)
+            return TaskResult(
+                task=task,
+                status=TaskStatus.failed,
+                failed_phase="grasp_planning",
+                reason=f"{plan.failure}: {plan.reason}",
+                grasp=plan,
+            )
         try:
             phases = plan_phase_chain(
-                self.ik[task.arm], np.asarray(plan.T_base_tcp), PRE_GRASP_BACKOFF_M,
-                (task.x_place_m, task.y_place_m), self.home,
+                self.ik[task.arm],
+                np.asarray(plan.T_base_tcp),
+                PRE_GRASP_BACKOFF_M,
+                (task.x_place_m, task.y_place_m),
+                self.home,
             )
         except PhaseChainError as exc:
-            return TaskResult(task=task, status=TaskStatus.failed, failed_phase=exc.phase,
-                              reason=str(exc), grasp=plan)
+            return TaskResult(
+                task=task,
+                status=TaskStatus.failed,
+                failed_phase=exc.phase,
+                reason=str(exc),
+                grasp=plan,
+            )
         sim_t = 0.0
         for phase in phases:
             res = await self._move(task.arm, phase, real_time)
@@ -126,8 +145,14 @@ class TaskRunner:
             problem = self._check(phase, res)
             if problem:
                 await self._recover(task.arm, real_time)
-                return TaskResult(task=task, status=TaskStatus.failed, failed_phase=phase.name,
-                                  reason=problem, grasp=plan, sim_time_s=sim_t)
+                return TaskResult(
+                    task=task,
+                    status=TaskStatus.failed,
+                    failed_phase=phase.name,
+                    reason=problem,
+                    grasp=plan,
+                    sim_time_s=sim_t,
+                )
         return TaskResult(task=task, status=TaskStatus.completed, grasp=plan, sim_time_s=sim_t)
 
     def _check(self, phase: Phase, res: ExecutionResult) -> str | None:
@@ -150,8 +175,12 @@ class TaskRunner:
             grip = g0 + (phase.gripper_m - g0) * np.linspace(1 / len(points), 1, len(points))
         return await self.executor.execute(
             JointTrajectory(
-                arm=arm, positions_rad=points.tolist(), gripper_m=grip.tolist(),
-                settle_s=phase.settle_s, phase=phase.name, real_time=real_time,
+                arm=arm,
+                positions_rad=points.tolist(),
+                gripper_m=grip.tolist(),
+                settle_s=phase.settle_s,
+                phase=phase.name,
+                real_time=real_time,
             )
         )
 

@@ -36,7 +36,9 @@ def backproject(
         depth_trunc=MAX_DEPTH_M,
         convert_rgb_to_intensity=False,
     )
-    pinhole = o3d.camera.PinholeCameraIntrinsic(w, h, intr.fx_px, intr.fy_px, intr.cx_px, intr.cy_px)
+    pinhole = o3d.camera.PinholeCameraIntrinsic(
+        w, h, intr.fx_px, intr.fy_px, intr.cx_px, intr.cy_px
+    )
     pcd = o3d.geometry.PointCloud.create_from_rgbd_image(
         rgbd, pinhole, extrinsic=np.linalg.inv(T_world_cam), project_valid_depth_only=False
     )
@@ -47,7 +49,9 @@ def backproject(
     return SceneCloud(points_m=pts[valid], colors=colors, pixel=pixel)
 
 
-def project(points_world: np.ndarray, intr: CameraIntrinsics, T_world_cam: np.ndarray) -> np.ndarray:
+def project(
+    points_world: np.ndarray, intr: CameraIntrinsics, T_world_cam: np.ndarray
+) -> np.ndarray:
     """Pixel coordinates (N, 2) float of world points; NaN behind the camera."""
     T = np.linalg.inv(T_world_cam)
     pc = points_world @ T[:3, :3].T + T[:3, 3]

@@ -41,5 +41,10 @@ def perception_frame(
         capture_stamp_ns=stamp_ns,
         capture_seq=seq,
     )
-    arrays = {"points_m": cloud.points_m, "colors": cloud.colors, "pixel": cloud.pixel, "mask": mask}
+    arrays = {
+        "points_m": cloud.points_m,
+        "colors": cloud.colors,
+        "pixel": cloud.pixel,
+        "mask": mask,
+    }
     return Frame(meta, arrays)

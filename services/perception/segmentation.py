@@ -149,7 +149,9 @@ class HttpSegmenter:
                 mask = cv2.imdecode(raw, cv2.IMREAD_GRAYSCALE)
                 if mask is None or mask.shape != rgb.shape[:2]:
                     raise ValueError("mask is not a PNG of the frame's size")
-                seg = Segment(label=str(d.get("label", prompt)), score=float(d["score"]), mask=mask > 0)
+                seg = Segment(
+                    label=str(d.get("label", prompt)), score=float(d["score"]), mask=mask > 0
+                )
             except (KeyError, ValueError, TypeError) as exc:
                 raise SegmentationError(f"bad detection from {self.url}: {exc}") from exc
             if int(seg.mask.sum()) >= MIN_MASK_PIXELS:

@@ -90,8 +90,15 @@ class PerceptionService:
             raise Rejected(str(exc)) from exc
         meta = frame.meta
         return perception_frame(
-            req.text_prompt, rgb, depth, meta.intrinsics, np.asarray(meta.T_world_cam), segments,
-            self.settings.min_score, meta.header.stamp_ns, meta.header.seq,
+            req.text_prompt,
+            rgb,
+            depth,
+            meta.intrinsics,
+            np.asarray(meta.T_world_cam),
+            segments,
+            self.settings.min_score,
+            meta.header.stamp_ns,
+            meta.header.seq,
         )
 
     async def _refresh_embedded(self) -> None:

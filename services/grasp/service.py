@@ -1,0 +1,75 @@
+"""The grasp service: ``grasp/rpc/plan`` (GraspRequest -> GraspPlan).
+
+Asks perception for the scene cloud and the target's mask, then samples, filters and ranks
+grasps and keeps the best one the requested arm can reach. A request with no grasp gets a plan
+whose ``failure`` says why (no mask, no candidates, all in collision, unreachable). Planning
+runs in a worker thread so the service stays responsive while it computes.
+"""
+
+from __future__ import annotations
+
+import asyncio
+
+import numpy as np
+
+from schemas import topics
+from schemas.manipulation import GraspPlan, GraspRequest, PerceiveRequest, PerceptionMeta
+from schemas.sim import Arm, SceneInfo, SceneInfoRequest
+from services.bus import Bus, Rejected, RpcError
+from services.grasp.config import GraspSettings
+from services.grasp.planner import plan_grasp
+from services.grasp.sampler import SamplerConfig
+from services.motion.ik import ArmIK
+
+__all__ = ["GraspService"]
+
+
+class GraspService:
+    def __init__(self, bus: Bus, settings: GraspSettings) -> None:
+        self.bus = bus
+        self.settings = settings
+        self.ik = {arm: ArmIK() for arm in Arm}
+        self._robot: SceneInfo | None = None
+        self._lock = asyncio.Lock()
+
+    async def setup(self) -> None:
+        self.bus.serve(topics.rpc(self.bus.cell, "grasp", "plan"), GraspRequest, self.plan)
+
+    async def run(self) -> None:
+        await asyncio.Event().wait()
+
+    async def robot(self) -> SceneInfo:
+        """Arm mounts and home posture, from the robot driver (sim or hardware)."""
+        if self._robot is None:
+            key = topics.rpc(self.bus.cell, "sim", "scene_info")
+            self._robot = await self.bus.call(key, SceneInfoRequest(), SceneInfo)
+        return self._robot
+
+    async def plan(self, req: GraspRequest) -> GraspPlan:
+        try:
+            robot = await self.robot()
+            frame = await self.bus.call_frame(
+                topics.rpc(self.bus.cell, "perception", "perceive"),
+                PerceiveRequest(
+                    text_prompt=req.text_prompt,
+                    fresh=req.fresh,
+                    timeout_s=self.settings.perception_timeout_s * 0.8,
+                ),
+                PerceptionMeta,
+                timeout_s=self.settings.perception_timeout_s,
+            )
+        except RpcError as exc:
+            raise Rejected(f"perception failed: {exc}") from exc
+        arm_info = next(a for a in robot.arms if a.arm is req.arm)
+        cfg = SamplerConfig(samples=self.settings.samples)
+        async with self._lock:  # one plan at a time: the IK buffers are not shared-safe
+            return await asyncio.to_thread(
+                plan_grasp,
+                frame,
+                req.arm,
+                np.asarray(arm_info.T_world_base),
+                self.ik[req.arm],
+                np.asarray(arm_info.home_rad),
+                req.depth_offset_m,
+                cfg,
+            )
