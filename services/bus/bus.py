@@ -118,7 +118,8 @@ class FramePublisher(Generic[M]):
     @property
     def has_subscribers(self) -> bool:
         """Whether anyone subscribes to this key now (lets a camera skip unwatched renders)."""
-        return bool(self._pub.matching_status.matching)
+        status: Any = self._pub.matching_status  # a MatchingStatus (the stubs say bool)
+        return bool(status.matching)
 
     def put(self, frame: Frame[M]) -> None:
         if not isinstance(frame.meta, self.meta_type):
