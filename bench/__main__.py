@@ -5,13 +5,15 @@ from __future__ import annotations
 import asyncio
 import sys
 
-from bench import bus
+from bench import bus, manipulation
 
 
 def main() -> int:
     which = set(sys.argv[1:])
     if not which or "bus" in which:
         asyncio.run(bus.main())
+    if not which or "manipulation" in which:
+        asyncio.run(manipulation.main())
     return 0
 
 

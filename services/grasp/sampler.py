@@ -26,8 +26,9 @@ class SamplerConfig:
     approach_blend: tuple[float, ...] = (0.0, 0.6, 1.0)  # 0: -normal, 1: straight down
     # push-in beyond the sampled surface point along approach; negative: stop short of it
     depths_m: tuple[float, ...] = (-0.012, -0.006, 0.0, 0.008, 0.016, 0.024, 0.032)
-    voxel_m: float = 0.004
-    crop_margin_m: float = 0.09
+    voxel_m: float = 0.004  # target points
+    scene_voxel_m: float = 0.005  # collision points
+    crop_margin_m: float = 0.075  # > the hand's half-extent across the approach
     min_points_between: int = 6
     clearance_m: float = 0.003
     seed: int = 0
@@ -66,37 +67,32 @@ def _downsample(points: np.ndarray, voxel: float) -> o3d.geometry.PointCloud:
     return pcd.voxel_down_sample(voxel)
 
 
-def _frames(normals: np.ndarray, cfg: SamplerConfig) -> tuple[np.ndarray, np.ndarray]:
-    """Rotation matrices (S, A*R, 3, 3) for each sampled normal."""
+def _frames(normals: np.ndarray, cfg: SamplerConfig) -> np.ndarray:
+    """Hand rotations (S * A * R, 3, 3) for S normals, A approach blends, R rolls; NaN where an
+    approach duplicates an earlier blend of the same normal."""
     down = np.array([0.0, 0.0, -1.0])
-    rots = []
-    for n in normals:
-        approaches = []
-        for b in cfg.approach_blend:
-            a = (1 - b) * (-n) + b * down
-            norm = np.linalg.norm(a)
-            if norm < 1e-6:
-                continue
-            a = a / norm
-            if not any(np.dot(a, q) > 0.995 for q in approaches):
-                approaches.append(a)
-        frames = []
-        for a in approaches:
-            ref = np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-            u = np.cross(a, ref)
-            u /= np.linalg.norm(u)
-            v = np.cross(a, u)
-            for k in range(cfg.rolls):
-                th = np.pi * k / cfg.rolls
-                y = np.cos(th) * u + np.sin(th) * v
-                x = np.cross(y, a)
-                frames.append(np.stack([x, y, a], axis=1))
-        rots.append(frames)
-    width = max(len(f) for f in rots)
-    out = np.full((len(rots), width, 3, 3), np.nan)
-    for i, f in enumerate(rots):
-        out[i, : len(f)] = f
-    return out, np.array([len(f) for f in rots])
+    blend = np.asarray(cfg.approach_blend)[None, :, None]  # (1, A, 1)
+    a = (1 - blend) * (-normals[:, None, :]) + blend * down  # (S, A, 3)
+    norm = np.linalg.norm(a, axis=-1, keepdims=True)
+    a = a / np.maximum(norm, 1e-9)
+    dup = np.zeros(a.shape[:2], dtype=bool)
+    for j in range(1, a.shape[1]):
+        dup[:, j] = (np.einsum("si,ski->sk", a[:, j], a[:, :j]) > 0.995).any(axis=1)
+    dup |= norm[..., 0] < 1e-6
+    ref = np.where(np.abs(a[..., :1]) < 0.9, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    u = np.cross(a, ref)
+    u /= np.linalg.norm(u, axis=-1, keepdims=True)
+    v = np.cross(a, u)
+    th = np.pi * np.arange(cfg.rolls) / cfg.rolls
+    y = (
+        np.cos(th)[None, None, :, None] * u[:, :, None]
+        + np.sin(th)[None, None, :, None] * v[:, :, None]
+    )
+    z = np.broadcast_to(a[:, :, None], y.shape)
+    x = np.cross(y, z)
+    R = np.stack([x, y, z], axis=-1)  # (S, A, R, 3, 3), columns x, y, z
+    R[dup] = np.nan
+    return R.reshape(-1, 3, 3)
 
 
 def sample_grasps(
@@ -118,7 +114,7 @@ def sample_grasps(
     lo = target_points.min(axis=0) - cfg.crop_margin_m
     hi = target_points.max(axis=0) + cfg.crop_margin_m
     crop = scene_points[np.all((scene_points >= lo) & (scene_points <= hi), axis=1)]
-    scene = np.asarray(_downsample(crop, cfg.voxel_m).points)
+    scene = np.asarray(_downsample(crop, cfg.scene_voxel_m).points)
     obj_pcd = _downsample(target_points, cfg.voxel_m)
     obj_pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.012, max_nn=30))
     obj_pcd.orient_normals_towards_camera_location(camera_position.astype(np.float64))
@@ -127,10 +123,8 @@ def sample_grasps(
     if len(obj) < cfg.min_points_between:
         return empty
     pick = rng.choice(len(obj), size=min(cfg.samples, len(obj)), replace=False)
-    rots, _ = _frames(normals[pick], cfg)
-    F = rots.shape[1]
-    R = rots.reshape(-1, 3, 3)
-    anchor = np.repeat(obj[pick], F, axis=0)
+    R = _frames(normals[pick], cfg)
+    anchor = np.repeat(obj[pick], len(R) // len(pick), axis=0)
     valid = ~np.isnan(R[:, 0, 0])
     R, anchor = R[valid], anchor[valid]
     n = len(R)
@@ -143,27 +137,39 @@ def sample_grasps(
     y0, y1 = g.open_half_m, g.open_half_m + g.pad_thickness_m + cfg.clearance_m
     px = g.pad_half_x_m + cfg.clearance_m
     pz0, pz1 = g.pad_z_m
-    for di, d in enumerate(depths):  # shallow to deep: the last clear depth wins
-        tcp = anchor + R[:, :, 2] * d
-        for lo_i in range(0, n, 256):
-            sl = slice(lo_i, min(n, lo_i + 256))
-            Rt = R[sl]
-            rel_s = np.einsum("nij,nmi->nmj", Rt, scene[None, :, :] - tcp[sl, None, :])
-            ax, ay, az = np.abs(rel_s[..., 0]), np.abs(rel_s[..., 1]), rel_s[..., 2]
-            in_z = (az > pz0 - cfg.clearance_m) & (az < pz1 + cfg.clearance_m)
-            finger_hit = (ax < px) & (ay > y0) & (ay < y1) & in_z
-            palm_hit = (
-                (ax < g.palm_half_x_m + cfg.clearance_m)
-                & (ay < g.palm_half_y_m + cfg.clearance_m)
-                & (az > g.palm_z_m[0])
-                & (az < g.palm_z_m[1] + cfg.clearance_m)
-            )
-            free = ~(finger_hit.any(axis=1) | palm_hit.any(axis=1))
-            rel_o = np.einsum("nij,nmi->nmj", Rt, obj[None, :, :] - tcp[sl, None, :])
-            between = (np.abs(rel_o[..., 0]) < g.pad_half_x_m) & (np.abs(rel_o[..., 1]) < y0)
-            between &= (rel_o[..., 2] > pz0) & (rel_o[..., 2] < pz1)
+    clr = cfg.clearance_m
+    # Only points inside the hand's bounding box at some depth can collide: find those pairs
+    # once per frame (TCP at the anchor), then test every depth by shifting along approach.
+    x_max = max(px, g.palm_half_x_m + clr)
+    y_max = max(y1, g.palm_half_y_m + clr)
+    z_lo = min(pz0 - clr, g.palm_z_m[0]) + float(depths.min())
+    z_hi = pz1 + clr + float(depths.max())
+    scene32 = scene.astype(np.float32)
+    obj32 = obj.astype(np.float32)
+    R32 = R.astype(np.float32)
+    for lo_i in range(0, n, 128):
+        sl = slice(lo_i, min(n, lo_i + 128))
+        Rt, at = R32[sl], anchor[sl].astype(np.float32)
+        m = len(Rt)
+        rel = np.matmul(scene32[None, :, :] - at[:, None, :], Rt)  # (m, P, 3) hand coords
+        near = (np.abs(rel[..., 0]) < x_max) & (np.abs(rel[..., 1]) < y_max)
+        near &= (rel[..., 2] > z_lo) & (rel[..., 2] < z_hi)
+        fi, pi = np.nonzero(near)
+        ax, ay, az = np.abs(rel[fi, pi, 0]), np.abs(rel[fi, pi, 1]), rel[fi, pi, 2]
+        in_finger_xy = (ax < px) & (ay > y0) & (ay < y1)
+        in_palm_xy = (ax < g.palm_half_x_m + clr) & (ay < g.palm_half_y_m + clr)
+        rel_o = np.matmul(obj32[None, :, :] - at[:, None, :], Rt)  # (m, K, 3)
+        between_xy = (np.abs(rel_o[..., 0]) < g.pad_half_x_m) & (np.abs(rel_o[..., 1]) < y0)
+        ny = np.abs(np.einsum("ki,mi->mk", normals, Rt[:, :, 1]))
+        for di, d in enumerate(depths):  # shallow to deep: the deepest clear depth wins
+            zd = az - d
+            hit = in_finger_xy & (zd > pz0 - clr) & (zd < pz1 + clr)
+            hit |= in_palm_xy & (zd > g.palm_z_m[0]) & (zd < g.palm_z_m[1] + clr)
+            collides = np.bincount(fi[hit], minlength=m) > 0
+            zo = rel_o[..., 2] - d
+            between = between_xy & (zo > pz0) & (zo < pz1)
             cnt = between.sum(axis=1)
-            ok = free & (cnt >= cfg.min_points_between)
+            ok = ~collides & (cnt >= cfg.min_points_between)
             if not ok.any():
                 continue
             yv = np.where(between, rel_o[..., 1], np.nan)
@@ -172,12 +178,13 @@ def sample_grasps(
                 wid = ymax - ymin
                 ok &= wid < 2 * y0 - 0.004
                 # contact normals near each jaw should be parallel to the closing axis
-                ny = np.abs(np.einsum("mi,ni->nm", normals, Rt[:, :, 1]))
-                near = between & (
+                near_jaw = between & (
                     (rel_o[..., 1] < ymin[:, None] + 0.005)
                     | (rel_o[..., 1] > ymax[:, None] - 0.005)
                 )
-                anti = np.nansum(np.where(near, ny, 0), axis=1) / np.maximum(near.sum(axis=1), 1)
+                anti = np.sum(np.where(near_jaw, ny, 0), axis=1) / np.maximum(
+                    near_jaw.sum(axis=1), 1
+                )
                 cen = 1 - np.abs((ymin + ymax) / 2) / y0
             idx = np.arange(sl.start, sl.stop)[ok]
             best_depth[idx] = di
@@ -194,7 +201,7 @@ def sample_grasps(
     pos = anchor[keep] + R[keep][:, :, 2] * d[:, None]
     score = (
         0.5 * antipodal[keep]
-        + 0.3 * np.minimum(n_between[keep] / 40.0, 1.0)
+        + 0.3 * np.minimum(n_between[keep] / 60.0, 1.0)
         + 0.2 * np.clip(centred[keep], 0, 1)
     )
     return GraspCandidates(R[keep], pos, width[keep], d, score, n, int(keep.sum()))
