@@ -33,6 +33,7 @@ __all__ = [
     "SceneState",
     "SegmentationMeta",
     "SegmentationRequest",
+    "SettleRequest",
 ]
 
 
@@ -145,6 +146,7 @@ class SceneInfo(Wire):
     arms: list[ArmInfo]
     cameras: list[CameraInfo]
     containers: list[str]
+    container_centers_m: dict[str, tuple[float, float]] = Field(default_factory=dict)  # world xy
     objects: list[str]  # the objects placed on the table in this episode
     segmentation_labels: dict[int, str]  # segmentation id -> object name
     vocabulary: dict[str, list[str]]  # object name -> phrases the embedded segmenter knows
@@ -190,3 +192,9 @@ class SegmentationMeta(Wire):
     sim_time_s: float
     labels: dict[int, str]
     vocabulary: dict[str, list[str]]
+
+
+class SettleRequest(Wire):
+    """Let the scene settle: the arms hold still while physics runs this long (sim time)."""
+
+    seconds: float = Field(default=0.5, gt=0, le=10)

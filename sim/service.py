@@ -31,6 +31,7 @@ from schemas.sim import (
     SceneState,
     SegmentationMeta,
     SegmentationRequest,
+    SettleRequest,
 )
 from services.bus import Bus, Frame, Rejected
 from sim.config import SimSettings
@@ -66,6 +67,7 @@ class SimService:
         serve(topics.rpc(cell, "sim", "scene_info"), SceneInfoRequest, self.scene_info)
         serve(topics.rpc(cell, "sim", "ground_truth"), GroundTruthRequest, self.ground_truth)
         serve(topics.rpc(cell, "sim", "segment"), SegmentationRequest, self.segment)
+        serve(topics.rpc(cell, "sim", "settle"), SettleRequest, self.settle)
 
     async def run(self) -> None:
         cam_period = 1.0 / self.settings.idle_camera_hz
@@ -196,6 +198,11 @@ class SimService:
             finally:
                 self._moving = False
 
+    async def settle(self, req: SettleRequest) -> SceneState:
+        async with self._lock:
+            self.world.step_for(req.seconds)
+            return self._state()
+
     async def scene_info(self, _req: SceneInfoRequest) -> SceneInfo:
         w = self.world
         return SceneInfo(
@@ -229,6 +236,9 @@ class SimService:
                 ],
             ],
             containers=sorted(w.containers),
+            container_centers_m={
+                n: ((c.x[0] + c.x[1]) / 2, (c.y[0] + c.y[1]) / 2) for n, c in w.containers.items()
+            },
             objects=list(w.objects),
             segmentation_labels={v: k for k, v in w.seg_id.items() if k in w.objects},
             vocabulary=w.vocabulary(),

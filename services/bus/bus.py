@@ -145,6 +145,7 @@ class Subscription(Generic[T]):
         self._decode = decode
         self._bridge = bridge
         self._sub: zenoh.Subscriber[Any] | None = None
+        self._on_close: Callable[[], None] | None = None
         self.invalid = 0
 
     @property
@@ -181,6 +182,9 @@ class Subscription(Generic[T]):
             self._sub = None
         if not self._bridge.closed:
             self._bridge.close()
+        if self._on_close is not None:
+            self._on_close()
+            self._on_close = None
 
     async def __aenter__(self) -> Subscription[T]:
         return self
@@ -360,6 +364,7 @@ class Bus:
             key, zenoh.handlers.Callback(bridge.push, indirect=False)
         )
         self._closables.append(sub)
+        sub._on_close = lambda: self._closables.remove(sub)
         return sub
 
     def subscribe(
@@ -383,6 +388,18 @@ class Bus:
     ) -> Subscription[Frame[M]]:
         """Sensor frames on ``key``; keeps the newest ``maxsize`` by default."""
         return self._subscribe(key, lambda b: decode_frame(meta_type, b), maxsize, overflow)
+
+    async def capture(
+        self, key: str, meta_type: type[M], timeout_s: float, *, skip: int = 1
+    ) -> Frame[M]:
+        """A frame produced after this call: subscribe on demand, drop ``skip`` frames that
+        may have been in flight, return the next. ``TimeoutError`` if the topic stays silent."""
+        loop = self.loop
+        deadline = loop.time() + timeout_s
+        async with self.subscribe_frames(key, meta_type, maxsize=1) as sub:
+            for _ in range(skip):
+                await sub.next(max(0.0, deadline - loop.time()))
+            return await sub.next(max(0.0, deadline - loop.time()))
 
     def spawn(self, coro: Awaitable[None], name: str | None = None) -> asyncio.Task[None]:
         """Run ``coro`` as a task owned by the bus; cancelled on close, errors logged."""

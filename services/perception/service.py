@@ -1,9 +1,10 @@
-"""The perception service: buffers the newest head RGB-D frame and answers ``perceive``.
+"""The perception service: captures head RGB-D frames and answers ``perceive``.
 
 ``perception/rpc/perceive`` (PerceiveRequest) replies with a binary frame: the full scene cloud
 in the world frame, per-point colors and pixel indices, and the best detection's mask. A fresh
-request waits for a frame rendered after the request arrived; a camera that stays silent
-produces an error naming the camera, never a stale frame.
+request subscribes to the head camera on demand (so the camera renders only while someone
+looks) and takes a frame produced after the request; a camera that stays silent produces an
+error naming the camera, never a stale frame.
 """
 
 from __future__ import annotations
@@ -46,35 +47,21 @@ class PerceptionService:
                 self.segmenter = HttpSegmenter(
                     settings.http_url, settings.http_timeout_s, settings.http_api_key
                 )
-        self._latest: Frame[CameraFrameMeta] | None = None
         self._captured: Frame[CameraFrameMeta] | None = None
-        self._new_frame = asyncio.Event()
 
     async def setup(self) -> None:
         cell = self.bus.cell
-        self.frames = self.bus.subscribe_frames(topics.camera(cell, "head"), CameraFrameMeta)
+        self.camera_key = topics.camera(cell, "head")
         self.bus.serve(topics.rpc(cell, "perception", "perceive"), PerceiveRequest, self.perceive)
 
     async def run(self) -> None:
-        async for frame in self.frames:
-            self._latest = frame
-            self._new_frame.set()
+        await asyncio.Event().wait()
 
     async def _fresh_frame(self, timeout_s: float) -> Frame[CameraFrameMeta]:
-        seen = self._latest.meta.header.seq if self._latest else -1
-        loop = asyncio.get_running_loop()
-        deadline = loop.time() + timeout_s
-        # two frames after the request: the first may have been rendered before it arrived
-        while self._latest is None or self._latest.meta.header.seq < seen + 2:
-            self._new_frame.clear()
-            remaining = deadline - loop.time()
-            if remaining <= 0:
-                raise Rejected(f"camera 'head' published no frame for {timeout_s:.1f} s")
-            try:
-                await asyncio.wait_for(self._new_frame.wait(), remaining)
-            except TimeoutError:
-                continue
-        return self._latest
+        try:
+            return await self.bus.capture(self.camera_key, CameraFrameMeta, timeout_s)
+        except TimeoutError:
+            raise Rejected(f"camera 'head' published no frame for {timeout_s:.1f} s") from None
 
     async def perceive(self, req: PerceiveRequest) -> Frame[PerceptionMeta]:
         if req.fresh or self._captured is None:

@@ -1,0 +1,201 @@
+"""Runs: the plan, the state machine's states, operator interactions, episodes and summaries.
+
+A run collects ``target_episodes`` (K) trajectories with the report's Algorithm 1: collection
+and reset phases, each retried up to ``retry_limit`` (N) times on a verdict other than YES,
+then ALERT -> operator feedback -> the phase resumes. REST models follow ``RunCreate`` /
+``RunPublic``.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from typing import Any, Literal
+
+from pydantic import Field
+
+from schemas.base import Message, Wire
+from schemas.criteria import CollectionCriterion, ResetCriterion
+from schemas.manipulation import PickPlaceTask, ScheduleMode
+from schemas.sim import SceneReset
+from schemas.verification import Verdict
+
+__all__ = [
+    "AlertInfo",
+    "EpisodeResult",
+    "ExecutionLabel",
+    "Feedback",
+    "HumanTimeModel",
+    "OutcomeLabel",
+    "PhaseKind",
+    "Plan",
+    "PlanConfirm",
+    "RunAbort",
+    "RunCreate",
+    "RunEvent",
+    "RunList",
+    "RunPhase",
+    "RunPublic",
+    "RunQuery",
+    "RunSummary",
+]
+
+
+class RunPhase(StrEnum):
+    planning = "PLANNING"
+    await_confirm = "AWAIT_CONFIRM"
+    collect = "COLLECT"
+    verify = "VERIFY"
+    record = "RECORD"
+    reset = "RESET"
+    verify_reset = "VERIFY_RESET"
+    alert = "ALERT"
+    await_feedback = "AWAIT_FEEDBACK"
+    done = "DONE"
+    aborted = "ABORTED"
+
+
+class PhaseKind(StrEnum):
+    collect = "collect"
+    reset = "reset"
+
+
+class HumanTimeModel(Wire):
+    """What each operator interaction costs, in seconds; the same model charges baselines."""
+
+    plan_confirmation_s: float = Field(default=60.0, ge=0)
+    utterance_s: float = Field(default=30.0, ge=0)
+    physical_intervention_s: float = Field(default=90.0, ge=0)
+    monitoring_fraction: float = Field(default=0.0, ge=0, le=1)  # of wall time
+
+
+class Plan(Wire):
+    """The four parts the report's planner writes, plus what it saw. Operator-editable YAML."""
+
+    instruction: str
+    scene: str
+    objects: list[str]
+    containers: list[str]
+    collection: list[PickPlaceTask] = Field(min_length=1)
+    collection_criterion: CollectionCriterion
+    reset: list[PickPlaceTask] = Field(min_length=1)
+    reset_criterion: ResetCriterion
+    mode: ScheduleMode = ScheduleMode.diligent
+
+
+class RunCreate(Wire):
+    instruction: str = Field(default="learn to tidy the tabletop", min_length=3)
+    target_episodes: int = Field(default=5, ge=1, le=10000)
+    retry_limit: int = Field(default=3, ge=1, le=20)
+    # simulation only: reset the sim to this scenario before planning (None: use the scene as is)
+    scenario: SceneReset | None = None
+    auto_confirm: bool = False  # confirm the plan without waiting (charged as a confirmation)
+    human_time: HumanTimeModel = Field(default_factory=HumanTimeModel)
+
+
+class PlanConfirm(Wire):
+    run_id: str
+    plan: Plan | None = None  # an edited plan replaces the proposed one
+    duration_s: float | None = Field(default=None, ge=0)  # operator time, if measured
+
+
+class Feedback(Wire):
+    """The operator's answer to an ALERT: a sentence, optionally with structured edits."""
+
+    run_id: str
+    utterance: str = Field(min_length=1, max_length=2000)
+    collection_criterion: CollectionCriterion | None = None
+    reset_criterion: ResetCriterion | None = None
+    physical_reset: bool = False  # the operator put the scene back by hand
+    duration_s: float | None = Field(default=None, ge=0)
+
+
+class RunQuery(Wire):
+    run_id: str | None = None  # None: the current (or latest) run
+
+
+class RunAbort(Wire):
+    run_id: str
+    reason: str = "aborted by the operator"
+
+
+class AlertInfo(Wire):
+    phase: PhaseKind
+    episode_index: int
+    attempts: int
+    reasons: list[str]
+    raised_ns: int
+
+
+class RunSummary(Wire):
+    attempted_episodes: int = 0
+    successful_episodes: int = 0
+    failed_episodes: int = 0
+    unknown_episodes: int = 0
+    wall_time_s: float = 0.0
+    human_time_s: float = 0.0
+    teleoperation_time_s: float = 0.0
+    alerts: int = 0
+    language_interventions: int = 0
+    physical_interventions: int = 0
+    collection_success_rate: float = 0.0
+    tphm: float = 0.0  # successful trajectories per human minute
+
+
+class RunPublic(Wire):
+    run_id: str
+    state: RunPhase
+    instruction: str
+    target_episodes: int
+    retry_limit: int
+    episodes_done: int
+    phase: PhaseKind | None = None
+    attempt: int = 0
+    plan: Plan | None = None
+    alert: AlertInfo | None = None
+    summary: RunSummary = Field(default_factory=RunSummary)
+    folder: str
+    message: str = ""
+
+
+class RunList(Wire):
+    runs: list[RunPublic]
+
+
+class ExecutionLabel(StrEnum):
+    completed = "completed"
+    failed = "failed"
+
+
+class OutcomeLabel(StrEnum):
+    success = "success"
+    failure = "failure"
+    unknown = "unknown"
+
+
+class EpisodeResult(Wire):
+    """``result.json`` of one collection attempt (an episode)."""
+
+    episode_id: str
+    run_id: str
+    episode_index: int  # k: which of the K target trajectories this attempt was for
+    attempt: int
+    execution_label: ExecutionLabel
+    failed_phase: str | None = None
+    execution_detail: str = ""
+    outcome_label: OutcomeLabel
+    verdict: Verdict
+    criterion: CollectionCriterion
+    rules_applied: list[str] = Field(default_factory=list)
+    counted: bool = False  # a passing attempt: one of the K trajectories
+    started_ns: int
+    ended_ns: int
+
+
+class RunEvent(Message):
+    """Published on ``orchestrator/events`` for every state change, verdict and alert."""
+
+    run_id: str
+    kind: Literal["state", "plan", "attempt", "verdict", "episode", "alert", "feedback", "summary"]
+    state: RunPhase
+    text: str = ""
+    data: dict[str, Any] = Field(default_factory=dict)

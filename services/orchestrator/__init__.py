@@ -1,0 +1,1 @@
+"""The orchestrator: the run state machine, retry budget, ALERT, journal, human-time accounting."""

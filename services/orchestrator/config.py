@@ -1,0 +1,35 @@
+"""Settings of the orchestrator (environment prefix ``Z2S_ORCH_``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from services.bus.config import REPO_ROOT
+
+__all__ = ["OrchestratorSettings"]
+
+
+class OrchestratorSettings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="Z2S_ORCH_", extra="ignore")
+
+    # Where runs live: <data_dir>/runs/<run_id>/{journal.jsonl, plan.yaml, episodes/...}.
+    data_dir: Path = REPO_ROOT / "var"
+    # Services that must be alive before the arm may move.
+    required_services: list[str] = Field(
+        default_factory=lambda: ["sim", "perception", "grasp", "motion", "verification"]
+    )
+    # Cameras whose topics must have published before the arm may move.
+    required_cameras: list[str] = Field(
+        default_factory=lambda: ["head", "left_wrist", "right_wrist"]
+    )
+    # How long preflight waits for services and topics (s).
+    preflight_timeout_s: float = Field(default=10.0, gt=0)
+    # Sim time to let the scene settle after a phase's command (s).
+    settle_s: float = Field(default=0.5, ge=0)
+    # Timeout of one phase command (a batch of pick-and-place tasks), wall seconds.
+    phase_timeout_s: float = Field(default=600.0, gt=0)
+    # Timeout of one verification call (s).
+    verify_timeout_s: float = Field(default=60.0, gt=0)

@@ -1,0 +1,154 @@
+"""The durable run journal: one JSON line per step, fsynced before the step counts.
+
+Killing the orchestrator at any point and starting it again replays the journal into a
+:class:`RunRecord` and the run resumes from its last durable step: a collection attempt whose
+verdict was journaled is never run again (so no episode is counted twice), an attempt that was
+interrupted before its verdict is run again (so none is lost), and the attempts already spent
+on the interrupted phase still count against its retry budget. A torn last line (a kill during
+the write) is ignored.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from schemas.criteria import CollectionCriterion, ResetCriterion
+from schemas.run import AlertInfo, EpisodeResult, PhaseKind, Plan, RunCreate, RunPhase
+
+__all__ = ["Journal", "RunRecord", "apply", "replay"]
+
+
+class Journal:
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        path.parent.mkdir(parents=True, exist_ok=True)
+
+    def append(self, kind: str, **data: Any) -> dict[str, Any]:
+        entry = {"t_ns": time.time_ns(), "kind": kind, **data}
+        line = json.dumps(entry, separators=(",", ":")) + "\n"
+        with self.path.open("a", encoding="utf-8") as f:
+            f.write(line)
+            f.flush()
+            os.fsync(f.fileno())
+        return entry
+
+    def entries(self) -> list[dict[str, Any]]:
+        if not self.path.exists():
+            return []
+        out = []
+        for line in self.path.read_text(encoding="utf-8").splitlines():
+            try:
+                out.append(json.loads(line))
+            except json.JSONDecodeError:
+                break  # a torn write at the end: everything before it stands
+        return out
+
+
+@dataclass
+class RunRecord:
+    run_id: str
+    create: RunCreate
+    folder: Path
+    created_ns: int
+    state: RunPhase = RunPhase.planning
+    plan: Plan | None = None
+    plan_ready_ns: int = 0
+    confirmed: bool = False
+    collection_criterion: CollectionCriterion | None = None
+    reset_criterion: ResetCriterion | None = None
+    retry_limit: int = 3
+    passed: set[tuple[str, int]] = field(default_factory=set)
+    # verdicts since the last feedback, per (phase, k): the spent retry budget
+    spent: dict[tuple[str, int], int] = field(default_factory=dict)
+    attempts_total: dict[tuple[str, int], int] = field(default_factory=dict)
+    episodes: list[EpisodeResult] = field(default_factory=list)
+    alert: AlertInfo | None = None
+    alerts: int = 0
+    human: list[tuple[str, float]] = field(default_factory=list)
+    rules_applied: list[str] = field(default_factory=list)
+    rejudge_queue: list[str] = field(default_factory=list)
+    ended_ns: int = 0
+    message: str = ""
+
+    @property
+    def episodes_done(self) -> int:
+        return sum(1 for p, _ in self.passed if p == PhaseKind.collect.value)
+
+    @property
+    def finished(self) -> bool:
+        return self.state in (RunPhase.done, RunPhase.aborted)
+
+
+def replay(entries: list[dict[str, Any]], folder: Path) -> RunRecord:
+    if not entries or entries[0]["kind"] != "run_created":
+        raise ValueError(f"{folder}: journal does not start with run_created")
+    first = entries[0]
+    create = RunCreate.model_validate(first["create"])
+    rec = RunRecord(
+        run_id=first["run_id"],
+        create=create,
+        folder=folder,
+        created_ns=first["t_ns"],
+        retry_limit=create.retry_limit,
+    )
+    for e in entries[1:]:
+        apply(rec, e)
+    return rec
+
+
+def apply(rec: RunRecord, e: dict[str, Any]) -> None:
+    """Fold one journal entry into the record: the only place run state changes."""
+    kind = e["kind"]
+    key = (e.get("phase", ""), int(e.get("k", -1)))
+    match kind:
+        case "plan_ready":
+            rec.plan = Plan.model_validate(e["plan"])
+            rec.plan_ready_ns = e["t_ns"]
+            rec.state = RunPhase.await_confirm
+        case "plan_confirmed":
+            rec.plan = Plan.model_validate(e["plan"])
+            rec.collection_criterion = rec.plan.collection_criterion
+            rec.reset_criterion = rec.plan.reset_criterion
+            rec.confirmed = True
+            rec.state = RunPhase.collect
+        case "attempt_started":
+            rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
+        case "verdict":
+            rec.spent[key] = rec.spent.get(key, 0) + 1
+            rec.attempts_total[key] = rec.attempts_total.get(key, 0) + 1
+            if e.get("episode"):
+                rec.episodes.append(EpisodeResult.model_validate(e["episode"]))
+            if e["verdict"]["verdict"] == "YES":
+                rec.passed.add(key)
+        case "alert":
+            rec.alert = AlertInfo.model_validate(e["alert"])
+            rec.alerts += 1
+            rec.state = RunPhase.await_feedback
+        case "feedback":
+            rec.alert = None
+            rec.spent[key] = 0  # the phase resumes with a fresh retry budget
+            if e.get("collection_criterion"):
+                rec.collection_criterion = CollectionCriterion.model_validate(
+                    e["collection_criterion"]
+                )
+            if e.get("reset_criterion"):
+                rec.reset_criterion = ResetCriterion.model_validate(e["reset_criterion"])
+            if e.get("retry_limit"):
+                rec.retry_limit = int(e["retry_limit"])
+            rec.rules_applied.extend(e.get("rules", []))
+            rec.rejudge_queue.extend(e.get("rejudge", []))
+            rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
+        case "human":
+            rec.human.append((e["what"], float(e["duration_s"])))
+        case "run_done":
+            rec.state = RunPhase.done
+            rec.ended_ns = e["t_ns"]
+        case "run_aborted":
+            rec.state = RunPhase.aborted
+            rec.ended_ns = e["t_ns"]
+            rec.message = e.get("reason", "")

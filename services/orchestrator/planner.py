@@ -1,0 +1,101 @@
+"""Task analysis and planning: one pass from an instruction and an observation to the plan.
+
+The embedded planner makes the report's fallible default choices on purpose: the arm nearest to
+each object, strict criteria ("all objects fully inside", "every object back at its original
+position"). Those are what operators correct through language. The plan is a YAML file the
+operator can read and edit before confirming.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from schemas.criteria import CollectionCriterion, Containment, ResetCriterion, ResetMode
+from schemas.manipulation import PickPlaceTask
+from schemas.run import Plan
+from schemas.sim import Arm
+
+__all__ = ["FRUIT", "Observation", "embedded_plan", "load_plan", "save_plan"]
+
+# category-wise sorting: what goes in the fruit basket; everything else is a vegetable
+FRUIT = {"banana", "grape", "avocado", "carambola", "plate"}
+STAGING_XY_BASE_M = (0.25, 0.0)  # where an object with no known origin is put back
+
+
+@dataclass
+class Observation:
+    scene: str
+    objects: list[str]  # what the scene description names
+    positions: dict[str, tuple[float, float]]  # world xy of the objects perception found
+    containers: dict[str, tuple[float, float]]  # container -> world xy centre
+    T_world_base: dict[Arm, np.ndarray]
+
+
+def _in_base(obs: Observation, arm: Arm, xy: tuple[float, float]) -> tuple[float, float]:
+    p = np.linalg.inv(obs.T_world_base[arm]) @ np.array([xy[0], xy[1], 0.0, 1.0])
+    return float(p[0]), float(p[1])
+
+
+def _nearest_arm(obs: Observation, xy: tuple[float, float] | None) -> Arm:
+    if xy is None:
+        return Arm.left
+    return min(Arm, key=lambda a: float(np.hypot(*(np.asarray(xy) - obs.T_world_base[a][:2, 3]))))
+
+
+def embedded_plan(instruction: str, obs: Observation) -> Plan:
+    if not obs.containers:
+        raise ValueError("the scene has no container to clear the table into")
+    names = sorted(obs.containers)
+    if "fruit_basket" in obs.containers and "vegetable_basket" in obs.containers:
+        assignments = {o: "fruit_basket" if o in FRUIT else "vegetable_basket" for o in obs.objects}
+        container = "fruit_basket"
+    else:
+        container = names[0]
+        assignments = {}
+    collection, reset = [], []
+    for obj in obs.objects:
+        xy = obs.positions.get(obj)
+        target = assignments.get(obj, container)
+        arm = _nearest_arm(obs, xy)
+        px, py = _in_base(obs, arm, obs.containers[target])
+        collection.append(PickPlaceTask(text_prompt=obj, arm=arm, x_place_m=px, y_place_m=py))
+        back_arm = _nearest_arm(obs, xy)
+        bx, by = _in_base(obs, back_arm, xy) if xy else STAGING_XY_BASE_M
+        reset.append(PickPlaceTask(text_prompt=obj, arm=back_arm, x_place_m=bx, y_place_m=by))
+    return Plan(
+        instruction=instruction,
+        scene=obs.scene,
+        objects=list(obs.objects),
+        containers=names,
+        collection=collection,
+        collection_criterion=CollectionCriterion(
+            objects=list(obs.objects),
+            container=container,
+            containment=Containment.fully,
+            assignments=assignments,
+        ),
+        reset=reset,
+        reset_criterion=ResetCriterion(
+            objects=list(obs.objects),
+            container=container,
+            mode=ResetMode.exact_positions,
+            original_xy_m=dict(obs.positions),
+        ),
+    )
+
+
+def save_plan(plan: Plan, path: Path) -> None:
+    text = "# Zero2Skill plan: edit freely, then confirm the run.\n" + yaml.safe_dump(
+        plan.model_dump(mode="json"), sort_keys=False
+    )
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
+
+
+def load_plan(path: Path) -> Plan:
+    return Plan.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))

@@ -1,0 +1,592 @@
+"""The orchestrator service: the report's Algorithm 1 as a durable state machine on the bus.
+
+RPC (``orchestrator/rpc/*``): ``start`` (RunCreate), ``confirm`` (PlanConfirm), ``feedback``
+(Feedback), ``status`` (RunQuery), ``list``, ``abort`` (RunAbort); all reply ``RunPublic``
+(``list``: ``RunList``). Events on ``orchestrator/events`` (RunEvent); an ALERT also carries the
+latest head image (JPEG, base64) in its data.
+
+States: PLANNING -> AWAIT_CONFIRM -> (COLLECT -> VERIFY) x <= N -> RECORD ->
+(RESET -> VERIFY_RESET) x <= N -> next episode; a phase out of attempts -> ALERT ->
+AWAIT_FEEDBACK -> the phase resumes; DONE / ABORTED end a run. Every step is journaled before
+it counts (see ``journal``), so a killed orchestrator resumes where it was.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import time
+import uuid
+import zlib
+from typing import Any
+
+import numpy as np
+
+from schemas import topics
+from schemas.criteria import CollectionCriterion, ResetCriterion
+from schemas.manipulation import (
+    PerceiveRequest,
+    PerceptionMeta,
+    TaskBatch,
+    TaskBatchResult,
+    TaskStatus,
+)
+from schemas.run import (
+    AlertInfo,
+    EpisodeResult,
+    ExecutionLabel,
+    Feedback,
+    OutcomeLabel,
+    PhaseKind,
+    Plan,
+    PlanConfirm,
+    RunAbort,
+    RunCreate,
+    RunEvent,
+    RunList,
+    RunPhase,
+    RunPublic,
+    RunQuery,
+)
+from schemas.sensors import CameraFrameMeta, JointState
+from schemas.sim import (
+    ObjectPlacement,
+    PlaceRequest,
+    SceneInfo,
+    SceneInfoRequest,
+    SceneState,
+    SettleRequest,
+)
+from schemas.verification import Verdict, VerdictValue, VerifyRequest
+from services.bus import Bus, Rejected, RpcError
+from services.orchestrator.config import OrchestratorSettings
+from services.orchestrator.journal import Journal, RunRecord, apply, replay
+from services.orchestrator.planner import Observation, embedded_plan, save_plan
+from services.orchestrator.summary import summarize
+from services.verification.vlm import encode_jpeg
+
+__all__ = ["OrchestratorService"]
+
+log = logging.getLogger("z2s.orchestrator")
+
+
+class _Run:
+    """A live run: its record, journal, and the channels operators answer through."""
+
+    def __init__(self, rec: RunRecord, journal: Journal) -> None:
+        self.rec = rec
+        self.journal = journal
+        self.confirmed = asyncio.Event()
+        self.feedback: asyncio.Queue[Feedback] = asyncio.Queue()
+        self.task: asyncio.Task[None] | None = None
+        self.attempt = 0
+        self.phase: PhaseKind | None = None
+
+    def log(self, kind: str, **data: Any) -> dict[str, Any]:
+        entry = self.journal.append(kind, **data)
+        apply(self.rec, entry)
+        return entry
+
+
+class OrchestratorService:
+    def __init__(self, bus: Bus, settings: OrchestratorSettings) -> None:
+        self.bus = bus
+        self.settings = settings
+        self.runs_dir = settings.data_dir / "runs"
+        self.runs_dir.mkdir(parents=True, exist_ok=True)
+        self.active: _Run | None = None
+        self._latest: RunRecord | None = None
+
+    # --- wiring --------------------------------------------------------------------------
+    def _rpc(self, method: str) -> str:
+        return topics.rpc(self.bus.cell, "orchestrator", method)
+
+    def _key(self, service: str, method: str) -> str:
+        return topics.rpc(self.bus.cell, service, method)
+
+    async def setup(self) -> None:
+        self.events = self.bus.publisher(
+            topics.topic(self.bus.cell, "orchestrator", "events"), RunEvent
+        )
+        self.bus.serve(self._rpc("start"), RunCreate, self.start)
+        self.bus.serve(self._rpc("confirm"), PlanConfirm, self.confirm)
+        self.bus.serve(self._rpc("feedback"), Feedback, self.give_feedback)
+        self.bus.serve(self._rpc("status"), RunQuery, self.status)
+        self.bus.serve(self._rpc("list"), RunQuery, self.list_runs)
+        self.bus.serve(self._rpc("abort"), RunAbort, self.abort)
+        self.watcher = self.bus.watch_alive()
+
+    async def run(self) -> None:
+        for rec in self._load_all():
+            if not rec.finished and self.active is None:
+                log.info("resuming run %s in state %s", rec.run_id, rec.state.value)
+                self._spawn(_Run(rec, Journal(rec.folder / "journal.jsonl")))
+        await asyncio.Event().wait()
+
+    def _load_all(self) -> list[RunRecord]:
+        out = []
+        for path in sorted(self.runs_dir.glob("*/journal.jsonl")):
+            try:
+                out.append(replay(Journal(path).entries(), path.parent))
+            except (ValueError, KeyError) as exc:
+                log.error("skipping unreadable journal %s: %s", path, exc)
+        if out:
+            self._latest = out[-1]
+        return out
+
+    def _spawn(self, run: _Run) -> None:
+        self.active = run
+        self._latest = run.rec
+        if run.rec.confirmed:
+            run.confirmed.set()
+        run.task = self.bus.spawn(self._loop(run), name=f"run {run.rec.run_id}")
+
+    # --- public view ---------------------------------------------------------------------
+    def public(self, rec: RunRecord, message: str = "") -> RunPublic:
+        run = self.active if self.active and self.active.rec is rec else None
+        return RunPublic(
+            run_id=rec.run_id,
+            state=rec.state,
+            instruction=rec.create.instruction,
+            target_episodes=rec.create.target_episodes,
+            retry_limit=rec.retry_limit,
+            episodes_done=rec.episodes_done,
+            phase=run.phase if run else None,
+            attempt=run.attempt if run else 0,
+            plan=rec.plan,
+            alert=rec.alert,
+            summary=summarize(rec),
+            folder=str(rec.folder),
+            message=message or rec.message,
+        )
+
+    def _emit(self, rec: RunRecord, kind: str, text: str = "", **data: Any) -> None:
+        self.events.put(
+            RunEvent(
+                header=self.events.header(run_id=rec.run_id),
+                run_id=rec.run_id,
+                kind=kind,
+                state=rec.state,
+                text=text,
+                data=data,
+            )
+        )  # type: ignore[arg-type]
+
+    def _find(self, run_id: str | None) -> RunRecord:
+        if run_id is None or (self.active and self.active.rec.run_id == run_id):
+            if self.active:
+                return self.active.rec
+            if run_id is None and self._latest:
+                return self._latest
+        path = self.runs_dir / str(run_id) / "journal.jsonl"
+        if run_id and path.exists():
+            return replay(Journal(path).entries(), path.parent)
+        raise Rejected(f"unknown run {run_id!r}")
+
+    # --- RPC handlers --------------------------------------------------------------------
+    async def start(self, req: RunCreate) -> RunPublic:
+        if self.active and not self.active.rec.finished:
+            raise Rejected(
+                f"run {self.active.rec.run_id} is still {self.active.rec.state.value}; "
+                "one run per cell at a time"
+            )
+        needed = set(self.settings.required_services)
+        absent = await self.watcher.wait_for(needed, self.settings.preflight_timeout_s)
+        if absent:
+            raise Rejected(f"preflight failed, the arm will not move: not alive: {sorted(absent)}")
+        if req.scenario is not None:
+            try:
+                await self.bus.call(
+                    self._key("sim", "reset"), req.scenario, SceneState, timeout_s=60
+                )
+            except RpcError as exc:
+                raise Rejected(f"cannot set up the scenario: {exc}") from exc
+        missing = await self.preflight()
+        if missing:
+            raise Rejected("preflight failed, the arm will not move: " + "; ".join(missing))
+        run_id = time.strftime("r%Y%m%d-%H%M%S-") + uuid.uuid4().hex[:6]
+        folder = self.runs_dir / run_id
+        journal = Journal(folder / "journal.jsonl")
+        entry = journal.append("run_created", run_id=run_id, create=req.model_dump(mode="json"))
+        rec = replay([entry], folder)
+        run = _Run(rec, journal)
+        self._spawn(run)
+        self._emit(rec, "state", "run created")
+        return self.public(rec)
+
+    async def confirm(self, req: PlanConfirm) -> RunPublic:
+        run = self._live(req.run_id)
+        if run.rec.state is not RunPhase.await_confirm:
+            raise Rejected(f"run {req.run_id} is {run.rec.state.value}, not AWAIT_CONFIRM")
+        plan = req.plan or run.rec.plan
+        assert plan is not None
+        self._confirm(run, plan, req.duration_s)
+        return self.public(run.rec)
+
+    def _confirm(self, run: _Run, plan: Plan, duration_s: float | None) -> None:
+        cost = run.rec.create.human_time.plan_confirmation_s if duration_s is None else duration_s
+        run.log("human", what="plan_confirmation", duration_s=cost)
+        run.log("plan_confirmed", plan=plan.model_dump(mode="json"))
+        save_plan(plan, run.rec.folder / "plan.yaml")
+        run.confirmed.set()
+        self._emit(run.rec, "state", "plan confirmed")
+
+    async def give_feedback(self, req: Feedback) -> RunPublic:
+        run = self._live(req.run_id)
+        if run.rec.state is not RunPhase.await_feedback:
+            raise Rejected(f"run {req.run_id} is {run.rec.state.value}, not AWAIT_FEEDBACK")
+        run.feedback.put_nowait(req)
+        return self.public(run.rec, "feedback received")
+
+    async def status(self, req: RunQuery) -> RunPublic:
+        return self.public(self._find(req.run_id))
+
+    async def list_runs(self, _req: RunQuery) -> RunList:
+        recs = {r.run_id: r for r in self._load_all()}
+        if self.active:
+            recs[self.active.rec.run_id] = self.active.rec
+        return RunList(runs=[self.public(r) for r in recs.values()])
+
+    async def abort(self, req: RunAbort) -> RunPublic:
+        run = self._live(req.run_id)
+        if run.task is not None:
+            run.task.cancel()
+        run.log("run_aborted", reason=req.reason)
+        self._emit(run.rec, "state", req.reason)
+        return self.public(run.rec)
+
+    def _live(self, run_id: str) -> _Run:
+        if self.active is None or self.active.rec.run_id != run_id:
+            self._find(run_id)  # raises for an unknown id
+            raise Rejected(f"run {run_id} is not the live run")
+        if self.active.rec.finished:
+            raise Rejected(f"run {run_id} is {self.active.rec.state.value}")
+        return self.active
+
+    # --- preflight -----------------------------------------------------------------------
+    async def preflight(self) -> list[str]:
+        """What is missing before the arm may move (empty: all clear)."""
+        t = self.settings.preflight_timeout_s
+        needed = set(self.settings.required_services)
+        missing = [
+            f"service {s!r} is not alive" for s in sorted(await self.watcher.wait_for(needed, t))
+        ]
+
+        async def heard(key: str, kind: str) -> str | None:
+            try:
+                if kind == "joints":
+                    async with self.bus.subscribe(key, JointState, maxsize=1) as sub:
+                        await sub.next(t)
+                else:
+                    await self.bus.capture(key, CameraFrameMeta, t, skip=0)
+            except TimeoutError:
+                return f"topic {key} published nothing in {t:.0f} s"
+            return None
+
+        checks = [heard(topics.joint_states(self.bus.cell), "joints")]
+        checks += [
+            heard(topics.camera(self.bus.cell, c), "camera") for c in self.settings.required_cameras
+        ]
+        missing += [m for m in await asyncio.gather(*checks) if m]
+        return missing
+
+    # --- the loop ------------------------------------------------------------------------
+    async def _loop(self, run: _Run) -> None:
+        rec = run.rec
+        try:
+            while missing := await self.preflight():
+                log.warning("run %s waits for preflight: %s", rec.run_id, missing)
+                await asyncio.sleep(1.0)
+            if rec.plan is None:
+                await self._plan(run)
+            if not rec.confirmed:
+                if rec.create.auto_confirm:
+                    assert rec.plan is not None
+                    self._confirm(run, rec.plan, None)
+                await run.confirmed.wait()
+            for k in range(rec.create.target_episodes):
+                if (PhaseKind.collect.value, k) not in rec.passed:
+                    await self._run_phase(run, PhaseKind.collect, k)
+                if (PhaseKind.reset.value, k) not in rec.passed:
+                    await self._run_phase(run, PhaseKind.reset, k)
+            run.log("run_done")
+            summary = summarize(rec)
+            (rec.folder / "summary.json").write_text(summary.model_dump_json(indent=2))
+            self._emit(rec, "summary", "run complete", summary=summary.model_dump(mode="json"))
+        except asyncio.CancelledError:
+            raise
+        except Exception as exc:
+            log.exception("run %s failed", rec.run_id)
+            run.log("run_aborted", reason=f"orchestrator error: {exc}")
+            self._emit(rec, "state", f"aborted: {exc}")
+
+    async def _plan(self, run: _Run) -> None:
+        rec = run.rec
+        self._emit(rec, "state", "planning")
+        info = await self.bus.call(self._key("sim", "scene_info"), SceneInfoRequest(), SceneInfo)
+        positions: dict[str, tuple[float, float]] = {}
+        for obj in info.objects:
+            try:
+                frame = await self.bus.call_frame(
+                    self._key("perception", "perceive"),
+                    PerceiveRequest(text_prompt=obj),
+                    PerceptionMeta,
+                    timeout_s=30,
+                )
+            except RpcError as exc:
+                log.warning("planning could not perceive %s: %s", obj, exc)
+                continue
+            if frame.meta.detection is not None:
+                on = frame.arrays["mask"].reshape(-1)[frame.arrays["pixel"]]
+                xy = frame.arrays["points_m"][on][:, :2].mean(axis=0)
+                positions[obj] = (float(xy[0]), float(xy[1]))
+        obs = Observation(
+            scene=info.scene,
+            objects=list(info.objects),
+            positions=positions,
+            containers=dict(info.container_centers_m),
+            T_world_base={a.arm: np.asarray(a.T_world_base) for a in info.arms},
+        )
+        plan = embedded_plan(rec.create.instruction, obs)
+        save_plan(plan, rec.folder / "plan.yaml")
+        run.log("plan_ready", plan=plan.model_dump(mode="json"))
+        self._emit(rec, "plan", f"plan ready: {rec.folder / 'plan.yaml'}")
+
+    def _criterion(self, rec: RunRecord, phase: PhaseKind) -> CollectionCriterion | ResetCriterion:
+        c = rec.collection_criterion if phase is PhaseKind.collect else rec.reset_criterion
+        assert c is not None
+        return c
+
+    async def _run_phase(self, run: _Run, phase: PhaseKind, k: int) -> None:
+        rec = run.rec
+        key = (phase.value, k)
+        run.phase = phase
+        while True:
+            while rec.spent.get(key, 0) < rec.retry_limit:
+                attempt = rec.attempts_total.get(key, 0) + 1
+                run.attempt = attempt
+                run.log("attempt_started", phase=phase.value, k=k, attempt=attempt)
+                self._emit(
+                    rec,
+                    "attempt",
+                    f"{phase.value} {k + 1}/{rec.create.target_episodes} attempt {attempt}",
+                    phase=phase.value,
+                    k=k,
+                    attempt=attempt,
+                )
+                started = time.time_ns()
+                batch, exec_error = await self._command(rec, phase)
+                rec.state = RunPhase.verify if phase is PhaseKind.collect else RunPhase.verify_reset
+                self._emit(rec, "state", "verifying")
+                criterion = self._criterion(rec, phase)
+                verdict = await self._verify(rec, criterion, phase, k, attempt)
+                episode = None
+                if phase is PhaseKind.collect:
+                    rec.state = RunPhase.record
+                    episode = self._episode(rec, k, attempt, batch, exec_error, verdict, started)
+                run.log(
+                    "verdict",
+                    phase=phase.value,
+                    k=k,
+                    attempt=attempt,
+                    verdict=verdict.model_dump(mode="json"),
+                    episode=episode.model_dump(mode="json") if episode else None,
+                )
+                self._emit(
+                    rec,
+                    "verdict",
+                    f"{verdict.verdict.value}: {verdict.justification}",
+                    phase=phase.value,
+                    k=k,
+                    attempt=attempt,
+                    verdict=verdict.verdict.value,
+                )
+                if episode is not None:
+                    self._emit(
+                        rec,
+                        "episode",
+                        episode.episode_id,
+                        outcome=episode.outcome_label.value,
+                        counted=episode.counted,
+                    )
+                if verdict.passed:
+                    return
+            await self._alert(run, phase, k)
+
+    async def _command(
+        self, rec: RunRecord, phase: PhaseKind
+    ) -> tuple[TaskBatchResult | None, str | None]:
+        assert rec.plan is not None
+        tasks = rec.plan.collection if phase is PhaseKind.collect else rec.plan.reset
+        try:
+            batch = await self.bus.call(
+                self._key("motion", "run_tasks"),
+                TaskBatch(tasks=tasks, mode=rec.plan.mode),
+                TaskBatchResult,
+                timeout_s=self.settings.phase_timeout_s,
+            )
+        except RpcError as exc:
+            return None, f"infrastructure: {exc}"
+        try:
+            await self.bus.call(
+                self._key("sim", "settle"),
+                SettleRequest(seconds=self.settings.settle_s),
+                SceneState,
+                timeout_s=30,
+            )
+        except RpcError as exc:
+            log.warning("settle failed: %s", exc)
+        return batch, None
+
+    async def _verify(
+        self,
+        rec: RunRecord,
+        criterion: CollectionCriterion | ResetCriterion,
+        phase: PhaseKind,
+        k: int,
+        attempt: int,
+    ) -> Verdict:
+        seed = zlib.crc32(f"{rec.run_id}:{phase.value}:{k}:{attempt}".encode())
+        try:
+            return await self.bus.call(
+                self._key("verification", "verify"),
+                VerifyRequest(criterion=criterion, seed=seed),
+                Verdict,
+                timeout_s=self.settings.verify_timeout_s,
+            )
+        except RpcError as exc:
+            from schemas.criteria import render_prompt
+
+            return Verdict(
+                verdict=VerdictValue.unknown,
+                prompt=render_prompt(criterion),
+                justification=f"infrastructure: verifier unavailable: {exc}",
+                infrastructure_error=True,
+            )
+
+    def _episode(
+        self,
+        rec: RunRecord,
+        k: int,
+        attempt: int,
+        batch: TaskBatchResult | None,
+        exec_error: str | None,
+        verdict: Verdict,
+        started: int,
+    ) -> EpisodeResult:
+        failed = None
+        detail = exec_error or ""
+        if batch is not None:
+            bad = [r for r in batch.results if r.status is not TaskStatus.completed]
+            if bad:
+                failed = bad[0].failed_phase
+                detail = "; ".join(
+                    f"{r.task.text_prompt}: {r.failed_phase}: {r.reason}" for r in bad
+                )
+        elif exec_error:
+            failed = "command"
+        outcome = {
+            VerdictValue.yes: OutcomeLabel.success,
+            VerdictValue.no: OutcomeLabel.failure,
+            VerdictValue.unknown: OutcomeLabel.unknown,
+        }[verdict.verdict]
+        assert rec.collection_criterion is not None
+        ep = EpisodeResult(
+            episode_id=f"{rec.run_id}-e{k:03d}-a{attempt}",
+            run_id=rec.run_id,
+            episode_index=k,
+            attempt=attempt,
+            execution_label=ExecutionLabel.failed if failed else ExecutionLabel.completed,
+            failed_phase=failed,
+            execution_detail=detail,
+            outcome_label=outcome,
+            verdict=verdict,
+            criterion=rec.collection_criterion,
+            rules_applied=list(rec.rules_applied),
+            counted=verdict.passed,
+            started_ns=started,
+            ended_ns=time.time_ns(),
+        )
+        folder = rec.folder / "episodes" / ep.episode_id
+        folder.mkdir(parents=True, exist_ok=True)
+        tmp = folder / "result.json.tmp"
+        tmp.write_text(ep.model_dump_json(indent=2))
+        tmp.replace(folder / "result.json")
+        return ep
+
+    async def _alert(self, run: _Run, phase: PhaseKind, k: int) -> None:
+        rec = run.rec
+        reasons = [e.verdict.justification for e in rec.episodes if e.episode_index == k][
+            -rec.retry_limit :
+        ]
+        if phase is PhaseKind.reset or not reasons:
+            reasons = self._recent_reasons(run, phase, k)
+        info = AlertInfo(
+            phase=phase,
+            episode_index=k,
+            attempts=rec.spent.get((phase.value, k), 0),
+            reasons=reasons,
+            raised_ns=time.time_ns(),
+        )
+        run.log("alert", phase=phase.value, k=k, alert=info.model_dump(mode="json"))
+        image = await self._head_jpeg()
+        self._emit(
+            rec,
+            "alert",
+            f"ALERT: {phase.value} failed {info.attempts} times: " + " | ".join(reasons),
+            alert=info.model_dump(mode="json"),
+            image_jpeg_b64=image,
+        )
+        fb = await run.feedback.get()
+        await self._apply_feedback(run, phase, k, fb)
+
+    def _recent_reasons(self, run: _Run, phase: PhaseKind, k: int) -> list[str]:
+        out = []
+        for e in run.journal.entries():
+            if e["kind"] == "verdict" and e.get("phase") == phase.value and e.get("k") == k:
+                out.append(e["verdict"]["justification"])
+        return out[-run.rec.retry_limit :]
+
+    async def _head_jpeg(self) -> str:
+        try:
+            frame = await self.bus.capture(
+                topics.camera(self.bus.cell, "head"), CameraFrameMeta, 3.0
+            )
+        except TimeoutError:
+            return ""
+        return encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70)
+
+    async def _apply_feedback(self, run: _Run, phase: PhaseKind, k: int, fb: Feedback) -> None:
+        rec = run.rec
+        model = rec.create.human_time
+        run.log(
+            "human",
+            what="language",
+            duration_s=fb.duration_s if fb.duration_s is not None else model.utterance_s,
+        )
+        data: dict[str, Any] = {"utterance": fb.utterance}
+        if fb.collection_criterion is not None:
+            data["collection_criterion"] = fb.collection_criterion.model_dump(mode="json")
+            data["rejudge"] = [e.episode_id for e in rec.episodes]
+        if fb.reset_criterion is not None:
+            data["reset_criterion"] = fb.reset_criterion.model_dump(mode="json")
+        if fb.physical_reset:
+            await self._physical_reset(rec)
+            run.log("human", what="physical", duration_s=model.physical_intervention_s)
+        run.log("feedback", phase=phase.value, k=k, **data)
+        self._emit(rec, "feedback", fb.utterance, phase=phase.value, k=k)
+
+    async def _physical_reset(self, rec: RunRecord) -> None:
+        """The operator put the objects back by hand (in sim: teleported to their origins)."""
+        c = rec.reset_criterion
+        if c is None or not c.original_xy_m:
+            return
+        placements = [
+            ObjectPlacement(name=n, x_m=x, y_m=y) for n, (x, y) in c.original_xy_m.items()
+        ]
+        try:
+            await self.bus.call(
+                self._key("sim", "place"), PlaceRequest(placements=placements), SceneState
+            )
+        except RpcError as exc:
+            log.warning("physical reset in sim failed: %s", exc)

@@ -1,0 +1,91 @@
+"""The verification service: ``verification/rpc/verify`` (VerifyRequest -> Verdict).
+
+Takes fresh frames from the requested cameras (produced after the request), renders the prompt
+from the criterion in force (or uses the override), and asks the configured backend. A silent
+camera or an unreachable backend gives UNKNOWN with ``infrastructure_error``, never a pass.
+"""
+
+from __future__ import annotations
+
+import time
+
+from schemas import topics
+from schemas.criteria import render_prompt
+from schemas.sensors import CameraFrameMeta
+from schemas.sim import GroundTruth, GroundTruthRequest
+from schemas.verification import Verdict, VerdictValue, VerifyRequest
+from services.bus import Bus, RpcError
+from services.verification.config import VerifySettings
+from services.verification.judge import judge
+from services.verification.verdict import parse_verdict
+from services.verification.vlm import VLMClient
+
+__all__ = ["VerificationService"]
+
+
+class VerificationService:
+    def __init__(self, bus: Bus, settings: VerifySettings) -> None:
+        self.bus = bus
+        self.settings = settings
+        self.vlm: VLMClient | None = None
+        if settings.backend == "vlm":
+            assert settings.vlm_base_url is not None
+            self.vlm = VLMClient(
+                settings.vlm_base_url,
+                settings.vlm_model,
+                settings.vlm_api_key,
+                settings.vlm_timeout_s,
+            )
+
+    async def setup(self) -> None:
+        self.bus.serve(
+            topics.rpc(self.bus.cell, "verification", "verify"), VerifyRequest, self.verify
+        )
+
+    async def run(self) -> None:
+        import asyncio
+
+        await asyncio.Event().wait()
+
+    async def verify(self, req: VerifyRequest) -> Verdict:
+        prompt = req.prompt or render_prompt(req.criterion)
+        start = time.monotonic()
+        images = []
+        for cam in req.cameras:
+            try:
+                frame = await self.bus.capture(
+                    topics.camera(self.bus.cell, cam), CameraFrameMeta, req.fresh_timeout_s
+                )
+            except TimeoutError:
+                return Verdict(
+                    verdict=VerdictValue.unknown,
+                    prompt=prompt,
+                    justification=f"infrastructure: camera {cam!r} is silent",
+                    infrastructure_error=True,
+                    backend=self.settings.backend,
+                )
+            images.append(frame.arrays["rgb"])
+        if self.vlm is not None:
+            return await self.vlm.verify(prompt, images)
+        try:
+            truth = await self.bus.call(
+                topics.rpc(self.bus.cell, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
+            )
+        except RpcError as exc:
+            return Verdict(
+                verdict=VerdictValue.unknown,
+                prompt=prompt,
+                justification=f"infrastructure: scene judge has no scene: {exc}",
+                infrastructure_error=True,
+                backend="embedded",
+            )
+        reply = judge(req.criterion, truth, req.seed)
+        verdict, why = parse_verdict(reply)
+        return Verdict(
+            verdict=verdict,
+            justification=why,
+            prompt=prompt,
+            raw_reply=reply,
+            backend="embedded",
+            latency_s=time.monotonic() - start,
+        )
