@@ -16,6 +16,8 @@ MODULES = {
     "perception": "services.perception",
     "grasp": "services.grasp",
     "motion": "services.motion",
+    "verification": "services.verification",
+    "orchestrator": "services.orchestrator",
 }
 
 
@@ -27,6 +29,12 @@ class Cluster:
         self.procs[name] = subprocess.Popen(
             [sys.executable, "-m", MODULES[name]], env=env, cwd=REPO
         )
+
+    def kill(self, name: str) -> None:
+        """SIGKILL one service (a crash), leaving the others running."""
+        p = self.procs.pop(name)
+        p.kill()
+        p.wait()
 
     def stop(self) -> dict[str, int | None]:
         for p in self.procs.values():

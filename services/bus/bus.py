@@ -166,8 +166,12 @@ class Subscription(Generic[T]):
                 log.warning("dropped payload on %s: %s", sample.key_expr, exc)
 
     async def next(self, timeout_s: float) -> T:
-        """The next message, or ``TimeoutError`` after ``timeout_s``."""
-        return await asyncio.wait_for(self.__anext__(), timeout_s)
+        """The next message; ``TimeoutError`` after ``timeout_s``, ``BusClosedError`` once the
+        subscription is closed."""
+        try:
+            return await asyncio.wait_for(self.__anext__(), timeout_s)
+        except StopAsyncIteration:
+            raise BusClosedError(f"subscription to {self.key} is closed") from None
 
     async def run(self, handler: Callable[[T], Awaitable[None] | None]) -> None:
         """Call ``handler`` for every message until the subscription closes."""

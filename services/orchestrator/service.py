@@ -233,10 +233,11 @@ class OrchestratorService:
 
     async def give_feedback(self, req: Feedback) -> RunPublic:
         run = self._live(req.run_id)
-        if run.rec.state is not RunPhase.await_feedback:
+        if run.rec.state is not RunPhase.await_feedback or run.rec.alert is None:
             raise Rejected(f"run {req.run_id} is {run.rec.state.value}, not AWAIT_FEEDBACK")
+        await self._apply_feedback(run, run.rec.alert.phase, run.rec.alert.episode_index, req)
         run.feedback.put_nowait(req)
-        return self.public(run.rec, "feedback received")
+        return self.public(run.rec, "feedback applied; the phase resumes")
 
     async def status(self, req: RunQuery) -> RunPublic:
         return self.public(self._find(req.run_id))
@@ -515,30 +516,29 @@ class OrchestratorService:
         return ep
 
     async def _alert(self, run: _Run, phase: PhaseKind, k: int) -> None:
+        """Halt, raise the ALERT (once, even across a restart), wait for feedback."""
         rec = run.rec
-        reasons = [e.verdict.justification for e in rec.episodes if e.episode_index == k][
-            -rec.retry_limit :
-        ]
-        if phase is PhaseKind.reset or not reasons:
-            reasons = self._recent_reasons(run, phase, k)
-        info = AlertInfo(
-            phase=phase,
-            episode_index=k,
-            attempts=rec.spent.get((phase.value, k), 0),
-            reasons=reasons,
-            raised_ns=time.time_ns(),
-        )
-        run.log("alert", phase=phase.value, k=k, alert=info.model_dump(mode="json"))
+        if rec.alert is None:  # not already raised before a restart
+            info = AlertInfo(
+                phase=phase,
+                episode_index=k,
+                attempts=rec.spent.get((phase.value, k), 0),
+                reasons=self._recent_reasons(run, phase, k),
+                raised_ns=time.time_ns(),
+            )
+            run.log("alert", phase=phase.value, k=k, alert=info.model_dump(mode="json"))
+        alert = rec.alert
+        assert alert is not None
         image = await self._head_jpeg()
         self._emit(
             rec,
             "alert",
-            f"ALERT: {phase.value} failed {info.attempts} times: " + " | ".join(reasons),
-            alert=info.model_dump(mode="json"),
+            f"ALERT: {phase.value} failed {alert.attempts} times: " + " | ".join(alert.reasons),
+            alert=alert.model_dump(mode="json"),
             image_jpeg_b64=image,
         )
-        fb = await run.feedback.get()
-        await self._apply_feedback(run, phase, k, fb)
+        while rec.state is RunPhase.await_feedback:  # give_feedback journals it, then signals
+            await run.feedback.get()
 
     def _recent_reasons(self, run: _Run, phase: PhaseKind, k: int) -> list[str]:
         out = []

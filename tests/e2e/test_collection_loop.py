@@ -1,0 +1,245 @@
+"""Algorithm 1 end to end: the orchestrator drives the real sim and services over the bus."""
+
+from __future__ import annotations
+
+import asyncio
+from collections.abc import AsyncIterator, Iterator
+from pathlib import Path
+
+import pytest
+
+from schemas import topics
+from schemas.criteria import Containment, ResetMode
+from schemas.run import (
+    Feedback,
+    OutcomeLabel,
+    PlanConfirm,
+    RunCreate,
+    RunEvent,
+    RunPhase,
+    RunPublic,
+    RunQuery,
+)
+from schemas.sim import FailureKnobs, SceneReset
+from services.bus import Bus, BusSettings, RpcRemoteError
+from services.orchestrator.journal import Journal, replay
+from tests.cluster import Cluster, cluster
+from tests.conftest import child_env
+
+pytestmark = [pytest.mark.e2e, pytest.mark.timeout(900)]
+
+SERVICES = ["sim", "perception", "grasp", "motion", "verification", "orchestrator"]
+OBJECTS = ["banana", "avocado"]
+
+
+@pytest.fixture(scope="module")
+def data_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("var")
+
+
+@pytest.fixture(scope="module")
+def cell(router_endpoint: str, data_dir: Path) -> Iterator[tuple[str, dict[str, str], Cluster]]:
+    name = "loop"
+    env = child_env(
+        Z2S_CELL=name,
+        Z2S_ZENOH_CONNECT=router_endpoint,
+        Z2S_LOG_LEVEL="WARNING",
+        Z2S_ORCH_DATA_DIR=str(data_dir),
+        Z2S_ORCH_PREFLIGHT_TIMEOUT_S="5",
+    )
+    with cluster(env, SERVICES) as c:
+        yield name, env, c
+
+
+@pytest.fixture
+async def bus(
+    cell: tuple[str, dict[str, str], Cluster], router_endpoint: str
+) -> AsyncIterator[Bus]:
+    settings = BusSettings(cell=cell[0], zenoh_connect=[router_endpoint], rpc_timeout_s=60)
+    async with Bus(settings, "tester", declare_alive=False) as b:
+        assert not await b.watch_alive().wait_for(set(SERVICES), 90)
+        yield b
+
+
+def rpc(bus: Bus, method: str) -> str:
+    return topics.rpc(bus.cell, "orchestrator", method)
+
+
+async def status(bus: Bus, run_id: str) -> RunPublic:
+    return await bus.call(rpc(bus, "status"), RunQuery(run_id=run_id), RunPublic)
+
+
+async def wait_state(
+    bus: Bus, run_id: str, states: set[RunPhase], timeout_s: float = 300
+) -> RunPublic:
+    loop = asyncio.get_running_loop()
+    deadline = loop.time() + timeout_s
+    while True:
+        st = await status(bus, run_id)
+        if st.state in states:
+            return st
+        assert loop.time() < deadline, f"run stuck in {st.state}: {st.message}"
+        await asyncio.sleep(0.25)
+
+
+def scenario(
+    scene: str = "basket", objects: list[str] | None = None, **knobs: object
+) -> SceneReset:
+    return SceneReset(scene=scene, objects=objects or OBJECTS, seed=1, knobs=FailureKnobs(**knobs))
+
+
+async def start(bus: Bus, create: RunCreate) -> RunPublic:
+    return await bus.call(rpc(bus, "start"), create, RunPublic, timeout_s=120)
+
+
+async def confirm_relaxed(bus: Bus, run: RunPublic) -> None:
+    """The operator reviews the plan and relaxes both criteria before confirming."""
+    st = await wait_state(bus, run.run_id, {RunPhase.await_confirm}, 120)
+    assert st.plan is not None
+    plan = st.plan.model_copy(deep=True)
+    plan.collection_criterion.containment = Containment.partly
+    plan.reset_criterion.mode = ResetMode.all_outside
+    await bus.call(rpc(bus, "confirm"), PlanConfirm(run_id=run.run_id, plan=plan), RunPublic)
+
+
+async def finish(bus: Bus, run_id: str, max_alerts: int = 6) -> RunPublic:
+    """Drive a run to its end as an operator would: put the scene back by hand at an ALERT."""
+    for _ in range(max_alerts + 1):
+        st = await wait_state(
+            bus, run_id, {RunPhase.done, RunPhase.aborted, RunPhase.await_feedback}, 600
+        )
+        if st.state is not RunPhase.await_feedback:
+            return st
+        await bus.call(
+            rpc(bus, "feedback"),
+            Feedback(run_id=run_id, utterance="I reset the scene by hand", physical_reset=True),
+            RunPublic,
+        )
+    raise AssertionError(f"more than {max_alerts} alerts")
+
+
+async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: Bus) -> None:
+    run = await start(bus, RunCreate(target_episodes=5, scenario=scenario()))
+    assert run.state is RunPhase.planning
+    await asyncio.sleep(1.0)
+    # nothing moves before the plan is confirmed
+    assert (await status(bus, run.run_id)).state is RunPhase.await_confirm
+    assert Path(run.folder, "plan.yaml").exists()
+    await confirm_relaxed(bus, run)
+    st = await finish(bus, run.run_id)
+    assert st.state is RunPhase.done
+    assert st.episodes_done == 5
+    rec = replay(Journal(Path(run.folder) / "journal.jsonl").entries(), Path(run.folder))
+    counted = [e for e in rec.episodes if e.counted]
+    assert len(counted) == 5
+    assert sorted(e.episode_index for e in counted) == list(range(5))
+    assert all(
+        e.verdict.verdict == "YES" and e.outcome_label is OutcomeLabel.success for e in counted
+    )
+    for e in rec.episodes:
+        assert (Path(run.folder) / "episodes" / e.episode_id / "result.json").exists()
+    s = st.summary
+    assert s.successful_episodes == 5
+    assert s.attempted_episodes == len(rec.episodes)
+    human_min = sum(d for _, d in rec.human) / 60
+    assert s.tphm == pytest.approx(5 / human_min)
+
+
+async def test_criterion_that_always_fails_raises_alert_and_feedback_resumes(bus: Bus) -> None:
+    events = bus.subscribe(topics.topic(bus.cell, "orchestrator", "events"), RunEvent, maxsize=512)
+    # a tall pepper never sits *fully* inside the shallow blue box
+    run = await start(
+        bus,
+        RunCreate(
+            target_episodes=1,
+            retry_limit=2,
+            auto_confirm=True,
+            scenario=scenario("bluebox", ["pepper"]),
+        ),
+    )
+    st = await wait_state(bus, run.run_id, {RunPhase.await_feedback}, 300)
+    assert st.alert is not None
+    assert st.alert.phase == "collect"
+    assert st.alert.attempts == 2
+    assert any("partly inside" in r or "not in" in r for r in st.alert.reasons), st.alert.reasons
+    alert = None
+    while alert is None:
+        ev = await events.next(30)
+        if ev.run_id == run.run_id and ev.kind == "alert":
+            alert = ev
+    assert alert.data["alert"]["reasons"] == st.alert.reasons
+    assert len(alert.data["image_jpeg_b64"]) > 1000  # the latest head image rides along
+    # the run waits: no attempt while in ALERT
+    await asyncio.sleep(1.5)
+    assert (await status(bus, run.run_id)).state is RunPhase.await_feedback
+    # illegal in this state: confirming again
+    with pytest.raises(RpcRemoteError, match="not AWAIT_CONFIRM"):
+        await bus.call(rpc(bus, "confirm"), PlanConfirm(run_id=run.run_id), RunPublic)
+    assert st.plan is not None
+    relaxed = st.plan.collection_criterion.model_copy(update={"containment": Containment.partly})
+    relaxed_reset = st.plan.reset_criterion.model_copy(update={"mode": ResetMode.all_outside})
+    await bus.call(
+        rpc(bus, "feedback"),
+        Feedback(
+            run_id=run.run_id,
+            utterance="an object counts as inside if any part of it is inside",
+            collection_criterion=relaxed,
+            reset_criterion=relaxed_reset,
+        ),
+        RunPublic,
+    )
+    st = await finish(bus, run.run_id)
+    assert st.state is RunPhase.done
+    assert st.summary.alerts >= 1
+    assert st.summary.language_interventions >= 1
+
+
+async def test_feedback_outside_alert_is_refused(bus: Bus) -> None:
+    with pytest.raises(RpcRemoteError, match="unknown run"):
+        await bus.call(rpc(bus, "feedback"), Feedback(run_id="r-nope", utterance="hi"), RunPublic)
+
+
+async def test_preflight_refuses_when_a_camera_is_silent(bus: Bus) -> None:
+    with pytest.raises(RpcRemoteError) as err:
+        await start(
+            bus,
+            RunCreate(
+                target_episodes=1,
+                auto_confirm=True,
+                scenario=scenario(silent_cameras=["left_wrist"]),
+            ),
+        )
+    assert "preflight failed" in str(err.value)
+    assert "camera/left_wrist published nothing" in str(err.value)
+    assert "camera/head" not in str(err.value)
+
+
+async def test_killed_orchestrator_resumes_without_losing_or_doubling_episodes(
+    bus: Bus, cell: tuple[str, dict[str, str], Cluster]
+) -> None:
+    _, env, procs = cell
+    run = await start(bus, RunCreate(target_episodes=3, scenario=scenario()))
+    await confirm_relaxed(bus, run)
+    journal = Path(run.folder) / "journal.jsonl"
+    # kill -9 in the middle of the second episode's collection
+    loop = asyncio.get_running_loop()
+    deadline = loop.time() + 300
+    while True:
+        rec = replay(Journal(journal).entries(), journal.parent)
+        if rec.episodes_done >= 1 and rec.state is RunPhase.collect:
+            break
+        assert loop.time() < deadline
+        await asyncio.sleep(0.1)
+    spent_before = dict(rec.spent)
+    procs.kill("orchestrator")
+    procs.start("orchestrator", env)
+    assert not await bus.watch_alive().wait_for({"orchestrator"}, 60)
+    rec_after_restart = replay(Journal(journal).entries(), journal.parent)
+    for key, n in spent_before.items():
+        assert rec_after_restart.spent.get(key, 0) >= n  # the spent retry budget is kept
+    st = await finish(bus, run.run_id)
+    assert st.state is RunPhase.done
+    rec = replay(Journal(journal).entries(), journal.parent)
+    counted = [e for e in rec.episodes if e.counted]
+    assert sorted(e.episode_index for e in counted) == [0, 1, 2]
+    assert len({e.episode_id for e in rec.episodes}) == len(rec.episodes)

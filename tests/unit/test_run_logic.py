@@ -1,0 +1,127 @@
+"""Journal replay, summaries and the embedded planner: pure logic."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from schemas.criteria import Containment, ResetMode
+from schemas.run import PhaseKind, RunCreate, RunPhase
+from schemas.sim import Arm
+from services.orchestrator.journal import Journal, replay
+from services.orchestrator.planner import Observation, embedded_plan, load_plan, save_plan
+from services.orchestrator.summary import summarize
+
+pytestmark = pytest.mark.unit
+
+
+def _verdict(v: str) -> dict[str, object]:
+    return {"verdict": v, "justification": "because", "prompt": "p"}
+
+
+def _journal(tmp_path: Path) -> Journal:
+    j = Journal(tmp_path / "r1" / "journal.jsonl")
+    j.append("run_created", run_id="r1", create=RunCreate(retry_limit=2).model_dump(mode="json"))
+    return j
+
+
+def test_replay_counts_spent_attempts_and_resets_them_on_feedback(tmp_path: Path) -> None:
+    j = _journal(tmp_path)
+    for a in (1, 2):
+        j.append("attempt_started", phase="collect", k=0, attempt=a)
+        j.append("verdict", phase="collect", k=0, attempt=a, verdict=_verdict("NO"))
+    j.append(
+        "alert",
+        phase="collect",
+        k=0,
+        alert={
+            "phase": "collect",
+            "episode_index": 0,
+            "attempts": 2,
+            "reasons": ["x"],
+            "raised_ns": 1,
+        },
+    )
+    rec = replay(j.entries(), j.path.parent)
+    assert rec.state is RunPhase.await_feedback
+    assert rec.spent[("collect", 0)] == 2
+    j.append("feedback", phase="collect", k=0, utterance="go on")
+    j.append("attempt_started", phase="collect", k=0, attempt=3)  # killed before its verdict
+    rec = replay(j.entries(), j.path.parent)
+    assert rec.spent[("collect", 0)] == 0
+    assert rec.attempts_total[("collect", 0)] == 2
+    assert rec.alert is None
+    assert rec.state is RunPhase.collect
+
+
+def test_torn_last_line_is_ignored(tmp_path: Path) -> None:
+    j = _journal(tmp_path)
+    j.append("attempt_started", phase="collect", k=0, attempt=1)
+    with j.path.open("a") as f:
+        f.write('{"t_ns": 5, "kind": "verdict", "phase": "coll')  # killed mid-write
+    rec = replay(j.entries(), j.path.parent)
+    assert rec.attempts_total == {}
+    assert len(j.entries()) == 2
+
+
+def test_summary_tphm_is_successes_per_human_minute(tmp_path: Path) -> None:
+    j = _journal(tmp_path)
+    j.append("human", what="plan_confirmation", duration_s=60)
+    j.append("human", what="language", duration_s=30)
+    j.append("human", what="physical", duration_s=90)
+    rec = replay(j.entries(), j.path.parent)
+    rec.passed.add((PhaseKind.collect.value, 0))
+    s = summarize(rec)
+    assert s.human_time_s == pytest.approx(180)
+    assert s.language_interventions == 1
+    assert s.physical_interventions == 1
+    assert s.tphm == 0  # no counted episode yet
+
+
+def _obs() -> Observation:
+    T = {}
+    for arm, y in ((Arm.left, 0.3), (Arm.right, -0.3)):
+        m = np.eye(4)
+        m[:3, 3] = (0, y, 0.15)
+        T[arm] = m
+    return Observation(
+        scene="basket",
+        objects=["banana", "pepper", "carambola"],
+        positions={"banana": (0.3, 0.25), "pepper": (0.35, -0.2)},
+        containers={"basket": (0.3, 0.0)},
+        T_world_base=T,
+    )
+
+
+def test_embedded_plan_makes_the_reports_default_choices(tmp_path: Path) -> None:
+    plan = embedded_plan("learn to tidy the tabletop", _obs())
+    arms = {t.text_prompt: t.arm for t in plan.collection}
+    assert arms["banana"] is Arm.left
+    assert arms["pepper"] is Arm.right
+    assert plan.collection_criterion.containment is Containment.fully
+    assert plan.reset_criterion.mode is ResetMode.exact_positions
+    assert plan.reset_criterion.original_xy_m["banana"] == (0.3, 0.25)
+    # the place point is the basket centre in the acting arm's base frame
+    left = next(t for t in plan.collection if t.text_prompt == "banana")
+    assert (left.x_place_m, left.y_place_m) == pytest.approx((0.3, -0.3))
+    # an object perception did not find is still planned for, by name
+    assert "carambola" in [t.text_prompt for t in plan.collection]
+    save_plan(plan, tmp_path / "plan.yaml")
+    assert load_plan(tmp_path / "plan.yaml") == plan
+    assert (tmp_path / "plan.yaml").read_text().startswith("# Zero2Skill plan")
+
+
+def test_sorting_layout_assigns_categories_to_baskets() -> None:
+    obs = _obs()
+    obs.containers = {"fruit_basket": (0.32, 0.17), "vegetable_basket": (0.32, -0.17)}
+    plan = embedded_plan("sort the produce", obs)
+    a = plan.collection_criterion.assignments
+    assert a == {
+        "banana": "fruit_basket",
+        "pepper": "vegetable_basket",
+        "carambola": "fruit_basket",
+    }
+    json.dumps(plan.model_dump(mode="json"))
