@@ -5,7 +5,7 @@ from __future__ import annotations
 import asyncio
 import sys
 
-from bench import bus, manipulation
+from bench import bus, manipulation, orchestrator
 
 
 def main() -> int:
@@ -14,6 +14,8 @@ def main() -> int:
         asyncio.run(bus.main())
     if not which or "manipulation" in which:
         asyncio.run(manipulation.main())
+    if not which or "orchestrator" in which:
+        asyncio.run(orchestrator.main())
     return 0
 
 

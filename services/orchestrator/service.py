@@ -376,11 +376,14 @@ class OrchestratorService:
                     attempt=attempt,
                 )
                 started = time.time_ns()
+                t0 = time.monotonic()
                 batch, exec_error = await self._command(rec, phase)
+                t1 = time.monotonic()
                 rec.state = RunPhase.verify if phase is PhaseKind.collect else RunPhase.verify_reset
                 self._emit(rec, "state", "verifying")
                 criterion = self._criterion(rec, phase)
                 verdict = await self._verify(rec, criterion, phase, k, attempt)
+                t2 = time.monotonic()
                 episode = None
                 if phase is PhaseKind.collect:
                     rec.state = RunPhase.record
@@ -390,6 +393,11 @@ class OrchestratorService:
                     phase=phase.value,
                     k=k,
                     attempt=attempt,
+                    timing={
+                        "command_s": t1 - t0,
+                        "verify_s": t2 - t1,
+                        "attempt_s": time.monotonic() - t0,
+                    },
                     verdict=verdict.model_dump(mode="json"),
                     episode=episode.model_dump(mode="json") if episode else None,
                 )

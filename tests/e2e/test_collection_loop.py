@@ -228,6 +228,14 @@ async def test_killed_orchestrator_resumes_without_losing_or_doubling_episodes(
         rec = replay(Journal(journal).entries(), journal.parent)
         if rec.episodes_done >= 1 and rec.state is RunPhase.collect:
             break
+        if rec.state is RunPhase.await_feedback:
+            await bus.call(
+                rpc(bus, "feedback"),
+                Feedback(
+                    run_id=run.run_id, utterance="I reset the scene by hand", physical_reset=True
+                ),
+                RunPublic,
+            )
         assert loop.time() < deadline
         await asyncio.sleep(0.1)
     spent_before = dict(rec.spent)

@@ -1,0 +1,124 @@
+"""Orchestrator benchmark: a K=20 run on the embedded backends (2 objects, relaxed criteria as
+an operator would confirm them, physical resets at ALERTs), its wall time and sim/wall ratio,
+and the orchestrator's own overhead per phase attempt (journal, events, state machine: the time
+not spent in the motion command or the verifier call), from the journal's timings.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from bench.harness import REPO, child_env, print_table, router
+from schemas import topics
+from schemas.criteria import Containment, ResetMode
+from schemas.run import Feedback, PlanConfirm, RunCreate, RunPhase, RunPublic, RunQuery
+from schemas.sim import GroundTruth, GroundTruthRequest, SceneReset
+from services.bus import Bus, BusSettings
+from services.orchestrator.journal import Journal
+
+CELL = "benchorch"
+SERVICES = {
+    "sim": "sim",
+    "perception": "services.perception",
+    "grasp": "services.grasp",
+    "motion": "services.motion",
+    "verification": "services.verification",
+    "orchestrator": "services.orchestrator",
+}
+
+
+async def _run(bus: Bus, k: int) -> tuple[RunPublic, float, float]:
+    def rpc(m: str) -> str:
+        return topics.rpc(CELL, "orchestrator", m)
+
+    run = await bus.call(
+        rpc("start"),
+        RunCreate(target_episodes=k, scenario=SceneReset(objects=["banana", "avocado"], seed=1)),
+        RunPublic,
+        timeout_s=120,
+    )
+    t0 = time.perf_counter()
+    truth0 = await bus.call(
+        topics.rpc(CELL, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
+    )
+    while (
+        st := await bus.call(rpc("status"), RunQuery(run_id=run.run_id), RunPublic)
+    ).state is not RunPhase.await_confirm:
+        await asyncio.sleep(0.1)
+    assert st.plan is not None
+    plan = st.plan.model_copy(deep=True)
+    plan.collection_criterion.containment = Containment.partly
+    plan.reset_criterion.mode = ResetMode.all_outside
+    await bus.call(rpc("confirm"), PlanConfirm(run_id=run.run_id, plan=plan), RunPublic)
+    while True:
+        st = await bus.call(rpc("status"), RunQuery(run_id=run.run_id), RunPublic)
+        if st.state in (RunPhase.done, RunPhase.aborted):
+            break
+        if st.state is RunPhase.await_feedback:
+            await bus.call(
+                rpc("feedback"),
+                Feedback(run_id=run.run_id, utterance="reset by hand", physical_reset=True),
+                RunPublic,
+            )
+        await asyncio.sleep(0.2)
+    wall = time.perf_counter() - t0
+    truth1 = await bus.call(
+        topics.rpc(CELL, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
+    )
+    return st, wall, truth1.sim_time_s - truth0.sim_time_s
+
+
+async def main(k: int = 20) -> None:
+    with tempfile.TemporaryDirectory() as tmp, router() as endpoint:
+        env = child_env(Z2S_CELL=CELL, Z2S_ZENOH_CONNECT=endpoint, Z2S_ORCH_DATA_DIR=tmp)
+        procs = [
+            subprocess.Popen([sys.executable, "-m", m], env=env, cwd=REPO)
+            for m in SERVICES.values()
+        ]
+        try:
+            async with Bus(
+                BusSettings(cell=CELL, zenoh_connect=[endpoint]), "bench", declare_alive=False
+            ) as bus:
+                if await bus.watch_alive().wait_for(set(SERVICES), 90):
+                    raise RuntimeError("services did not start")
+                st, wall, sim = await _run(bus, k)
+        finally:
+            for p in procs:
+                p.send_signal(signal.SIGINT)
+            for p in procs:
+                p.wait(timeout=30)
+        entries = Journal(Path(st.folder) / "journal.jsonl").entries()
+    timings = [e["timing"] for e in entries if e["kind"] == "verdict" and "timing" in e]
+    overhead = np.array([t["attempt_s"] - t["command_s"] - t["verify_s"] for t in timings]) * 1e3
+    command = np.array([t["command_s"] for t in timings])
+    verify = np.array([t["verify_s"] for t in timings]) * 1e3
+    s = st.summary
+    print_table(
+        f"Orchestrator: K={k} run on the embedded backends (banana + avocado, basket)",
+        ["measure", "value"],
+        [
+            ["final state", st.state.value],
+            ["episodes counted / attempted", f"{s.successful_episodes}/{s.attempted_episodes}"],
+            ["phase attempts (collect + reset)", len(timings)],
+            ["alerts", s.alerts],
+            ["run wall time (s)", wall],
+            ["sim time (s)", sim],
+            ["sim time / wall time", sim / wall],
+            ["median phase command (motion chain, s)", float(np.median(command))],
+            ["median verifier call (ms)", float(np.median(verify))],
+            ["orchestrator overhead per attempt, median (ms)", float(np.median(overhead))],
+            ["orchestrator overhead per attempt, p95 (ms)", float(np.percentile(overhead, 95))],
+        ],
+    )
+
+
+if __name__ == "__main__":
+    asyncio.run(main())

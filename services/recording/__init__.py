@@ -1,0 +1,1 @@
+"""Recording: MCAP episodes, labels, quality statistics and rating, reports, training sets."""
