@@ -29,6 +29,8 @@ __all__ = [
     "PhaseKind",
     "Plan",
     "PlanConfirm",
+    "Rating",
+    "Relabel",
     "RunAbort",
     "RunCreate",
     "RunEvent",
@@ -37,6 +39,7 @@ __all__ = [
     "RunPublic",
     "RunQuery",
     "RunSummary",
+    "episode_id",
 ]
 
 
@@ -161,6 +164,11 @@ class RunList(Wire):
     runs: list[RunPublic]
 
 
+def episode_id(run_id: str, k: int, attempt: int) -> str:
+    """The id of collection attempt ``attempt`` for target trajectory ``k`` of a run."""
+    return f"{run_id}-e{k:03d}-a{attempt}"
+
+
 class ExecutionLabel(StrEnum):
     completed = "completed"
     failed = "failed"
@@ -172,8 +180,30 @@ class OutcomeLabel(StrEnum):
     unknown = "unknown"
 
 
+class Rating(StrEnum):
+    """Recording quality, independent of task success."""
+
+    good = "good"
+    marginal = "marginal"
+    bad = "bad"
+
+
+class Relabel(Wire):
+    """An offline re-judgement: which criterion produced which outcome, when."""
+
+    criterion: CollectionCriterion
+    prompt: str
+    verdict: Verdict
+    outcome_label: OutcomeLabel
+    at_ns: int
+
+
 class EpisodeResult(Wire):
-    """``result.json`` of one collection attempt (an episode)."""
+    """``result.json`` of one collection attempt (an episode).
+
+    ``outcome_label`` is the label under the latest criterion: the live verdict's, or the last
+    entry of ``relabels`` when the episode was re-judged offline.
+    """
 
     episode_id: str
     run_id: str
@@ -189,6 +219,10 @@ class EpisodeResult(Wire):
     counted: bool = False  # a passing attempt: one of the K trajectories
     started_ns: int
     ended_ns: int
+    rating: Rating | None = None
+    rating_reasons: list[str] = Field(default_factory=list)
+    recording_complete: bool = True  # False: rebuilt from a recorder crash's prefix
+    relabels: list[Relabel] = Field(default_factory=list)
 
 
 class RunEvent(Message):

@@ -18,6 +18,7 @@ MODULES = {
     "motion": "services.motion",
     "verification": "services.verification",
     "orchestrator": "services.orchestrator",
+    "recording": "services.recording",
 }
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pydantic import Field
+from pydantic import AliasChoices, Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from services.bus.config import REPO_ROOT
@@ -16,7 +16,9 @@ class OrchestratorSettings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="Z2S_ORCH_", extra="ignore")
 
     # Where runs live: <data_dir>/runs/<run_id>/{journal.jsonl, plan.yaml, episodes/...}.
-    data_dir: Path = REPO_ROOT / "var"
+    data_dir: Path = Field(
+        default=REPO_ROOT / "var", validation_alias=AliasChoices("Z2S_ORCH_DATA_DIR", "Z2S_DATA_DIR")
+    )
     # Services that must be alive before the arm may move.
     required_services: list[str] = Field(
         default_factory=lambda: ["sim", "perception", "grasp", "motion", "verification"]

@@ -47,6 +47,7 @@ from schemas.run import (
     RunPhase,
     RunPublic,
     RunQuery,
+    episode_id,
 )
 from schemas.sensors import CameraFrameMeta, JointState
 from schemas.sim import (
@@ -417,6 +418,7 @@ class OrchestratorService:
                         episode.episode_id,
                         outcome=episode.outcome_label.value,
                         counted=episode.counted,
+                        result=episode.model_dump(mode="json"),
                     )
                 if verdict.passed:
                     return
@@ -501,7 +503,7 @@ class OrchestratorService:
         }[verdict.verdict]
         assert rec.collection_criterion is not None
         ep = EpisodeResult(
-            episode_id=f"{rec.run_id}-e{k:03d}-a{attempt}",
+            episode_id=episode_id(rec.run_id, k, attempt),
             run_id=rec.run_id,
             episode_index=k,
             attempt=attempt,
@@ -516,11 +518,6 @@ class OrchestratorService:
             started_ns=started,
             ended_ns=time.time_ns(),
         )
-        folder = rec.folder / "episodes" / ep.episode_id
-        folder.mkdir(parents=True, exist_ok=True)
-        tmp = folder / "result.json.tmp"
-        tmp.write_text(ep.model_dump_json(indent=2))
-        tmp.replace(folder / "result.json")
         return ep
 
     async def _alert(self, run: _Run, phase: PhaseKind, k: int) -> None:

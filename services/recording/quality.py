@@ -6,7 +6,8 @@ frames; discontinuity count ``D`` = frames where some joint jumps more than 0.10
 Smoothness ``S = clip(100 exp(-J_RMS / 1200) - 5 D, 0, 100)``.
 
 Images (grayscale ``Y`` in 0..255): brightness = mean(Y); Aesthetics
-``A = 100 (0.4 s + 0.3 c + 0.3 e)`` with sharpness ``s = clip(log10(1 + Var(Laplacian Y)) / 3, 0, 1)``,
+``A = 100 (0.4 s + 0.3 c + 0.3 e)`` with sharpness
+``s = clip(log10(1 + Var(Laplacian Y)) / 3, 0, 1)``,
 Hasler-Suesstrunk colorfulness ``c = clip(C / 80, 0, 1)``, exposure
 ``e = exp(-((B - 128) / 64)^2) clip(1 - 4 (p_over + p_under), 0, 1)``. The appendix leaves
 contrast and blur fraction open: here contrast = std(Y) and a frame is blurred when

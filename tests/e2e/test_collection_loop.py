@@ -11,6 +11,7 @@ import pytest
 from schemas import topics
 from schemas.criteria import Containment, ResetMode
 from schemas.run import (
+    EpisodeResult,
     Feedback,
     OutcomeLabel,
     PlanConfirm,
@@ -23,12 +24,13 @@ from schemas.run import (
 from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings, RpcRemoteError
 from services.orchestrator.journal import Journal, replay
+from services.recording.mcap_log import read_messages
 from tests.cluster import Cluster, cluster
 from tests.conftest import child_env
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(900)]
 
-SERVICES = ["sim", "perception", "grasp", "motion", "verification", "orchestrator"]
+SERVICES = ["sim", "perception", "grasp", "motion", "verification", "orchestrator", "recording"]
 OBJECTS = ["banana", "avocado"]
 
 
@@ -44,7 +46,7 @@ def cell(router_endpoint: str, data_dir: Path) -> Iterator[tuple[str, dict[str, 
         Z2S_CELL=name,
         Z2S_ZENOH_CONNECT=router_endpoint,
         Z2S_LOG_LEVEL="WARNING",
-        Z2S_ORCH_DATA_DIR=str(data_dir),
+        Z2S_DATA_DIR=str(data_dir),
         Z2S_ORCH_PREFLIGHT_TIMEOUT_S="5",
     )
     with cluster(env, SERVICES) as c:
@@ -136,8 +138,19 @@ async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: B
     assert all(
         e.verdict.verdict == "YES" and e.outcome_label is OutcomeLabel.success for e in counted
     )
+    await asyncio.sleep(2.0)  # the recorder finishes the last episode's folder
     for e in rec.episodes:
-        assert (Path(run.folder) / "episodes" / e.episode_id / "result.json").exists()
+        folder = Path(run.folder) / "episodes" / e.episode_id
+        result = EpisodeResult.model_validate_json((folder / "result.json").read_text())
+        assert result.outcome_label is e.outcome_label
+        assert result.rating is not None
+        assert (folder / "final" / "head.png").exists()
+        messages = read_messages(folder / "episode.mcap")
+        topics_seen = {ch.topic: sc.name for sc, ch, _ in messages if sc is not None}
+        assert topics_seen["/joint_states"] == "z2s.JointState"
+        assert topics_seen["/camera/head"] == "foxglove.CompressedImage"
+        assert topics_seen["/tf"] == "foxglove.FrameTransform"
+    assert read_messages(Path(run.folder) / "control.mcap")
     s = st.summary
     assert s.successful_episodes == 5
     assert s.attempted_episodes == len(rec.episodes)

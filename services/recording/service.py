@@ -1,0 +1,188 @@
+"""The recording service: episodes to MCAP and their folders, a run-level control log.
+
+Follows ``orchestrator/events``: a collection attempt opens an episode (camera topics are
+subscribed only then, so cameras render only while something is recorded); joint states and
+frames go to the episode's MCAP while the arm moves; the attempt's ``episode`` event (after
+its verdict) closes it: final observations, statistics, rating, ``result.json``. Every run
+event also goes to ``runs/<run>/control.mcap``. At start-up, episodes the journal knows but
+whose ``result.json`` is missing (a crash) are rebuilt from their MCAP's complete chunks.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+from pathlib import Path
+
+import numpy as np
+
+from schemas import topics
+from schemas.run import EpisodeResult, RunEvent
+from schemas.sensors import CameraFrameMeta, JointState
+from schemas.sim import GroundTruth, GroundTruthRequest
+from services.bus import Bus, BusError, Overflow, RpcError, Subscription
+from services.bus.codec import Frame
+from services.orchestrator.journal import Journal, replay
+from services.recording.config import RecordingSettings
+from services.recording.episode import EpisodeRecorder, load_stats, write_atomic
+from services.recording.mcap_log import EpisodeLog, recover
+from services.recording.quality import EpisodeStats
+
+__all__ = ["RecordingService", "reconcile"]
+
+log = logging.getLogger("z2s.recording")
+
+
+def reconcile(runs_dir: Path) -> list[str]:
+    """Write ``result.json`` for journaled episodes that lack one; returns their ids."""
+    fixed = []
+    for journal in sorted(runs_dir.glob("*/journal.jsonl")):
+        try:
+            rec = replay(Journal(journal).entries(), journal.parent)
+        except (ValueError, KeyError):
+            continue
+        for ep in rec.episodes:
+            folder = journal.parent / "episodes" / ep.episode_id
+            if (folder / "result.json").exists():
+                continue
+            folder.mkdir(parents=True, exist_ok=True)
+            mcap = folder / "episode.mcap"
+            if mcap.exists():
+                kept = recover(mcap, folder / "episode.recovered.mcap")
+                log.warning("recovered %d messages of %s", kept, ep.episode_id)
+            result = ep.model_copy(update={"recording_complete": False, "rating": None})
+            write_atomic(folder / "result.json", result.model_dump_json(indent=2))
+            fixed.append(ep.episode_id)
+    return fixed
+
+
+class RecordingService:
+    def __init__(self, bus: Bus, settings: RecordingSettings) -> None:
+        self.bus = bus
+        self.settings = settings
+        self.runs_dir = settings.data_dir / "runs"
+        self.current: EpisodeRecorder | None = None
+        self._cams: list[Subscription[Frame[CameraFrameMeta]]] = []
+        self._cam_tasks: list[asyncio.Task[None]] = []
+        self._control: dict[str, EpisodeLog] = {}
+
+    async def setup(self) -> None:
+        cell = self.bus.cell
+        self.events = self.bus.subscribe(
+            topics.topic(cell, "orchestrator", "events"), RunEvent, maxsize=256
+        )
+        self.joints = self.bus.subscribe(
+            topics.joint_states(cell), JointState, maxsize=2048, overflow=Overflow.BACKPRESSURE
+        )
+        for eid in reconcile(self.runs_dir):
+            log.warning("rebuilt result.json of %s after a crash", eid)
+
+    async def run(self) -> None:
+        try:
+            await asyncio.gather(self.events.run(self.on_event), self.joints.run(self.on_joints))
+        finally:
+            if self.current is not None:
+                self.current.log.close()
+            for c in self._control.values():
+                c.close()
+
+    def on_joints(self, js: JointState) -> None:
+        if self.current is not None:
+            self.current.joint_state(js)
+
+    async def on_event(self, ev: RunEvent) -> None:
+        self._control_log(ev)
+        if ev.kind == "attempt" and ev.data.get("phase") == "collect":
+            await self._begin(ev)
+        elif ev.kind == "episode" and "result" in ev.data:
+            await self._end(EpisodeResult.model_validate(ev.data["result"]))
+        elif ev.kind == "summary" or ev.state.value in ("DONE", "ABORTED"):
+            c = self._control.pop(ev.run_id, None)
+            if c is not None:
+                c.close()
+
+    def _control_log(self, ev: RunEvent) -> None:
+        folder = self.runs_dir / ev.run_id
+        if not folder.exists():
+            return
+        c = self._control.get(ev.run_id)
+        if c is None:
+            name = "control.mcap"
+            n = 1
+            while (folder / name).exists():  # a restarted recorder starts a new part
+                n += 1
+                name = f"control.{n}.mcap"
+            c = self._control[ev.run_id] = EpisodeLog(folder / name)
+        stamp = ev.header.stamp_ns
+        c.write_model("/orchestrator/events", ev, stamp)
+        c.write_log(f"[{ev.state.value}] {ev.text}", stamp, level=3 if ev.kind == "alert" else 2)
+
+    async def _begin(self, ev: RunEvent) -> None:
+        if self.current is not None:  # an episode whose verdict we never heard: close it as is
+            self.current.log.close()
+        from schemas.run import episode_id
+
+        eid = episode_id(ev.run_id, int(ev.data["k"]), int(ev.data["attempt"]))
+        folder = self.runs_dir / ev.run_id / "episodes" / eid
+        self.current = EpisodeRecorder(folder, eid, self.settings.cameras)
+        await self._stop_cameras()
+        for cam in self.settings.cameras:
+            sub = self.bus.subscribe_frames(
+                topics.camera(self.bus.cell, cam), CameraFrameMeta, maxsize=8
+            )
+            self._cams.append(sub)
+            self._cam_tasks.append(asyncio.ensure_future(sub.run(self._on_frame)))
+
+    def _on_frame(self, frame: Frame[CameraFrameMeta]) -> None:
+        if self.current is not None:
+            self.current.camera_frame(frame)
+
+    async def _stop_cameras(self) -> None:
+        for s in self._cams:
+            s.close()
+        for t in self._cam_tasks:
+            t.cancel()
+        self._cams, self._cam_tasks = [], []
+
+    async def _end(self, result: EpisodeResult) -> None:
+        rec = self.current
+        if rec is None or rec.episode_id != result.episode_id:
+            return
+        self.current = None
+        await self._stop_cameras()
+        for cam in self.settings.cameras:
+            try:
+                f = await self.bus.capture(
+                    topics.camera(self.bus.cell, cam),
+                    CameraFrameMeta,
+                    self.settings.final_timeout_s,
+                )
+                rec.final_observation(cam, np.asarray(f.arrays["rgb"]))
+            except (TimeoutError, BusError) as exc:
+                log.warning("no final observation from %s: %s", cam, exc)
+        try:
+            truth = await self.bus.call(
+                topics.rpc(self.bus.cell, "sim", "ground_truth"),
+                GroundTruthRequest(),
+                GroundTruth,
+                timeout_s=5,
+            )
+            rec.ground_truth(truth.model_dump(mode="json"))
+        except RpcError:
+            pass  # a real cell has no ground truth
+        dataset = self._dataset(rec.folder.parent)
+        final = await asyncio.to_thread(rec.finish, result, dataset)
+        log.info(
+            "episode %s recorded: %s, %s",
+            final.episode_id,
+            final.outcome_label.value,
+            final.rating.value if final.rating else "unrated",
+        )
+
+    def _dataset(self, episodes_dir: Path) -> list[EpisodeStats]:
+        out = []
+        for d in sorted(episodes_dir.iterdir()) if episodes_dir.exists() else []:
+            s = load_stats(d)
+            if s is not None:
+                out.append(s)
+        return out
