@@ -17,7 +17,8 @@ class OrchestratorSettings(BaseSettings):
 
     # Where runs live: <data_dir>/runs/<run_id>/{journal.jsonl, plan.yaml, episodes/...}.
     data_dir: Path = Field(
-        default=REPO_ROOT / "var", validation_alias=AliasChoices("Z2S_ORCH_DATA_DIR", "Z2S_DATA_DIR")
+        default=REPO_ROOT / "var",
+        validation_alias=AliasChoices("Z2S_ORCH_DATA_DIR", "Z2S_DATA_DIR"),
     )
     # Services that must be alive before the arm may move.
     required_services: list[str] = Field(
