@@ -13,6 +13,7 @@ from pydantic import Field
 
 from schemas.base import Wire
 from schemas.criteria import Criterion
+from schemas.sim import GroundTruth
 
 __all__ = ["Verdict", "VerdictValue", "VerifyRequest"]
 
@@ -29,6 +30,9 @@ class VerifyRequest(Wire):
     cameras: list[str] = Field(default_factory=lambda: ["head", "left_wrist", "right_wrist"])
     seed: int = 0  # makes the embedded judge's camera ambiguity reproducible
     fresh_timeout_s: float = Field(default=5.0, gt=0)
+    # offline re-judging: stored final observations instead of fresh captures
+    images_png_b64: dict[str, str] | None = None
+    ground_truth: GroundTruth | None = None  # the sim's stored scene state (embedded judge)
 
 
 class Verdict(Wire):

@@ -7,7 +7,11 @@ camera or an unreachable backend gives UNKNOWN with ``infrastructure_error``, ne
 
 from __future__ import annotations
 
+import base64
 import time
+
+import cv2
+import numpy as np
 
 from schemas import topics
 from schemas.criteria import render_prompt
@@ -50,6 +54,8 @@ class VerificationService:
     async def verify(self, req: VerifyRequest) -> Verdict:
         prompt = req.prompt or render_prompt(req.criterion)
         start = time.monotonic()
+        if req.images_png_b64 is not None:
+            return await self._offline(req, prompt, start)
         images = []
         for cam in req.cameras:
             try:
@@ -79,6 +85,9 @@ class VerificationService:
                 infrastructure_error=True,
                 backend="embedded",
             )
+        return self._judge(req, truth, prompt, start)
+
+    def _judge(self, req: VerifyRequest, truth: GroundTruth, prompt: str, start: float) -> Verdict:
         reply = judge(req.criterion, truth, req.seed)
         verdict, why = parse_verdict(reply)
         return Verdict(
@@ -89,3 +98,25 @@ class VerificationService:
             backend="embedded",
             latency_s=time.monotonic() - start,
         )
+
+    async def _offline(self, req: VerifyRequest, prompt: str, start: float) -> Verdict:
+        """Re-judge stored observations: the VLM sees the stored images, the scene judge the
+        stored scene state."""
+        assert req.images_png_b64 is not None
+        if self.vlm is not None:
+            images = []
+            for b64 in req.images_png_b64.values():
+                raw = np.frombuffer(base64.b64decode(b64), np.uint8)
+                bgr = cv2.imdecode(raw, cv2.IMREAD_COLOR)
+                if bgr is not None:
+                    images.append(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+            return await self.vlm.verify(prompt, images)
+        if req.ground_truth is None:
+            return Verdict(
+                verdict=VerdictValue.unknown,
+                prompt=prompt,
+                justification="no stored scene state for the embedded judge",
+                infrastructure_error=True,
+                backend="embedded",
+            )
+        return self._judge(req, req.ground_truth, prompt, start)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import json
 from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
 
@@ -264,3 +265,83 @@ async def test_killed_orchestrator_resumes_without_losing_or_doubling_episodes(
     counted = [e for e in rec.episodes if e.counted]
     assert sorted(e.episode_index for e in counted) == [0, 1, 2]
     assert len({e.episode_id for e in rec.episodes}) == len(rec.episodes)
+
+
+async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_path: Path) -> None:
+    from services.recording.consolidate import consolidate, select
+    from services.recording.rejudge import final_criterion, rejudge_episode
+
+    run = await start(
+        bus,
+        RunCreate(
+            target_episodes=1,
+            retry_limit=2,
+            auto_confirm=True,
+            scenario=scenario("bluebox", ["pepper"]),
+        ),
+    )
+    st = await wait_state(bus, run.run_id, {RunPhase.await_feedback}, 300)
+    assert st.plan is not None
+    relaxed = st.plan.collection_criterion.model_copy(update={"containment": Containment.partly})
+    await bus.call(
+        rpc(bus, "feedback"),
+        Feedback(
+            run_id=run.run_id,
+            utterance="any part inside the box counts",
+            collection_criterion=relaxed,
+            reset_criterion=st.plan.reset_criterion.model_copy(
+                update={"mode": ResetMode.all_outside}
+            ),
+        ),
+        RunPublic,
+    )
+    assert (await finish(bus, run.run_id)).state is RunPhase.done
+    await asyncio.sleep(2.0)
+    run_dir = Path(run.folder)
+    # the strict-era episodes carry labels from a criterion the operator since changed
+    sel = select([run_dir])
+    assert sel.stale
+    with pytest.raises(ValueError, match="re-judge them first"):
+        consolidate([run_dir], tmp_path / "ds")
+    criterion = final_criterion(run_dir)
+    assert criterion.containment is Containment.partly
+    for eid in sel.stale:
+        folder = run_dir / "episodes" / eid
+        before = EpisodeResult.model_validate_json((folder / "result.json").read_text())
+        after = await rejudge_episode(bus, folder, criterion)
+        truth = json.loads((folder / "final" / "ground_truth.json").read_text())
+        inside = next(o for o in truth["objects"] if o["name"] == "pepper")["fraction_inside"]
+        assert after.outcome_label is (
+            OutcomeLabel.success if inside > 0.05 else OutcomeLabel.failure
+        )
+        assert after.relabels[-1].criterion == criterion
+        assert "any part of it is inside" in after.relabels[-1].prompt
+        assert before.outcome_label is not OutcomeLabel.success
+    a = consolidate([run_dir], tmp_path / "a")
+    consolidate([run_dir], tmp_path / "b")
+    assert a.kept
+    files_a = sorted(
+        p.relative_to(tmp_path / "a") for p in (tmp_path / "a").rglob("*") if p.is_file()
+    )
+    files_b = sorted(
+        p.relative_to(tmp_path / "b") for p in (tmp_path / "b").rglob("*") if p.is_file()
+    )
+    assert files_a == files_b
+    for rel in files_a:
+        assert (tmp_path / "a" / rel).read_bytes() == (tmp_path / "b" / rel).read_bytes(), rel
+    # the exported dataset reads back with the schema and counts it claims
+    import cv2
+    import pyarrow.parquet as pq
+
+    info = json.loads((tmp_path / "a" / "meta" / "info.json").read_text())
+    data = pq.read_table(tmp_path / "a" / "data" / "chunk-000" / "file-000.parquet")
+    eps = pq.read_table(tmp_path / "a" / "meta" / "episodes" / "chunk-000" / "file-000.parquet")
+    assert info["codebase_version"] == "v3.0"
+    assert info["total_episodes"] == eps.num_rows == len(a.kept)
+    assert info["total_frames"] == data.num_rows == sum(eps.column("length").to_pylist())
+    assert data.schema.field("observation.state").type.list_size == 14
+    cap = cv2.VideoCapture(
+        str(tmp_path / "a" / "videos" / "observation.images.head" / "chunk-000" / "file-000.mp4")
+    )
+    assert int(cap.get(cv2.CAP_PROP_FRAME_COUNT)) == info["total_frames"]
+    cap.release()

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from mcap.exceptions import McapError
 
 from schemas.run import Rating
 from services.recording.mcap_log import EpisodeLog, read_messages, recover
@@ -168,7 +169,7 @@ def test_killed_writer_leaves_a_readable_prefix(tmp_path: Path) -> None:
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     proc.stdout.close()
-    with pytest.raises(Exception):  # no summary, no footer: the indexed reader refuses it
+    with pytest.raises(McapError):  # no summary, no footer: the indexed reader refuses it
         read_messages(path)
     kept = recover(path, tmp_path / "recovered.mcap")
     assert kept >= 50

@@ -1,0 +1,122 @@
+"""Offline re-judging: episodes' final observations through the live verification service.
+
+    python -m services.recording.rejudge var/runs/<run> [--containment partly] [--prompt TEXT]
+
+The criterion defaults to the run's collection criterion as the operator left it (the
+journal's last correction); ``--containment`` / ``--prompt`` override it. Each episode's
+``result.json`` gets a :class:`schemas.run.Relabel` recording which criterion produced which
+outcome, and its ``outcome_label`` follows the new verdict.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import base64
+import sys
+import time
+import zlib
+from pathlib import Path
+
+from schemas import topics
+from schemas.criteria import CollectionCriterion, Containment, render_prompt
+from schemas.run import EpisodeResult, OutcomeLabel, Relabel
+from schemas.sim import GroundTruth
+from schemas.verification import Verdict, VerdictValue, VerifyRequest
+from services.bus import Bus, BusSettings, RpcError, load_settings
+from services.orchestrator.journal import Journal, replay
+from services.recording.episode import write_atomic
+
+__all__ = ["final_criterion", "main", "rejudge_episode"]
+
+_OUTCOME = {
+    VerdictValue.yes: OutcomeLabel.success,
+    VerdictValue.no: OutcomeLabel.failure,
+    VerdictValue.unknown: OutcomeLabel.unknown,
+}
+
+
+def final_criterion(run_dir: Path) -> CollectionCriterion:
+    rec = replay(Journal(run_dir / "journal.jsonl").entries(), run_dir)
+    if rec.collection_criterion is None:
+        raise ValueError(f"{run_dir}: the run never confirmed a plan")
+    return rec.collection_criterion
+
+
+def label_criterion(ep: EpisodeResult) -> CollectionCriterion:
+    """The criterion that produced the episode's current outcome label."""
+    return ep.relabels[-1].criterion if ep.relabels else ep.criterion
+
+
+async def rejudge_episode(
+    bus: Bus, folder: Path, criterion: CollectionCriterion, prompt: str | None = None
+) -> EpisodeResult:
+    ep = EpisodeResult.model_validate_json((folder / "result.json").read_text())
+    images = {
+        p.stem: base64.b64encode(p.read_bytes()).decode()
+        for p in sorted((folder / "final").glob("*.png"))
+    }
+    truth_path = folder / "final" / "ground_truth.json"
+    truth = GroundTruth.model_validate_json(truth_path.read_text()) if truth_path.exists() else None
+    req = VerifyRequest(
+        criterion=criterion,
+        prompt=prompt,
+        images_png_b64=images,
+        ground_truth=truth,
+        seed=zlib.crc32(ep.episode_id.encode()),
+    )
+    verdict = await bus.call(
+        topics.rpc(bus.cell, "verification", "verify"), req, Verdict, timeout_s=120
+    )
+    relabel = Relabel(
+        criterion=criterion,
+        prompt=verdict.prompt or render_prompt(criterion),
+        verdict=verdict,
+        outcome_label=_OUTCOME[verdict.verdict],
+        at_ns=time.time_ns(),
+    )
+    new = ep.model_copy(
+        update={"relabels": [*ep.relabels, relabel], "outcome_label": relabel.outcome_label}
+    )
+    write_atomic(folder / "result.json", new.model_dump_json(indent=2))
+    return new
+
+
+async def _main(args: argparse.Namespace) -> int:
+    run_dir = Path(args.run)
+    criterion = final_criterion(run_dir)
+    if args.containment:
+        criterion = criterion.model_copy(update={"containment": Containment(args.containment)})
+    async with Bus(load_settings(BusSettings), "rejudge", declare_alive=False) as bus:
+        if await bus.watch_alive().wait_for({"verification"}, 15):
+            print("the verification service is not running", file=sys.stderr)
+            return 2
+        flips = 0
+        for folder in sorted((run_dir / "episodes").iterdir()):
+            if not (folder / "result.json").exists():
+                continue
+            before = EpisodeResult.model_validate_json((folder / "result.json").read_text())
+            try:
+                after = await rejudge_episode(bus, folder, criterion, args.prompt)
+            except RpcError as exc:
+                print(f"{folder.name}: {exc}", file=sys.stderr)
+                continue
+            mark = "" if after.outcome_label is before.outcome_label else "  <- flipped"
+            flips += bool(mark)
+            print(
+                f"{folder.name}: {before.outcome_label.value} -> {after.outcome_label.value}{mark}"
+            )
+        print(f"{flips} labels changed under: {render_prompt(criterion)}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m services.recording.rejudge")
+    p.add_argument("run", help="a run folder, var/runs/<run_id>")
+    p.add_argument("--containment", choices=[c.value for c in Containment])
+    p.add_argument("--prompt", help="override the prompt rendered from the criterion")
+    return asyncio.run(_main(p.parse_args(argv)))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
