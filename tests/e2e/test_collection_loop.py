@@ -345,3 +345,10 @@ async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_
     )
     assert int(cap.get(cv2.CAP_PROP_FRAME_COUNT)) == info["total_frames"]
     cap.release()
+    from services.recording.report import render_report
+
+    page = render_report([run_dir])
+    assert page.count("plotly") > 3
+    for title in ("Smoothness", "Aesthetics", "Brightness", "RMS jerk"):
+        assert title in page
+    assert all(eid in page for eid in sel.stale)
