@@ -8,6 +8,7 @@ homogeneous matrices named ``T_<to>_<from>``.
 from __future__ import annotations
 
 from enum import StrEnum
+from typing import Literal
 
 from pydantic import Field
 
@@ -100,6 +101,9 @@ class PickPlaceTask(Wire):
     x_place_m: float
     y_place_m: float
     depth_offset_m: float = 0.0
+    object: str | None = None  # the object category the prompt is meant to find
+    grip: Literal["normal", "firm", "gentle"] = "normal"
+    nudge_xy_m: tuple[float, float] = (0.0, 0.0)  # shift of the grasp, arm base frame (one-shot)
 
 
 class ScheduleMode(StrEnum):

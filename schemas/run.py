@@ -83,6 +83,8 @@ class Plan(Wire):
     reset: list[PickPlaceTask] = Field(min_length=1)
     reset_criterion: ResetCriterion
     mode: ScheduleMode = ScheduleMode.diligent
+    container_xy_m: dict[str, tuple[float, float]] = Field(default_factory=dict)  # world frame
+    arm_bases: dict[str, list[list[float]]] = Field(default_factory=dict)  # arm -> T_world_base
 
 
 class RunCreate(Wire):

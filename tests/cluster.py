@@ -19,6 +19,8 @@ MODULES = {
     "verification": "services.verification",
     "orchestrator": "services.orchestrator",
     "recording": "services.recording",
+    "correction": "services.correction",
+    "memory": "services.memory",
 }
 
 

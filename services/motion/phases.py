@@ -119,6 +119,8 @@ def plan_phase_chain(
     pre_grasp_backoff_m: float,
     place_xy_m: tuple[float, float],
     home_rad: np.ndarray,
+    closed_m: float = 0.0,
+    close_settle_s: float = 0.5,
 ) -> list[Phase]:
     """Joint targets of every phase; raises :class:`PhaseChainError` naming the phase whose
     pose the arm cannot reach. Nothing moves here."""
@@ -130,11 +132,11 @@ def plan_phase_chain(
     transport = _translated(carry, xy=place_xy_m)
     lower = _translated(transport, dz=-LOWER_M)
     retract = _translated(lower, dz=RETRACT_M)
-    opened, closed = GRIPPER_MAX_M, 0.0
+    opened, closed = GRIPPER_MAX_M, closed_m
     steps: list[tuple[str, np.ndarray | None, IKMode, float, float]] = [
         ("pre_grasp", pre, IKMode.pose, opened, 0.2),
         ("approach", T_grasp, IKMode.pose, opened, 0.4),
-        ("close", None, IKMode.pose, closed, 0.5),
+        ("close", None, IKMode.pose, closed, close_settle_s),
         ("lift", lifted, IKMode.position_first, closed, 0.0),
         ("transport", transport, IKMode.position_first, closed, 0.2),
         ("lower", lower, IKMode.position_first, closed, 0.2),

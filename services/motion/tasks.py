@@ -48,6 +48,7 @@ REACH_TOL_RAD = 0.03  # free arm
 REACH_TOL_LOADED_RAD = 0.06  # carrying an object
 HELD_MIN_M = 0.0015  # per-finger opening below this after closing: nothing between the jaws
 LOADED_PHASES = {"lift", "transport", "lower"}
+GENTLE_SQUEEZE_M = 0.003  # a gentle grip closes each finger only this far past the contact
 
 
 class GuardViolation(Exception):
@@ -122,13 +123,18 @@ class TaskRunner:
                 reason=f"{plan.failure}: {plan.reason}",
                 grasp=plan,
             )
+        T_grasp = np.asarray(plan.T_base_tcp)
+        T_grasp[:2, 3] += task.nudge_xy_m
+        closed = 0.0 if task.grip != "gentle" else max(0.0, plan.width_m / 2 - GENTLE_SQUEEZE_M)
         try:
             phases = plan_phase_chain(
                 self.ik[task.arm],
-                np.asarray(plan.T_base_tcp),
+                T_grasp,
                 PRE_GRASP_BACKOFF_M,
                 (task.x_place_m, task.y_place_m),
                 self.home,
+                closed_m=closed,
+                close_settle_s=0.9 if task.grip == "firm" else 0.5,
             )
         except PhaseChainError as exc:
             return TaskResult(
@@ -160,9 +166,9 @@ class TaskRunner:
         tol = REACH_TOL_LOADED_RAD if phase.name in LOADED_PHASES else REACH_TOL_RAD
         if err > tol:
             return f"arm did not reach the {phase.name} target (joint error {err:.3f} rad)"
-        if phase.name == "close" and res.final_gripper_m < HELD_MIN_M:
+        if phase.name == "close" and res.final_gripper_m < phase.gripper_m + HELD_MIN_M:
             return "the gripper closed on nothing (grasp missed)"
-        if phase.name in LOADED_PHASES and res.final_gripper_m < HELD_MIN_M:
+        if phase.name in LOADED_PHASES and res.final_gripper_m < phase.gripper_m + HELD_MIN_M:
             return f"the object slipped out of the gripper during {phase.name}"
         return None
 

@@ -70,7 +70,11 @@ class RunRecord:
     alert: AlertInfo | None = None
     alerts: int = 0
     human: list[tuple[str, float]] = field(default_factory=list)
-    rules_applied: list[str] = field(default_factory=list)
+    rules_applied: list[str] = field(default_factory=list)  # in force at the latest round
+    # the criteria as planned and as edited directly by the operator; memory applies on top
+    base_collection: CollectionCriterion | None = None
+    base_reset: ResetCriterion | None = None
+    pending_one_shot: list[dict[str, Any]] = field(default_factory=list)
     rejudge_queue: list[str] = field(default_factory=list)
     ended_ns: int = 0
     message: str = ""
@@ -112,12 +116,22 @@ def apply(rec: RunRecord, e: dict[str, Any]) -> None:
             rec.state = RunPhase.await_confirm
         case "plan_confirmed":
             rec.plan = Plan.model_validate(e["plan"])
-            rec.collection_criterion = rec.plan.collection_criterion
-            rec.reset_criterion = rec.plan.reset_criterion
+            rec.collection_criterion = rec.base_collection = rec.plan.collection_criterion
+            rec.reset_criterion = rec.base_reset = rec.plan.reset_criterion
             rec.confirmed = True
             rec.state = RunPhase.collect
         case "attempt_started":
             rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
+            if e.get("collection"):  # the criteria in force for this round, memory applied
+                rec.collection_criterion = CollectionCriterion.model_validate(e["collection"])
+            if e.get("reset"):
+                rec.reset_criterion = ResetCriterion.model_validate(e["reset"])
+            if e.get("retry_limit"):
+                rec.retry_limit = int(e["retry_limit"])
+            if "applied" in e:
+                rec.rules_applied = list(e["applied"])
+            if e.get("one_shot_used"):
+                rec.pending_one_shot = []
         case "verdict":
             rec.spent[key] = rec.spent.get(key, 0) + 1
             rec.attempts_total[key] = rec.attempts_total.get(key, 0) + 1
@@ -133,14 +147,16 @@ def apply(rec: RunRecord, e: dict[str, Any]) -> None:
             rec.alert = None
             rec.spent[key] = 0  # the phase resumes with a fresh retry budget
             if e.get("collection_criterion"):
-                rec.collection_criterion = CollectionCriterion.model_validate(
+                rec.collection_criterion = rec.base_collection = CollectionCriterion.model_validate(
                     e["collection_criterion"]
                 )
             if e.get("reset_criterion"):
-                rec.reset_criterion = ResetCriterion.model_validate(e["reset_criterion"])
+                rec.reset_criterion = rec.base_reset = ResetCriterion.model_validate(
+                    e["reset_criterion"]
+                )
+            rec.pending_one_shot.extend(e.get("one_shot", []))
             if e.get("retry_limit"):
                 rec.retry_limit = int(e["retry_limit"])
-            rec.rules_applied.extend(e.get("rules", []))
             rec.rejudge_queue.extend(e.get("rejudge", []))
             rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
         case "human":

@@ -62,10 +62,14 @@ def embedded_plan(instruction: str, obs: Observation) -> Plan:
         target = assignments.get(obj, container)
         arm = _nearest_arm(obs, xy)
         px, py = _in_base(obs, arm, obs.containers[target])
-        collection.append(PickPlaceTask(text_prompt=obj, arm=arm, x_place_m=px, y_place_m=py))
+        collection.append(
+            PickPlaceTask(text_prompt=obj, object=obj, arm=arm, x_place_m=px, y_place_m=py)
+        )
         back_arm = _nearest_arm(obs, xy)
         bx, by = _in_base(obs, back_arm, xy) if xy else STAGING_XY_BASE_M
-        reset.append(PickPlaceTask(text_prompt=obj, arm=back_arm, x_place_m=bx, y_place_m=by))
+        reset.append(
+            PickPlaceTask(text_prompt=obj, object=obj, arm=back_arm, x_place_m=bx, y_place_m=by)
+        )
     return Plan(
         instruction=instruction,
         scene=obs.scene,
@@ -85,6 +89,8 @@ def embedded_plan(instruction: str, obs: Observation) -> Plan:
             mode=ResetMode.exact_positions,
             original_xy_m=dict(obs.positions),
         ),
+        container_xy_m=dict(obs.containers),
+        arm_bases={a.value: np.asarray(T).tolist() for a, T in obs.T_world_base.items()},
     )
 
 

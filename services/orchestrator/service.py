@@ -21,15 +21,29 @@ import zlib
 from typing import Any
 
 import numpy as np
+from pydantic import TypeAdapter
 
 from schemas import topics
 from schemas.criteria import CollectionCriterion, ResetCriterion
 from schemas.manipulation import (
     PerceiveRequest,
     PerceptionMeta,
+    PickPlaceTask,
     TaskBatch,
     TaskBatchResult,
     TaskStatus,
+)
+from schemas.memory import (
+    Correction,
+    CorrectionContext,
+    CorrectionKind,
+    MemoryChange,
+    MemoryEntry,
+    MemoryList,
+    MemoryQuery,
+    OneShot,
+    ParseRequest,
+    PhysicalIntervention,
 )
 from schemas.run import (
     AlertInfo,
@@ -60,6 +74,7 @@ from schemas.sim import (
 )
 from schemas.verification import Verdict, VerdictValue, VerifyRequest
 from services.bus import Bus, Rejected, RpcError
+from services.orchestrator.application import Round, apply_memory
 from services.orchestrator.config import OrchestratorSettings
 from services.orchestrator.journal import Journal, RunRecord, apply, replay
 from services.orchestrator.planner import Observation, embedded_plan, save_plan
@@ -236,9 +251,13 @@ class OrchestratorService:
         run = self._live(req.run_id)
         if run.rec.state is not RunPhase.await_feedback or run.rec.alert is None:
             raise Rejected(f"run {req.run_id} is {run.rec.state.value}, not AWAIT_FEEDBACK")
-        await self._apply_feedback(run, run.rec.alert.phase, run.rec.alert.episode_index, req)
+        message = await self._apply_feedback(
+            run, run.rec.alert.phase, run.rec.alert.episode_index, req
+        )
+        if run.rec.state is RunPhase.await_feedback:  # not understood: still waiting
+            return self.public(run.rec, message)
         run.feedback.put_nowait(req)
-        return self.public(run.rec, "feedback applied; the phase resumes")
+        return self.public(run.rec, message)
 
     async def status(self, req: RunQuery) -> RunPublic:
         return self.public(self._find(req.run_id))
@@ -367,7 +386,18 @@ class OrchestratorService:
             while rec.spent.get(key, 0) < rec.retry_limit:
                 attempt = rec.attempts_total.get(key, 0) + 1
                 run.attempt = attempt
-                run.log("attempt_started", phase=phase.value, k=k, attempt=attempt)
+                rnd = await self._round(rec, phase)
+                run.log(
+                    "attempt_started",
+                    phase=phase.value,
+                    k=k,
+                    attempt=attempt,
+                    applied=rnd.applied,
+                    one_shot_used=bool(rec.pending_one_shot),
+                    retry_limit=rnd.retry_limit,
+                    collection=rnd.collection.model_dump(mode="json"),
+                    reset=rnd.reset.model_dump(mode="json"),
+                )
                 self._emit(
                     rec,
                     "attempt",
@@ -378,7 +408,7 @@ class OrchestratorService:
                 )
                 started = time.time_ns()
                 t0 = time.monotonic()
-                batch, exec_error = await self._command(rec, phase)
+                batch, exec_error = await self._command(rec, rnd.tasks)
                 t1 = time.monotonic()
                 rec.state = RunPhase.verify if phase is PhaseKind.collect else RunPhase.verify_reset
                 self._emit(rec, "state", "verifying")
@@ -424,11 +454,39 @@ class OrchestratorService:
                     return
             await self._alert(run, phase, k)
 
+    async def _memory(self) -> list[MemoryEntry]:
+        try:
+            return (
+                await self.bus.call(
+                    self._key("memory", "list"), MemoryQuery(), MemoryList, timeout_s=10
+                )
+            ).entries
+        except RpcError as exc:
+            log.warning("Corrective Memory unavailable, this round runs without it: %s", exc)
+            return []
+
+    async def _round(self, rec: RunRecord, phase: PhaseKind) -> Round:
+        """The round's tasks and criteria: the plan with every matching memory entry applied."""
+        assert (
+            rec.plan is not None
+        )
+        assert (
+            rec.base_collection is not None
+        )
+        assert (
+            rec.base_reset is not None
+        )
+        one_shot = [TypeAdapter(OneShot).validate_python(o) for o in rec.pending_one_shot]
+        return apply_memory(
+            rec.plan, phase, rec.base_collection, rec.base_reset, await self._memory(), one_shot
+        )
+
     async def _command(
-        self, rec: RunRecord, phase: PhaseKind
+        self, rec: RunRecord, tasks: list[PickPlaceTask]
     ) -> tuple[TaskBatchResult | None, str | None]:
         assert rec.plan is not None
-        tasks = rec.plan.collection if phase is PhaseKind.collect else rec.plan.reset
+        if not tasks:
+            return TaskBatchResult(results=[], completed=0, wall_time_s=0.0), None
         try:
             batch = await self.bus.call(
                 self._key("motion", "run_tasks"),
@@ -561,7 +619,10 @@ class OrchestratorService:
             return ""
         return encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70)
 
-    async def _apply_feedback(self, run: _Run, phase: PhaseKind, k: int, fb: Feedback) -> None:
+    async def _apply_feedback(self, run: _Run, phase: PhaseKind, k: int, fb: Feedback) -> str:
+        """Journal the operator's answer; returns what was understood. A sentence with no
+        structured edits goes through the correction service; "not understood" changes
+        nothing and the run keeps waiting."""
         rec = run.rec
         model = rec.create.human_time
         run.log(
@@ -570,16 +631,73 @@ class OrchestratorService:
             duration_s=fb.duration_s if fb.duration_s is not None else model.utterance_s,
         )
         data: dict[str, Any] = {"utterance": fb.utterance}
+        message = "feedback applied; the phase resumes"
+        structured = fb.collection_criterion or fb.reset_criterion or fb.physical_reset
+        physical = fb.physical_reset
+        if not structured:
+            correction = await self._parse(run, phase, fb.utterance)
+            message = correction.message
+            if correction.kind is CorrectionKind.not_understood:
+                return message
+            if correction.entries or correction.edits:
+                try:
+                    await self.bus.call(
+                        self._key("memory", "change"),
+                        MemoryChange(
+                            add=correction.entries,
+                            edits=correction.edits,
+                            source_utterance=fb.utterance,
+                        ),
+                        MemoryList,
+                        timeout_s=10,
+                    )
+                except RpcError as exc:
+                    raise Rejected(f"could not store the correction: {exc}") from exc
+                groups = {e.group for e in correction.entries}
+                if "verification_prompts" in groups or correction.edits:
+                    data["rejudge"] = [e.episode_id for e in rec.episodes]
+            data["correction"] = correction.model_dump(mode="json")
+            data["one_shot"] = [
+                o.model_dump(mode="json")
+                for o in correction.one_shot
+                if not isinstance(o, PhysicalIntervention)
+            ]
+            physical = any(isinstance(o, PhysicalIntervention) for o in correction.one_shot)
         if fb.collection_criterion is not None:
             data["collection_criterion"] = fb.collection_criterion.model_dump(mode="json")
             data["rejudge"] = [e.episode_id for e in rec.episodes]
         if fb.reset_criterion is not None:
             data["reset_criterion"] = fb.reset_criterion.model_dump(mode="json")
-        if fb.physical_reset:
+        if physical:
             await self._physical_reset(rec)
             run.log("human", what="physical", duration_s=model.physical_intervention_s)
         run.log("feedback", phase=phase.value, k=k, **data)
-        self._emit(rec, "feedback", fb.utterance, phase=phase.value, k=k)
+        self._emit(rec, "feedback", f"{fb.utterance} -> {message}", phase=phase.value, k=k)
+        return message
+
+    async def _parse(self, run: _Run, phase: PhaseKind, utterance: str) -> Correction:
+        rec = run.rec
+        assert rec.plan is not None
+        ctx = CorrectionContext(
+            phase=phase.value,
+            attempts=rec.alert.attempts if rec.alert else 0,
+            reasons=rec.alert.reasons if rec.alert else [],
+            objects=list(rec.plan.objects),
+            containers=list(rec.plan.containers),
+        )
+        try:
+            return await self.bus.call(
+                self._key("correction", "parse"),
+                ParseRequest(utterance=utterance, context=ctx, memory=await self._memory()),
+                Correction,
+                timeout_s=60,
+            )
+        except RpcError as exc:
+            return Correction(
+                kind=CorrectionKind.not_understood,
+                message=f"the correction service is unavailable ({exc}); "
+                "nothing was changed, please answer again",
+            )
 
     async def _physical_reset(self, rec: RunRecord) -> None:
         """The operator put the objects back by hand (in sim: teleported to their origins)."""

@@ -56,9 +56,21 @@ def render_report(runs: list[Path]) -> str:
     for run in sorted(runs):
         rec = replay(Journal(run / "journal.jsonl").entries(), run)
         s = summarize(rec)
-        run_rows.append([rec.run_id, rec.state.value, s.attempted_episodes, s.successful_episodes,
-                         s.failed_episodes, s.unknown_episodes, s.alerts, s.wall_time_s,
-                         s.human_time_s, s.collection_success_rate, s.tphm])
+        run_rows.append(
+            [
+                rec.run_id,
+                rec.state.value,
+                s.attempted_episodes,
+                s.successful_episodes,
+                s.failed_episodes,
+                s.unknown_episodes,
+                s.alerts,
+                s.wall_time_s,
+                s.human_time_s,
+                s.collection_success_rate,
+                s.tphm,
+            ]
+        )
         for folder in sorted((run / "episodes").glob("*")):
             if not (folder / "result.json").exists():
                 continue
@@ -68,27 +80,60 @@ def render_report(runs: list[Path]) -> str:
             if st:
                 for (name, _), v in zip(METRICS, metrics, strict=True):
                     values[name].append(v)
-            ep_rows.append([ep.episode_id, ep.execution_label.value, ep.outcome_label.value,
-                            ep.rating.value if ep.rating else "-", *metrics])
+            ep_rows.append(
+                [
+                    ep.episode_id,
+                    ep.execution_label.value,
+                    ep.outcome_label.value,
+                    ep.rating.value if ep.rating else "-",
+                    *metrics,
+                ]
+            )
     agg_rows = [[m, *aggregate(v), len(v)] for m, v in values.items()]
     plots = []
     for i, (name, v) in enumerate(values.items()):
-        fig = go.Figure(go.Violin(y=v, box_visible=True, meanline_visible=True, points="all",
-                                  name=name, line_color="#36c"))
-        fig.update_layout(title=name, height=320, margin={"l": 40, "r": 10, "t": 40, "b": 30},
-                          showlegend=False)
-        plots.append(fig.to_html(full_html=False, include_plotlyjs=(i == 0), config={"responsive": True}))
+        fig = go.Figure(
+            go.Violin(
+                y=v,
+                box_visible=True,
+                meanline_visible=True,
+                points="all",
+                name=name,
+                line_color="#36c",
+            )
+        )
+        fig.update_layout(
+            title=name, height=320, margin={"l": 40, "r": 10, "t": 40, "b": 30}, showlegend=False
+        )
+        plots.append(
+            fig.to_html(full_html=False, include_plotlyjs=(i == 0), config={"responsive": True})
+        )
     return (
         "<!doctype html><html><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width,initial-scale=1'>"
         f"<title>Zero2Skill report</title><style>{CSS}</style></head><body>"
         "<h1>Zero2Skill collection report</h1><h2>Runs</h2>"
-        + _table(["run", "state", "attempted", "successful", "failed", "unknown", "alerts",
-                  "wall s", "human s", "success rate", "TpHM"], run_rows)
+        + _table(
+            [
+                "run",
+                "state",
+                "attempted",
+                "successful",
+                "failed",
+                "unknown",
+                "alerts",
+                "wall s",
+                "human s",
+                "success rate",
+                "TpHM",
+            ],
+            run_rows,
+        )
         + "<h2>Dataset statistics (episode mean ± sample std)</h2>"
         + _table(["metric", "mean", "std", "episodes"], agg_rows)
         + "<h2>Distributions</h2><div class='plots'>"
-        + "".join(f"<div>{p}</div>" for p in plots) + "</div><h2>Episodes</h2>"
+        + "".join(f"<div>{p}</div>" for p in plots)
+        + "</div><h2>Episodes</h2>"
         + _table(["episode", "execution", "outcome", "rating", *[m for m, _ in METRICS]], ep_rows)
         + "</body></html>"
     )
@@ -106,5 +151,3 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
-
-

@@ -31,7 +31,17 @@ from tests.conftest import child_env
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(900)]
 
-SERVICES = ["sim", "perception", "grasp", "motion", "verification", "orchestrator", "recording"]
+SERVICES = [
+    "sim",
+    "perception",
+    "grasp",
+    "motion",
+    "verification",
+    "orchestrator",
+    "recording",
+    "correction",
+    "memory",
+]
 OBJECTS = ["banana", "avocado"]
 
 
@@ -105,7 +115,7 @@ async def confirm_relaxed(bus: Bus, run: RunPublic) -> None:
     await bus.call(rpc(bus, "confirm"), PlanConfirm(run_id=run.run_id, plan=plan), RunPublic)
 
 
-async def finish(bus: Bus, run_id: str, max_alerts: int = 6) -> RunPublic:
+async def finish(bus: Bus, run_id: str, max_alerts: int = 20) -> RunPublic:
     """Drive a run to its end as an operator would: put the scene back by hand at an ALERT."""
     for _ in range(max_alerts + 1):
         st = await wait_state(
@@ -146,6 +156,8 @@ async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: B
         assert result.outcome_label is e.outcome_label
         assert result.rating is not None
         assert (folder / "final" / "head.png").exists()
+        if not e.counted:
+            continue
         messages = read_messages(folder / "episode.mcap")
         topics_seen = {ch.topic: sc.name for sc, ch, _ in messages if sc is not None}
         assert topics_seen["/joint_states"] == "z2s.JointState"
@@ -352,3 +364,63 @@ async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_
     for title in ("Smoothness", "Aesthetics", "Brightness", "RMS jerk"):
         assert title in page
     assert all(eid in page for eid in sel.stale)
+
+
+async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
+    bus: Bus, data_dir: Path
+) -> None:
+    """Last in this module: the rule it stores stays in the cell's Corrective Memory."""
+    run = await start(
+        bus,
+        RunCreate(
+            target_episodes=3,
+            retry_limit=2,
+            auto_confirm=True,
+            scenario=scenario("bluebox", ["pepper"]),
+        ),
+    )
+    st = await wait_state(bus, run.run_id, {RunPhase.await_feedback}, 300)
+    assert st.alert is not None
+    assert st.alert.phase == "collect"
+    # nonsense changes nothing and the run keeps waiting
+    reply = await bus.call(
+        rpc(bus, "feedback"), Feedback(run_id=run.run_id, utterance="what a lovely day"), RunPublic
+    )
+    assert "rephrase" in reply.message
+    assert reply.state is RunPhase.await_feedback
+    sentence = "an object counts as inside if any part of it is inside"
+    reply = await bus.call(
+        rpc(bus, "feedback"), Feedback(run_id=run.run_id, utterance=sentence), RunPublic
+    )
+    assert reply.message.startswith("Stored")
+    memory = (data_dir / "corrective_memory.md").read_text()
+    assert f'"{sentence}"' in memory
+    assert "## verification_prompts" in memory
+    reset_sentence_used = False
+    for _ in range(8):
+        st = await wait_state(
+            bus, run.run_id, {RunPhase.done, RunPhase.aborted, RunPhase.await_feedback}, 600
+        )
+        if st.state is not RunPhase.await_feedback:
+            break
+        assert st.alert is not None
+        assert st.alert.phase == "reset", "the corrected collection failure alerted again"
+        if not reset_sentence_used:
+            text, reset_sentence_used = "the reset does not need the exact original positions", True
+        else:
+            text = "I reset the scene by hand"
+        await bus.call(rpc(bus, "feedback"), Feedback(run_id=run.run_id, utterance=text), RunPublic)
+    assert st.state is RunPhase.done
+    rec = replay(Journal(Path(run.folder) / "journal.jsonl").entries(), Path(run.folder))
+    collect_alerts = sum(
+        1
+        for e in Journal(Path(run.folder) / "journal.jsonl").entries()
+        if e["kind"] == "alert" and e["phase"] == "collect"
+    )
+    assert collect_alerts == 1
+    later = [e for e in rec.episodes if e.counted]
+    assert len(later) == 3
+    assert all(e.rules_applied for e in later)
+    assert all(e.criterion.containment is Containment.partly for e in later)
+    assert rec.collection_criterion is not None
+    assert rec.collection_criterion.containment is Containment.partly

@@ -1,0 +1,212 @@
+"""Corrective Memory entries and the corrections the parser produces.
+
+An entry is the report's four fields plus bookkeeping: a ``trigger`` (when it applies), a
+``correction`` (the adjustment), a ``scope`` (what it bounds, in words), and the verbatim
+``source_utterance``; plus ``id``, ``group`` (the component it acts on), ``created`` and
+``active``. Entries live in one Markdown file, grouped by ``group``; new groups need no code.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from typing import Annotated, Literal
+
+from pydantic import Field
+
+from schemas.base import Wire
+from schemas.criteria import Containment, ResetMode
+from schemas.sim import Arm
+
+__all__ = [
+    "Adjustment",
+    "ArmChoice",
+    "Correction",
+    "CorrectionContext",
+    "CorrectionKind",
+    "CriterionEdit",
+    "DepthOffset",
+    "EntryEdit",
+    "Grip",
+    "MemoryChange",
+    "MemoryEntry",
+    "MemoryList",
+    "MemoryQuery",
+    "NewEntry",
+    "Nudge",
+    "OneShot",
+    "ParseRequest",
+    "PhysicalIntervention",
+    "Priority",
+    "RetryLimit",
+    "SegmentationPrompt",
+    "Situation",
+    "Skip",
+    "Trigger",
+]
+
+
+class Trigger(Wire):
+    """When an entry applies. Empty fields match anything; ``objects`` and ``attributes``
+    match an object if it is named or has every listed attribute."""
+
+    objects: list[str] = Field(default_factory=list)
+    attributes: list[str] = Field(default_factory=list)
+    arm: Arm | None = None
+    phase: Literal["collect", "reset"] | None = None
+    scene: str | None = None
+    near: str | None = None  # a container the object must be near
+
+
+class CriterionEdit(Wire):
+    kind: Literal["criterion"] = "criterion"
+    phase: Literal["collect", "reset"] = "collect"
+    containment: Containment | None = None
+    reset_mode: ResetMode | None = None
+    assignments: dict[str, str] = Field(default_factory=dict)
+    note: str | None = None
+
+
+class SegmentationPrompt(Wire):
+    kind: Literal["segmentation_prompt"] = "segmentation_prompt"
+    prompt: str = Field(min_length=1)
+
+
+class DepthOffset(Wire):
+    kind: Literal["depth_offset"] = "depth_offset"
+    offset_m: float  # deeper along the approach; bounded by the workspace guards
+
+
+class Grip(Wire):
+    kind: Literal["grip"] = "grip"
+    grip: Literal["firm", "gentle"]
+
+
+class ArmChoice(Wire):
+    kind: Literal["arm"] = "arm"
+    arm: Arm
+
+
+class Skip(Wire):
+    kind: Literal["skip"] = "skip"
+
+
+class Priority(Wire):
+    kind: Literal["priority"] = "priority"
+    rank: int  # lower runs earlier; default tasks are rank 50
+
+
+class RetryLimit(Wire):
+    kind: Literal["retry_limit"] = "retry_limit"
+    limit: int = Field(ge=1, le=20)
+
+
+Adjustment = Annotated[
+    CriterionEdit
+    | SegmentationPrompt
+    | DepthOffset
+    | Grip
+    | ArmChoice
+    | Skip
+    | Priority
+    | RetryLimit,
+    Field(discriminator="kind"),
+]
+
+
+class Nudge(Wire):
+    kind: Literal["nudge"] = "nudge"
+    dx_m: float = 0.0  # world frame: +x away from the arms, +y to the left
+    dy_m: float = 0.0
+    objects: list[str] = Field(default_factory=list)
+
+
+class PhysicalIntervention(Wire):
+    kind: Literal["physical_reset"] = "physical_reset"
+
+
+OneShot = Annotated[
+    Nudge | PhysicalIntervention | DepthOffset | ArmChoice, Field(discriminator="kind")
+]
+
+
+class MemoryEntry(Wire):
+    id: str
+    group: str
+    trigger: Trigger
+    correction: Adjustment
+    scope: str
+    source_utterance: str
+    created: str  # ISO 8601, UTC
+    active: bool = True
+
+
+class NewEntry(Wire):
+    group: str
+    trigger: Trigger = Field(default_factory=Trigger)
+    correction: Adjustment
+    scope: str = ""
+
+
+class EntryEdit(Wire):
+    id: str
+    correction: Adjustment | None = None
+    trigger: Trigger | None = None
+    active: bool | None = None
+
+
+class CorrectionKind(StrEnum):
+    persistent = "persistent"
+    one_shot = "one_shot"
+    not_understood = "not_understood"
+
+
+class Correction(Wire):
+    """The parser's reading of one operator sentence."""
+
+    kind: CorrectionKind
+    entries: list[NewEntry] = Field(default_factory=list)
+    edits: list[EntryEdit] = Field(default_factory=list)
+    one_shot: list[OneShot] = Field(default_factory=list)
+    message: str = ""  # what was understood, or what to rephrase
+    confidence: float = 0.0
+    intent: str = ""
+
+
+class CorrectionContext(Wire):
+    phase: Literal["collect", "reset"] | None = None
+    attempts: int = 0
+    reasons: list[str] = Field(default_factory=list)
+    objects: list[str] = Field(default_factory=list)
+    containers: list[str] = Field(default_factory=list)
+
+
+class ParseRequest(Wire):
+    utterance: str = Field(min_length=1, max_length=2000)
+    context: CorrectionContext = Field(default_factory=CorrectionContext)
+    memory: list[MemoryEntry] = Field(default_factory=list)
+
+
+class Situation(Wire):
+    object: str | None = None
+    arm: Arm | None = None
+    phase: Literal["collect", "reset"] | None = None
+    scene: str | None = None
+    near: list[str] = Field(default_factory=list)
+
+
+class MemoryQuery(Wire):
+    situation: Situation | None = None  # None: every active entry
+    include_inactive: bool = False
+
+
+class MemoryList(Wire):
+    entries: list[MemoryEntry]
+    path: str
+    error: str | None = None  # the last hand edit that did not parse, with its line
+
+
+class MemoryChange(Wire):
+    add: list[NewEntry] = Field(default_factory=list)
+    source_utterance: str = ""
+    edits: list[EntryEdit] = Field(default_factory=list)
+    delete: list[str] = Field(default_factory=list)

@@ -1,0 +1,66 @@
+"""The correction service: ``correction/rpc/parse`` (ParseRequest -> Correction).
+
+Whatever the backend says, numbers are checked against the workspace guards here, so an
+out-of-range value from either backend is refused with a message, never clipped.
+"""
+
+from __future__ import annotations
+
+import asyncio
+
+from schemas import topics
+from schemas.memory import Correction, CorrectionKind, DepthOffset, Nudge, ParseRequest
+from schemas.workspace import GUARDS
+from services.bus import Bus
+from services.correction.config import CorrectionSettings
+from services.correction.llm import LLMParser
+from services.correction.parser import EmbeddedParser
+
+__all__ = ["CorrectionService", "check_bounds"]
+
+
+def check_bounds(c: Correction) -> Correction:
+    limit = GUARDS.depth_offset_abs_max_m
+    for adj in [e.correction for e in c.entries] + list(c.one_shot):
+        if isinstance(adj, DepthOffset) and abs(adj.offset_m) > limit:
+            return Correction(
+                kind=CorrectionKind.not_understood,
+                message=(
+                    f"Refused: depth offset {adj.offset_m:.3f} m exceeds |offset| <= {limit} m."
+                ),
+            )
+        if isinstance(adj, Nudge) and max(abs(adj.dx_m), abs(adj.dy_m)) > limit:
+            return Correction(
+                kind=CorrectionKind.not_understood, message=(f"Refused: a nudge beyond {limit} m.")
+            )
+    return c
+
+
+class CorrectionService:
+    def __init__(self, bus: Bus, settings: CorrectionSettings) -> None:
+        self.bus = bus
+        self.settings = settings
+        self.llm: LLMParser | None = None
+        self.embedded: EmbeddedParser | None = None
+        if settings.backend == "llm":
+            assert settings.llm_base_url is not None
+            self.llm = LLMParser(
+                settings.llm_base_url,
+                settings.llm_model,
+                settings.llm_api_key,
+                settings.llm_timeout_s,
+            )
+
+    async def setup(self) -> None:
+        if self.llm is None:  # load the embedding model before declaring ourselves alive
+            self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
+        self.bus.serve(topics.rpc(self.bus.cell, "correction", "parse"), ParseRequest, self.parse)
+
+    async def run(self) -> None:
+        await asyncio.Event().wait()
+
+    async def parse(self, req: ParseRequest) -> Correction:
+        if self.llm is not None:
+            return check_bounds(await self.llm.parse(req))
+        assert self.embedded is not None
+        return check_bounds(await asyncio.to_thread(self.embedded.parse, req))

@@ -1,0 +1,1 @@
+"""Corrective Memory: the human-editable Markdown store of persistent corrections."""
