@@ -265,9 +265,12 @@ async def test_killed_orchestrator_resumes_without_losing_or_doubling_episodes(
         assert loop.time() < deadline
         await asyncio.sleep(0.1)
     spent_before = dict(rec.spent)
+    watcher = bus.watch_alive()
+    assert not await watcher.wait_for({"orchestrator"}, 10)
     procs.kill("orchestrator")
+    assert await watcher.wait_until(lambda alive: "orchestrator" not in alive, 10)
     procs.start("orchestrator", env)
-    assert not await bus.watch_alive().wait_for({"orchestrator"}, 60)
+    assert not await watcher.wait_for({"orchestrator"}, 60)
     rec_after_restart = replay(Journal(journal).entries(), journal.parent)
     for key, n in spent_before.items():
         assert rec_after_restart.spent.get(key, 0) >= n  # the spent retry budget is kept
