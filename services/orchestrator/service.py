@@ -467,15 +467,9 @@ class OrchestratorService:
 
     async def _round(self, rec: RunRecord, phase: PhaseKind) -> Round:
         """The round's tasks and criteria: the plan with every matching memory entry applied."""
-        assert (
-            rec.plan is not None
-        )
-        assert (
-            rec.base_collection is not None
-        )
-        assert (
-            rec.base_reset is not None
-        )
+        assert rec.plan is not None
+        assert rec.base_collection is not None
+        assert rec.base_reset is not None
         one_shot = [TypeAdapter(OneShot).validate_python(o) for o in rec.pending_one_shot]
         return apply_memory(
             rec.plan, phase, rec.base_collection, rec.base_reset, await self._memory(), one_shot
