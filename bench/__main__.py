@@ -5,7 +5,7 @@ from __future__ import annotations
 import asyncio
 import sys
 
-from bench import bus, manipulation, orchestrator
+from bench import bus, manipulation, orchestrator, parser, recording
 
 
 def main() -> int:
@@ -14,6 +14,10 @@ def main() -> int:
         asyncio.run(bus.main())
     if not which or "manipulation" in which:
         asyncio.run(manipulation.main())
+    if not which or "parser" in which:
+        parser.main()
+    if not which or "recording" in which:
+        recording.main()
     if not which or "orchestrator" in which:
         asyncio.run(orchestrator.main())
     return 0

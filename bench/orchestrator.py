@@ -32,6 +32,8 @@ SERVICES = {
     "motion": "services.motion",
     "verification": "services.verification",
     "orchestrator": "services.orchestrator",
+    "recording": "services.recording",
+    "memory": "services.memory",
 }
 
 
@@ -96,6 +98,11 @@ async def main(k: int = 20) -> None:
             for p in procs:
                 p.wait(timeout=30)
         entries = Journal(Path(st.folder) / "journal.jsonl").entries()
+        from services.recording.consolidate import consolidate
+
+        t_exp = time.perf_counter()
+        sel = consolidate([Path(st.folder)], Path(tmp) / "dataset")
+        export_s = (time.perf_counter() - t_exp) / max(1, len(sel.kept))
     timings = [e["timing"] for e in entries if e["kind"] == "verdict" and "timing" in e]
     overhead = np.array([t["attempt_s"] - t["command_s"] - t["verify_s"] for t in timings]) * 1e3
     command = np.array([t["command_s"] for t in timings])
@@ -116,6 +123,8 @@ async def main(k: int = 20) -> None:
             ["median verifier call (ms)", float(np.median(verify))],
             ["orchestrator overhead per attempt, median (ms)", float(np.median(overhead))],
             ["orchestrator overhead per attempt, p95 (ms)", float(np.percentile(overhead, 95))],
+            ["episodes exported to LeRobot layout", len(sel.kept)],
+            ["export time per episode (s)", export_s],
         ],
     )
 
