@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Literal
 
 from pydantic import AliasChoices, Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -34,5 +35,10 @@ class OrchestratorSettings(BaseSettings):
     settle_s: float = Field(default=0.5, ge=0)
     # Timeout of one phase command (a batch of pick-and-place tasks), wall seconds.
     phase_timeout_s: float = Field(default=600.0, gt=0)
+    # "embedded" planner, or "llm": an OpenAI-compatible LLM writes the plan (validated).
+    planner: Literal["embedded", "llm"] = "embedded"
+    planner_llm_base_url: str | None = None
+    planner_llm_model: str = "gpt-4o-mini"
+    planner_llm_api_key: str | None = None
     # Timeout of one verification call (s).
     verify_timeout_s: float = Field(default=60.0, gt=0)

@@ -77,6 +77,7 @@ from services.bus import Bus, Rejected, RpcError
 from services.orchestrator.application import Round, apply_memory
 from services.orchestrator.config import OrchestratorSettings
 from services.orchestrator.journal import Journal, RunRecord, apply, replay
+from services.orchestrator.llm_planner import LLMPlanner
 from services.orchestrator.planner import Observation, embedded_plan, save_plan
 from services.orchestrator.summary import summarize
 from services.verification.vlm import encode_jpeg
@@ -368,10 +369,18 @@ class OrchestratorService:
             containers=dict(info.container_centers_m),
             T_world_base={a.arm: np.asarray(a.T_world_base) for a in info.arms},
         )
-        plan = embedded_plan(rec.create.instruction, obs)
+        plan, note = embedded_plan(rec.create.instruction, obs), "embedded planner"
+        if self.settings.planner == "llm" and self.settings.planner_llm_base_url:
+            planner = LLMPlanner(
+                self.settings.planner_llm_base_url,
+                self.settings.planner_llm_model,
+                self.settings.planner_llm_api_key,
+            )
+            plan, note = await planner.plan(rec.create.instruction, obs)
+            await planner.aclose()
         save_plan(plan, rec.folder / "plan.yaml")
         run.log("plan_ready", plan=plan.model_dump(mode="json"))
-        self._emit(rec, "plan", f"plan ready: {rec.folder / 'plan.yaml'}")
+        self._emit(rec, "plan", f"plan ready ({note}): {rec.folder / 'plan.yaml'}")
 
     def _criterion(self, rec: RunRecord, phase: PhaseKind) -> CollectionCriterion | ResetCriterion:
         c = rec.collection_criterion if phase is PhaseKind.collect else rec.reset_criterion

@@ -125,3 +125,28 @@ def test_sorting_layout_assigns_categories_to_baskets() -> None:
         "carambola": "fruit_basket",
     }
     json.dumps(plan.model_dump(mode="json"))
+
+
+async def test_llm_planner_validates_reasks_and_falls_back() -> None:
+    from services.orchestrator.llm_planner import LLMPlanner
+    from tests.chat_server import chat_server
+
+    obs = _obs()
+    good = embedded_plan("tidy", obs)
+    good.collection_criterion.containment = Containment.partly  # the LLM's own choice
+    bad = good.model_copy(deep=True)
+    bad.collection[0].x_place_m = 0.9  # outside the workspace guards
+    with chat_server() as srv:
+        srv.script[:] = [good.model_dump_json()]
+        planner = LLMPlanner(srv.url("script"), "planner")
+        plan, note = await planner.plan("tidy", obs)
+        assert plan.collection_criterion.containment is Containment.partly
+        assert "LLM" in note
+        srv.script[:] = [bad.model_dump_json(), "{}"]
+        n = len(srv.requests)
+        plan, note = await planner.plan("tidy", obs)
+        assert len(srv.requests) - n == 2
+        assert "x_place_m" in srv.requests[-1]["messages"][-1]["content"]
+        assert plan == embedded_plan("tidy", obs)  # never an unvalidated plan
+        assert "embedded" in note
+        await planner.aclose()
