@@ -73,21 +73,27 @@ class ChatServer:
 
 
 @contextmanager
-def chat_server() -> Iterator[ChatServer]:
-    srv = ChatServer()
+def serve_app(app: FastAPI) -> Iterator[int]:
+    """Serve ``app`` with uvicorn on a free loopback port in a thread; yields the port."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
-        srv.port = s.getsockname()[1]
-    server = uvicorn.Server(
-        uvicorn.Config(srv.app, host="127.0.0.1", port=srv.port, log_level="warning")
-    )
+        port = int(s.getsockname()[1])
+    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
     thread = threading.Thread(target=server.run, daemon=True)
     thread.start()
     deadline = time.monotonic() + 10
     while not server.started and time.monotonic() < deadline:
         time.sleep(0.02)
     try:
-        yield srv
+        yield port
     finally:
         server.should_exit = True
         thread.join(timeout=10)
+
+
+@contextmanager
+def chat_server() -> Iterator[ChatServer]:
+    srv = ChatServer()
+    with serve_app(srv.app) as port:
+        srv.port = port
+        yield srv

@@ -13,7 +13,7 @@ from schemas.sim import Arm
 from services.bus.codec import Frame
 from services.grasp.filters import approach_rerank, canonicalize_camera_up, mask_projection, nms
 from services.grasp.gripper import gripper_geometry
-from services.grasp.sampler import SamplerConfig, sample_grasps
+from services.grasp.sampler import GraspCandidates, SamplerConfig, sample_grasps
 from services.motion.ik import ArmIK
 from sim.model import arm_model
 
@@ -61,7 +61,11 @@ def plan_grasp(
     home_rad: np.ndarray,
     depth_offset_m: float = 0.0,
     cfg: SamplerConfig | None = None,
+    candidates: GraspCandidates | None = None,
 ) -> GraspPlan:
+    """The best reachable grasp on the frame's target. ``candidates`` from a plug-in sampler
+    (an AnyGrasp-style endpoint) replace the embedded sampling; the report's filter chain,
+    reachability and the TCP->flange mapping apply to both."""
     meta = frame.meta
     plan = GraspPlan(
         text_prompt=meta.text_prompt,
@@ -79,7 +83,11 @@ def plan_grasp(
     on_target = mask.reshape(-1)[frame.arrays["pixel"]]
     target = points[on_target]
     T_world_cam = np.asarray(meta.T_world_cam)
-    cands = sample_grasps(points, target, T_world_cam[:3, 3], cfg)
+    cands = (
+        candidates
+        if candidates is not None
+        else sample_grasps(points, target, T_world_cam[:3, 3], cfg)
+    )
     plan.candidates = cands.sampled
     plan.after_collision = cands.collision_free
     if cands.sampled == 0:

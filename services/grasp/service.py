@@ -17,6 +17,7 @@ from schemas.manipulation import GraspPlan, GraspRequest, PerceiveRequest, Perce
 from schemas.sim import Arm, SceneInfo, SceneInfoRequest
 from services.bus import Bus, Rejected, RpcError
 from services.grasp.config import GraspSettings
+from services.grasp.http_backend import GraspBackendError, HttpGraspBackend
 from services.grasp.planner import plan_grasp
 from services.grasp.sampler import SamplerConfig
 from services.motion.ik import ArmIK
@@ -31,6 +32,10 @@ class GraspService:
         self.ik = {arm: ArmIK() for arm in Arm}
         self._robot: SceneInfo | None = None
         self._lock = asyncio.Lock()
+        self.http: HttpGraspBackend | None = None
+        if settings.backend == "http":
+            assert settings.http_url is not None
+            self.http = HttpGraspBackend(settings.http_url)
 
     async def setup(self) -> None:
         self.bus.serve(topics.rpc(self.bus.cell, "grasp", "plan"), GraspRequest, self.plan)
@@ -61,6 +66,15 @@ class GraspService:
         except RpcError as exc:
             raise Rejected(f"perception failed: {exc}") from exc
         arm_info = next(a for a in robot.arms if a.arm is req.arm)
+        candidates = None
+        if self.http is not None:
+            on_target = frame.arrays["mask"].reshape(-1)[frame.arrays["pixel"]]
+            try:
+                candidates = await self.http.sample(
+                    frame.arrays["points_m"], frame.arrays["colors"], on_target
+                )
+            except GraspBackendError as exc:
+                raise Rejected(str(exc)) from exc
         cfg = SamplerConfig(samples=self.settings.samples)
         async with self._lock:  # one plan at a time: the IK buffers are not shared-safe
             return await asyncio.to_thread(
@@ -72,4 +86,5 @@ class GraspService:
                 np.asarray(arm_info.home_rad),
                 req.depth_offset_m,
                 cfg,
+                candidates,
             )

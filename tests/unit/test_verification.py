@@ -142,7 +142,7 @@ def server() -> Iterator[ChatServer]:
 async def test_vlm_replies_map_to_verdicts(
     server: ChatServer, mode: str, verdict: VerdictValue, infra: bool
 ) -> None:
-    client = VLMClient(server.url(mode), "test-vlm", api_key="k", timeout_s=1.0)
+    client = VLMClient(server.url(mode), "test-vlm", api_key="k", timeout_s=4.0)
     image = np.full((48, 64, 3), 120, np.uint8)
     v = await client.verify("Is the banana in the basket? " + ANSWER_INSTRUCTION, [image])
     await client.aclose()

@@ -1,0 +1,106 @@
+"""The HTTP plug-in backends against real local HTTP servers: a SAM-style segmentation endpoint
+and an AnyGrasp-style grasp endpoint, through the same filter chain as the embedded ones."""
+
+from __future__ import annotations
+
+import base64
+from typing import Any
+
+import cv2
+import numpy as np
+import pytest
+from fastapi import FastAPI
+
+from schemas.sensors import CameraIntrinsics
+from schemas.sim import Arm, SceneReset
+from services.grasp.http_backend import (
+    GraspBackendError,
+    HttpGraspBackend,
+    candidates_to_wire,
+    decode_request,
+)
+from services.grasp.planner import plan_grasp
+from services.grasp.sampler import sample_grasps
+from services.motion.ik import ArmIK
+from services.perception.pipeline import perception_frame
+from services.perception.segmentation import HttpSegmenter, SegmentationError
+from sim.world import HOME_RAD, SimWorld
+from tests.chat_server import serve_app
+
+pytestmark = pytest.mark.unit
+
+
+@pytest.fixture(scope="module")
+def world() -> SimWorld:
+    return SimWorld(SceneReset(objects=["banana", "avocado"], seed=2))
+
+
+async def test_http_segmenter_and_grasp_endpoint_drive_the_same_chain(world: SimWorld) -> None:
+    f = world.render("head", depth=True, segmentation=True)
+    banana = f["segmentation"] == world.seg_id["banana"]
+    seen: dict[str, Any] = {}
+    app = FastAPI()
+
+    @app.post("/segment")
+    async def segment(body: dict[str, Any]) -> dict[str, Any]:
+        seen["prompt"] = body["text_prompt"]
+        img = cv2.imdecode(np.frombuffer(base64.b64decode(body["image_png_b64"]), np.uint8), 1)
+        seen["shape"] = img.shape
+        if body["text_prompt"] != "banana":
+            return {"detections": []}
+        _, png = cv2.imencode(".png", banana.astype(np.uint8) * 255)
+        return {
+            "detections": [
+                {
+                    "label": "banana",
+                    "score": 0.9,
+                    "mask_png_b64": base64.b64encode(png.tobytes()).decode(),
+                }
+            ]
+        }
+
+    @app.post("/grasp")
+    async def grasp(body: dict[str, Any]) -> dict[str, Any]:
+        pts, _, target = decode_request(body)
+        seen["n_points"] = len(pts)
+        cam = world.T_world_cam("head")[:3, 3]
+        return candidates_to_wire(sample_grasps(pts, pts[target], cam))
+
+    @app.post("/broken")
+    async def broken(body: dict[str, Any]) -> dict[str, Any]:
+        return {"nope": 1}
+
+    with serve_app(app) as port:
+        seg = HttpSegmenter(f"http://127.0.0.1:{port}/segment")
+        segments = await seg.segment(f["rgb"], "banana")
+        assert seen["prompt"] == "banana"
+        assert seen["shape"] == (480, 640, 3)
+        assert np.array_equal(segments[0].mask, banana)
+        assert await seg.segment(f["rgb"], "teapot") == []
+        bad = HttpSegmenter(f"http://127.0.0.1:{port}/broken")
+        with pytest.raises(SegmentationError):
+            await bad.segment(f["rgb"], "banana")
+        await seg.aclose()
+        await bad.aclose()
+
+        fx, fy, cx, cy = world.camera_intrinsics("head", 640, 480)
+        intr = CameraIntrinsics(width_px=640, height_px=480, fx_px=fx, fy_px=fy, cx_px=cx, cy_px=cy)
+        frame = perception_frame(
+            "banana", f["rgb"], f["depth_m"], intr, world.T_world_cam("head"), segments, 0.5
+        )
+        backend = HttpGraspBackend(f"http://127.0.0.1:{port}/grasp")
+        on = frame.arrays["mask"].reshape(-1)[frame.arrays["pixel"]]
+        cands = await backend.sample(frame.arrays["points_m"], frame.arrays["colors"], on)
+        assert seen["n_points"] == len(frame.arrays["points_m"])
+        assert len(cands) > 0
+        arm = Arm.left if world.data.body("banana").xpos[1] > 0 else Arm.right
+        plan = plan_grasp(
+            frame, arm, world.T_world_base(arm), ArmIK(), np.array(HOME_RAD), candidates=cands
+        )
+        assert plan.failure is None, plan.reason
+        assert plan.T_base_flange is not None
+        with pytest.raises(GraspBackendError):
+            await HttpGraspBackend(f"http://127.0.0.1:{port}/broken").sample(
+                frame.arrays["points_m"], frame.arrays["colors"], on
+            )
+        await backend.aclose()
