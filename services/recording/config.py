@@ -21,5 +21,8 @@ class RecordingSettings(BaseSettings):
     )
     # Cameras recorded during an episode's motion.
     cameras: list[str] = Field(default_factory=lambda: ["head", "left_wrist", "right_wrist"])
+    # Live Foxglove WebSocket view: host and port (port 0: off).
+    live_host: str = "127.0.0.1"
+    live_port: int = Field(default=8765, ge=0, le=65535)
     # How long to wait for each final observation after the verdict (s).
     final_timeout_s: float = Field(default=3.0, gt=0)

@@ -25,6 +25,7 @@ from services.bus.codec import Frame
 from services.orchestrator.journal import Journal, replay
 from services.recording.config import RecordingSettings
 from services.recording.episode import EpisodeRecorder, load_stats, write_atomic
+from services.recording.live import LiveView
 from services.recording.mcap_log import EpisodeLog, recover
 from services.recording.quality import EpisodeStats
 
@@ -65,6 +66,7 @@ class RecordingService:
         self._cams: list[Subscription[Frame[CameraFrameMeta]]] = []
         self._cam_tasks: list[asyncio.Task[None]] = []
         self._control: dict[str, EpisodeLog] = {}
+        self.live: LiveView | None = None
 
     async def setup(self) -> None:
         cell = self.bus.cell
@@ -74,6 +76,9 @@ class RecordingService:
         self.joints = self.bus.subscribe(
             topics.joint_states(cell), JointState, maxsize=2048, overflow=Overflow.BACKPRESSURE
         )
+        if self.settings.live_port:
+            self.live = LiveView(self.settings.live_host, self.settings.live_port)
+            log.info("live view on ws://%s:%d", self.settings.live_host, self.live.port)
         for eid in reconcile(self.runs_dir):
             log.warning("rebuilt result.json of %s after a crash", eid)
 
@@ -85,13 +90,19 @@ class RecordingService:
                 self.current.log.close()
             for c in self._control.values():
                 c.close()
+            if self.live is not None:
+                self.live.close()
 
     def on_joints(self, js: JointState) -> None:
+        if self.live is not None:
+            self.live.joint_state(js)
         if self.current is not None:
             self.current.joint_state(js)
 
     async def on_event(self, ev: RunEvent) -> None:
         self._control_log(ev)
+        if self.live is not None:
+            self.live.event(ev)
         if ev.kind == "attempt" and ev.data.get("phase") == "collect":
             await self._begin(ev)
         elif ev.kind == "episode" and "result" in ev.data:
@@ -136,6 +147,10 @@ class RecordingService:
     def _on_frame(self, frame: Frame[CameraFrameMeta]) -> None:
         if self.current is not None:
             self.current.camera_frame(frame)
+            if self.live is not None and self.current.moving:
+                self.live.image(
+                    frame.meta.camera, np.asarray(frame.arrays["rgb"]), frame.meta.header.stamp_ns
+                )
 
     async def _stop_cameras(self) -> None:
         for s in self._cams:

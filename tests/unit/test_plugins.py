@@ -99,8 +99,55 @@ async def test_http_segmenter_and_grasp_endpoint_drive_the_same_chain(world: Sim
         )
         assert plan.failure is None, plan.reason
         assert plan.T_base_flange is not None
+        broken = HttpGraspBackend(f"http://127.0.0.1:{port}/broken")
         with pytest.raises(GraspBackendError):
-            await HttpGraspBackend(f"http://127.0.0.1:{port}/broken").sample(
-                frame.arrays["points_m"], frame.arrays["colors"], on
-            )
+            await broken.sample(frame.arrays["points_m"], frame.arrays["colors"], on)
+        await broken.aclose()
         await backend.aclose()
+
+
+async def test_live_view_speaks_the_foxglove_websocket_protocol() -> None:
+    import asyncio
+    import json
+
+    import websockets
+
+    from schemas.base import Header
+    from schemas.sensors import JointState
+    from services.recording.live import LiveView
+
+    view = LiveView("127.0.0.1", 0)
+    try:
+        url = f"ws://127.0.0.1:{view.port}"
+        async with websockets.connect(url, subprotocols=["foxglove.sdk.v1"]) as ws:
+            assert json.loads(await ws.recv())["op"] == "serverInfo"
+            js = JointState(
+                header=Header(cell="c", source="sim", stamp_ns=7),
+                names=["j"],
+                position_rad=[0.5],
+                moving=True,
+            )
+            view.joint_state(js)
+            view.image("head", np.zeros((48, 64, 3), np.uint8), 7)
+            channels: dict[str, dict[str, Any]] = {}
+            while len(channels) < 3:
+                msg = json.loads(await asyncio.wait_for(ws.recv(), 5))
+                if msg["op"] == "advertise":
+                    channels.update({c["topic"]: c for c in msg["channels"]})
+            assert channels["/camera/head"]["schemaName"] == "foxglove.CompressedImage"
+            await ws.send(
+                json.dumps(
+                    {
+                        "op": "subscribe",
+                        "subscriptions": [{"id": 1, "channelId": channels["/joint_states"]["id"]}],
+                    }
+                )
+            )
+            await asyncio.sleep(0.2)
+            view.joint_state(js)
+            data = await asyncio.wait_for(ws.recv(), 5)
+            assert isinstance(data, bytes)
+            assert data[0] == 0x01  # messageData
+            assert json.loads(data[1 + 4 + 8 :])["position_rad"] == [0.5]
+    finally:
+        view.close()
