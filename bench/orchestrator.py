@@ -80,7 +80,7 @@ async def _run(bus: Bus, k: int) -> tuple[RunPublic, float, float]:
 
 async def main(k: int = 20) -> None:
     with tempfile.TemporaryDirectory() as tmp, router() as endpoint:
-        env = child_env(Z2S_CELL=CELL, Z2S_ZENOH_CONNECT=endpoint, Z2S_ORCH_DATA_DIR=tmp)
+        env = child_env(Z2S_CELL=CELL, Z2S_ZENOH_CONNECT=endpoint, Z2S_DATA_DIR=tmp)
         procs = [
             subprocess.Popen([sys.executable, "-m", m], env=env, cwd=REPO)
             for m in SERVICES.values()
@@ -103,8 +103,17 @@ async def main(k: int = 20) -> None:
         t_exp = time.perf_counter()
         sel = consolidate([Path(st.folder)], Path(tmp) / "dataset")
         export_s = (time.perf_counter() - t_exp) / max(1, len(sel.kept))
-    timings = [e["timing"] for e in entries if e["kind"] == "verdict" and "timing" in e]
-    overhead = np.array([t["attempt_s"] - t["command_s"] - t["verify_s"] for t in timings]) * 1e3
+    # overhead: the wall time between consecutive attempts not spent in the phase command
+    # (motion chain + settle) or the verifier call: journaling, events, memory lookup, state
+    starts = [e for e in entries if e["kind"] == "attempt_started"]
+    verdicts = [e for e in entries if e["kind"] == "verdict" and "timing" in e]
+    timings = [v["timing"] for v in verdicts]
+    overhead = []
+    for a, b, v in zip(starts, starts[1:], verdicts, strict=False):
+        gap = (b["t_ns"] - a["t_ns"]) / 1e9
+        if not any(e["kind"] == "alert" and a["t_ns"] < e["t_ns"] < b["t_ns"] for e in entries):
+            overhead.append((gap - v["timing"]["command_s"] - v["timing"]["verify_s"]) * 1e3)
+    overhead = np.array(overhead)
     command = np.array([t["command_s"] for t in timings])
     verify = np.array([t["verify_s"] for t in timings]) * 1e3
     s = st.summary

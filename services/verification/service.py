@@ -7,6 +7,7 @@ camera or an unreachable backend gives UNKNOWN with ``infrastructure_error``, ne
 
 from __future__ import annotations
 
+import asyncio
 import base64
 import time
 
@@ -56,13 +57,21 @@ class VerificationService:
         start = time.monotonic()
         if req.images_png_b64 is not None:
             return await self._offline(req, prompt, start)
-        images = []
-        for cam in req.cameras:
-            try:
-                frame = await self.bus.capture(
-                    topics.camera(self.bus.cell, cam), CameraFrameMeta, req.fresh_timeout_s
+        # fresh frames from every camera at once (each capture waits for a new frame)
+        captures = await asyncio.gather(
+            *(
+                self.bus.capture(
+                    topics.camera(self.bus.cell, c), CameraFrameMeta, req.fresh_timeout_s
                 )
-            except TimeoutError:
+                for c in req.cameras
+            ),
+            return_exceptions=True,
+        )
+        images = []
+        for cam, frame in zip(req.cameras, captures, strict=True):
+            if isinstance(frame, BaseException):
+                if not isinstance(frame, TimeoutError):
+                    raise frame
                 return Verdict(
                     verdict=VerdictValue.unknown,
                     prompt=prompt,
