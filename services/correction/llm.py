@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import json
 
-import httpx
 from pydantic import ValidationError
 
 from schemas.memory import Correction, CorrectionKind, ParseRequest
+from services.chat import ChatClient, ChatError, ChatTimeout
 
 __all__ = ["SYSTEM_PROMPT", "LLMParser"]
 
@@ -28,10 +28,7 @@ class LLMParser:
     def __init__(
         self, base_url: str, model: str, api_key: str | None = None, timeout_s: float = 30.0
     ) -> None:
-        headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
-        self.url = base_url.rstrip("/") + "/chat/completions"
-        self.model = model
-        self._client = httpx.AsyncClient(timeout=timeout_s, headers=headers)
+        self.chat = ChatClient(base_url, model, api_key, timeout_s)
 
     async def parse(self, req: ParseRequest) -> Correction:
         messages: list[dict[str, str]] = [
@@ -47,29 +44,13 @@ class LLMParser:
                 ),
             },
         ]
+        fmt = ChatClient.json_schema_format("Correction", Correction.model_json_schema())
         for attempt in range(2):
             try:
-                resp = await self._client.post(
-                    self.url,
-                    json={
-                        "model": self.model,
-                        "messages": messages,
-                        "temperature": 0,
-                        "response_format": {
-                            "type": "json_schema",
-                            "json_schema": {
-                                "name": "Correction",
-                                "schema": Correction.model_json_schema(),
-                                "strict": False,
-                            },
-                        },
-                    },
-                )
-                resp.raise_for_status()
-                text = str(resp.json()["choices"][0]["message"]["content"])
-            except httpx.TimeoutException:
+                text = await self.chat.complete(messages, response_format=fmt)
+            except ChatTimeout:
                 return _refused("the language model timed out; nothing was changed")
-            except (httpx.HTTPError, KeyError, IndexError, ValueError, TypeError) as exc:
+            except ChatError as exc:
                 return _refused(f"the language model failed ({exc}); nothing was changed")
             try:
                 return Correction.model_validate_json(text)
@@ -86,7 +67,7 @@ class LLMParser:
         return _refused("I could not turn that into a correction; please rephrase.")
 
     async def aclose(self) -> None:
-        await self._client.aclose()
+        await self.chat.aclose()
 
 
 def _refused(message: str) -> Correction:

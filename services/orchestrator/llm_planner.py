@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import json
 
-import httpx
 from pydantic import ValidationError
 
 from schemas.run import Plan
 from schemas.workspace import GUARDS
+from services.chat import ChatClient, ChatError
 from services.orchestrator.planner import Observation, embedded_plan
 
 __all__ = ["LLMPlanner", "PlanningError"]
@@ -45,10 +45,7 @@ class LLMPlanner:
     def __init__(
         self, base_url: str, model: str, api_key: str | None = None, timeout_s: float = 60.0
     ) -> None:
-        headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
-        self.url = base_url.rstrip("/") + "/chat/completions"
-        self.model = model
-        self._client = httpx.AsyncClient(timeout=timeout_s, headers=headers)
+        self.chat = ChatClient(base_url, model, api_key, timeout_s)
 
     async def plan(self, instruction: str, obs: Observation) -> tuple[Plan, str]:
         """(plan, note): the LLM's validated plan, or the embedded plan and why."""
@@ -70,25 +67,11 @@ class LLMPlanner:
         ]
         for attempt in range(2):
             try:
-                resp = await self._client.post(
-                    self.url,
-                    json={
-                        "model": self.model,
-                        "messages": messages,
-                        "temperature": 0,
-                        "response_format": {
-                            "type": "json_schema",
-                            "json_schema": {
-                                "name": "Plan",
-                                "schema": Plan.model_json_schema(),
-                                "strict": False,
-                            },
-                        },
-                    },
+                text = await self.chat.complete(
+                    messages,
+                    response_format=ChatClient.json_schema_format("Plan", Plan.model_json_schema()),
                 )
-                resp.raise_for_status()
-                text = str(resp.json()["choices"][0]["message"]["content"])
-            except (httpx.HTTPError, KeyError, IndexError, ValueError, TypeError) as exc:
+            except ChatError as exc:
                 return draft, f"LLM planner failed ({exc}); using the embedded plan"
             try:
                 plan = Plan.model_validate_json(text)
@@ -106,4 +89,4 @@ class LLMPlanner:
         return draft, f"LLM plan invalid twice ({why}); using the embedded plan"
 
     async def aclose(self) -> None:
-        await self._client.aclose()
+        await self.chat.aclose()
