@@ -33,7 +33,7 @@ run: setup
 
 up: run
 
-test: setup
+test: check
 	$(BIN)/python -m pytest -q
 
 check: setup
