@@ -305,7 +305,7 @@ class Bus:
             return
         for task in list(self._tasks):
             task.cancel()
-        for c in self._closables:
+        for c in list(self._closables):  # closing removes a subscription from the list
             c.close()
         for entity in reversed(self._entities):
             try:
