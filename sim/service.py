@@ -14,7 +14,6 @@ import time
 import numpy as np
 
 from schemas import topics
-from schemas.base import Header
 from schemas.sensors import CameraFrameMeta, CameraIntrinsics, JointState
 from schemas.sim import (
     Arm,
@@ -85,14 +84,14 @@ class SimService:
             await asyncio.sleep(max(0.0, joint_period - (time.monotonic() - t0)))
 
     # --- publishing ----------------------------------------------------------------------
-    def _header(self, seq: int) -> Header:
-        return self.bus.header(seq=seq, stamp_ns=int(self.world.time_s * 1e9))
+    def _sim_ns(self) -> int:
+        return int(self.world.time_s * 1e9)
 
     def publish_joints(self, moving: bool) -> None:
         w = self.world
         self.joint_pub.put(
             JointState(
-                header=self._header(self.joint_pub._seq),
+                header=self.joint_pub.header(stamp_ns=self._sim_ns()),
                 names=w.joint_names(),
                 position_rad=w.joint_positions(),
                 velocity_rad_s=w.joint_velocities(),
@@ -113,7 +112,7 @@ class SimService:
                 arrays = w.render(cam, width=width, height=height)
             fx, fy, cx, cy = w.camera_intrinsics(cam, width, height)
             meta = CameraFrameMeta(
-                header=self._header(pub._seq),
+                header=pub.header(stamp_ns=self._sim_ns()),
                 camera=cam,
                 intrinsics=CameraIntrinsics(
                     width_px=width, height_px=height, fx_px=fx, fy_px=fy, cx_px=cx, cy_px=cy

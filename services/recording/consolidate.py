@@ -18,6 +18,7 @@ and the LeRobot layout: ``meta/info.json``, ``meta/stats.json``, ``meta/tasks.pa
 from __future__ import annotations
 
 import argparse
+import base64
 import hashlib
 import json
 import shutil
@@ -91,11 +92,9 @@ def _episode_arrays(folder: Path) -> tuple[np.ndarray, list[np.ndarray]]:
     """(T, 14) joint states at 30 Hz and, per joint state, the latest head image."""
     states, images = [], []
     latest: np.ndarray | None = None
-    for schema, channel, msg in read_messages(folder / "episode.mcap"):
+    for _schema, channel, msg in read_messages(folder / "episode.mcap"):
         body = json.loads(msg.data)
         if channel.topic == "/camera/head":
-            import base64
-
             raw = np.frombuffer(base64.b64decode(body["data"]), np.uint8)
             bgr = cv2.imdecode(raw, cv2.IMREAD_COLOR)
             latest = cv2.resize(bgr, VIDEO_SIZE, interpolation=cv2.INTER_AREA)
@@ -103,7 +102,6 @@ def _episode_arrays(folder: Path) -> tuple[np.ndarray, list[np.ndarray]]:
             pos = dict(zip(body["names"], body["position_rad"], strict=True))
             states.append([pos[n] for n in STATE_NAMES])
             images.append(latest)
-        del schema
     first = next(
         (i for i in images if i is not None), np.zeros((VIDEO_SIZE[1], VIDEO_SIZE[0], 3), np.uint8)
     )

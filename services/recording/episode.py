@@ -24,7 +24,7 @@ from schemas.run import EpisodeResult
 from schemas.sensors import CameraFrameMeta, JointState
 from services.bus.codec import Frame
 from services.recording.mcap_log import EpisodeLog
-from services.recording.quality import EpisodeStats, episode_stats, image_stats
+from services.recording.quality import EpisodeStats, episode_stats
 from services.recording.rating import rate
 
 __all__ = ["EpisodeRecorder", "load_stats", "write_atomic"]
@@ -119,21 +119,12 @@ class EpisodeRecorder:
             self._video.release()
         q = np.asarray(self.q) if self.q else np.zeros((0, 12))
         g = np.asarray(self.gripper) if self.gripper else np.zeros((0, 2))
-        stats = episode_stats(q, g, {}) if len(q) else None
+        # the sampled frames of each camera; the final observation when none was recorded
+        frames = {c: f for c, f in self.samples.items() if f} or {
+            c: [f] for c, f in self.last.items()
+        }
+        stats = episode_stats(q, g, frames, max_frames_per_camera=10**6) if len(q) else None
         if stats is not None:
-            per_camera = {c: image_stats(f) for c, f in self.samples.items() if f}
-            if not per_camera and self.last:
-                per_camera = {c: image_stats([f]) for c, f in self.last.items()}
-            stats = episode_stats(q, g, {})
-            stats.per_camera = per_camera
-            if per_camera:
-                fields = list(next(iter(per_camera.values())).model_fields)
-                stats.images = type(stats.images)(
-                    **{
-                        k: float(np.mean([getattr(v, k) for v in per_camera.values()]))
-                        for k in fields
-                    }
-                )
             write_atomic(self.folder / "stats.json", stats.model_dump_json(indent=1))
         rating, reasons = rate(stats, dataset)
         final = result.model_copy(update={"rating": rating, "rating_reasons": reasons})
