@@ -5,16 +5,24 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.setup-stamp
 APT_PACKAGES := libegl1 libgl1-mesa-dri libgomp1 libusb-1.0-0
+# Only the tests need a browser: the operator page is checked in headless Chromium.
+TEST_APT_PACKAGES := chromium chromium-driver
 export MUJOCO_GL ?= egl
 export PYTHONPATH := $(CURDIR)
 
-.PHONY: setup system-packages run up test check lint format bench clean
+.PHONY: setup system-packages test-packages apt-install run up test check lint format bench clean
 
 setup: $(STAMP)
 
 # System packages: Mesa EGL for MuJoCo offscreen rendering, libusb/libgomp for open3d.
 system-packages:
-	@missing=""; for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	@$(MAKE) --no-print-directory apt-install PACKAGES="$(APT_PACKAGES)"
+
+test-packages:
+	@$(MAKE) --no-print-directory apt-install PACKAGES="$(TEST_APT_PACKAGES)"
+
+apt-install:
+	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing system packages:$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
@@ -33,7 +41,7 @@ run: setup
 
 up: run
 
-test: check
+test: check test-packages
 	$(BIN)/python -m pytest -q
 
 check: setup

@@ -11,7 +11,7 @@ from enum import StrEnum
 
 from schemas.base import Wire
 
-__all__ = ["RpcErrorKind", "RpcErrorReply"]
+__all__ = ["RejectReason", "RpcErrorKind", "RpcErrorReply"]
 
 
 class RpcErrorKind(StrEnum):
@@ -20,9 +20,19 @@ class RpcErrorKind(StrEnum):
     rejected = "rejected"  # the handler refused the request on purpose (guards, state)
 
 
+class RejectReason(StrEnum):
+    """Why a ``rejected`` request was refused, for callers that map it (the gateway: 404/409)."""
+
+    not_found = "not_found"  # the request names something that does not exist
+    conflict = "conflict"  # the request is illegal in the target's current state
+    guard = "guard"  # a safety or validity guard refused it
+
+
 class RpcErrorReply(Wire):
     kind: RpcErrorKind
     service: str
     method: str
     message: str
     error_type: str | None = None
+    reason: RejectReason | None = None  # for kind ``rejected``
+    state: str | None = None  # the target's state when ``reason`` is ``conflict``

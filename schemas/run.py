@@ -21,6 +21,7 @@ from schemas.verification import Verdict
 
 __all__ = [
     "AlertInfo",
+    "EpisodeList",
     "EpisodeResult",
     "ExecutionLabel",
     "Feedback",
@@ -32,12 +33,14 @@ __all__ = [
     "Rating",
     "Relabel",
     "RunAbort",
+    "RunControl",
     "RunCreate",
     "RunEvent",
     "RunList",
     "RunPhase",
     "RunPublic",
     "RunQuery",
+    "RunReport",
     "RunSummary",
     "episode_id",
 ]
@@ -114,6 +117,12 @@ class Feedback(Wire):
     duration_s: float | None = Field(default=None, ge=0)
 
 
+class RunControl(Wire):
+    """Pause or resume a run: a paused run finishes the attempt in flight, then waits."""
+
+    run_id: str
+
+
 class RunQuery(Wire):
     run_id: str | None = None  # None: the current (or latest) run
 
@@ -159,6 +168,7 @@ class RunPublic(Wire):
     alert: AlertInfo | None = None
     summary: RunSummary = Field(default_factory=RunSummary)
     folder: str
+    paused: bool = False
     message: str = ""
 
 
@@ -225,6 +235,18 @@ class EpisodeResult(Wire):
     rating_reasons: list[str] = Field(default_factory=list)
     recording_complete: bool = True  # False: rebuilt from a recorder crash's prefix
     relabels: list[Relabel] = Field(default_factory=list)
+
+
+class RunReport(Wire):
+    """A run's self-contained HTML report (``recording/rpc/report``, asked with RunQuery)."""
+
+    run_id: str
+    html: str
+
+
+class EpisodeList(Wire):
+    run_id: str
+    episodes: list[EpisodeResult]
 
 
 class RunEvent(Message):

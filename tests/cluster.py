@@ -21,6 +21,7 @@ MODULES = {
     "recording": "services.recording",
     "correction": "services.correction",
     "memory": "services.memory",
+    "gateway": "services.gateway",
 }
 
 

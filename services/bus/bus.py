@@ -484,6 +484,8 @@ class Bus:
             method=method,
             message=message,
             error_type=type(exc).__name__,
+            reason=exc.reason if isinstance(exc, Rejected) else None,
+            state=exc.state if isinstance(exc, Rejected) else None,
         )
         query.reply_err(encode_model(err))
 

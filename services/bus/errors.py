@@ -18,7 +18,7 @@ Zenoh's own exceptions are translated at the boundary (``raise X(...) from exc``
 
 from __future__ import annotations
 
-from schemas.rpc import RpcErrorKind, RpcErrorReply
+from schemas.rpc import RejectReason, RpcErrorKind, RpcErrorReply
 
 __all__ = [
     "BusClosedError",
@@ -52,8 +52,17 @@ class DecodeError(BusError):
 class Rejected(BusError):
     """Raise inside an RPC handler to refuse a request with a reason (guards, wrong state).
 
-    The caller receives :class:`RpcRemoteError` with kind ``rejected`` and this message.
+    The caller receives :class:`RpcRemoteError` with kind ``rejected``, this message, and
+    ``reason`` / ``state`` when given (``Rejected("...", reason=RejectReason.conflict,
+    state="DONE")``), so a gateway can answer 404 or 409 without parsing the message.
     """
+
+    def __init__(
+        self, message: str, *, reason: RejectReason | None = None, state: str | None = None
+    ) -> None:
+        super().__init__(message)
+        self.reason = reason
+        self.state = state
 
 
 class RpcError(BusError):

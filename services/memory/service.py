@@ -10,6 +10,7 @@ import logging
 
 from schemas import topics
 from schemas.memory import MemoryChange, MemoryList, MemoryQuery
+from schemas.rpc import RejectReason
 from services.bus import Bus, Rejected
 from services.memory.config import MemorySettings
 from services.memory.store import CorrectiveMemory, MemoryParseError
@@ -52,6 +53,8 @@ class MemoryService:
             await asyncio.to_thread(
                 self.memory.change, c.add, c.source_utterance, c.edits, c.delete
             )
-        except (KeyError, MemoryParseError) as exc:
-            raise Rejected(str(exc)) from exc
+        except KeyError as exc:
+            raise Rejected(str(exc.args[0]), reason=RejectReason.not_found) from exc
+        except MemoryParseError as exc:
+            raise Rejected(str(exc), reason=RejectReason.conflict) from exc
         return await self.list(MemoryQuery(include_inactive=True))

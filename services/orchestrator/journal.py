@@ -77,6 +77,7 @@ class RunRecord:
     pending_one_shot: list[dict[str, Any]] = field(default_factory=list)
     rejudge_queue: list[str] = field(default_factory=list)
     ended_ns: int = 0
+    paused: bool = False
     message: str = ""
 
     @property
@@ -161,6 +162,10 @@ def apply(rec: RunRecord, e: dict[str, Any]) -> None:
             rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
         case "human":
             rec.human.append((e["what"], float(e["duration_s"])))
+        case "paused":
+            rec.paused = True
+        case "resumed":
+            rec.paused = False
         case "run_done":
             rec.state = RunPhase.done
             rec.ended_ns = e["t_ns"]

@@ -1,9 +1,12 @@
 """The orchestrator service: the report's Algorithm 1 as a durable state machine on the bus.
 
 RPC (``orchestrator/rpc/*``): ``start`` (RunCreate), ``confirm`` (PlanConfirm), ``feedback``
-(Feedback), ``status`` (RunQuery), ``list``, ``abort`` (RunAbort); all reply ``RunPublic``
-(``list``: ``RunList``). Events on ``orchestrator/events`` (RunEvent); an ALERT also carries the
-latest head image (JPEG, base64) in its data.
+(Feedback), ``status`` (RunQuery), ``list``, ``abort`` (RunAbort), ``pause`` / ``resume``
+(RunControl); all reply ``RunPublic`` (``list``: ``RunList``), and ``episodes`` (RunQuery)
+replies ``EpisodeList``. Refusals carry a reason: ``not_found`` for an unknown run,
+``conflict`` (with the run's state) for a command the state does not allow. Events on
+``orchestrator/events`` (RunEvent); an ALERT also carries the latest head image (JPEG, base64)
+in its data. A paused run finishes the attempt in flight and starts no other until resumed.
 
 States: PLANNING -> AWAIT_CONFIRM -> (COLLECT -> VERIFY) x <= N -> RECORD ->
 (RESET -> VERIFY_RESET) x <= N -> next episode; a phase out of attempts -> ALERT ->
@@ -45,8 +48,10 @@ from schemas.memory import (
     ParseRequest,
     PhysicalIntervention,
 )
+from schemas.rpc import RejectReason
 from schemas.run import (
     AlertInfo,
+    EpisodeList,
     EpisodeResult,
     ExecutionLabel,
     Feedback,
@@ -55,6 +60,7 @@ from schemas.run import (
     Plan,
     PlanConfirm,
     RunAbort,
+    RunControl,
     RunCreate,
     RunEvent,
     RunList,
@@ -87,6 +93,14 @@ __all__ = ["OrchestratorService"]
 log = logging.getLogger("z2s.orchestrator")
 
 
+def _conflict(rec: RunRecord, wanted: str) -> Rejected:
+    return Rejected(
+        f"run {rec.run_id} is {rec.state.value}, not {wanted}",
+        reason=RejectReason.conflict,
+        state=rec.state.value,
+    )
+
+
 class _Run:
     """A live run: its record, journal, and the channels operators answer through."""
 
@@ -94,6 +108,9 @@ class _Run:
         self.rec = rec
         self.journal = journal
         self.confirmed = asyncio.Event()
+        self.unpaused = asyncio.Event()
+        if not rec.paused:
+            self.unpaused.set()
         self.feedback: asyncio.Queue[Feedback] = asyncio.Queue()
         self.task: asyncio.Task[None] | None = None
         self.attempt = 0
@@ -131,6 +148,9 @@ class OrchestratorService:
         self.bus.serve(self._rpc("status"), RunQuery, self.status)
         self.bus.serve(self._rpc("list"), RunQuery, self.list_runs)
         self.bus.serve(self._rpc("abort"), RunAbort, self.abort)
+        self.bus.serve(self._rpc("pause"), RunControl, self.pause)
+        self.bus.serve(self._rpc("resume"), RunControl, self.resume)
+        self.bus.serve(self._rpc("episodes"), RunQuery, self.episodes)
         self.watcher = self.bus.watch_alive()
 
     async def run(self) -> None:
@@ -174,6 +194,7 @@ class OrchestratorService:
             alert=rec.alert,
             summary=summarize(rec),
             folder=str(rec.folder),
+            paused=rec.paused,
             message=message or rec.message,
         )
 
@@ -198,14 +219,16 @@ class OrchestratorService:
         path = self.runs_dir / str(run_id) / "journal.jsonl"
         if run_id and path.exists():
             return replay(Journal(path).entries(), path.parent)
-        raise Rejected(f"unknown run {run_id!r}")
+        raise Rejected(f"unknown run {run_id!r}", reason=RejectReason.not_found)
 
     # --- RPC handlers --------------------------------------------------------------------
     async def start(self, req: RunCreate) -> RunPublic:
         if self.active and not self.active.rec.finished:
             raise Rejected(
                 f"run {self.active.rec.run_id} is still {self.active.rec.state.value}; "
-                "one run per cell at a time"
+                "one run per cell at a time",
+                reason=RejectReason.conflict,
+                state=self.active.rec.state.value,
             )
         needed = set(self.settings.required_services)
         absent = await self.watcher.wait_for(needed, self.settings.preflight_timeout_s)
@@ -234,7 +257,7 @@ class OrchestratorService:
     async def confirm(self, req: PlanConfirm) -> RunPublic:
         run = self._live(req.run_id)
         if run.rec.state is not RunPhase.await_confirm:
-            raise Rejected(f"run {req.run_id} is {run.rec.state.value}, not AWAIT_CONFIRM")
+            raise _conflict(run.rec, "AWAIT_CONFIRM")
         plan = req.plan or run.rec.plan
         assert plan is not None
         self._confirm(run, plan, req.duration_s)
@@ -251,7 +274,7 @@ class OrchestratorService:
     async def give_feedback(self, req: Feedback) -> RunPublic:
         run = self._live(req.run_id)
         if run.rec.state is not RunPhase.await_feedback or run.rec.alert is None:
-            raise Rejected(f"run {req.run_id} is {run.rec.state.value}, not AWAIT_FEEDBACK")
+            raise _conflict(run.rec, "AWAIT_FEEDBACK")
         message = await self._apply_feedback(
             run, run.rec.alert.phase, run.rec.alert.episode_index, req
         )
@@ -274,15 +297,61 @@ class OrchestratorService:
         if run.task is not None:
             run.task.cancel()
         run.log("run_aborted", reason=req.reason)
+        run.unpaused.set()
         self._emit(run.rec, "state", req.reason)
         return self.public(run.rec)
 
+    async def pause(self, req: RunControl) -> RunPublic:
+        run = self._live(req.run_id)
+        if run.rec.paused:
+            raise Rejected(
+                f"run {req.run_id} is already paused",
+                reason=RejectReason.conflict,
+                state=run.rec.state.value,
+            )
+        run.log("paused")
+        run.unpaused.clear()
+        self._emit(run.rec, "state", "paused: the attempt in flight finishes, then the run waits")
+        return self.public(run.rec)
+
+    async def resume(self, req: RunControl) -> RunPublic:
+        run = self._live(req.run_id)
+        if not run.rec.paused:
+            raise Rejected(
+                f"run {req.run_id} is not paused",
+                reason=RejectReason.conflict,
+                state=run.rec.state.value,
+            )
+        run.log("resumed")
+        run.unpaused.set()
+        self._emit(run.rec, "state", "resumed")
+        return self.public(run.rec)
+
+    async def episodes(self, req: RunQuery) -> EpisodeList:
+        """The run's episodes: the journal's labels, overlaid with the recorder's result.json
+        (rating, offline relabels) where it has written one."""
+        rec = self._find(req.run_id)
+        out = []
+        for ep in rec.episodes:
+            path = rec.folder / "episodes" / ep.episode_id / "result.json"
+            if path.exists():
+                try:
+                    ep = EpisodeResult.model_validate_json(path.read_bytes())
+                except ValueError as exc:
+                    log.warning("unreadable %s: %s", path, exc)
+            out.append(ep)
+        return EpisodeList(run_id=rec.run_id, episodes=out)
+
     def _live(self, run_id: str) -> _Run:
         if self.active is None or self.active.rec.run_id != run_id:
-            self._find(run_id)  # raises for an unknown id
-            raise Rejected(f"run {run_id} is not the live run")
+            rec = self._find(run_id)  # raises for an unknown id
+            raise Rejected(
+                f"run {run_id} is {rec.state.value}, not the live run",
+                reason=RejectReason.conflict,
+                state=rec.state.value,
+            )
         if self.active.rec.finished:
-            raise Rejected(f"run {run_id} is {self.active.rec.state.value}")
+            raise _conflict(self.active.rec, "a live state")
         return self.active
 
     # --- preflight -----------------------------------------------------------------------
@@ -327,6 +396,7 @@ class OrchestratorService:
                     self._confirm(run, rec.plan, None)
                 await run.confirmed.wait()
             for k in range(rec.create.target_episodes):
+                await run.unpaused.wait()
                 if (PhaseKind.collect.value, k) not in rec.passed:
                     await self._run_phase(run, PhaseKind.collect, k)
                 if (PhaseKind.reset.value, k) not in rec.passed:
@@ -393,6 +463,7 @@ class OrchestratorService:
         run.phase = phase
         while True:
             while rec.spent.get(key, 0) < rec.retry_limit:
+                await run.unpaused.wait()
                 attempt = rec.attempts_total.get(key, 0) + 1
                 run.attempt = attempt
                 rnd = await self._round(rec, phase)

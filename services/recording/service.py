@@ -17,10 +17,11 @@ from pathlib import Path
 import numpy as np
 
 from schemas import topics
-from schemas.run import EpisodeResult, RunEvent
+from schemas.rpc import RejectReason
+from schemas.run import EpisodeResult, RunEvent, RunQuery, RunReport
 from schemas.sensors import CameraFrameMeta, JointState
 from schemas.sim import GroundTruth, GroundTruthRequest
-from services.bus import Bus, BusError, Overflow, RpcError, Subscription
+from services.bus import Bus, BusError, Overflow, Rejected, RpcError, Subscription
 from services.bus.codec import Frame
 from services.orchestrator.journal import Journal, replay
 from services.recording.config import RecordingSettings
@@ -28,6 +29,7 @@ from services.recording.episode import EpisodeRecorder, load_stats, write_atomic
 from services.recording.live import LiveView
 from services.recording.mcap_log import EpisodeLog, recover
 from services.recording.quality import EpisodeStats
+from services.recording.report import render_report
 
 __all__ = ["RecordingService", "reconcile"]
 
@@ -79,6 +81,7 @@ class RecordingService:
         if self.settings.live_port:
             self.live = LiveView(self.settings.live_host, self.settings.live_port)
             log.info("live view on ws://%s:%d", self.settings.live_host, self.live.port)
+        self.bus.serve(topics.rpc(cell, "recording", "report"), RunQuery, self.report)
         for eid in reconcile(self.runs_dir):
             log.warning("rebuilt result.json of %s after a crash", eid)
 
@@ -92,6 +95,19 @@ class RecordingService:
                 c.close()
             if self.live is not None:
                 self.live.close()
+
+    async def report(self, q: RunQuery) -> RunReport:
+        """The HTML report of one run (``run_id``) or, with none, of every run."""
+        if q.run_id is None:
+            runs = [j.parent for j in self.runs_dir.glob("*/journal.jsonl")]
+            name = "all runs"
+        else:
+            run = self.runs_dir / q.run_id
+            if not (run / "journal.jsonl").exists():
+                raise Rejected(f"unknown run {q.run_id!r}", reason=RejectReason.not_found)
+            runs, name = [run], q.run_id
+        page = await asyncio.to_thread(render_report, runs)
+        return RunReport(run_id=name, html=page)
 
     def on_joints(self, js: JointState) -> None:
         if self.live is not None:

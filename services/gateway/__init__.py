@@ -1,0 +1,1 @@
+"""The REST gateway, phone webhooks, notifications and the operator page."""
