@@ -36,10 +36,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install -q -e '.[dev]'
 	@touch $(STAMP)
 
+# The whole cell (deploy/Procfile) and a demo collection run in sim; Ctrl-C stops everything.
 run: setup
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(BIN)/honcho -f deploy/Procfile -d . start
+	$(BIN)/python -m services.launch --demo
 
-up: run
+# The cell without a demo run: start runs with the REST API (README).
+up: setup
+	$(BIN)/python -m services.launch
 
 test: check test-packages
 	$(BIN)/python -m pytest -q

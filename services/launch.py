@@ -1,0 +1,182 @@
+"""Start the whole cell with one command: ``make run`` (with a demo run) or ``make up``.
+
+    python -m services.launch --demo        # router + every service + a demo collection run
+    python -m services.launch               # the cluster only; start runs with the REST API
+
+The processes are those of ``deploy/Procfile``, run by honcho's process manager; their logs go
+to ``<data dir>/logs/cluster.log`` so the terminal shows only the run's progress. The launcher
+waits until every service is alive on the bus and the gateway answers, then (``--demo``)
+starts a run through the gateway and prints its phases, verdicts, episodes and alerts, with
+where to answer an alert. Ctrl-C (SIGINT) or SIGTERM stops every process; the exit code is 0
+when all of them stopped cleanly.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any, TextIO
+
+import httpx
+from honcho.environ import parse_procfile
+from honcho.manager import Manager
+from honcho.printer import Printer
+
+from schemas.run import RunCreate
+from schemas.sim import FailureKnobs, SceneReset
+from services.bus import Bus, BusSettings, load_settings
+from services.bus.config import REPO_ROOT
+from services.gateway.config import GatewaySettings
+
+__all__ = ["main"]
+
+DEFAULT_TOKEN = "z2s-dev-token"
+
+
+def _say(line: str) -> None:
+    print(f"[z2s] {line}", flush=True)
+
+
+class Follower:
+    """Waits for the cluster, then (optionally) starts the demo run and prints its progress."""
+
+    def __init__(self, services: list[str], demo: RunCreate | None, gateway: GatewaySettings):
+        self.services = services
+        self.demo = demo
+        self.gateway = gateway
+        host = "127.0.0.1" if gateway.host in ("0.0.0.0", "::") else gateway.host
+        self.base = f"http://{host}:{gateway.port}"
+        self.headers = {"Authorization": f"Bearer {gateway.token_values()[0]}"}
+        self.ready = threading.Event()
+
+    def run(self) -> None:
+        try:
+            asyncio.run(self._main())
+        except Exception as exc:  # the cluster keeps running; say why following stopped
+            _say(f"stopped following: {exc}")
+
+    async def _main(self) -> None:
+        settings = load_settings(BusSettings)
+        async with Bus(settings, "launcher", declare_alive=False) as bus:
+            absent = await bus.watch_alive().wait_for(set(self.services), 180)
+            if absent:
+                _say(f"still not alive after 180 s: {sorted(absent)} (see the cluster log)")
+                return
+        async with httpx.AsyncClient(base_url=self.base, headers=self.headers, timeout=30) as web:
+            for _ in range(600):
+                try:
+                    if (await web.get("/health")).status_code == 200:
+                        break
+                except httpx.HTTPError:
+                    pass
+                await asyncio.sleep(0.1)
+            self.ready.set()
+            _say(f"all {len(self.services)} services are alive")
+            _say(f"operator page: {self.base}/   API docs: {self.base}/docs")
+            if self.gateway.token_values()[0] == DEFAULT_TOKEN:
+                _say(f"sign in with the development token {DEFAULT_TOKEN!r} (Z2S_GATEWAY_TOKENS)")
+            if self.demo is None:
+                _say("cluster up; start a run with POST /runs (README); Ctrl-C stops everything")
+                return
+            resp = await web.post("/runs", json=self.demo.model_dump(mode="json"), timeout=180)
+            if resp.status_code != 201:
+                _say(f"the demo run was refused ({resp.status_code}): {resp.text}")
+                return
+            run = resp.json()
+            _say(f"demo run {run['run_id']}: {self.demo.target_episodes} episodes, {run['folder']}")
+            await self._follow(web, run["run_id"])
+
+    async def _follow(self, web: httpx.AsyncClient, run_id: str) -> None:
+        async with web.stream("GET", "/events", params={"run_id": run_id}, timeout=None) as resp:
+            kind = ""
+            async for line in resp.aiter_lines():
+                if line.startswith("event:"):
+                    kind = line[6:].strip()
+                elif line.startswith("data:") and kind == "run":
+                    ev = json.loads(line[5:])
+                    if self._print(ev, run_id):
+                        return
+
+    def _print(self, ev: dict[str, Any], run_id: str) -> bool:
+        kind, state, text = ev["kind"], ev["state"], ev["text"]
+        if kind == "alert":
+            _say(f"ALERT {text}")
+            _say(f"  answer it at {self.base}/#run={run_id} (or from the phone channel)")
+        elif kind == "episode":
+            data = ev["data"]
+            mark = "counted" if data.get("counted") else data.get("outcome", "")
+            _say(f"episode {text}: {mark}")
+        elif kind == "summary":
+            s = ev["data"].get("summary", {})
+            _say(
+                f"run DONE: {s.get('successful_episodes')}/{s.get('attempted_episodes')} "
+                f"episodes succeeded, {s.get('alerts')} alerts, TpHM {s.get('tphm', 0):.2f}"
+            )
+            _say("the cluster stays up; Ctrl-C stops everything")
+            return True
+        elif state == "ABORTED":
+            _say(f"run ABORTED: {text}")
+            return True
+        elif kind in ("attempt", "verdict", "feedback", "plan") or kind == "state":
+            _say(f"[{state}] {text}")
+        return False
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m services.launch", description=__doc__.split("\n")[0])
+    p.add_argument("--demo", action="store_true", help="start a demo collection run in sim")
+    p.add_argument("--episodes", type=int, default=3)
+    p.add_argument("--objects", default="banana,avocado")
+    p.add_argument("--procfile", type=Path, default=REPO_ROOT / "deploy" / "Procfile")
+    p.add_argument("--log", type=Path, default=None, help="cluster log (default: <data>/logs)")
+    args = p.parse_args(argv)
+
+    gateway = load_settings(GatewaySettings)
+    log_path = args.log or gateway.data_dir / "logs" / "cluster.log"
+    log_path.parent.mkdir(parents=True, exist_ok=True)
+    procfile = parse_procfile(args.procfile.read_text())
+    services = [n for n in procfile.processes if n != "router"]
+    demo = None
+    if args.demo:
+        demo = RunCreate(
+            target_episodes=args.episodes,
+            auto_confirm=True,
+            scenario=SceneReset(
+                scene="basket", objects=args.objects.split(","), seed=0, knobs=FailureKnobs()
+            ),
+        )
+
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO_ROOT), env.get("PYTHONPATH")]))
+    env.setdefault("MUJOCO_GL", "egl")
+    bin_dir = str(Path(sys.executable).parent)
+    env["PATH"] = bin_dir + os.pathsep + env.get("PATH", "")
+
+    out: TextIO = log_path.open("a", buffering=1, encoding="utf-8")
+    manager = Manager(Printer(out, colour=False))
+    for name, cmd in procfile.processes.items():
+        # exec: the service itself (not a shell around it) gets the signal and reports its code
+        manager.add_process(name, f"exec {cmd}", env=env, cwd=str(REPO_ROOT))
+    _say(f"starting {len(procfile.processes)} processes from {args.procfile}; log: {log_path}")
+    follower = Follower(services, demo, gateway)
+    threading.Thread(target=follower.run, name="follower", daemon=True).start()
+    t0 = time.monotonic()
+    manager.loop()  # until Ctrl-C / SIGTERM, or until a process exits
+    codes = {n: p.get("returncode") for n, p in manager._processes.items()}
+    bad = {n: c for n, c in codes.items() if c not in (0, None)}
+    out.close()
+    if bad:
+        _say(f"stopped after {time.monotonic() - t0:.0f} s; unclean exits: {bad} (see {log_path})")
+        return 1
+    _say("every process stopped cleanly")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
