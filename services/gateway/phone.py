@@ -96,6 +96,7 @@ class DeliveryLog:
         self.keep_s = keep_s
         self._lock = asyncio.Lock()
         self._seen: dict[str, float] = {}
+        path.parent.mkdir(parents=True, exist_ok=True)
         if path.exists():
             for line in path.read_text(encoding="utf-8").splitlines():
                 try:
@@ -108,7 +109,6 @@ class DeliveryLog:
     def _prune(self) -> None:
         cutoff = time.time() - self.keep_s
         self._seen = {k: t for k, t in self._seen.items() if t >= cutoff}
-        self.path.parent.mkdir(parents=True, exist_ok=True)
         tmp = self.path.with_suffix(".tmp")
         tmp.write_text(
             "".join(json.dumps({"key": k, "t": t}) + "\n" for k, t in self._seen.items())

@@ -1,0 +1,107 @@
+"""``make up`` end to end: the launcher starts every Procfile process, one POST starts a run,
+the run completes, and SIGINT (Ctrl-C) stops everything cleanly."""
+
+from __future__ import annotations
+
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+from schemas.run import RunCreate
+from schemas.sim import FailureKnobs, SceneReset
+from tests.conftest import REPO, child_env, free_port
+
+pytestmark = [pytest.mark.e2e, pytest.mark.timeout(600)]
+
+
+def listening(port: int) -> bool:
+    with socket.socket() as s:
+        return s.connect_ex(("127.0.0.1", port)) == 0
+
+
+def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path: Path) -> None:
+    router, gateway, token = free_port(), free_port(), "launch-token"
+    env = child_env(
+        Z2S_CELL="launch",
+        Z2S_ROUTER_LISTEN=f"tcp/127.0.0.1:{router}",
+        Z2S_ZENOH_CONNECT=f"tcp/127.0.0.1:{router}",
+        Z2S_DATA_DIR=str(tmp_path),
+        Z2S_GATEWAY_PORT=str(gateway),
+        Z2S_GATEWAY_TOKENS=f'["{token}"]',
+        Z2S_RECORDING_LIVE_PORT="0",
+        Z2S_LOG_LEVEL="INFO",
+    )
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "services.launch"],
+        env=env,
+        cwd=REPO,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    lines: list[str] = []
+    reader = threading.Thread(target=lambda: lines.extend(proc.stdout or []), daemon=True)
+    reader.start()
+    try:
+        deadline = time.monotonic() + 240
+        while not any("cluster up" in line for line in lines):
+            assert proc.poll() is None, "".join(lines)
+            assert time.monotonic() < deadline, "".join(lines)
+            time.sleep(0.2)
+        assert any(f"http://127.0.0.1:{gateway}/" in line for line in lines)
+        headers = {"Authorization": f"Bearer {token}"}
+        with httpx.Client(base_url=f"http://127.0.0.1:{gateway}", headers=headers) as api:
+            create = RunCreate(
+                target_episodes=1,
+                scenario=SceneReset(
+                    scene="basket", objects=["banana"], seed=2, knobs=FailureKnobs()
+                ),
+            )
+            r = api.post("/runs", json=create.model_dump(mode="json"), timeout=180)
+            assert r.status_code == 201, r.text
+            run_id = r.json()["run_id"]
+            while (run := api.get(f"/runs/{run_id}").json())["state"] != "AWAIT_CONFIRM":
+                time.sleep(0.25)
+            plan = api.get(f"/runs/{run_id}/plan").json()
+            plan["collection_criterion"]["containment"] = "partly"  # reviewed and relaxed
+            plan["reset_criterion"]["mode"] = "all_outside"
+            r = api.post(f"/runs/{run_id}/confirm", json={"plan": plan})
+            assert r.status_code == 200, r.text
+            assert r.json()["plan"]["reset_criterion"]["mode"] == "all_outside"
+            deadline = time.monotonic() + 400
+            while (run := api.get(f"/runs/{run_id}").json())["state"] not in ("DONE", "ABORTED"):
+                if run["state"] == "AWAIT_FEEDBACK":  # the operator puts the scene back
+                    api.post(
+                        f"/runs/{run_id}/feedback",
+                        json={"utterance": "I reset it by hand", "physical_reset": True},
+                        timeout=60,
+                    )
+                assert time.monotonic() < deadline, run
+                time.sleep(0.5)
+            assert run["state"] == "DONE", run
+            assert run["episodes_done"] == 1
+            assert Path(run["folder"], "summary.json").exists()
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            code = proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            raise
+        reader.join(timeout=5)
+        if proc.stdout is not None:
+            proc.stdout.close()
+    assert code == 0, "".join(lines[-20:])
+    assert any("every process stopped cleanly" in line for line in lines)
+    assert not listening(gateway)
+    assert not listening(router)
+    log = (tmp_path / "logs" / "cluster.log").read_text()
+    for name in ("router", "sim", "orchestrator", "gateway"):
+        assert f"{name} stopped (rc=0)" in log
