@@ -345,7 +345,8 @@ def browser() -> Iterator[Any]:
     from selenium.webdriver.chrome.service import Service
 
     binary, driver = shutil.which("chromium"), shutil.which("chromedriver")
-    assert binary and driver, "make test installs Debian's chromium and chromium-driver"
+    assert binary, "make test installs Debian's chromium"
+    assert driver, "make test installs Debian's chromium-driver"
     opts = webdriver.ChromeOptions()
     opts.binary_location = binary
     for arg in (
