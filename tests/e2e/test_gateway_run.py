@@ -66,7 +66,7 @@ def gateway(
         Z2S_LOG_LEVEL="WARNING",
         Z2S_DATA_DIR=str(tmp_path_factory.mktemp("var")),
         Z2S_ORCH_PREFLIGHT_TIMEOUT_S="5",
-        Z2S_RECORDING_LIVE_PORT="0",
+        Z2S_REC_LIVE_PORT="0",
         Z2S_GATEWAY_PORT=str(port),
         Z2S_GATEWAY_TOKENS=f'["{TOKEN}"]',
         Z2S_GATEWAY_TELEGRAM_SECRET_TOKEN=TG_SECRET,
