@@ -10,7 +10,7 @@ TEST_APT_PACKAGES := chromium chromium-driver
 export MUJOCO_GL ?= egl
 export PYTHONPATH := $(CURDIR)
 
-.PHONY: setup system-packages test-packages apt-install run up test check lint format bench clean
+.PHONY: setup system-packages test-packages apt-install run up test check lint format bench experiments clean
 
 setup: $(STAMP)
 
@@ -58,6 +58,12 @@ format: setup
 
 bench: setup
 	$(BIN)/python -m bench
+
+# The report's experiments in sim, regenerated with fixed seeds (hours: see README);
+# CONFIG=small runs every step on a few episodes.
+CONFIG ?= full
+experiments: setup
+	$(BIN)/python -m experiments --config $(CONFIG)
 
 clean:
 	rm -rf $(VENV) var .pytest_cache .mypy_cache .ruff_cache

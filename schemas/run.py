@@ -21,6 +21,7 @@ from schemas.verification import Verdict
 
 __all__ = [
     "AlertInfo",
+    "Collector",
     "EpisodeList",
     "EpisodeResult",
     "ExecutionLabel",
@@ -71,7 +72,9 @@ class HumanTimeModel(Wire):
     plan_confirmation_s: float = Field(default=60.0, ge=0)
     utterance_s: float = Field(default=30.0, ge=0)
     physical_intervention_s: float = Field(default=90.0, ge=0)
-    monitoring_fraction: float = Field(default=0.0, ge=0, le=1)  # of wall time
+    monitoring_fraction: float = Field(default=0.0, ge=0, le=1)  # of the robot's busy time
+    # teleoperation: operator seconds per episode on top of the demonstration (scene set-up)
+    teleop_overhead_s: float = Field(default=20.0, ge=0)
 
 
 class Plan(Wire):
@@ -90,6 +93,20 @@ class Plan(Wire):
     arm_bases: dict[str, list[list[float]]] = Field(default_factory=dict)  # arm -> T_world_base
 
 
+class Collector(StrEnum):
+    """Who collects. ``zero2skill``: the verified loop (retries, ALERT, language, memory).
+    ``scripted``: the same routines looped once per episode, no verification, retries or
+    language; the operator monitors and restores the scene by hand when a reset fails.
+    ``teleop``: a scripted-expert stand-in for teleoperation: the operator sets each scene up
+    and demonstrates it (charged the demonstration's duration plus set-up), no verification.
+    ``policy``: the policy service runs the collection phase inside the verified loop."""
+
+    zero2skill = "zero2skill"
+    scripted = "scripted"
+    teleop = "teleop"
+    policy = "policy"
+
+
 class RunCreate(Wire):
     instruction: str = Field(default="learn to tidy the tabletop", min_length=3)
     target_episodes: int = Field(default=5, ge=1, le=10000)
@@ -97,6 +114,7 @@ class RunCreate(Wire):
     # simulation only: reset the sim to this scenario before planning (None: use the scene as is)
     scenario: SceneReset | None = None
     auto_confirm: bool = False  # confirm the plan without waiting (charged as a confirmation)
+    collector: Collector = Collector.zero2skill
     human_time: HumanTimeModel = Field(default_factory=HumanTimeModel)
 
 
@@ -146,6 +164,7 @@ class RunSummary(Wire):
     failed_episodes: int = 0
     unknown_episodes: int = 0
     wall_time_s: float = 0.0
+    robot_time_s: float = 0.0  # simulated (or real) seconds the arms were commanded
     human_time_s: float = 0.0
     teleoperation_time_s: float = 0.0
     alerts: int = 0

@@ -22,6 +22,7 @@ MODULES = {
     "correction": "services.correction",
     "memory": "services.memory",
     "gateway": "services.gateway",
+    "policy": "services.policy",
 }
 
 

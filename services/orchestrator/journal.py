@@ -78,6 +78,8 @@ class RunRecord:
     rejudge_queue: list[str] = field(default_factory=list)
     ended_ns: int = 0
     paused: bool = False
+    verify_only: bool = False  # the next reset attempt only verifies (a person reset by hand)
+    robot_time_s: float = 0.0  # commanded arm time (sim seconds in sim) over all attempts
     message: str = ""
 
     @property
@@ -133,13 +135,16 @@ def apply(rec: RunRecord, e: dict[str, Any]) -> None:
                 rec.rules_applied = list(e["applied"])
             if e.get("one_shot_used"):
                 rec.pending_one_shot = []
+            if "verify_only" in e:
+                rec.verify_only = False
         case "verdict":
             rec.spent[key] = rec.spent.get(key, 0) + 1
             rec.attempts_total[key] = rec.attempts_total.get(key, 0) + 1
             if e.get("episode"):
                 rec.episodes.append(EpisodeResult.model_validate(e["episode"]))
-            if e["verdict"]["verdict"] == "YES":
-                rec.passed.add(key)
+            rec.robot_time_s += float(e.get("timing", {}).get("robot_s", 0.0))
+            if e["verdict"]["verdict"] == "YES" or e.get("collected"):
+                rec.passed.add(key)  # collected: an unverified collector's one attempt
         case "alert":
             rec.alert = AlertInfo.model_validate(e["alert"])
             rec.alerts += 1
@@ -159,6 +164,7 @@ def apply(rec: RunRecord, e: dict[str, Any]) -> None:
             if e.get("retry_limit"):
                 rec.retry_limit = int(e["retry_limit"])
             rec.rejudge_queue.extend(e.get("rejudge", []))
+            rec.verify_only = bool(e.get("verify_only", False))
             rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
         case "human":
             rec.human.append((e["what"], float(e["duration_s"])))

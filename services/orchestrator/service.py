@@ -51,6 +51,7 @@ from schemas.memory import (
 from schemas.rpc import RejectReason
 from schemas.run import (
     AlertInfo,
+    Collector,
     EpisodeList,
     EpisodeResult,
     ExecutionLabel,
@@ -71,6 +72,8 @@ from schemas.run import (
 )
 from schemas.sensors import CameraFrameMeta, JointState
 from schemas.sim import (
+    GroundTruth,
+    GroundTruthRequest,
     ObjectPlacement,
     PlaceRequest,
     SceneInfo,
@@ -130,6 +133,7 @@ class OrchestratorService:
         self.runs_dir.mkdir(parents=True, exist_ok=True)
         self.active: _Run | None = None
         self._latest: RunRecord | None = None
+        self._last_robot_s = 0.0
 
     # --- wiring --------------------------------------------------------------------------
     def _rpc(self, method: str) -> str:
@@ -397,6 +401,9 @@ class OrchestratorService:
                 await run.confirmed.wait()
             for k in range(rec.create.target_episodes):
                 await run.unpaused.wait()
+                if rec.create.collector in (Collector.scripted, Collector.teleop):
+                    await self._unverified_episode(run, k)
+                    continue
                 if (PhaseKind.collect.value, k) not in rec.passed:
                     await self._run_phase(run, PhaseKind.collect, k)
                 if (PhaseKind.reset.value, k) not in rec.passed:
@@ -467,6 +474,7 @@ class OrchestratorService:
                 attempt = rec.attempts_total.get(key, 0) + 1
                 run.attempt = attempt
                 rnd = await self._round(rec, phase)
+                verify_only = rec.verify_only and phase is PhaseKind.reset
                 run.log(
                     "attempt_started",
                     phase=phase.value,
@@ -474,6 +482,7 @@ class OrchestratorService:
                     attempt=attempt,
                     applied=rnd.applied,
                     one_shot_used=bool(rec.pending_one_shot),
+                    verify_only=verify_only,
                     retry_limit=rnd.retry_limit,
                     collection=rnd.collection.model_dump(mode="json"),
                     reset=rnd.reset.model_dump(mode="json"),
@@ -488,7 +497,7 @@ class OrchestratorService:
                 )
                 started = time.time_ns()
                 t0 = time.monotonic()
-                batch, exec_error = await self._command(rec, rnd.tasks)
+                batch, exec_error = await self._command(rec, [] if verify_only else rnd.tasks)
                 t1 = time.monotonic()
                 rec.state = RunPhase.verify if phase is PhaseKind.collect else RunPhase.verify_reset
                 self._emit(rec, "state", "verifying")
@@ -508,6 +517,7 @@ class OrchestratorService:
                         "command_s": t1 - t0,
                         "verify_s": t2 - t1,
                         "attempt_s": time.monotonic() - t0,
+                        "robot_s": self._robot_s(batch),
                     },
                     verdict=verdict.model_dump(mode="json"),
                     episode=episode.model_dump(mode="json") if episode else None,
@@ -534,6 +544,112 @@ class OrchestratorService:
                     return
             await self._alert(run, phase, k)
 
+    def _robot_s(self, batch: TaskBatchResult | None) -> float:
+        """Sim seconds the last command took, settling included (0 when it never ran)."""
+        return self._last_robot_s if batch is not None else 0.0
+
+    async def _unverified_episode(self, run: _Run, k: int) -> None:
+        """One episode of a baseline collector: one collection attempt, no verification, no
+        retry, no language; the operator's part is charged as the collector defines it."""
+        rec = run.rec
+        assert rec.plan is not None
+        key = (PhaseKind.collect.value, k)
+        if key in rec.passed:
+            return
+        model = rec.create.human_time
+        teleop = rec.create.collector is Collector.teleop
+        run.phase, run.attempt = PhaseKind.collect, 1
+        if teleop and rec.create.scenario is not None and k > 0:
+            # the demonstrator sets the next scene up by hand (a fresh placement)
+            scene = rec.create.scenario.model_copy(update={"seed": rec.create.scenario.seed + k})
+            try:
+                await self.bus.call(self._key("sim", "reset"), scene, SceneState, timeout_s=60)
+            except RpcError as exc:
+                log.warning("teleop scene set-up failed: %s", exc)
+        tasks = list(rec.plan.collection)
+        run.log(
+            "attempt_started",
+            phase=PhaseKind.collect.value,
+            k=k,
+            attempt=1,
+            applied=[],
+            collection=rec.plan.collection_criterion.model_dump(mode="json"),
+            reset=rec.plan.reset_criterion.model_dump(mode="json"),
+        )
+        self._emit(
+            rec,
+            "attempt",
+            f"collect {k + 1}/{rec.create.target_episodes} ({rec.create.collector.value})",
+            phase="collect",
+            k=k,
+            attempt=1,
+        )
+        started = time.time_ns()
+        batch, exec_error = await self._command(rec, tasks)
+        robot_s = self._robot_s(batch)
+        verdict = Verdict(
+            verdict=VerdictValue.unknown,
+            prompt="",
+            justification=f"not verified ({rec.create.collector.value} collector)",
+        )
+        rec.state = RunPhase.record
+        episode = self._episode(rec, k, 1, batch, exec_error, verdict, started)
+        episode = episode.model_copy(update={"counted": True})
+        if teleop:
+            run.log("human", what="teleoperation", duration_s=robot_s)
+            run.log("human", what="physical", duration_s=model.teleop_overhead_s)
+        run.log(
+            "verdict",
+            phase="collect",
+            k=k,
+            attempt=1,
+            collected=True,
+            timing={"robot_s": robot_s},
+            verdict=verdict.model_dump(mode="json"),
+            episode=episode.model_dump(mode="json"),
+        )
+        self._emit(
+            rec,
+            "episode",
+            episode.episode_id,
+            outcome=episode.outcome_label.value,
+            counted=True,
+            result=episode.model_dump(mode="json"),
+        )
+        if teleop:
+            return
+        # the scripted reset routine, once; the watching operator restores what it leaves
+        rec.state = RunPhase.reset
+        batch, _ = await self._command(rec, list(rec.plan.reset))
+        reset_s = self._robot_s(batch)
+        fixed = False
+        try:
+            truth = await self.bus.call(
+                self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
+            )
+            left = [o.name for o in truth.objects if o.container or not o.on_table]
+            if left:
+                await self._physical_reset(rec)
+                run.log("human", what="physical", duration_s=model.physical_intervention_s)
+                fixed = True
+        except RpcError as exc:
+            log.warning("the monitor could not see the scene: %s", exc)
+        run.log(
+            "verdict",
+            phase="reset",
+            k=k,
+            attempt=1,
+            collected=True,
+            timing={"robot_s": reset_s},
+            verdict=Verdict(
+                verdict=VerdictValue.unknown,
+                prompt="",
+                justification="not verified; "
+                + ("restored by hand" if fixed else "left as the routine did"),
+            ).model_dump(mode="json"),
+            episode=None,
+        )
+
     async def _memory(self) -> list[MemoryEntry]:
         try:
             return (
@@ -559,11 +675,16 @@ class OrchestratorService:
         self, rec: RunRecord, tasks: list[PickPlaceTask]
     ) -> tuple[TaskBatchResult | None, str | None]:
         assert rec.plan is not None
+        self._last_robot_s = 0.0
         if not tasks:
             return TaskBatchResult(results=[], completed=0, wall_time_s=0.0), None
+        started = await self._sim_clock()
+        # the policy replaces the collection routine only; resets stay scripted
+        policy = rec.create.collector is Collector.policy and rec.state is RunPhase.collect
+        service = "policy" if policy else "motion"
         try:
             batch = await self.bus.call(
-                self._key("motion", "run_tasks"),
+                self._key(service, "run_tasks"),
                 TaskBatch(tasks=tasks, mode=rec.plan.mode),
                 TaskBatchResult,
                 timeout_s=self.settings.phase_timeout_s,
@@ -571,15 +692,27 @@ class OrchestratorService:
         except RpcError as exc:
             return None, f"infrastructure: {exc}"
         try:
-            await self.bus.call(
+            state = await self.bus.call(
                 self._key("sim", "settle"),
                 SettleRequest(seconds=self.settings.settle_s),
                 SceneState,
                 timeout_s=30,
             )
+            if started is not None:
+                self._last_robot_s = max(0.0, state.sim_time_s - started)
         except RpcError as exc:
             log.warning("settle failed: %s", exc)
         return batch, None
+
+    async def _sim_clock(self) -> float | None:
+        """The cell's clock (sim seconds) before a command: what the arms' time is measured by."""
+        try:
+            state = await self.bus.call(
+                self._key("sim", "settle"), SettleRequest(seconds=0.001), SceneState, timeout_s=30
+            )
+        except RpcError:
+            return None
+        return state.sim_time_s
 
     async def _verify(
         self,
@@ -745,6 +878,8 @@ class OrchestratorService:
         if physical:
             await self._physical_reset(rec)
             run.log("human", what="physical", duration_s=model.physical_intervention_s)
+            if phase is PhaseKind.reset:  # the person did the reset: check it, do not redo it
+                data["verify_only"] = True
         run.log("feedback", phase=phase.value, k=k, **data)
         self._emit(rec, "feedback", f"{fb.utterance} -> {message}", phase=phase.value, k=k)
         return message

@@ -37,7 +37,7 @@ from services.orchestrator.journal import Journal, replay
 from services.recording.mcap_log import read_messages
 from services.recording.rejudge import label_criterion
 
-__all__ = ["Selection", "consolidate", "select"]
+__all__ = ["Selection", "consolidate", "select", "write_dataset"]
 
 FPS = 30
 VIDEO_KEY = "observation.images.head"
@@ -54,6 +54,7 @@ class Selection:
     rejected: dict[str, str]  # episode id -> why
     stale: list[str]  # labelled under an older criterion: re-judge first
     instructions: dict[str, str]  # run id -> instruction
+    rule: str = ""  # the selection rule, in words (goes into the manifest)
 
 
 def select(runs: list[Path], include_bad: bool = False) -> Selection:
@@ -130,6 +131,15 @@ def consolidate(runs: list[Path], out: Path, include_bad: bool = False) -> Selec
             f"({', '.join(sel.stale[:3])}...); re-judge them first: "
             "python -m services.recording.rejudge <run>"
         )
+    sel.rule = (
+        "execution completed, outcome success under the final criterion, recording complete"
+        + ("" if include_bad else ", not rated bad")
+    )
+    return write_dataset(sel, out)
+
+
+def write_dataset(sel: Selection, out: Path) -> Selection:
+    """Write the LeRobot layout and the manifest for the episodes ``sel`` keeps (in order)."""
     if out.exists():
         shutil.rmtree(out)
     (out / "meta" / "episodes" / "chunk-000").mkdir(parents=True)
@@ -260,8 +270,7 @@ def consolidate(runs: list[Path], out: Path, include_bad: bool = False) -> Selec
     }
     (out / "meta" / "info.json").write_text(json.dumps(info, indent=1))
     manifest = {
-        "rule": "execution completed, outcome success under the final criterion, recording "
-        "complete" + ("" if include_bad else ", not rated bad"),
+        "rule": sel.rule,
         "episodes": [
             {
                 "episode_index": i,

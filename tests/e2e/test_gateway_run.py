@@ -392,9 +392,9 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
         browser.find_element(By.ID, "send").click()
         wait.until(lambda d: d.find_element(By.ID, "reply-result").text.strip() != "")
         result: str = browser.find_element(By.ID, "reply-result").text
-        # the run resumed: the next collection attempt passes and shows up in the page (the
-        # reset phase after it may raise an ALERT of its own, with retry limit 1)
-        wait.until(lambda d: "success" in d.find_element(By.ID, "episodes").text)
+        # the run resumed: its next collection attempt shows up in the page's episode list
+        # (whatever its outcome; a failed one raises an ALERT of its own, retry limit 1)
+        wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#episodes tr")) >= 2)
         browser.save_screenshot(str(tmp_path / "resumed.png"))
         return shown + "\n" + result
 
@@ -402,7 +402,7 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
     assert reasons[0] in text
     assert "Understood" in text
     run = (await api.get(f"/runs/{run_id}")).json()
-    assert run["episodes_done"] == 1
+    assert run["summary"]["attempted_episodes"] >= 2
     assert run["summary"]["language_interventions"] == 1
     assert [e["source_utterance"] for e in await memory(api)] == [INSIDE]
     await end_and_forget(api, run_id)

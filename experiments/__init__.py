@@ -1,0 +1,1 @@
+"""The report's experiments, reproduced in simulation by the system itself."""

@@ -1,0 +1,149 @@
+"""Experiment 1 (the report's Table 1 and Table 4): the same task collected by Zero2Skill, a
+scripted collector and a scripted-expert teleoperation stand-in, charged with one time model.
+
+Each source is one real run through the gateway (``collector`` picks the loop); the simulated
+operator confirms plans and answers ALERTs through the phone webhook. Every episode is then
+labelled by the scenario's human criterion from its recorded final scene state.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import httpx
+
+from experiments.cell import Cell
+from experiments.common import EpisodeLabel, label_episodes
+from experiments.operator import SimulatedOperator
+from schemas.run import Collector, EpisodeResult, RunCreate
+from schemas.scenario import Scenario
+from services.recording.episode import load_stats
+from services.recording.quality import aggregate
+from services.recording.report import METRICS
+
+__all__ = ["SourceRun", "collect", "quality_row", "table1_row"]
+
+
+@dataclass
+class SourceRun:
+    source: str
+    run_id: str
+    folder: Path
+    public: dict[str, Any]
+    labels: list[EpisodeLabel]
+    alerts_by_mode: dict[str, int] = field(default_factory=dict)
+    operator_log: list[dict[str, Any]] = field(default_factory=list)
+
+    def training_episodes(self) -> list[tuple[Path, EpisodeResult]]:
+        """What this source delivers as training data: Zero2Skill its verified (counted)
+        episodes; an unverified collector every episode that ran to completion."""
+        out = []
+        for lab in self.labels:
+            ep = lab.result
+            if ep.execution_label.value != "completed" or not ep.recording_complete:
+                continue
+            if self.source in ("zero2skill", "policy") and not (
+                ep.counted and ep.outcome_label.value == "success"
+            ):
+                continue
+            out.append((lab.folder, ep))
+        return out
+
+
+def expert_plan(plan: dict[str, Any], scenario: Scenario) -> dict[str, Any]:
+    """The scripted expert's plan: the agent's, with what an expert knows from the start."""
+    for task in plan["collection"]:
+        obj = task.get("object") or task["text_prompt"]
+        if obj in scenario.expert.prompts:
+            task["text_prompt"] = scenario.expert.prompts[obj]
+        if obj in scenario.expert.depth_offset_m:
+            task["depth_offset_m"] = scenario.expert.depth_offset_m[obj]
+    return plan
+
+
+async def collect(
+    cell: Cell,
+    scenario: Scenario,
+    source: Collector,
+    episodes: int,
+    retry_limit: int = 3,
+    instruction: str | None = None,
+) -> SourceRun:
+    human_time = scenario.human_time
+    if source is Collector.scripted:  # someone has to watch an unverified loop all along
+        human_time = human_time.model_copy(update={"monitoring_fraction": 1.0})
+    create = RunCreate(
+        instruction=instruction or scenario.instruction,
+        target_episodes=episodes,
+        retry_limit=retry_limit,
+        scenario=scenario.reset(0),
+        collector=source,
+        human_time=human_time,
+    )
+    headers = {"Authorization": f"Bearer {cell.token}"}
+    async with httpx.AsyncClient(base_url=cell.gateway_url, headers=headers, timeout=180) as web:
+        r = await web.post("/runs", json=create.model_dump(mode="json"))
+        if r.status_code != 201:
+            raise RuntimeError(f"{source.value} run refused ({r.status_code}): {r.text}")
+        run_id = r.json()["run_id"]
+        edit = None
+        if source is Collector.teleop:
+            while (run := (await web.get(f"/runs/{run_id}")).json())["plan"] is None:
+                await asyncio.sleep(0.3)
+            edit = expert_plan(run["plan"], scenario)
+    operator = SimulatedOperator(cell, scenario, max_alerts=4 * episodes + 4)
+    final = await operator.drive(run_id, plan_edit=edit)
+    folder = Path(final["folder"])
+    return SourceRun(
+        source=source.value,
+        run_id=run_id,
+        folder=folder,
+        public=final,
+        labels=label_episodes(folder, scenario),
+        alerts_by_mode=operator.alerts_per_mode(),
+        operator_log=[a.__dict__ for a in operator.alerts],
+    )
+
+
+def table1_row(run: SourceRun) -> dict[str, Any]:
+    s = run.public["summary"]
+    attempted = len(run.labels)
+    ok = sum(lab.human_success for lab in run.labels)
+    human_min = s["human_time_s"] / 60
+    modes = [m for m in run.alerts_by_mode if m != "unmatched"]
+    return {
+        "source": run.source,
+        "run": run.run_id,
+        "state": run.public["state"],
+        "attempted": attempted,
+        "successful": ok,
+        "failed": attempted - ok,
+        "verifier_counted": sum(lab.result.counted for lab in run.labels)
+        if run.source == "zero2skill"
+        else None,
+        "wall_time_s": s["wall_time_s"],
+        "robot_time_s": s["robot_time_s"],
+        "teleoperation_time_s": s["teleoperation_time_s"],
+        "human_time_s": s["human_time_s"],
+        "collection_success": ok / attempted if attempted else 0.0,
+        "tphm": ok / human_min if human_min > 0 else 0.0,
+        "alerts": s["alerts"],
+        "language_interventions": s["language_interventions"],
+        "physical_interventions": s["physical_interventions"],
+        "alerts_per_failure_mode": (
+            sum(run.alerts_by_mode[m] for m in modes) / len(modes) if modes else 0.0
+        ),
+    }
+
+
+def quality_row(run: SourceRun) -> dict[str, Any]:
+    """Table 4: recording-quality statistics of the episodes the source delivers."""
+    stats = [s for f, _ in run.training_episodes() if (s := load_stats(f)) is not None]
+    row: dict[str, Any] = {"source": run.source, "episodes": len(stats)}
+    for name, get in METRICS:
+        mean, std = aggregate([float(get(s)) for s in stats])
+        row[name] = (mean, std)
+    return row

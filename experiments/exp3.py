@@ -1,0 +1,93 @@
+"""Experiment 3: is the data good for learning? And the flywheel round.
+
+Each source's delivered episodes are exported as a LeRobot training set
+(``services.recording.consolidate.write_dataset``), a keyframe visuomotor policy is trained on
+each by behaviour cloning (``services.policy.model``), and each policy is deployed through the
+policy service with no agent, verifier or memory: ``trials`` fresh scenes from the scenario's
+placement distribution (seeds never used for collection), success by the human criterion.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from pathlib import Path
+from typing import Any
+
+from experiments.common import ground_truth, reset_scene, run_tasks
+from experiments.exp1 import SourceRun
+from schemas import topics
+from schemas.manipulation import PickPlaceTask, TaskBatch
+from schemas.policy import PolicyInfo, PolicyLoad
+from schemas.scenario import Scenario
+from schemas.sim import Arm
+from services.bus import Bus
+from services.policy.model import KeyframePolicy, extract_samples, load_policy, save_policy, train
+from services.recording.consolidate import Selection, write_dataset
+
+__all__ = ["DEPLOY_SEED", "deploy", "export", "fit"]
+
+DEPLOY_SEED = 10_000  # deployment scenes: seed + DEPLOY_SEED + trial, never collected
+
+
+def export(runs: list[SourceRun], out: Path) -> tuple[Path, int]:
+    kept = sorted(
+        (pair for r in runs for pair in r.training_episodes()),
+        key=lambda p: (p[1].run_id, p[1].episode_id),
+    )
+    instructions = {r.run_id: str(r.public.get("instruction", "")) for r in runs}
+    sel = Selection(
+        kept=kept,
+        rejected={},
+        stale=[],
+        instructions=instructions,
+        rule="the episodes each source delivers: verified ones for Zero2Skill and the policy "
+        "loop, every completed one for an unverified collector",
+    )
+    write_dataset(sel, out)
+    return out, len(kept)
+
+
+def fit(
+    dataset: Path, out: Path, iterations: int, seed: int, init: Path | None = None
+) -> dict[str, Any]:
+    samples = extract_samples(dataset)
+    start: KeyframePolicy | None = load_policy(init) if init is not None else None
+    model, info = train(samples, iterations=iterations, seed=seed, init=start)
+    info["dataset"] = str(dataset)
+    info["init"] = str(init) if init else None
+    save_policy(model, out, info)
+    return info
+
+
+async def deploy(bus: Bus, scenario: Scenario, policy: Path, trials: int) -> dict[str, Any]:
+    await bus.call(topics.rpc(bus.cell, "policy", "load"), PolicyLoad(path=str(policy)), PolicyInfo)
+    successes, placed, rows = 0, 0, []
+    for t in range(trials):
+        await reset_scene(bus, scenario.reset(DEPLOY_SEED + t))
+        tasks = [
+            PickPlaceTask(text_prompt=o, object=o, arm=Arm.left, x_place_m=0.0, y_place_m=0.0)
+            for o in scenario.objects
+        ]
+        batch = await run_tasks(bus, TaskBatch(tasks=tasks), service="policy")
+        truth = await ground_truth(bus)
+        ok = scenario.human_criterion.success(truth, scenario.objects)
+        n_in = sum(scenario.human_criterion.success(truth, [o]) for o in scenario.objects)
+        successes += ok
+        placed += n_in
+        rows.append(
+            {
+                "trial": t,
+                "success": ok,
+                "objects_placed": n_in,
+                "failures": [r.reason for r in batch.results if r.reason],
+            }
+        )
+        await asyncio.sleep(0)
+    return {
+        "policy": str(policy),
+        "trials": trials,
+        "success": successes,
+        "success_rate": successes / trials if trials else 0.0,
+        "object_rate": placed / (trials * len(scenario.objects)) if trials else 0.0,
+        "rows": rows,
+    }

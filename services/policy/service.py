@@ -1,0 +1,137 @@
+"""The policy service: ``policy/rpc/run_tasks`` (TaskBatch -> TaskBatchResult), the same
+interface as the motion service, so the orchestrator can run the policy as its collection
+routine; ``policy/rpc/load`` (PolicyLoad -> PolicyInfo) swaps the weights.
+
+Each task is one look-and-act step: capture the head image with the arms at home, predict the
+arm and its five keyframes, and execute them as min-jerk joint trajectories on ``sim/execute``
+(closing the gripper at the grasp keyframe, opening it at release), then return home. The
+task's text prompt and place target are not read: the image decides, as it would for a policy
+deployed with no agent.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import logging
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from schemas import topics
+from schemas.manipulation import PickPlaceTask, TaskBatch, TaskBatchResult, TaskResult, TaskStatus
+from schemas.policy import PolicyInfo, PolicyLoad
+from schemas.rpc import RejectReason
+from schemas.sensors import CameraFrameMeta
+from schemas.sim import Arm, ExecutionResult, JointTrajectory, SceneInfo, SceneInfoRequest
+from services.bus import Bus, Rejected
+from services.motion.phases import min_jerk, phase_duration
+from services.policy.config import PolicySettings
+from services.policy.model import ARMS, OPEN_M, KeyframePolicy, load_policy
+
+__all__ = ["PolicyService"]
+
+log = logging.getLogger("z2s.policy")
+
+
+class PolicyService:
+    def __init__(self, bus: Bus, settings: PolicySettings) -> None:
+        self.bus = bus
+        self.settings = settings
+        self.model: KeyframePolicy | None = None
+        self.path: Path | None = None
+        self.info: dict[str, object] = {}
+        torch.set_num_threads(settings.torch_threads)
+
+    async def setup(self) -> None:
+        cell = self.bus.cell
+        self.bus.serve(topics.rpc(cell, "policy", "run_tasks"), TaskBatch, self.run_tasks)
+        self.bus.serve(topics.rpc(cell, "policy", "load"), PolicyLoad, self.load)
+        if self.settings.path is not None:
+            await self.load(PolicyLoad(path=str(self.settings.path)))
+
+    async def run(self) -> None:
+        await asyncio.Event().wait()
+
+    async def load(self, req: PolicyLoad) -> PolicyInfo:
+        path = Path(req.path)
+        if not path.exists():
+            raise Rejected(f"no policy weights at {path}", reason=RejectReason.not_found)
+        self.model = await asyncio.to_thread(load_policy, path)
+        self.path = path
+        meta = path.with_suffix(".json")
+        self.info = json.loads(meta.read_text()) if meta.exists() else {}
+        log.info("policy loaded from %s", path)
+        return PolicyInfo(path=str(path), loaded=True, info=self.info)
+
+    async def _execute(self, arm: Arm, q: np.ndarray, grip: float, phase: str) -> ExecutionResult:
+        return await self.bus.call(
+            topics.rpc(self.bus.cell, "sim", "execute"),
+            JointTrajectory(
+                arm=arm,
+                positions_rad=q.tolist(),
+                gripper_m=[grip] * len(q),
+                settle_s=0.1,
+                phase=phase,
+            ),
+            ExecutionResult,
+            timeout_s=120,
+        )
+
+    async def run_tasks(self, batch: TaskBatch) -> TaskBatchResult:
+        if self.model is None:
+            raise Rejected("no policy is loaded (policy/rpc/load)", reason=RejectReason.conflict)
+        t0 = time.monotonic()
+        info = await self.bus.call(
+            topics.rpc(self.bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo
+        )
+        home = {a.arm: np.asarray(a.home_rad) for a in info.arms}
+        results = []
+        for task in batch.tasks:
+            frame = await self.bus.capture(
+                topics.camera(self.bus.cell, "head"), CameraFrameMeta, 5.0
+            )
+            arm_i, kf = await asyncio.to_thread(self.model.predict, np.asarray(frame.arrays["rgb"]))
+            arm = Arm(ARMS[arm_i])
+            results.append(await self._act(task, arm, kf, home[arm]))
+        return TaskBatchResult(
+            results=results,
+            completed=sum(r.status is TaskStatus.completed for r in results),
+            wall_time_s=time.monotonic() - t0,
+        )
+
+    async def _act(
+        self, task: PickPlaceTask, arm: Arm, kf: np.ndarray, home: np.ndarray
+    ) -> TaskResult:
+        s = self.settings
+        sim_s = 0.0
+        q = home
+        plan = [
+            ("pregrasp", kf[0], OPEN_M),
+            ("approach", kf[1], OPEN_M),
+            ("close", None, 0.0),
+            ("lift", kf[2], 0.0),
+            ("transport", kf[3], 0.0),
+            ("lower", kf[4], 0.0),
+            ("release", None, OPEN_M),
+            ("retract", kf[3], OPEN_M),
+            ("home", home, OPEN_M),
+        ]
+        status, failed, reason = TaskStatus.completed, None, ""
+        for phase, target, grip in plan:
+            if target is None:
+                hold = s.close_hold_s if phase == "close" else s.open_hold_s
+                traj = np.repeat(q[None], max(1, int(hold * 30)), axis=0)
+            else:
+                traj = min_jerk(q, target, phase_duration(q, target))
+            res = await self._execute(arm, traj, grip, phase)
+            sim_s += res.sim_time_s
+            q = np.asarray(res.final_rad)
+            if phase == "close" and res.final_gripper_m < 0.001 and status is TaskStatus.completed:
+                status, failed = TaskStatus.failed, "close"
+                reason = "the gripper closed on nothing (grasp missed)"
+        return TaskResult(
+            task=task, status=status, failed_phase=failed, reason=reason, sim_time_s=sim_s
+        )

@@ -1,0 +1,67 @@
+"""The experiment runner on its small configuration: every step runs against a real cell and
+the tables it writes are internally consistent and traceable to run folders."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import REPO, child_env
+
+pytestmark = [pytest.mark.e2e, pytest.mark.timeout(1500)]
+
+
+def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_path: Path) -> None:
+    out = tmp_path / "exp"
+    proc = subprocess.run(
+        [sys.executable, "-m", "experiments", "--config", "small", "--out", str(out)],
+        cwd=REPO,
+        env=child_env(Z2S_LOG_LEVEL="WARNING"),
+        capture_output=True,
+        text=True,
+        timeout=1400,
+    )
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
+    r = json.loads((out / "results.json").read_text())
+
+    # Table 1: one row per source, numbers recomputable from the row and from the run folder
+    rows = {row["source"]: row for row in r["exp1"]["table1"]}
+    assert set(rows) == {"zero2skill", "scripted", "teleop"}
+    for source, row in rows.items():
+        folder = Path(r["exp1"]["runs"][source])
+        assert (folder / "journal.jsonl").exists()
+        episodes = list((folder / "episodes").glob("*/result.json"))
+        assert row["attempted"] == len(episodes)
+        assert row["successful"] + row["failed"] == row["attempted"]
+        if row["human_time_s"] > 0:
+            assert row["tphm"] == pytest.approx(row["successful"] / (row["human_time_s"] / 60))
+        assert row["collection_success"] == pytest.approx(row["successful"] / row["attempted"])
+    assert rows["scripted"]["attempted"] == 2  # no retries: one attempt per episode
+    assert rows["teleop"]["teleoperation_time_s"] > 0
+    assert rows["scripted"]["human_time_s"] >= rows["scripted"]["robot_time_s"]  # watched
+
+    # Table 2: accuracy = agreements / cases, recomputed from the cases
+    for v in r["exp2"]["verifier"]:
+        assert v["cases"] == len(v["rows"]) == 3
+        for key in ("before", "after"):
+            agree = sum((c[key] == "YES") == c["human"] for c in v["rows"])
+            assert v[f"agree_{key}"] == agree
+    objects = r["exp2"]["objects"]
+    assert all(len(x) == 1 for per in objects["success"].values() for x in per.values())
+
+    # Exp 3: a policy trained per source that delivered episodes, deployed for its trials
+    assert r["exp3"]["deploy"], r["exp3"]
+    for name, d in r["exp3"]["deploy"].items():
+        assert d["trials"] == len(d["rows"]) == 2
+        assert d["success"] == sum(row["success"] for row in d["rows"])
+        assert r["exp3"]["training"][name]["iterations"] == 30
+        assert Path(d["policy"]).exists()
+    md = (out / "report.md").read_text()
+    assert "Table 1" in md
+    assert "Table 2" in md
+    assert "(10.42)" in md  # the published figure beside ours
+    assert (out / "report.html").read_text().startswith("<!doctype html>")
