@@ -125,7 +125,12 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path) -> dict[str, Any
                 PolicyInfo,
             )
             loop_run = await exp1.collect(
-                cell, scenario, Collector.policy, cfg.flywheel.episodes, cfg.exp1.retry_limit
+                cell,
+                scenario,
+                Collector.policy,
+                cfg.flywheel.episodes,
+                cfg.exp1.retry_limit,
+                max_alerts=cfg.flywheel.max_alerts,
             )
             ds, n = exp3.export([runs["zero2skill"], loop_run], out / "datasets" / "flywheel")
             round2 = out / "policies" / "flywheel.pt"

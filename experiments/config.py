@@ -46,6 +46,9 @@ class Exp3Config(Wire):
 
 class FlywheelConfig(Wire):
     episodes: int = Field(ge=1)
+    # the simulated operator aborts the policy's run after this many ALERTs (None: 4 per
+    # episode, plus 4)
+    max_alerts: int | None = Field(default=None, ge=0)
 
 
 class ExperimentConfig(Wire):

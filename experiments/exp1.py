@@ -38,16 +38,16 @@ class SourceRun:
     operator_log: list[dict[str, Any]] = field(default_factory=list)
 
     def training_episodes(self) -> list[tuple[Path, EpisodeResult]]:
-        """What this source delivers as training data: Zero2Skill its verified (counted)
-        episodes; an unverified collector every episode that ran to completion."""
+        """What this source delivers as training data: Zero2Skill (and the policy loop) its
+        verified episodes; an unverified collector every episode it recorded, failed ones
+        included, since nothing in its loop tells them apart."""
         out = []
         for lab in self.labels:
             ep = lab.result
-            if ep.execution_label.value != "completed" or not ep.recording_complete:
+            if not ep.recording_complete:
                 continue
-            if self.source in ("zero2skill", "policy") and not (
-                ep.counted and ep.outcome_label.value == "success"
-            ):
+            verified = self.source in ("zero2skill", "policy")
+            if verified and not (ep.counted and ep.outcome_label.value == "success"):
                 continue
             out.append((lab.folder, ep))
         return out
@@ -71,6 +71,7 @@ async def collect(
     episodes: int,
     retry_limit: int = 3,
     instruction: str | None = None,
+    max_alerts: int | None = None,
 ) -> SourceRun:
     human_time = scenario.human_time
     if source is Collector.scripted:  # someone has to watch an unverified loop all along
@@ -94,9 +95,11 @@ async def collect(
             while (run := (await web.get(f"/runs/{run_id}")).json())["plan"] is None:
                 await asyncio.sleep(0.3)
             edit = expert_plan(run["plan"], scenario)
-    operator = SimulatedOperator(cell, scenario, max_alerts=4 * episodes + 4)
+    limit = max_alerts if max_alerts is not None else 4 * episodes + 4
+    operator = SimulatedOperator(cell, scenario, max_alerts=limit)
     final = await operator.drive(run_id, plan_edit=edit)
     folder = Path(final["folder"])
+    await _recorded(cell, run_id, folder)
     return SourceRun(
         source=source.value,
         run_id=run_id,
@@ -108,10 +111,30 @@ async def collect(
     )
 
 
+async def _recorded(cell: Cell, run_id: str, folder: Path, timeout_s: float = 120) -> None:
+    """Wait until the recorder has closed every episode the journal knows (its result.json)."""
+    headers = {"Authorization": f"Bearer {cell.token}"}
+    async with httpx.AsyncClient(base_url=cell.gateway_url, headers=headers, timeout=60) as web:
+        eps = (await web.get(f"/runs/{run_id}/episodes")).json()["episodes"]
+    deadline = asyncio.get_running_loop().time() + timeout_s
+    for ep in eps:
+        path = folder / "episodes" / ep["episode_id"] / "result.json"
+        while not path.exists():
+            if asyncio.get_running_loop().time() > deadline:
+                raise RuntimeError(f"the recorder never closed {ep['episode_id']}")
+            await asyncio.sleep(0.2)
+
+
 def table1_row(run: SourceRun) -> dict[str, Any]:
     s = run.public["summary"]
-    attempted = len(run.labels)
-    ok = sum(lab.human_success for lab in run.labels)
+    # an episode is one of the K target trajectories; Zero2Skill may take several collection
+    # attempts for one, an unverified collector takes exactly one. It succeeded when the
+    # trajectory the source delivers for it (counted) is a success for the human labeller.
+    targets = {lab.result.episode_index for lab in run.labels}
+    good = {
+        lab.result.episode_index for lab in run.labels if lab.result.counted and lab.human_success
+    }
+    attempted, ok = len(targets), len(good)
     human_min = s["human_time_s"] / 60
     modes = [m for m in run.alerts_by_mode if m != "unmatched"]
     return {
@@ -119,6 +142,7 @@ def table1_row(run: SourceRun) -> dict[str, Any]:
         "run": run.run_id,
         "state": run.public["state"],
         "attempted": attempted,
+        "collection_attempts": len(run.labels),
         "successful": ok,
         "failed": attempted - ok,
         "verifier_counted": sum(lab.result.counted for lab in run.labels)

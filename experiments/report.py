@@ -80,6 +80,7 @@ def _table1(r: dict[str, Any]) -> Table:
     pub = PUBLISHED["table1"]
     metrics = [
         ("Attempted episodes", lambda m: str(m["attempted"]), "attempted"),
+        ("Collection attempts", lambda m: str(m["collection_attempts"]), None),
         ("Successful episodes (human label)", lambda m: str(m["successful"]), "successful"),
         ("Failed episodes", lambda m: str(m["failed"]), "failed"),
         ("Wall-clock time (min)", lambda m: _f(m["wall_time_s"] / 60), "wall_min"),
@@ -240,8 +241,8 @@ def targets(r: dict[str, Any]) -> list[str]:
     z = rows.get("zero2skill", {}).get("tphm", 0.0)
     for s, want in (("teleop", 6.0), ("scripted", 9.0)):
         t = rows.get(s, {}).get("tphm", 0.0)
-        ratio = z / t if t else float("inf")
-        out.append(f"TpHM Zero2Skill / {NAMES[s]}: {ratio:.1f}x (target ≥ {want:.0f}x)")
+        ratio = f"{z / t:.1f}x" if t else "n/a (no successful baseline episode)"
+        out.append(f"TpHM Zero2Skill / {NAMES[s]}: {ratio} (target ≥ {want:.0f}x)")
     for v in r["exp2"]["verifier"]:
         out.append(
             f"verifier after correction, {v['scenario']} {v['phase']}: "

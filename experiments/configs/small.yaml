@@ -21,3 +21,4 @@ exp3:
   trials: 2
 flywheel:
   episodes: 1
+  max_alerts: 1

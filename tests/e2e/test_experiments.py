@@ -35,12 +35,13 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
         folder = Path(r["exp1"]["runs"][source])
         assert (folder / "journal.jsonl").exists()
         episodes = list((folder / "episodes").glob("*/result.json"))
-        assert row["attempted"] == len(episodes)
+        assert row["collection_attempts"] == len(episodes)
+        assert row["attempted"] == 2  # the K target episodes
         assert row["successful"] + row["failed"] == row["attempted"]
         if row["human_time_s"] > 0:
             assert row["tphm"] == pytest.approx(row["successful"] / (row["human_time_s"] / 60))
         assert row["collection_success"] == pytest.approx(row["successful"] / row["attempted"])
-    assert rows["scripted"]["attempted"] == 2  # no retries: one attempt per episode
+    assert rows["scripted"]["collection_attempts"] == 2  # no retries: one attempt per episode
     assert rows["teleop"]["teleoperation_time_s"] > 0
     assert rows["scripted"]["human_time_s"] >= rows["scripted"]["robot_time_s"]  # watched
 
