@@ -705,14 +705,15 @@ class OrchestratorService:
         return batch, None
 
     async def _sim_clock(self) -> float | None:
-        """The cell's clock (sim seconds) before a command: what the arms' time is measured by."""
+        """The cell's clock (sim seconds) before a command: what the arms' time is measured by.
+        Read from the scene state, which does not step the physics (None on hardware)."""
         try:
-            state = await self.bus.call(
-                self._key("sim", "settle"), SettleRequest(seconds=0.001), SceneState, timeout_s=30
+            truth = await self.bus.call(
+                self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth, timeout_s=30
             )
         except RpcError:
             return None
-        return state.sim_time_s
+        return truth.sim_time_s
 
     async def _verify(
         self,

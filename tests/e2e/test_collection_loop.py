@@ -407,7 +407,9 @@ async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
         if st.state is not RunPhase.await_feedback:
             break
         assert st.alert is not None
-        assert st.alert.phase == "reset", "the corrected collection failure alerted again"
+        assert st.alert.phase == "reset", (
+            f"the corrected collection failure alerted again: {st.alert.reasons}"
+        )
         if not reset_sentence_used:
             text, reset_sentence_used = "the reset does not need the exact original positions", True
         else:

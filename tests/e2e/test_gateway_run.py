@@ -368,6 +368,7 @@ def browser() -> Iterator[Any]:
 async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the_run(
     api: httpx.AsyncClient, gateway: str, browser: Any, tmp_path: Path
 ) -> None:
+    from selenium.common.exceptions import TimeoutException
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support import expected_conditions as ec
     from selenium.webdriver.support.ui import WebDriverWait
@@ -394,7 +395,14 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
         result: str = browser.find_element(By.ID, "reply-result").text
         # the run resumed: its next collection attempt shows up in the page's episode list
         # (whatever its outcome; a failed one raises an ALERT of its own, retry limit 1)
-        wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#episodes tr")) >= 2)
+        try:
+            WebDriverWait(browser, 180).until(
+                lambda d: len(d.find_elements(By.CSS_SELECTOR, "#episodes tr")) >= 2
+            )
+        except TimeoutException as exc:
+            state = browser.find_element(By.ID, "state").text
+            log = browser.find_element(By.ID, "log").text[:500]
+            raise AssertionError(f"no new attempt; reply {result!r}, state {state}: {log}") from exc
         browser.save_screenshot(str(tmp_path / "resumed.png"))
         return shown + "\n" + result
 
