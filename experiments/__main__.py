@@ -19,24 +19,15 @@ from experiments import exp1, exp2, exp3
 from experiments.cell import Cell, running_cell
 from experiments.config import ExperimentConfig, load_config
 from experiments.report import render
+from schemas import topics
+from schemas.policy import PolicyInfo, PolicyLoad
 from schemas.run import Collector
 from schemas.scenario import load_scenario
 from services.bus import Bus
 from services.bus.config import REPO_ROOT
+from services.launch import cell_services
 
-SERVICES = {
-    "sim",
-    "perception",
-    "grasp",
-    "motion",
-    "verification",
-    "orchestrator",
-    "recording",
-    "correction",
-    "memory",
-    "gateway",
-    "policy",
-}
+SERVICES = set(cell_services())
 
 
 def _say(text: str) -> None:
@@ -116,9 +107,6 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path) -> dict[str, Any
         # --- Flywheel ----------------------------------------------------------------------
         if "zero2skill" in policies:
             _say(f"flywheel: the policy collects {cfg.flywheel.episodes} episodes in the loop")
-            from schemas import topics
-            from schemas.policy import PolicyInfo, PolicyLoad
-
             await bus.call(
                 topics.rpc(bus.cell, "policy", "load"),
                 PolicyLoad(path=str(policies["zero2skill"])),

@@ -34,9 +34,17 @@ from services.bus import Bus, BusSettings, load_settings
 from services.bus.config import REPO_ROOT
 from services.gateway.config import GatewaySettings
 
-__all__ = ["main"]
+__all__ = ["cell_services", "main"]
 
 DEFAULT_TOKEN = "z2s-dev-token"
+
+
+PROCFILE = REPO_ROOT / "deploy" / "Procfile"
+
+
+def cell_services(procfile: Path = PROCFILE) -> list[str]:
+    """The services a cell runs (every Procfile process but the router), in Procfile order."""
+    return [n for n in parse_procfile(procfile.read_text()).processes if n != "router"]
 
 
 def _say(line: str) -> None:
@@ -135,7 +143,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--demo", action="store_true", help="start a demo collection run in sim")
     p.add_argument("--episodes", type=int, default=3)
     p.add_argument("--objects", default="banana,avocado")
-    p.add_argument("--procfile", type=Path, default=REPO_ROOT / "deploy" / "Procfile")
+    p.add_argument("--procfile", type=Path, default=PROCFILE)
     p.add_argument("--log", type=Path, default=None, help="cluster log (default: <data>/logs)")
     args = p.parse_args(argv)
 
@@ -143,7 +151,7 @@ def main(argv: list[str] | None = None) -> int:
     log_path = args.log or gateway.data_dir / "logs" / "cluster.log"
     log_path.parent.mkdir(parents=True, exist_ok=True)
     procfile = parse_procfile(args.procfile.read_text())
-    services = [n for n in procfile.processes if n != "router"]
+    services = cell_services(args.procfile)
     demo = None
     if args.demo:
         demo = RunCreate(

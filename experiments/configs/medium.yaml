@@ -25,3 +25,4 @@ exp3:
   trials: 8
 flywheel:
   episodes: 4
+  max_alerts: 6

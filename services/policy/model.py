@@ -1,6 +1,7 @@
 """A small visuomotor keyframe policy, trained by behaviour cloning on an exported training set.
 
-Input: the head camera image (96x72 RGB plus two coordinate channels) with the arms at home.
+Input: the head camera image (96x72 RGB plus two coordinate channels) with the arms at home,
+through three convolutions and a spatial-softmax keypoint layer.
 Output: which arm moves, and five joint-space keyframes of its next pick-and-place (pre-grasp,
 grasp, lift, end of transport, release), each six joint angles. The executor closes the gripper
 at the grasp keyframe and opens it at the release keyframe.
@@ -147,21 +148,32 @@ def extract_samples(dataset: Path) -> Samples:
     )
 
 
+class SpatialSoftmax(nn.Module):
+    """Each feature map's expected image position (x, y in [-1, 1]): where things are, the
+    keypoint bottleneck of visuomotor policies, data-efficient for localisation."""
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        n, c, h, w = x.shape
+        p = torch.softmax(x.reshape(n, c, h * w), dim=-1).reshape(n, c, h, w)
+        ys = torch.linspace(-1, 1, h, device=x.device)
+        xs = torch.linspace(-1, 1, w, device=x.device)
+        ex = (p.sum(2) * xs).sum(-1)
+        ey = (p.sum(3) * ys).sum(-1)
+        return torch.cat([ex, ey], dim=1)
+
+
 class KeyframePolicy(nn.Module):
-    def __init__(self) -> None:
+    def __init__(self, channels: int = 32) -> None:
         super().__init__()
-        self.encoder = nn.Sequential(
-            nn.Conv2d(5, 32, 5, stride=2, padding=2),
+        self.conv = nn.Sequential(
+            nn.Conv2d(5, channels, 5, stride=2, padding=2),
             nn.ReLU(),
-            nn.Conv2d(32, 64, 3, stride=2, padding=1),
+            nn.Conv2d(channels, channels, 3, padding=1),
             nn.ReLU(),
-            nn.Conv2d(64, 64, 3, stride=2, padding=1),
-            nn.ReLU(),
-            nn.AdaptiveAvgPool2d((3, 4)),
-            nn.Flatten(),
-            nn.Linear(64 * 12, 256),
-            nn.ReLU(),
+            nn.Conv2d(channels, channels, 3, padding=1),
         )
+        self.keypoints = SpatialSoftmax()
+        self.head = nn.Sequential(nn.Linear(3 * channels, 256), nn.ReLU())
         self.arm = nn.Linear(256, 2)
         self.keyframes = nn.Linear(256, 2 * len(KEYFRAMES) * 6)  # one head per arm
         ys, xs = torch.meshgrid(
@@ -174,7 +186,8 @@ class KeyframePolicy(nn.Module):
     def forward(self, images: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         x = images.float().permute(0, 3, 1, 2) / 255.0
         x = torch.cat([x, self.coords.expand(len(x), -1, -1, -1)], dim=1)
-        h = self.encoder(x)
+        f = self.conv(x)
+        h = self.head(torch.cat([self.keypoints(f), f.mean(dim=(2, 3))], dim=1))
         kf = self.keyframes(h).view(len(x), 2, len(KEYFRAMES), 6)
         return self.arm(h), kf
 

@@ -24,24 +24,14 @@ import pytest
 from schemas.run import RunCreate
 from schemas.sim import FailureKnobs, SceneReset
 from services.gateway.signing import sign, verify
+from services.launch import cell_services
 from tests.cluster import cluster
 from tests.conftest import child_env, free_port, wait_port
 from tests.phone_server import PhoneServer, phone_server
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(600)]
 
-SERVICES = [
-    "sim",
-    "perception",
-    "grasp",
-    "motion",
-    "verification",
-    "orchestrator",
-    "recording",
-    "correction",
-    "memory",
-    "gateway",
-]
+SERVICES = cell_services()  # the whole cell of deploy/Procfile, gateway included
 TOKEN = "e2e-token"
 TG_SECRET = "tg-secret"
 HOOK_SECRET = "hook-secret"

@@ -70,7 +70,7 @@ def test_behaviour_cloning_fits_image_dependent_keyframes() -> None:
         kfs[i] = (x - 48) / 48.0
         arms[i] = int(x > 48)
     samples = Samples(images, arms, kfs, np.arange(n))
-    model, info = train(samples, iterations=150, seed=0)
+    model, info = train(samples, iterations=120, seed=0)
     assert info["loss_last"] < 0.5 * info["loss_first"]
     arm, q = model.predict(images[0])
     assert q.shape == (5, 6)
