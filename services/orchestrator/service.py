@@ -95,6 +95,8 @@ __all__ = ["OrchestratorService"]
 
 log = logging.getLogger("z2s.orchestrator")
 
+TELEOP_TRIES = 5  # demonstrations a teleoperator makes at most for one episode
+
 
 def _conflict(rec: RunRecord, wanted: str) -> Rejected:
     return Rejected(
@@ -559,63 +561,73 @@ class OrchestratorService:
         model = rec.create.human_time
         teleop = rec.create.collector is Collector.teleop
         run.phase, run.attempt = PhaseKind.collect, 1
-        if teleop and rec.create.scenario is not None and k > 0:
-            # the demonstrator sets the next scene up by hand (a fresh placement)
-            scene = rec.create.scenario.model_copy(update={"seed": rec.create.scenario.seed + k})
-            try:
-                await self.bus.call(self._key("sim", "reset"), scene, SceneState, timeout_s=60)
-            except RpcError as exc:
-                log.warning("teleop scene set-up failed: %s", exc)
-        tasks = list(rec.plan.collection)
-        run.log(
-            "attempt_started",
-            phase=PhaseKind.collect.value,
-            k=k,
-            attempt=1,
-            applied=[],
-            collection=rec.plan.collection_criterion.model_dump(mode="json"),
-            reset=rec.plan.reset_criterion.model_dump(mode="json"),
-        )
-        self._emit(
-            rec,
-            "attempt",
-            f"collect {k + 1}/{rec.create.target_episodes} ({rec.create.collector.value})",
-            phase="collect",
-            k=k,
-            attempt=1,
-        )
-        started = time.time_ns()
-        batch, exec_error = await self._command(rec, tasks)
-        robot_s = self._robot_s(batch)
-        verdict = Verdict(
-            verdict=VerdictValue.unknown,
-            prompt="",
-            justification=f"not verified ({rec.create.collector.value} collector)",
-        )
-        rec.state = RunPhase.record
-        episode = self._episode(rec, k, 1, batch, exec_error, verdict, started)
-        episode = episode.model_copy(update={"counted": True})
-        if teleop:
-            run.log("human", what="teleoperation", duration_s=robot_s)
-            run.log("human", what="physical", duration_s=model.teleop_overhead_s)
-        run.log(
-            "verdict",
-            phase="collect",
-            k=k,
-            attempt=1,
-            collected=True,
-            timing={"robot_s": robot_s},
-            verdict=verdict.model_dump(mode="json"),
-            episode=episode.model_dump(mode="json"),
-        )
-        self._emit(
-            rec,
-            "episode",
-            episode.episode_id,
-            outcome=episode.outcome_label.value,
-            counted=True,
-            result=episode.model_dump(mode="json"),
-        )
+        # the demonstrator redoes a demonstration that went wrong (each try is recorded and
+        # charged); the scripted loop never knows, so it tries once
+        tries = TELEOP_TRIES if teleop else 1
+        for attempt in range(rec.attempts_total.get(key, 0) + 1, tries + 1):
+            if teleop and rec.create.scenario is not None and (k > 0 or attempt > 1):
+                # the demonstrator sets the scene up by hand (a fresh placement)
+                seed = rec.create.scenario.seed + k + 1000 * (attempt - 1)
+                scene = rec.create.scenario.model_copy(update={"seed": seed})
+                try:
+                    await self.bus.call(self._key("sim", "reset"), scene, SceneState, timeout_s=60)
+                except RpcError as exc:
+                    log.warning("teleop scene set-up failed: %s", exc)
+            run.log(
+                "attempt_started",
+                phase=PhaseKind.collect.value,
+                k=k,
+                attempt=attempt,
+                applied=[],
+                collection=rec.plan.collection_criterion.model_dump(mode="json"),
+                reset=rec.plan.reset_criterion.model_dump(mode="json"),
+            )
+            self._emit(
+                rec,
+                "attempt",
+                f"collect {k + 1}/{rec.create.target_episodes} ({rec.create.collector.value})",
+                phase="collect",
+                k=k,
+                attempt=attempt,
+            )
+            started = time.time_ns()
+            batch, exec_error = await self._command(rec, list(rec.plan.collection))
+            robot_s = self._robot_s(batch)
+            done = True
+            if teleop and attempt < tries:
+                done = await self._looks_done(rec.plan)
+            verdict = Verdict(
+                verdict=VerdictValue.unknown,
+                prompt="",
+                justification=f"not verified ({rec.create.collector.value} collector)"
+                + ("" if done else "; the demonstrator saw it fail and does it again"),
+            )
+            rec.state = RunPhase.record
+            episode = self._episode(rec, k, attempt, batch, exec_error, verdict, started)
+            episode = episode.model_copy(update={"counted": done})
+            if teleop:
+                run.log("human", what="teleoperation", duration_s=robot_s)
+                run.log("human", what="physical", duration_s=model.teleop_overhead_s)
+            run.log(
+                "verdict",
+                phase="collect",
+                k=k,
+                attempt=attempt,
+                collected=done,
+                timing={"robot_s": robot_s},
+                verdict=verdict.model_dump(mode="json"),
+                episode=episode.model_dump(mode="json"),
+            )
+            self._emit(
+                rec,
+                "episode",
+                episode.episode_id,
+                outcome=episode.outcome_label.value,
+                counted=done,
+                result=episode.model_dump(mode="json"),
+            )
+            if done:
+                break
         if teleop:
             return
         # the scripted reset routine, once; the watching operator restores what it leaves
@@ -648,6 +660,23 @@ class OrchestratorService:
                 + ("restored by hand" if fixed else "left as the routine did"),
             ).model_dump(mode="json"),
             episode=None,
+        )
+
+    async def _looks_done(self, plan: Plan) -> bool:
+        """What a person demonstrating sees: every object mostly in its container."""
+        try:
+            truth = await self.bus.call(
+                self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
+            )
+        except RpcError:
+            return True
+        states = {o.name: o for o in truth.objects}
+        c = plan.collection_criterion
+        return all(
+            (o := states.get(n)) is not None
+            and o.container == c.container_of(n)
+            and o.fraction_inside > 0.5
+            for n in c.objects
         )
 
     async def _memory(self) -> list[MemoryEntry]:
