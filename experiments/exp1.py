@@ -39,17 +39,20 @@ class SourceRun:
 
     def training_episodes(self) -> list[tuple[Path, EpisodeResult]]:
         """What this source delivers as training data: Zero2Skill (and the policy loop) its
-        verified episodes; an unverified collector every episode it recorded, failed ones
-        included, since nothing in its loop tells them apart."""
+        verified episodes; the teleoperator the demonstrations it kept (a failed try is redone,
+        not kept); the scripted collector every episode it recorded, failed ones included,
+        since nothing in its loop tells them apart."""
         out = []
         for lab in self.labels:
             ep = lab.result
             if not ep.recording_complete:
                 continue
-            verified = self.source in ("zero2skill", "policy")
-            if verified and not (ep.counted and ep.outcome_label.value == "success"):
-                continue
-            out.append((lab.folder, ep))
+            if self.source in ("zero2skill", "policy"):
+                keep = ep.counted and ep.outcome_label.value == "success"
+            else:
+                keep = ep.counted
+            if keep:
+                out.append((lab.folder, ep))
         return out
 
 
