@@ -111,6 +111,13 @@ def _inline(schema: dict[str, Any]) -> dict[str, Any]:
     return dict(walk(schema))
 
 
+def _raw_body(model: type[BaseModel]) -> dict[str, Any]:
+    """OpenAPI for a JSON body the handler reads raw (to check a signature over its bytes
+    before parsing it), documented as ``model``."""
+    schema = _inline(model.model_json_schema())
+    return {"requestBody": {"required": True, "content": {"application/json": {"schema": schema}}}}
+
+
 def _allow_header_fix(app: FastAPI) -> None:
     """A 405's ``Allow`` lists every method the path supports (Starlette names only the first
     route that matched the path)."""
@@ -342,14 +349,7 @@ def create_app(
         response_model=OperatorReply,
         tags=["phone"],
         responses=_responses(400, 401, 403, 422, 503),
-        openapi_extra={
-            "requestBody": {
-                "required": True,
-                "content": {
-                    "application/json": {"schema": _inline(TelegramUpdate.model_json_schema())}
-                },
-            }
-        },
+        openapi_extra=_raw_body(TelegramUpdate),
     )
     async def telegram(
         request: Request,
@@ -381,14 +381,7 @@ def create_app(
         response_model=OperatorReply,
         tags=["phone"],
         responses=_responses(400, 401, 403, 409, 422, 503),
-        openapi_extra={
-            "requestBody": {
-                "required": True,
-                "content": {
-                    "application/json": {"schema": _inline(WebhookMessage.model_json_schema())}
-                },
-            }
-        },
+        openapi_extra=_raw_body(WebhookMessage),
     )
     async def generic(
         request: Request,

@@ -44,6 +44,8 @@ IMAGE_W, IMAGE_H = 96, 72
 OPEN_M = 0.035
 CLOSING_M = 0.033  # an opening below this after being open: the gripper is closing
 STILL_RAD = 0.002  # per-frame joint motion below this: the arm is between phases
+MIN_PHASE_FRAMES = 6
+MIN_PHASE_RAD = 0.03
 ARMS = ("left", "right")
 
 
@@ -83,7 +85,13 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
         q = states[:, 6 * a : 6 * a + 6]
         g = states[:, 12 + a]
         speed = np.r_[np.linalg.norm(np.diff(q, axis=0), axis=1), 0.0]
-        segs = _segments(speed > STILL_RAD)
+        # phases: runs of motion long and large enough to be a move (the arm twitches while
+        # the gripper closes on an object; that is not a phase)
+        segs = [
+            (s0, s1)
+            for s0, s1 in _segments(speed > STILL_RAD)
+            if s1 - s0 >= MIN_PHASE_FRAMES and np.abs(q[s1] - q[s0]).max() > MIN_PHASE_RAD
+        ]
         i = 1
         while i < len(g):
             if g[i] < CLOSING_M <= g[i - 1]:

@@ -32,7 +32,8 @@ def synthetic_episode(targets: list[np.ndarray]) -> np.ndarray:
         nonlocal g
         for i in range(n):
             gi = g + (grip - g) * (i + 1) / n
-            rows.append(np.r_[q, np.zeros(6), gi, 0.035])
+            twitch = 0.004 * (i % 2)  # the arm jolts while the fingers close on the object
+            rows.append(np.r_[q + twitch, np.zeros(6), gi, 0.035])
         g = grip
 
     move(pre, 0.035)
