@@ -129,7 +129,11 @@ async def start_alerting_run(api: httpx.AsyncClient) -> str:
         auto_confirm=True,
         scenario=SceneReset(scene="bluebox", objects=["pepper"], seed=1, knobs=FailureKnobs()),
     )
-    r = await api.post("/runs", json=create.model_dump(mode="json"))
+    for _ in range(60):  # a cell just started: preflight refuses until every service is up
+        r = await api.post("/runs", json=create.model_dump(mode="json"))
+        if r.status_code != 409 or "preflight" not in r.text:
+            break
+        await asyncio.sleep(1.0)
     assert r.status_code == 201, r.text
     run_id: str = r.json()["run_id"]
     await wait_state(api, run_id, {"AWAIT_FEEDBACK"})
