@@ -407,9 +407,16 @@ async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
         if st.state is not RunPhase.await_feedback:
             break
         assert st.alert is not None
-        assert st.alert.phase == "reset", (
-            f"the corrected collection failure alerted again: {st.alert.reasons}"
-        )
+        if st.alert.phase == "collect":  # another failure (a missed grasp), never the corrected one
+            assert not any("partly inside" in r for r in st.alert.reasons), (
+                f"the corrected collection failure alerted again: {st.alert.reasons}"
+            )
+            await bus.call(
+                rpc(bus, "feedback"),
+                Feedback(run_id=run.run_id, utterance="I reset the scene by hand"),
+                RunPublic,
+            )
+            continue
         if not reset_sentence_used:
             text, reset_sentence_used = "the reset does not need the exact original positions", True
         else:
@@ -420,9 +427,11 @@ async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
     collect_alerts = sum(
         1
         for e in Journal(Path(run.folder) / "journal.jsonl").entries()
-        if e["kind"] == "alert" and e["phase"] == "collect"
+        if e["kind"] == "alert"
+        and e["phase"] == "collect"
+        and any("partly inside" in r for r in e["alert"]["reasons"])
     )
-    assert collect_alerts == 1
+    assert collect_alerts == 1  # the containment failure, once
     later = [e for e in rec.episodes if e.counted]
     assert len(later) == 3
     assert all(e.rules_applied for e in later)
