@@ -9,7 +9,6 @@ placement distribution (seeds never used for collection), success by the human c
 
 from __future__ import annotations
 
-import asyncio
 from pathlib import Path
 from typing import Any
 
@@ -82,7 +81,6 @@ async def deploy(bus: Bus, scenario: Scenario, policy: Path, trials: int) -> dic
                 "failures": [r.reason for r in batch.results if r.reason],
             }
         )
-        await asyncio.sleep(0)
     return {
         "policy": str(policy),
         "trials": trials,

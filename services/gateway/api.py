@@ -338,9 +338,6 @@ def create_app(
         return EventSourceResponse(stream())
 
     # --- phone webhooks ------------------------------------------------------------------
-    async def _body(request: Request) -> bytes:
-        return await request.body()
-
     def _reply_to_chat(chat_id: int, text: str, run_id: str) -> None:
         hub.notify(Notification(kind="reply", run_id=run_id, title="", text=text, chat_id=chat_id))
 
@@ -361,7 +358,7 @@ def create_app(
             (secret or "").encode(), want.get_secret_value().encode()
         ):
             raise HTTPException(401, detail="missing or wrong X-Telegram-Bot-Api-Secret-Token")
-        raw = await _body(request)
+        raw = await request.body()
         try:
             update = TelegramUpdate.model_validate_json(raw)
         except ValidationError as exc:
@@ -390,7 +387,7 @@ def create_app(
     ) -> OperatorReply:
         """A JSON message signed with HMAC-SHA256 over ``timestamp + "." + body``."""
         key = settings.webhook_secret
-        raw = await _body(request)
+        raw = await request.body()
         if key is None or timestamp is None or signature is None:
             raise HTTPException(401, detail="X-Z2S-Timestamp and X-Z2S-Signature are required")
         try:
