@@ -93,11 +93,13 @@ async def collect(
         if r.status_code != 201:
             raise RuntimeError(f"{source.value} run refused ({r.status_code}): {r.text}")
         run_id = r.json()["run_id"]
-        edit = None
+        # the operator confirms the plan with the scenario's reset scatter (every source: one
+        # placement distribution); the teleoperating expert adds what it knows
+        while (run := (await web.get(f"/runs/{run_id}")).json())["plan"] is None:
+            await asyncio.sleep(0.3)
+        edit = {**run["plan"], "reset_scatter_m": scenario.reset_scatter_m}
         if source is Collector.teleop:
-            while (run := (await web.get(f"/runs/{run_id}")).json())["plan"] is None:
-                await asyncio.sleep(0.3)
-            edit = expert_plan(run["plan"], scenario)
+            edit = expert_plan(edit, scenario)
     limit = max_alerts if max_alerts is not None else 4 * episodes + 4
     operator = SimulatedOperator(cell, scenario, max_alerts=limit)
     final = await operator.drive(run_id, plan_edit=edit)

@@ -3,14 +3,19 @@
 Each source's delivered episodes are exported as a LeRobot training set
 (``services.recording.consolidate.write_dataset``), a keyframe visuomotor policy is trained on
 each by behaviour cloning (``services.policy.model``), and each policy is deployed through the
-policy service with no agent, verifier or memory: ``trials`` fresh scenes from the scenario's
-placement distribution (seeds never used for collection), success by the human criterion.
+policy service with no agent, verifier or memory: ``trials`` fresh scenes from the placement
+distribution the collection covered (episode 0's layout with each object scattered within the
+scenario's ``reset_scatter_m``, ``services.orchestrator.layout``; seeds never used for
+collection), success by the human criterion.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from experiments.common import ground_truth, reset_scene, run_tasks
 from experiments.exp1 import SourceRun
@@ -18,14 +23,44 @@ from schemas import topics
 from schemas.manipulation import PickPlaceTask, TaskBatch
 from schemas.policy import PolicyInfo, PolicyLoad
 from schemas.scenario import Scenario
-from schemas.sim import Arm
+from schemas.sim import (
+    Arm,
+    ObjectPlacement,
+    PlaceRequest,
+    SceneInfo,
+    SceneInfoRequest,
+    SceneState,
+)
 from services.bus import Bus
+from services.orchestrator.layout import scattered
 from services.policy.model import KeyframePolicy, extract_samples, load_policy, save_policy, train
 from services.recording.consolidate import Selection, write_dataset
 
-__all__ = ["DEPLOY_SEED", "deploy", "export", "fit"]
+__all__ = ["DEPLOY_SEED", "deploy", "deployment_scene", "export", "fit"]
 
-DEPLOY_SEED = 10_000  # deployment scenes: seed + DEPLOY_SEED + trial, never collected
+DEPLOY_SEED = 10_000  # deployment layouts: seeded by DEPLOY_SEED + trial, never collected
+YAW_SPREAD_RAD = 0.3  # resets set objects down turned a little; so do deployment layouts
+
+
+async def deployment_scene(bus: Bus, scenario: Scenario, trial: int) -> None:
+    """The scenario's episode-0 scene, its objects laid out afresh within the reset scatter."""
+    await reset_scene(bus, scenario.reset(0))
+    info = await bus.call(topics.rpc(bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo)
+    truth = await ground_truth(bus)
+    start = {o.name: (o.position_m[0], o.position_m[1]) for o in truth.objects}
+    yaw = {o.name: 2 * math.atan2(o.quat_wxyz[3], o.quat_wxyz[0]) for o in truth.objects}
+    seed = DEPLOY_SEED + trial
+    targets = scattered(start, dict(info.container_centers_m), scenario.reset_scatter_m, seed)
+    rng = np.random.default_rng(seed)
+    placements = [
+        ObjectPlacement(
+            name=n, x_m=x, y_m=y, yaw_rad=yaw[n] + rng.uniform(-YAW_SPREAD_RAD, YAW_SPREAD_RAD)
+        )
+        for n, (x, y) in targets.items()
+    ]
+    await bus.call(
+        topics.rpc(bus.cell, "sim", "place"), PlaceRequest(placements=placements), SceneState
+    )
 
 
 def export(runs: list[SourceRun], out: Path) -> tuple[Path, int]:
@@ -62,7 +97,7 @@ async def deploy(bus: Bus, scenario: Scenario, policy: Path, trials: int) -> dic
     await bus.call(topics.rpc(bus.cell, "policy", "load"), PolicyLoad(path=str(policy)), PolicyInfo)
     successes, placed, rows = 0, 0, []
     for t in range(trials):
-        await reset_scene(bus, scenario.reset(DEPLOY_SEED + t))
+        await deployment_scene(bus, scenario, t)
         tasks = [
             PickPlaceTask(text_prompt=o, object=o, arm=Arm.left, x_place_m=0.0, y_place_m=0.0)
             for o in scenario.objects

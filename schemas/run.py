@@ -91,6 +91,9 @@ class Plan(Wire):
     mode: ScheduleMode = ScheduleMode.diligent
     container_xy_m: dict[str, tuple[float, float]] = Field(default_factory=dict)  # world frame
     arm_bases: dict[str, list[list[float]]] = Field(default_factory=dict)  # arm -> T_world_base
+    # where the reset criterion allows it, the reset puts each object back up to this far from
+    # where it started, a fresh layout every episode (diverse training data; 0: where it was)
+    reset_scatter_m: float = Field(default=0.0, ge=0.0, le=0.15)
 
 
 class Collector(StrEnum):

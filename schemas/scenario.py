@@ -93,6 +93,9 @@ class Scenario(Wire):
     objects: list[str] = Field(min_length=1)
     seed: int = 0  # episode e of a source uses placement seed ``seed + e``
     knobs: FailureKnobs = Field(default_factory=FailureKnobs)
+    # the plan's reset scatter the operator confirms (the placement distribution collection
+    # covers and policies are deployed on: episode 0's layout, each object within this radius)
+    reset_scatter_m: float = Field(default=0.0, ge=0.0, le=0.15)
     human_criterion: HumanCriterion
     failure_modes: list[FailureMode] = Field(default_factory=list)
     human_time: HumanTimeModel = Field(default_factory=HumanTimeModel)

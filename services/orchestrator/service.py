@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import math
 import time
 import uuid
 import zlib
@@ -27,7 +28,7 @@ import numpy as np
 from pydantic import TypeAdapter
 
 from schemas import topics
-from schemas.criteria import CollectionCriterion, ResetCriterion
+from schemas.criteria import CollectionCriterion, ResetCriterion, ResetMode
 from schemas.manipulation import (
     PerceiveRequest,
     PerceptionMeta,
@@ -86,6 +87,7 @@ from services.bus import Bus, Rejected, RpcError
 from services.orchestrator.application import Round, apply_memory
 from services.orchestrator.config import OrchestratorSettings
 from services.orchestrator.journal import Journal, RunRecord, apply, replay
+from services.orchestrator.layout import layout_seed, scatter_reset, scattered
 from services.orchestrator.llm_planner import LLMPlanner
 from services.orchestrator.planner import Observation, embedded_plan, save_plan
 from services.orchestrator.summary import summarize
@@ -475,7 +477,7 @@ class OrchestratorService:
                 await run.unpaused.wait()
                 attempt = rec.attempts_total.get(key, 0) + 1
                 run.attempt = attempt
-                rnd = await self._round(rec, phase)
+                rnd = await self._round(rec, phase, k)
                 verify_only = rec.verify_only and phase is PhaseKind.reset
                 run.log(
                     "attempt_started",
@@ -566,13 +568,7 @@ class OrchestratorService:
         tries = TELEOP_TRIES if teleop else 1
         for attempt in range(rec.attempts_total.get(key, 0) + 1, tries + 1):
             if teleop and rec.create.scenario is not None and (k > 0 or attempt > 1):
-                # the demonstrator sets the scene up by hand (a fresh placement)
-                seed = rec.create.scenario.seed + k + 1000 * (attempt - 1)
-                scene = rec.create.scenario.model_copy(update={"seed": seed})
-                try:
-                    await self.bus.call(self._key("sim", "reset"), scene, SceneState, timeout_s=60)
-                except RpcError as exc:
-                    log.warning("teleop scene set-up failed: %s", exc)
+                await self._teleop_setup(rec, k, attempt)
             run.log(
                 "attempt_started",
                 phase=PhaseKind.collect.value,
@@ -632,7 +628,11 @@ class OrchestratorService:
             return
         # the scripted reset routine, once; the watching operator restores what it leaves
         rec.state = RunPhase.reset
-        batch, _ = await self._command(rec, list(rec.plan.reset))
+        # (its reset is never checked, so the plan's scatter applies whatever the criterion)
+        tasks = scatter_reset(
+            rec.plan, ResetMode.all_outside, list(rec.plan.reset), layout_seed(rec.run_id, k)
+        )
+        batch, _ = await self._command(rec, tasks)
         reset_s = self._robot_s(batch)
         fixed = False
         try:
@@ -662,6 +662,39 @@ class OrchestratorService:
             episode=None,
         )
 
+    async def _teleop_setup(self, rec: RunRecord, k: int, attempt: int) -> None:
+        """The demonstrator sets the scene up by hand: with a reset scatter, a layout from the
+        same distribution the verified loop's resets produce; without, a fresh placement."""
+        assert rec.plan is not None
+        assert rec.create.scenario is not None
+        try:
+            if rec.plan.reset_scatter_m > 0 and rec.plan.reset_criterion.original_xy_m:
+                truth = await self.bus.call(
+                    self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
+                )
+                yaw = {
+                    o.name: 2 * math.atan2(o.quat_wxyz[3], o.quat_wxyz[0]) for o in truth.objects
+                }
+                targets = scattered(
+                    rec.plan.reset_criterion.original_xy_m,
+                    rec.plan.container_xy_m,
+                    rec.plan.reset_scatter_m,
+                    layout_seed(rec.run_id, k, attempt),
+                )
+                placements = [
+                    ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw.get(n, 0.0))
+                    for n, (x, y) in targets.items()
+                ]
+                await self.bus.call(
+                    self._key("sim", "place"), PlaceRequest(placements=placements), SceneState
+                )
+                return
+            seed = rec.create.scenario.seed + k + 1000 * (attempt - 1)
+            scene = rec.create.scenario.model_copy(update={"seed": seed})
+            await self.bus.call(self._key("sim", "reset"), scene, SceneState, timeout_s=60)
+        except RpcError as exc:
+            log.warning("teleop scene set-up failed: %s", exc)
+
     async def _looks_done(self, plan: Plan) -> bool:
         """What a person demonstrating sees: every object mostly in its container."""
         try:
@@ -690,15 +723,20 @@ class OrchestratorService:
             log.warning("Corrective Memory unavailable, this round runs without it: %s", exc)
             return []
 
-    async def _round(self, rec: RunRecord, phase: PhaseKind) -> Round:
-        """The round's tasks and criteria: the plan with every matching memory entry applied."""
+    async def _round(self, rec: RunRecord, phase: PhaseKind, k: int) -> Round:
+        """The round's tasks and criteria: the plan with every matching memory entry applied;
+        a reset's targets scattered for episode ``k`` where the plan and criterion allow it."""
         assert rec.plan is not None
         assert rec.base_collection is not None
         assert rec.base_reset is not None
         one_shot = [TypeAdapter(OneShot).validate_python(o) for o in rec.pending_one_shot]
-        return apply_memory(
+        rnd = apply_memory(
             rec.plan, phase, rec.base_collection, rec.base_reset, await self._memory(), one_shot
         )
+        if phase is PhaseKind.reset:
+            seed = layout_seed(rec.run_id, k)
+            rnd.tasks = scatter_reset(rec.plan, rnd.reset.mode, rnd.tasks, seed)
+        return rnd
 
     async def _command(
         self, rec: RunRecord, tasks: list[PickPlaceTask]

@@ -1,15 +1,27 @@
 """A small visuomotor keyframe policy, trained by behaviour cloning on an exported training set.
 
-Input: the head camera image (96x72 RGB plus two coordinate channels) with the arms at home,
-through three convolutions and a spatial-softmax keypoint layer.
-Output: which arm moves, and five joint-space keyframes of its next pick-and-place (pre-grasp,
-grasp, lift, end of transport, release), each six joint angles. The executor closes the gripper
-at the grasp keyframe and opens it at the release keyframe.
+Input: the head camera image with the arms at home (160x120 RGB, the training set's per-pixel
+mean subtracted, plus two coordinate channels).
+Output: which arm moves, and the five keyframes of its next pick-and-place (pre-grasp, grasp,
+lift, end of transport, release) as gripper poses; IK (the motion service's, on the same arm
+model) turns them into joint targets, each solved from the previous one. The executor closes
+the gripper at the grasp keyframe and opens it at the release keyframe.
+
+The network is fully convolutional, in the manner of Transporter networks' pick module: a
+per-pixel "grasp here" heatmap (cross-entropy against the pixel the demonstration grasped at),
+and per-pixel regressions read at the chosen pixel: the grasp's height and orientation, and
+the other keyframes (pre-grasp and lift relative to the grasp point, transport and release in
+the world). Translation equivariance is what makes a few dozen demonstrations enough to find
+an object anywhere on the table; regressing keyframes from a global image code is not (it
+memorised its training scenes and missed the object elsewhere).
+
+The grasp pixel becomes a 3-D point through the head camera's calibration, which the training
+set carries (``meta/info.json`` ``calibration``, from the episode logs) and the live camera
+frame carries at deployment.
 
 Training samples come from the LeRobot export (``services.recording.consolidate``): per
 episode, the 30 Hz joint states and the head video; each task of an episode is one sample,
 found from the gripper's close/open events and the arm's stationary points between phases.
-Trains on the CPU in about a minute for a few hundred samples.
 """
 
 from __future__ import annotations
@@ -25,14 +37,18 @@ import pyarrow.parquet as pq
 import torch
 from torch import nn
 
+from services.motion.ik import ArmIK, IKMode
 from services.recording.consolidate import VIDEO_KEY
 
 __all__ = [
     "ARMS",
     "KEYFRAMES",
+    "Calibration",
     "KeyframePolicy",
     "Samples",
+    "episode_tasks",
     "extract_samples",
+    "keyframe_joints",
     "load_policy",
     "preprocess",
     "save_policy",
@@ -40,21 +56,72 @@ __all__ = [
 ]
 
 KEYFRAMES = ("pregrasp", "grasp", "lift", "transport", "release")
-IMAGE_W, IMAGE_H = 96, 72
+RELATIVE = (True, False, True, False, False)  # keyframe positions relative to the grasp point
+IMAGE_W, IMAGE_H = 160, 120
+STRIDE = 2  # heatmap pixels per image pixel
 OPEN_M = 0.035
 CLOSING_M = 0.033  # an opening below this after being open: the gripper is closing
 STILL_RAD = 0.002  # per-frame joint motion below this: the arm is between phases
 MIN_PHASE_FRAMES = 6
 MIN_PHASE_RAD = 0.03
+POSE_DIM = 9  # position + 6-D rotation (the first two columns of the rotation matrix)
+DENSE = len(KEYFRAMES) * POSE_DIM
 ARMS = ("left", "right")
+LABEL_SIGMA_PX = 1.0  # the grasp-pixel target is a Gaussian this wide (heatmap pixels)
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """The head camera (OpenCV pinhole, intrinsics at the policy's image size) and the arm
+    bases, all in the world frame."""
+
+    K: np.ndarray
+    T_world_cam: np.ndarray
+    T_world_base: dict[str, np.ndarray]
+
+    @classmethod
+    def from_info(cls, calib: dict[str, Any]) -> Calibration:
+        """From a training set's ``info.json`` ``calibration`` (intrinsics at its video size)."""
+        return cls.scaled(
+            np.asarray(calib["K"], float),
+            (int(calib["width"]), int(calib["height"])),
+            np.asarray(calib["T_world_cam"], float),
+            {a: np.asarray(T, float) for a, T in calib["T_world_base"].items()},
+        )
+
+    @classmethod
+    def scaled(
+        cls,
+        K: np.ndarray,
+        size: tuple[int, int],
+        T_world_cam: np.ndarray,
+        T_world_base: dict[str, np.ndarray],
+    ) -> Calibration:
+        s = np.diag([IMAGE_W / size[0], IMAGE_H / size[1], 1.0])
+        return cls(s @ K, T_world_cam, T_world_base)
+
+    def project(self, p_world: np.ndarray) -> np.ndarray:
+        """(N, 3) world points -> (N, 2) pixel coordinates at the policy's image size."""
+        p = np.c_[p_world, np.ones(len(p_world))] @ np.linalg.inv(self.T_world_cam).T
+        uvw = p[:, :3] @ self.K.T
+        return uvw[:, :2] / uvw[:, 2:3]
+
+    def ray_at_height(self, uv: np.ndarray, z_world: float) -> np.ndarray:
+        """The world point at height ``z_world`` seen at pixel ``uv``."""
+        d_cam = np.linalg.inv(self.K) @ np.array([uv[0], uv[1], 1.0])
+        R, o = self.T_world_cam[:3, :3], self.T_world_cam[:3, 3]
+        d = R @ d_cam
+        t = (z_world - o[2]) / d[2]
+        return o + t * d
 
 
 @dataclass
 class Samples:
-    images: np.ndarray  # (N, H, W, 3) uint8, RGB
+    images: np.ndarray  # (N, H, W, 3) uint8, RGB, at the policy's image size
     arm: np.ndarray  # (N,) 0 left, 1 right
     keyframes: np.ndarray  # (N, 5, 6) joint angles of the moving arm
     episodes: np.ndarray  # (N,) episode index in the dataset
+    calibration: Calibration
 
     def __len__(self) -> int:
         return len(self.arm)
@@ -122,6 +189,14 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
 
 def extract_samples(dataset: Path) -> Samples:
     """Every task of every episode in a LeRobot export, with the head image at its start."""
+    info = json.loads((dataset / "meta" / "info.json").read_text())
+    if "calibration" not in info:
+        raise ValueError(
+            f"{dataset} carries no camera calibration (meta/info.json 'calibration'): "
+            "re-export it from episode logs that record /camera/head/calibration and the "
+            "arm base frames on /tf"
+        )
+    calibration = Calibration.from_info(info["calibration"])
     table = pq.read_table(dataset / "data" / "chunk-000" / "file-000.parquet")
     states_all = np.asarray(table.column("observation.state").to_pylist(), np.float32)
     ep_index = np.asarray(table.column("episode_index").to_pylist())
@@ -150,75 +225,162 @@ def extract_samples(dataset: Path) -> Samples:
             np.zeros(0, np.int64),
             np.zeros((0, 5, 6), np.float32),
             np.zeros(0, np.int64),
+            calibration,
         )
     return Samples(
-        np.stack(images), np.asarray(arms), np.stack(kfs).astype(np.float32), np.asarray(eps)
+        np.stack(images),
+        np.asarray(arms),
+        np.stack(kfs).astype(np.float32),
+        np.asarray(eps),
+        calibration,
     )
 
 
-class SpatialSoftmax(nn.Module):
-    """Each feature map's expected image position (x, y in [-1, 1]): where things are, the
-    keypoint bottleneck of visuomotor policies, data-efficient for localisation."""
+def _rot6(R: np.ndarray) -> np.ndarray:
+    return np.concatenate([R[:, 0], R[:, 1]])
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        n, c, h, w = x.shape
-        p = torch.softmax(x.reshape(n, c, h * w), dim=-1).reshape(n, c, h, w)
-        ys = torch.linspace(-1, 1, h, device=x.device)
-        xs = torch.linspace(-1, 1, w, device=x.device)
-        ex = (p.sum(2) * xs).sum(-1)
-        ey = (p.sum(3) * ys).sum(-1)
-        return torch.cat([ex, ey], dim=1)
+
+def _from_rot6(v: np.ndarray) -> np.ndarray:
+    a = v[:3] / max(float(np.linalg.norm(v[:3])), 1e-9)
+    b = v[3:] - a * float(a @ v[3:])
+    b /= max(float(np.linalg.norm(b)), 1e-9)
+    return np.stack([a, b, np.cross(a, b)], axis=1)
+
+
+def world_keyframes(ik: ArmIK, samples: Samples) -> np.ndarray:
+    """(N, 5, 4, 4) world poses of every sample's keyframes (FK on the arm model)."""
+    out = np.zeros((len(samples), len(KEYFRAMES), 4, 4))
+    for i, (a, kfs) in enumerate(zip(samples.arm, samples.keyframes, strict=True)):
+        base = samples.calibration.T_world_base[ARMS[int(a)]]
+        for k, q in enumerate(kfs):
+            out[i, k] = base @ ik.fk(q)
+    return out
+
+
+def dense_targets(poses: np.ndarray) -> np.ndarray:
+    """(N, 5, 4, 4) world keyframe poses -> (N, 45) what the per-pixel heads regress."""
+    out = np.zeros((len(poses), len(KEYFRAMES), POSE_DIM), np.float32)
+    for i, T in enumerate(poses):
+        grasp = T[1, :3, 3]
+        for k in range(len(KEYFRAMES)):
+            p = T[k, :3, 3] - grasp if RELATIVE[k] else T[k, :3, 3]
+            if k == 1:
+                p = np.array([0.0, 0.0, grasp[2]])  # the pixel gives x, y; the head the height
+            out[i, k, :3] = p
+            out[i, k, 3:] = _rot6(T[k, :3, :3])
+    return out.reshape(len(poses), DENSE)
+
+
+def poses_from_dense(dense: np.ndarray, grasp_xy_world: np.ndarray) -> np.ndarray:
+    """(45,) regressions at the chosen pixel + the pixel's world x, y -> (5, 4, 4) poses."""
+    d = dense.reshape(len(KEYFRAMES), POSE_DIM)
+    grasp = np.array([grasp_xy_world[0], grasp_xy_world[1], d[1, 2]])
+    out = np.tile(np.eye(4), (len(KEYFRAMES), 1, 1))
+    for k in range(len(KEYFRAMES)):
+        out[k, :3, :3] = _from_rot6(d[k, 3:])
+        out[k, :3, 3] = grasp if k == 1 else (d[k, :3] + grasp if RELATIVE[k] else d[k, :3])
+    return out
+
+
+# pre-grasp and grasp keep the demonstrated orientation; the carry phases put position first,
+# as the scripted chain does (a table-height arm cannot hold the gripper straight down everywhere)
+IK_MODES = (IKMode.pose,) * 2 + (IKMode.position_first,) * 3
+
+
+def keyframe_joints(
+    ik: ArmIK, T_base: np.ndarray, home: np.ndarray
+) -> tuple[np.ndarray, list[str]]:
+    """(5, 4, 4) gripper poses in the arm's base frame -> (5, 6) joint targets, each solved
+    from the previous one; a pose the arm cannot reach exactly is reached position-first.
+    Returns the keyframes it could not reach too."""
+    q = np.asarray(home, dtype=float)
+    out, problems = [], []
+    for k, (T, mode) in enumerate(zip(T_base, IK_MODES, strict=True)):
+        res = ik.solve(T, q, mode=mode)
+        if not res.ok and mode is IKMode.pose:
+            res = ik.solve(T, q, mode=IKMode.position_first)
+        if not res.ok:
+            problems.append(f"{KEYFRAMES[k]} unreachable ({res.describe()})")
+        q = res.q
+        out.append(q)
+    return np.stack(out), problems
+
+
+def _block(c_in: int, c_out: int, dilation: int = 1) -> nn.Sequential:
+    return nn.Sequential(
+        nn.Conv2d(c_in, c_out, 3, padding=dilation, dilation=dilation),
+        nn.GroupNorm(8, c_out),
+        nn.ReLU(),
+    )
 
 
 class KeyframePolicy(nn.Module):
     def __init__(self, channels: int = 32) -> None:
         super().__init__()
-        self.conv = nn.Sequential(
-            nn.Conv2d(5, channels, 5, stride=2, padding=2),
+        c = channels
+        self.encoder = nn.Sequential(
+            nn.Conv2d(5, c, 5, stride=STRIDE, padding=2),
+            nn.GroupNorm(8, c),
             nn.ReLU(),
-            nn.Conv2d(channels, channels, 3, padding=1),
-            nn.ReLU(),
-            nn.Conv2d(channels, channels, 3, padding=1),
+            _block(c, c),
+            _block(c, c, 2),
+            _block(c, c, 4),
+            _block(c, c, 8),
         )
-        self.keypoints = SpatialSoftmax()
-        self.head = nn.Sequential(nn.Linear(3 * channels, 256), nn.ReLU())
-        self.arm = nn.Linear(256, 2)
-        self.keyframes = nn.Linear(256, 2 * len(KEYFRAMES) * 6)  # one head per arm
+        self.heat = nn.Conv2d(c, 1, 1)
+        self.dense = nn.Conv2d(c, DENSE, 1)
+        self.arm = nn.Sequential(nn.Linear(2 * c, 64), nn.ReLU(), nn.Linear(64, 2))
         ys, xs = torch.meshgrid(
             torch.linspace(-1, 1, IMAGE_H), torch.linspace(-1, 1, IMAGE_W), indexing="ij"
         )
         self.register_buffer("coords", torch.stack([xs, ys])[None])
-        self.register_buffer("q_mean", torch.zeros(6))
-        self.register_buffer("q_std", torch.ones(6))
+        self.register_buffer("pixel_mean", torch.full((IMAGE_H, IMAGE_W, 3), 127.0))
+        self.register_buffer("dense_mean", torch.zeros(DENSE))
+        self.register_buffer("dense_std", torch.ones(DENSE))
 
-    def forward(self, images: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        x = images.float().permute(0, 3, 1, 2) / 255.0
+    def forward(self, images: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(arm logits (N, 2), heatmap logits (N, h, w), standardised dense (N, 45, h, w))."""
+        x = (images.float() - self.pixel_mean).permute(0, 3, 1, 2) / 64.0
         x = torch.cat([x, self.coords.expand(len(x), -1, -1, -1)], dim=1)
-        f = self.conv(x)
-        h = self.head(torch.cat([self.keypoints(f), f.mean(dim=(2, 3))], dim=1))
-        kf = self.keyframes(h).view(len(x), 2, len(KEYFRAMES), 6)
-        return self.arm(h), kf
+        f = self.encoder(x)
+        pooled = torch.cat([f.mean(dim=(2, 3)), f.amax(dim=(2, 3))], dim=1)
+        return self.arm(pooled), self.heat(f)[:, 0], self.dense(f)
 
     @torch.no_grad()
-    def predict(self, rgb: np.ndarray) -> tuple[int, np.ndarray]:
-        """(arm index, (5, 6) keyframes in radians) for one head image."""
+    def predict(self, rgb: np.ndarray, calib: Calibration) -> tuple[int, np.ndarray]:
+        """(arm index, (5, 4, 4) keyframe poses in that arm's base frame) for one head image
+        (any size: it is resized to the policy's; ``calib`` is at the policy's size)."""
         self.eval()
-        logits, kf = self(torch.from_numpy(preprocess(rgb))[None])
+        logits, heat, dense = self(torch.from_numpy(preprocess(rgb))[None])
         arm = int(logits.argmax(1)[0])
-        q = kf[0, arm] * self.q_std + self.q_mean
-        return arm, q.numpy().astype(np.float64)
+        h, w = heat.shape[1:]
+        flat = int(heat[0].flatten().argmax())
+        r, c = divmod(flat, w)
+        # sub-pixel: the heatmap's softmax-weighted centre in a 5x5 window around its peak
+        r0, r1, c0, c1 = max(r - 2, 0), min(r + 3, h), max(c - 2, 0), min(c + 3, w)
+        win = torch.softmax(heat[0, r0:r1, c0:c1].flatten(), 0).reshape(r1 - r0, c1 - c0)
+        rr = float((win.sum(1) * torch.arange(r0, r1)).sum())
+        cc = float((win.sum(0) * torch.arange(c0, c1)).sum())
+        d = dense[0, :, r, c] * self.dense_std + self.dense_mean
+        uv = np.array([(cc + 0.5) * STRIDE - 0.5, (rr + 0.5) * STRIDE - 0.5])
+        z = float(d.reshape(len(KEYFRAMES), POSE_DIM)[1, 2])  # the grasp keyframe's height
+        xy = calib.ray_at_height(uv, z)[:2]
+        world = poses_from_dense(d.numpy().astype(np.float64), xy)
+        base = np.linalg.inv(calib.T_world_base[ARMS[arm]])
+        return arm, np.einsum("ij,kjl->kil", base, world)
 
 
 def train(
     samples: Samples,
     *,
     iterations: int = 600,
-    batch: int = 32,
-    lr: float = 1e-3,
+    batch: int = 16,
+    lr: float = 2e-3,
     seed: int = 0,
     init: KeyframePolicy | None = None,
 ) -> tuple[KeyframePolicy, dict[str, Any]]:
-    """Behaviour cloning: cross-entropy on the arm, MSE on the moving arm's keyframes."""
+    """Behaviour cloning: cross-entropy on the arm and on the grasp pixel, MSE on the
+    per-pixel regressions at the demonstrated grasp pixel (standardised)."""
     if len(samples) == 0:
         raise ValueError("no training samples: the training set has no complete pick-and-place")
     torch.manual_seed(seed)
@@ -226,33 +388,54 @@ def train(
     model = KeyframePolicy()
     if init is not None:
         model.load_state_dict(init.state_dict())
-    flat = samples.keyframes.reshape(-1, 6)
+    poses = world_keyframes(ArmIK(), samples)
+    dense = torch.from_numpy(dense_targets(poses))
     if init is None:
-        model.q_mean.copy_(torch.from_numpy(flat.mean(0)))
-        model.q_std.copy_(torch.from_numpy(flat.std(0) + 1e-3))
+        model.pixel_mean.copy_(torch.from_numpy(samples.images.astype(np.float32).mean(0)))
+        model.dense_mean.copy_(dense.mean(0))
+        model.dense_std.copy_(dense.std(0, unbiased=False) + 1e-2)
+    target = (dense - model.dense_mean) / model.dense_std
+    h, w = IMAGE_H // STRIDE, IMAGE_W // STRIDE
+    uv = samples.calibration.project(poses[:, 1, :3, 3])
+    rc = np.stack([(uv[:, 1] + 0.5) / STRIDE - 0.5, (uv[:, 0] + 0.5) / STRIDE - 0.5], 1)
+    outside = int(np.sum((rc[:, 0] < 0) | (rc[:, 0] > h - 1) | (rc[:, 1] < 0) | (rc[:, 1] > w - 1)))
+    rc = np.clip(rc, 0, [h - 1, w - 1])
+    gy, gx = np.mgrid[0:h, 0:w]
+    label = np.exp(
+        -((gy[None] - rc[:, 0, None, None]) ** 2 + (gx[None] - rc[:, 1, None, None]) ** 2)
+        / (2 * LABEL_SIGMA_PX**2)
+    )
+    label = torch.from_numpy((label / label.sum(axis=(1, 2), keepdims=True)).astype(np.float32))
+    pix = torch.from_numpy(np.round(rc).astype(np.int64))
     images = torch.from_numpy(samples.images)
     arms = torch.from_numpy(samples.arm).long()
-    target = (torch.from_numpy(samples.keyframes) - model.q_mean) / model.q_std
     opt = torch.optim.Adam(model.parameters(), lr=lr)
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, iterations)
     losses = []
     model.train()
     for _ in range(iterations):
         idx = torch.from_numpy(rng.integers(0, len(samples), size=min(batch, len(samples))))
         img = images[idx].float()
         img = img * (0.9 + 0.2 * torch.rand(len(idx), 1, 1, 1))  # brightness jitter
-        logits, kf = model(img.clamp(0, 255))
-        chosen = kf[torch.arange(len(idx)), arms[idx]]
-        loss = nn.functional.cross_entropy(logits, arms[idx]) + nn.functional.mse_loss(
-            chosen, target[idx]
+        logits, heat, dense_out = model(img.clamp(0, 255))
+        n = len(idx)
+        heat_loss = -(label[idx] * torch.log_softmax(heat.reshape(n, -1), 1).reshape(n, h, w))
+        at = dense_out[torch.arange(n), :, pix[idx, 0], pix[idx, 1]]
+        loss = (
+            nn.functional.cross_entropy(logits, arms[idx])
+            + heat_loss.sum(dim=(1, 2)).mean()
+            + nn.functional.mse_loss(at, target[idx])
         )
         opt.zero_grad()
         loss.backward()
         opt.step()
+        sched.step()
         losses.append(float(loss.detach()))
     info = {
         "samples": len(samples),
         "episodes": len(set(samples.episodes.tolist())),
         "iterations": iterations,
+        "grasp_pixels_outside_image": outside,
         "loss_first": float(np.mean(losses[:20])),
         "loss_last": float(np.mean(losses[-20:])),
     }

@@ -3,10 +3,11 @@ interface as the motion service, so the orchestrator can run the policy as its c
 routine; ``policy/rpc/load`` (PolicyLoad -> PolicyInfo) swaps the weights.
 
 Each task is one look-and-act step: capture the head image with the arms at home, predict the
-arm and its five keyframes, and execute them as min-jerk joint trajectories on ``sim/execute``
-(closing the gripper at the grasp keyframe, opening it at release), then return home. The
-task's text prompt and place target are not read: the image decides, as it would for a policy
-deployed with no agent.
+arm and its five keyframe poses (the frame's calibration turns the grasp pixel into a point),
+solve them to joint targets with the motion service's IK, and execute them as min-jerk joint
+trajectories on ``sim/execute`` (closing the gripper at the grasp keyframe, opening it at
+release), then return home. The task's text prompt and place target are not read: the image
+decides, as it would for a policy deployed with no agent.
 """
 
 from __future__ import annotations
@@ -27,9 +28,17 @@ from schemas.rpc import RejectReason
 from schemas.sensors import CameraFrameMeta
 from schemas.sim import Arm, ExecutionResult, JointTrajectory, SceneInfo, SceneInfoRequest
 from services.bus import Bus, Rejected
+from services.motion.ik import ArmIK
 from services.motion.phases import min_jerk, phase_duration
 from services.policy.config import PolicySettings
-from services.policy.model import ARMS, OPEN_M, KeyframePolicy, load_policy
+from services.policy.model import (
+    ARMS,
+    OPEN_M,
+    Calibration,
+    KeyframePolicy,
+    keyframe_joints,
+    load_policy,
+)
 
 __all__ = ["PolicyService"]
 
@@ -43,6 +52,7 @@ class PolicyService:
         self.model: KeyframePolicy | None = None
         self.path: Path | None = None
         self.info: dict[str, object] = {}
+        self.ik = ArmIK()  # one arm model for both arms: each keyframe pose is in its arm's frame
         torch.set_num_threads(settings.torch_threads)
 
     async def setup(self) -> None:
@@ -88,13 +98,27 @@ class PolicyService:
             topics.rpc(self.bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo
         )
         home = {a.arm: np.asarray(a.home_rad) for a in info.arms}
+        bases = {a.arm.value: np.asarray(a.T_world_base) for a in info.arms}
         results = []
         for task in batch.tasks:
             frame = await self.bus.capture(
                 topics.camera(self.bus.cell, "head"), CameraFrameMeta, 5.0
             )
-            arm_i, kf = await asyncio.to_thread(self.model.predict, np.asarray(frame.arrays["rgb"]))
+            m = frame.meta
+            i = m.intrinsics
+            calib = Calibration.scaled(
+                np.array([[i.fx_px, 0, i.cx_px], [0, i.fy_px, i.cy_px], [0, 0, 1.0]]),
+                (i.width_px, i.height_px),
+                np.asarray(m.T_world_cam),
+                bases,
+            )
+            arm_i, poses = await asyncio.to_thread(
+                self.model.predict, np.asarray(frame.arrays["rgb"]), calib
+            )
             arm = Arm(ARMS[arm_i])
+            kf, problems = await asyncio.to_thread(keyframe_joints, self.ik, poses, home[arm])
+            if problems:
+                log.info("policy keyframes not reached exactly: %s", "; ".join(problems))
             results.append(await self._act(task, arm, kf, home[arm]))
         return TaskBatchResult(
             results=results,

@@ -89,10 +89,27 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _episode_arrays(folder: Path) -> tuple[np.ndarray, list[np.ndarray]]:
-    """(T, 14) joint states at 30 Hz and, per joint state, the latest head image."""
+def _transform(body: dict[str, Any]) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    t, q = body["translation"], body["rotation"]
+    T = np.eye(4)
+    T[:3, :3] = Rotation.from_quat([q["x"], q["y"], q["z"], q["w"]]).as_matrix()
+    T[:3, 3] = [t["x"], t["y"], t["z"]]
+    return T
+
+
+def _episode_arrays(
+    folder: Path,
+) -> tuple[np.ndarray, list[np.ndarray], dict[str, Any]]:
+    """(T, 14) joint states at 30 Hz, per joint state the latest head image, and the head
+    camera's calibration at the video's size with the arm base frames (empty when the log
+    predates them)."""
     states, images = [], []
     latest: np.ndarray | None = None
+    frames: dict[str, np.ndarray] = {}
+    K: np.ndarray | None = None
+    size: tuple[int, int] | None = None
     for _schema, channel, msg in read_messages(folder / "episode.mcap"):
         body = json.loads(msg.data)
         if channel.topic == "/camera/head":
@@ -103,6 +120,11 @@ def _episode_arrays(folder: Path) -> tuple[np.ndarray, list[np.ndarray]]:
             pos = dict(zip(body["names"], body["position_rad"], strict=True))
             states.append([pos[n] for n in STATE_NAMES])
             images.append(latest)
+        elif channel.topic == "/tf":
+            frames[body["child_frame_id"]] = _transform(body)
+        elif channel.topic == "/camera/head/calibration":
+            K = np.asarray(body["K"], dtype=float).reshape(3, 3)
+            size = (int(body["width"]), int(body["height"]))
     first = next(
         (i for i in images if i is not None), np.zeros((VIDEO_SIZE[1], VIDEO_SIZE[0], 3), np.uint8)
     )
@@ -110,7 +132,20 @@ def _episode_arrays(folder: Path) -> tuple[np.ndarray, list[np.ndarray]]:
     for img in images:
         last = img if img is not None else last
         filled.append(last)
-    return np.asarray(states, dtype=np.float32).reshape(-1, len(STATE_NAMES)), filled
+    calib: dict[str, Any] = {}
+    bases = {a: frames[f"{a}_base"] for a in ("left", "right") if f"{a}_base" in frames}
+    if K is not None and size is not None and "head" in frames and len(bases) == 2:
+        scale = np.diag([VIDEO_SIZE[0] / size[0], VIDEO_SIZE[1] / size[1], 1.0])
+        calib = {
+            "camera": "head",
+            "width": VIDEO_SIZE[0],
+            "height": VIDEO_SIZE[1],
+            "K": (scale @ K).tolist(),
+            "T_world_cam": frames["head"].tolist(),
+            "T_world_base": {a: T.tolist() for a, T in bases.items()},
+        }
+    states_arr = np.asarray(states, dtype=np.float32).reshape(-1, len(STATE_NAMES))
+    return states_arr, filled, calib
 
 
 def _stats(x: np.ndarray) -> dict[str, Any]:
@@ -167,8 +202,10 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
         VIDEO_SIZE,
     )
     index, t_video = 0, 0.0
+    calibration: dict[str, Any] = {}
     for e_idx, (folder, ep) in enumerate(sel.kept):
-        states, images = _episode_arrays(folder)
+        states, images, calib = _episode_arrays(folder)
+        calibration = calibration or calib
         n = len(states)
         actions = np.concatenate([states[1:], states[-1:]]) if n else states
         ti = task_index[sel.instructions[ep.run_id]]
@@ -268,6 +305,8 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
             "task_index": {"dtype": "int64", "shape": [1], "names": None},
         },
     }
+    if calibration:  # the head camera and the arm bases: pixels to the arms' frames
+        info["calibration"] = calibration
     (out / "meta" / "info.json").write_text(json.dumps(info, indent=1))
     manifest = {
         "rule": sel.rule,

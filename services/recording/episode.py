@@ -71,6 +71,11 @@ class EpisodeRecorder:
         self.q.append(arm)
         self.gripper.append(grip)
 
+    def arm_bases(self, bases: dict[str, np.ndarray], stamp_ns: int) -> None:
+        """Where each arm's base sits in the world (``<arm>_base`` frames on ``/tf``)."""
+        for arm, T in bases.items():
+            self.log.write_transform("/tf", "world", f"{arm}_base", T, stamp_ns)
+
     def camera_frame(self, frame: Frame[CameraFrameMeta]) -> None:
         if not self.moving:
             return  # the report records only while the arm is in motion
@@ -80,6 +85,9 @@ class EpisodeRecorder:
         self.log.write_image(f"/camera/{cam}", rgb, cam, stamp)
         if self._count.get(cam, 0) == 0:
             self.log.write_transform("/tf", "world", cam, np.asarray(frame.meta.T_world_cam), stamp)
+            self.log.write_calibration(
+                f"/camera/{cam}/calibration", frame.meta.intrinsics, cam, stamp
+            )
         self._count[cam] = self._count.get(cam, 0) + 1
         if self._count[cam] % STATS_EVERY == 1:
             small = cv2.resize(

@@ -27,6 +27,7 @@ from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, Writer
 from pydantic import BaseModel
 
+from schemas.sensors import CameraIntrinsics
 from services.verification.vlm import encode_jpeg
 
 __all__ = ["FOXGLOVE_SCHEMAS", "EpisodeLog", "read_messages", "recover"]
@@ -75,6 +76,20 @@ FOXGLOVE_SCHEMAS: dict[str, dict[str, Any]] = {
                 },
             },
             "data": _BYTES,
+        },
+    },
+    "foxglove.CameraCalibration": {
+        "type": "object",
+        "properties": {
+            "timestamp": _TIME,
+            "frame_id": {"type": "string"},
+            "width": {"type": "integer"},
+            "height": {"type": "integer"},
+            "distortion_model": {"type": "string"},
+            "D": {"type": "array", "items": {"type": "number"}},
+            "K": {"type": "array", "items": {"type": "number"}},
+            "R": {"type": "array", "items": {"type": "number"}},
+            "P": {"type": "array", "items": {"type": "number"}},
         },
     },
     "foxglove.Log": {
@@ -192,6 +207,30 @@ class EpisodeLog:
             topic,
             "foxglove.FrameTransform",
             FOXGLOVE_SCHEMAS["foxglove.FrameTransform"],
+            body,
+            stamp_ns,
+        )
+
+    def write_calibration(
+        self, topic: str, intrinsics: CameraIntrinsics, frame_id: str, stamp_ns: int
+    ) -> None:
+        """A pinhole camera's intrinsics (no distortion), the frame Foxglove projects into."""
+        i = intrinsics
+        body = {
+            "timestamp": _stamp(stamp_ns),
+            "frame_id": frame_id,
+            "width": i.width_px,
+            "height": i.height_px,
+            "distortion_model": "plumb_bob",
+            "D": [0.0] * 5,
+            "K": [i.fx_px, 0.0, i.cx_px, 0.0, i.fy_px, i.cy_px, 0.0, 0.0, 1.0],
+            "R": [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            "P": [i.fx_px, 0.0, i.cx_px, 0.0, 0.0, i.fy_px, i.cy_px, 0.0, 0.0, 0.0, 1.0, 0.0],
+        }
+        self.write_json(
+            topic,
+            "foxglove.CameraCalibration",
+            FOXGLOVE_SCHEMAS["foxglove.CameraCalibration"],
             body,
             stamp_ns,
         )

@@ -20,7 +20,7 @@ from schemas import topics
 from schemas.rpc import RejectReason
 from schemas.run import EpisodeResult, RunEvent, RunQuery, RunReport
 from schemas.sensors import CameraFrameMeta, JointState
-from schemas.sim import GroundTruth, GroundTruthRequest
+from schemas.sim import GroundTruth, GroundTruthRequest, SceneInfo, SceneInfoRequest
 from services.bus import Bus, BusError, Overflow, Rejected, RpcError, Subscription
 from services.bus.codec import Frame
 from services.orchestrator.journal import Journal, replay
@@ -69,6 +69,7 @@ class RecordingService:
         self._cam_tasks: list[asyncio.Task[None]] = []
         self._control: dict[str, EpisodeLog] = {}
         self.live: LiveView | None = None
+        self._bases: dict[str, np.ndarray] | None = None  # arm -> T_world_base, from scene_info
 
     async def setup(self) -> None:
         cell = self.bus.cell
@@ -152,6 +153,7 @@ class RecordingService:
         eid = episode_id(ev.run_id, int(ev.data["k"]), int(ev.data["attempt"]))
         folder = self.runs_dir / ev.run_id / "episodes" / eid
         self.current = EpisodeRecorder(folder, eid, self.settings.cameras)
+        await self._arm_bases(self.current, ev.header.stamp_ns)
         await self._stop_cameras()
         for cam in self.settings.cameras:
             sub = self.bus.subscribe_frames(
@@ -159,6 +161,23 @@ class RecordingService:
             )
             self._cams.append(sub)
             self._cam_tasks.append(asyncio.ensure_future(sub.run(self._on_frame)))
+
+    async def _arm_bases(self, rec: EpisodeRecorder, stamp_ns: int) -> None:
+        """The arms' base frames into the episode's ``/tf`` (once: they do not move), so the
+        log alone places the joint states in the cameras' world."""
+        if self._bases is None:
+            try:
+                info = await self.bus.call(
+                    topics.rpc(self.bus.cell, "sim", "scene_info"),
+                    SceneInfoRequest(),
+                    SceneInfo,
+                    timeout_s=5,
+                )
+            except RpcError as exc:
+                log.warning("no arm base frames for the episode log: %s", exc)
+                return
+            self._bases = {a.arm.value: np.asarray(a.T_world_base) for a in info.arms}
+        rec.arm_bases(self._bases, stamp_ns)
 
     def _on_frame(self, frame: Frame[CameraFrameMeta]) -> None:
         if self.current is not None:

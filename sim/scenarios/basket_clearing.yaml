@@ -8,6 +8,7 @@ seed: 100
 knobs:
   head_depth_bias_mm: 12   # low objects (the chili) look taller: grasps come out too shallow
   reset_noise_m: 0.01
+reset_scatter_m: 0.05      # resets lay the objects out afresh within 5 cm of the start
 human_criterion:            # the labeller: each object mostly in the basket
   container: basket
   containment: partly

@@ -7,6 +7,7 @@ scene: bluebox
 objects: [pepper, banana]
 seed: 200
 knobs: {}
+reset_scatter_m: 0.05      # resets lay the objects out afresh within 5 cm of the start
 human_criterion:            # the labeller counts an object resting in the box, even if it sticks out
   container: blue_box
   containment: partly

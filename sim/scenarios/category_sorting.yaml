@@ -7,6 +7,7 @@ objects: [banana, chili]
 seed: 300
 knobs:
   segmentation_gaps: [chili]   # the segmenter does not know the word: needs a description
+reset_scatter_m: 0.05      # resets lay the objects out afresh within 5 cm of the start
 human_criterion:
   container: fruit_basket
   containment: partly

@@ -1,12 +1,22 @@
-"""The keyframe policy: keyframes found in a recorded trajectory, behaviour cloning learns."""
+"""The keyframe policy: keyframes found in a recorded trajectory, behaviour cloning learns where
+to grasp, keyframe poses become joint targets."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
+from services.motion.ik import ArmIK
 from services.motion.phases import min_jerk
-from services.policy.model import Samples, episode_tasks, train
+from services.policy.model import (
+    IMAGE_H,
+    IMAGE_W,
+    Calibration,
+    Samples,
+    episode_tasks,
+    keyframe_joints,
+    train,
+)
 
 pytestmark = pytest.mark.unit
 
@@ -59,20 +69,55 @@ def test_keyframes_are_found_from_the_gripper_and_the_stops() -> None:
     np.testing.assert_allclose(kf, np.stack(targets), atol=0.05)
 
 
-def test_behaviour_cloning_fits_image_dependent_keyframes() -> None:
+def _camera_over(points: np.ndarray) -> Calibration:
+    """A camera 0.8 m above the points' centre looking straight down (OpenCV axes)."""
+    T = np.eye(4)
+    T[:3, :3] = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    T[:3, 3] = [*points[:, :2].mean(0), 0.8]
+    K = np.array([[120.0, 0, IMAGE_W / 2], [0, 120.0, IMAGE_H / 2], [0, 0, 1]])
+    bases = {"left": np.eye(4), "right": np.eye(4)}
+    bases["right"][1, 3] = -0.05
+    return Calibration(K, T, bases)
+
+
+def test_behaviour_cloning_finds_the_object_the_demonstrations_grasped() -> None:
+    """Demonstrations grasp a white block wherever it lies; on images it has not seen, the
+    policy's grasp point lands on the block."""
     rng = np.random.default_rng(1)
-    n = 48
-    images = np.zeros((n, 72, 96, 3), np.uint8)
-    kfs = np.zeros((n, 5, 6), np.float32)
+    ik = ArmIK()
+    n, held_out = 56, 8
+    home = np.array([0.0, 0.6, -0.9, 0.0, 0.75, 0.0])
+    kfs = np.stack([home + rng.uniform(-0.25, 0.25, (5, 6)) for _ in range(n)]).astype(np.float32)
     arms = np.zeros(n, np.int64)
-    for i in range(n):
-        x = int(rng.integers(10, 86))
-        images[i, 30:42, x - 6 : x + 6] = 255  # an object whose place decides the grasp
-        kfs[i] = (x - 48) / 48.0
-        arms[i] = int(x > 48)
-    samples = Samples(images, arms, kfs, np.arange(n))
-    model, info = train(samples, iterations=120, seed=0)
-    assert info["loss_last"] < 0.5 * info["loss_first"]
-    arm, q = model.predict(images[0])
-    assert q.shape == (5, 6)
-    assert arm in (0, 1)
+    grasp = np.stack([ik.fk(k[1])[:3, 3] for k in kfs])
+    calib = _camera_over(grasp)
+    uv = calib.project(grasp)
+    assert (uv[:, 0] > 4).all()
+    assert (uv[:, 0] < IMAGE_W - 4).all()
+    assert (uv[:, 1] > 4).all()
+    assert (uv[:, 1] < IMAGE_H - 4).all()
+    images = np.full((n, IMAGE_H, IMAGE_W, 3), 60, np.uint8)
+    for i, (u, v) in enumerate(np.round(uv).astype(int)):
+        images[i, v - 3 : v + 4, u - 3 : u + 4] = 255
+    train_set = Samples(
+        images[:-held_out], arms[:-held_out], kfs[:-held_out], np.arange(n - held_out), calib
+    )
+    model, info = train(train_set, iterations=250, seed=0)
+    assert info["loss_last"] < info["loss_first"]
+    errors = []
+    for i in range(n - held_out, n):
+        arm, T = model.predict(images[i], calib)
+        assert arm == 0
+        assert T.shape == (5, 4, 4)
+        errors.append(np.linalg.norm(T[1, :2, 3] - grasp[i, :2]))
+    assert np.median(errors) < 0.02, errors
+
+
+def test_keyframe_poses_become_joint_targets_the_arm_reaches() -> None:
+    ik = ArmIK()
+    q_demo = np.array([[0.1, 0.7, -0.8, 0.0, 0.6, 0.1]] * 5) + np.linspace(0, 0.2, 5)[:, None]
+    T = np.stack([ik.fk(q) for q in q_demo])
+    q, problems = keyframe_joints(ik, T, np.zeros(6))
+    assert problems == []
+    for qk, Tk in zip(q, T, strict=True):
+        np.testing.assert_allclose(ik.fk(qk)[:3, 3], Tk[:3, 3], atol=2e-3)
