@@ -1,10 +1,10 @@
-# A medium configuration that fits about an hour on a laptop CPU: 8-episode runs per source,
+# A medium configuration that fits about an hour on a laptop CPU: 20-episode runs per source,
 # 6 verification cases per setting, 2 attempts per object per setting, 8 policy trials.
 name: medium
 seed: 0
 exp1:
   scenario: basket_clearing
-  episodes: 8
+  episodes: 20
   retry_limit: 3
 exp2:
   verifier_cases: 6
@@ -21,8 +21,8 @@ exp2:
   depth_offsets: {chili: 0.012, plate: 0.012}
   arm_attempts: 2
 exp3:
-  iterations: 400
+  iterations: 600
   trials: 8
 flywheel:
-  episodes: 4
+  episodes: 6
   max_alerts: 6

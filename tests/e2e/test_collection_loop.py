@@ -163,6 +163,11 @@ async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: B
         assert topics_seen["/joint_states"] == "z2s.JointState"
         assert topics_seen["/camera/head"] == "foxglove.CompressedImage"
         assert topics_seen["/tf"] == "foxglove.FrameTransform"
+        assert topics_seen["/camera/head/calibration"] == "foxglove.CameraCalibration"
+        frames = {
+            json.loads(m.data)["child_frame_id"] for _, ch, m in messages if ch.topic == "/tf"
+        }
+        assert {"head", "left_base", "right_base"} <= frames  # the arms in the cameras' world
     assert read_messages(Path(run.folder) / "control.mcap")
     s = st.summary
     assert s.successful_episodes == 5

@@ -61,6 +61,12 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
         assert d["success"] == sum(row["success"] for row in d["rows"])
         assert r["exp3"]["training"][name]["iterations"] == 30
         assert Path(d["policy"]).exists()
+        # the training set carries the head camera's calibration and the arm bases the
+        # policy's grasp pixel is turned into a point with
+        ds = Path(r["exp3"]["datasets"][name]["path"])
+        calib = json.loads((ds / "meta" / "info.json").read_text())["calibration"]
+        assert set(calib["T_world_base"]) == {"left", "right"}
+        assert (calib["width"], calib["height"]) == (320, 240)
     md = (out / "report.md").read_text()
     assert "Table 1" in md
     assert "Table 2" in md

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import signal
 import subprocess
@@ -14,6 +15,7 @@ import pytest
 from mcap.exceptions import McapError
 
 from schemas.run import Rating
+from schemas.sensors import CameraIntrinsics
 from services.recording.mcap_log import EpisodeLog, read_messages, recover
 from services.recording.quality import (
     action_stats,
@@ -127,6 +129,8 @@ def test_mcap_channels_read_back_with_their_schemas(tmp_path: Path) -> None:
     rgb = np.random.default_rng(0).integers(0, 255, (48, 64, 3)).astype(np.uint8)
     log.write_image("/camera/head", rgb, "head", 1_000)
     log.write_transform("/tf", "world", "head", np.eye(4), 1_000)
+    intr = CameraIntrinsics(width_px=64, height_px=48, fx_px=50, fy_px=50, cx_px=32, cy_px=24)
+    log.write_calibration("/camera/head/calibration", intr, "head", 1_000)
     log.write_cloud(
         "/cloud", np.zeros((10, 3), np.float32), np.zeros((10, 3), np.uint8), "world", 1_000
     )
@@ -134,9 +138,12 @@ def test_mcap_channels_read_back_with_their_schemas(tmp_path: Path) -> None:
     log.close()
     msgs = read_messages(tmp_path / "e.mcap")
     schemas = {ch.topic: (sc.name, sc.encoding) for sc, ch, _ in msgs if sc is not None}
+    calib = next(json.loads(m.data) for _, ch, m in msgs if ch.topic.endswith("calibration"))
+    assert calib["K"] == [50, 0, 32, 0, 50, 24, 0, 0, 1]  # row-major 3x3, what Foxglove reads
     assert schemas == {
         "/camera/head": ("foxglove.CompressedImage", "jsonschema"),
         "/tf": ("foxglove.FrameTransform", "jsonschema"),
+        "/camera/head/calibration": ("foxglove.CameraCalibration", "jsonschema"),
         "/cloud": ("foxglove.PointCloud", "jsonschema"),
         "/log": ("foxglove.Log", "jsonschema"),
     }

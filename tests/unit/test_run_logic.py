@@ -12,6 +12,12 @@ from schemas.criteria import Containment, ResetMode
 from schemas.run import PhaseKind, RunCreate, RunPhase
 from schemas.sim import Arm
 from services.orchestrator.journal import Journal, replay
+from services.orchestrator.layout import (
+    CONTAINER_KEEP_OUT_M,
+    OBJECT_SPACING_M,
+    scatter_reset,
+    scattered,
+)
 from services.orchestrator.planner import Observation, embedded_plan, load_plan, save_plan
 from services.orchestrator.summary import summarize
 
@@ -125,6 +131,41 @@ def test_sorting_layout_assigns_categories_to_baskets() -> None:
         "carambola": "fruit_basket",
     }
     json.dumps(plan.model_dump(mode="json"))
+
+
+def test_resets_lay_objects_out_afresh_only_where_the_criterion_allows() -> None:
+    obs = _obs()
+    obs.positions["carambola"] = (0.25, 0.4)
+    plan = embedded_plan("learn to tidy the tabletop", obs)
+    tasks = list(plan.reset)
+    # no scatter asked for, or exact positions required: the reset puts things back
+    assert scatter_reset(plan, ResetMode.all_outside, tasks, seed=1) == tasks
+    plan = plan.model_copy(update={"reset_scatter_m": 0.05})
+    assert scatter_reset(plan, ResetMode.exact_positions, tasks, seed=1) == tasks
+    layouts = []
+    for seed in range(20):
+        moved = scatter_reset(plan, ResetMode.all_outside, tasks, seed)
+        world = {}
+        for t in moved:
+            p = np.asarray(plan.arm_bases[t.arm.value]) @ np.array([t.x_place_m, t.y_place_m, 0, 1])
+            world[t.object] = (float(p[0]), float(p[1]))
+            x0, y0 = plan.reset_criterion.original_xy_m[t.object]
+            assert np.hypot(p[0] - x0, p[1] - y0) <= 0.05 + 1e-9
+            assert np.hypot(p[0] - 0.3, p[1] - 0.0) > CONTAINER_KEEP_OUT_M
+        names = sorted(world)
+        for i, a in enumerate(names):
+            for b in names[i + 1 :]:
+                assert np.hypot(*np.subtract(world[a], world[b])) > OBJECT_SPACING_M
+        layouts.append(world)
+        # the same episode gets the same layout (a retried reset aims where the first did)
+        assert scatter_reset(plan, ResetMode.all_outside, tasks, seed) == moved
+    spread = np.std([w["banana"][0] for w in layouts])
+    assert spread > 0.01  # a fresh layout each episode, not one fixed offset
+
+
+def test_an_object_with_no_free_spot_keeps_where_it_started() -> None:
+    start = {"banana": (0.3, 0.05)}  # on top of the basket: nowhere within 1 cm is clear
+    assert scattered(start, {"basket": (0.3, 0.0)}, 0.01, seed=3) == start
 
 
 async def test_llm_planner_validates_reasks_and_falls_back() -> None:
