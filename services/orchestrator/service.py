@@ -662,16 +662,6 @@ class OrchestratorService:
             episode=None,
         )
 
-    async def _object_yaws(self) -> dict[str, float]:
-        """Each object's heading about the vertical, from the sim (empty where there is none)."""
-        try:
-            truth = await self.bus.call(
-                self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-            )
-        except RpcError:
-            return {}
-        return {o.name: 2 * math.atan2(o.quat_wxyz[3], o.quat_wxyz[0]) for o in truth.objects}
-
     async def _teleop_setup(self, rec: RunRecord, k: int, attempt: int) -> None:
         """The demonstrator sets the scene up by hand: with a reset scatter, a layout from the
         same distribution the verified loop's resets produce; without, a fresh placement."""
@@ -679,7 +669,12 @@ class OrchestratorService:
         assert rec.create.scenario is not None
         try:
             if rec.plan.reset_scatter_m > 0 and rec.plan.reset_criterion.original_xy_m:
-                yaw = await self._object_yaws()
+                truth = await self.bus.call(
+                    self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
+                )
+                yaw = {
+                    o.name: 2 * math.atan2(o.quat_wxyz[3], o.quat_wxyz[0]) for o in truth.objects
+                }
                 targets = scattered(
                     rec.plan.reset_criterion.original_xy_m,
                     rec.plan.container_xy_m,
@@ -982,15 +977,12 @@ class OrchestratorService:
             )
 
     async def _physical_reset(self, rec: RunRecord) -> None:
-        """The operator put the objects back by hand (in sim: teleported to their origins,
-        each turned as it lies now: a person does not square objects up)."""
+        """The operator put the objects back by hand (in sim: teleported to their origins)."""
         c = rec.reset_criterion
         if c is None or not c.original_xy_m:
             return
-        yaw = await self._object_yaws()
         placements = [
-            ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw.get(n, 0.0))
-            for n, (x, y) in c.original_xy_m.items()
+            ObjectPlacement(name=n, x_m=x, y_m=y) for n, (x, y) in c.original_xy_m.items()
         ]
         try:
             await self.bus.call(
