@@ -11,7 +11,6 @@ collection), success by the human criterion.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
@@ -48,7 +47,7 @@ async def deployment_scene(bus: Bus, scenario: Scenario, trial: int) -> None:
     info = await bus.call(topics.rpc(bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo)
     truth = await ground_truth(bus)
     start = {o.name: (o.position_m[0], o.position_m[1]) for o in truth.objects}
-    yaw = {o.name: 2 * math.atan2(o.quat_wxyz[3], o.quat_wxyz[0]) for o in truth.objects}
+    yaw = {o.name: o.yaw_rad for o in truth.objects}
     seed = DEPLOY_SEED + trial
     targets = scattered(start, dict(info.container_centers_m), scenario.reset_scatter_m, seed)
     rng = np.random.default_rng(seed)

@@ -37,6 +37,10 @@ class CameraIntrinsics(Wire):
     cx_px: float
     cy_px: float
 
+    def matrix(self) -> list[list[float]]:
+        """The 3x3 pinhole camera matrix K."""
+        return [[self.fx_px, 0.0, self.cx_px], [0.0, self.fy_px, self.cy_px], [0.0, 0.0, 1.0]]
+
 
 class CameraFrameMeta(Message):
     """Metadata of one camera frame; the arrays ride beside it in the binary payload.

@@ -7,6 +7,7 @@ would run may read it to decide what to do.
 
 from __future__ import annotations
 
+import math
 from enum import StrEnum
 
 from pydantic import Field
@@ -97,6 +98,12 @@ class ObjectState(Wire):
     on_table: bool
     container: str | None = None  # the container holding most of it, if any
     fraction_inside: float = 0.0  # of that container's inner volume test, 0..1
+
+    @property
+    def yaw_rad(self) -> float:
+        """Heading about the vertical (exact for an object resting upright)."""
+        w, _, _, z = self.quat_wxyz
+        return 2 * math.atan2(z, w)
 
 
 class ContainmentState(Wire):

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import asyncio
 import logging
-import math
 import time
 import uuid
 import zlib
@@ -672,9 +671,7 @@ class OrchestratorService:
                 truth = await self.bus.call(
                     self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
                 )
-                yaw = {
-                    o.name: 2 * math.atan2(o.quat_wxyz[3], o.quat_wxyz[0]) for o in truth.objects
-                }
+                yaw = {o.name: o.yaw_rad for o in truth.objects}
                 targets = scattered(
                     rec.plan.reset_criterion.original_xy_m,
                     rec.plan.container_xy_m,

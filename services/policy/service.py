@@ -107,7 +107,7 @@ class PolicyService:
             m = frame.meta
             i = m.intrinsics
             calib = Calibration.scaled(
-                np.array([[i.fx_px, 0, i.cx_px], [0, i.fy_px, i.cy_px], [0, 0, 1.0]]),
+                np.asarray(i.matrix()),
                 (i.width_px, i.height_px),
                 np.asarray(m.T_world_cam),
                 bases,

@@ -34,7 +34,7 @@ import pyarrow.parquet as pq
 
 from schemas.run import EpisodeResult, ExecutionLabel, OutcomeLabel, Rating
 from services.orchestrator.journal import Journal, replay
-from services.recording.mcap_log import read_messages
+from services.recording.mcap_log import read_messages, transform_matrix
 from services.recording.rejudge import label_criterion
 
 __all__ = ["Selection", "consolidate", "select", "write_dataset"]
@@ -89,16 +89,6 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _transform(body: dict[str, Any]) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
-    t, q = body["translation"], body["rotation"]
-    T = np.eye(4)
-    T[:3, :3] = Rotation.from_quat([q["x"], q["y"], q["z"], q["w"]]).as_matrix()
-    T[:3, 3] = [t["x"], t["y"], t["z"]]
-    return T
-
-
 def _episode_arrays(
     folder: Path,
 ) -> tuple[np.ndarray, list[np.ndarray], dict[str, Any]]:
@@ -121,7 +111,7 @@ def _episode_arrays(
             states.append([pos[n] for n in STATE_NAMES])
             images.append(latest)
         elif channel.topic == "/tf":
-            frames[body["child_frame_id"]] = _transform(body)
+            frames[body["child_frame_id"]] = transform_matrix(body)
         elif channel.topic == "/camera/head/calibration":
             K = np.asarray(body["K"], dtype=float).reshape(3, 3)
             size = (int(body["width"]), int(body["height"]))

@@ -30,7 +30,7 @@ from pydantic import BaseModel
 from schemas.sensors import CameraIntrinsics
 from services.verification.vlm import encode_jpeg
 
-__all__ = ["FOXGLOVE_SCHEMAS", "EpisodeLog", "read_messages", "recover"]
+__all__ = ["FOXGLOVE_SCHEMAS", "EpisodeLog", "read_messages", "recover", "transform_matrix"]
 
 _TIME = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
 _VEC3 = {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}}
@@ -115,6 +115,17 @@ def _quat_xyzw(R: np.ndarray) -> dict[str, float]:
 
     x, y, z, w = Rotation.from_matrix(np.asarray(R)[:3, :3]).as_quat()
     return {"x": float(x), "y": float(y), "z": float(z), "w": float(w)}
+
+
+def transform_matrix(body: dict[str, Any]) -> np.ndarray:
+    """A ``foxglove.FrameTransform`` message (as written here) back to its 4x4 matrix."""
+    from scipy.spatial.transform import Rotation
+
+    t, q = body["translation"], body["rotation"]
+    T = np.eye(4)
+    T[:3, :3] = Rotation.from_quat([q["x"], q["y"], q["z"], q["w"]]).as_matrix()
+    T[:3, 3] = [t["x"], t["y"], t["z"]]
+    return T
 
 
 class EpisodeLog:
@@ -223,7 +234,7 @@ class EpisodeLog:
             "height": i.height_px,
             "distortion_model": "plumb_bob",
             "D": [0.0] * 5,
-            "K": [i.fx_px, 0.0, i.cx_px, 0.0, i.fy_px, i.cy_px, 0.0, 0.0, 1.0],
+            "K": [v for row in i.matrix() for v in row],
             "R": [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
             "P": [i.fx_px, 0.0, i.cx_px, 0.0, 0.0, i.fy_px, i.cy_px, 0.0, 0.0, 0.0, 1.0, 0.0],
         }

@@ -16,7 +16,7 @@ from mcap.exceptions import McapError
 
 from schemas.run import Rating
 from schemas.sensors import CameraIntrinsics
-from services.recording.mcap_log import EpisodeLog, read_messages, recover
+from services.recording.mcap_log import EpisodeLog, read_messages, recover, transform_matrix
 from services.recording.quality import (
     action_stats,
     aggregate,
@@ -128,7 +128,10 @@ def test_mcap_channels_read_back_with_their_schemas(tmp_path: Path) -> None:
     log = EpisodeLog(tmp_path / "e.mcap")
     rgb = np.random.default_rng(0).integers(0, 255, (48, 64, 3)).astype(np.uint8)
     log.write_image("/camera/head", rgb, "head", 1_000)
-    log.write_transform("/tf", "world", "head", np.eye(4), 1_000)
+    T = np.eye(4)
+    T[:3, :3] = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]  # 90 deg about z
+    T[:3, 3] = [0.1, -0.2, 0.8]
+    log.write_transform("/tf", "world", "head", T, 1_000)
     intr = CameraIntrinsics(width_px=64, height_px=48, fx_px=50, fy_px=50, cx_px=32, cy_px=24)
     log.write_calibration("/camera/head/calibration", intr, "head", 1_000)
     log.write_cloud(
@@ -138,6 +141,8 @@ def test_mcap_channels_read_back_with_their_schemas(tmp_path: Path) -> None:
     log.close()
     msgs = read_messages(tmp_path / "e.mcap")
     schemas = {ch.topic: (sc.name, sc.encoding) for sc, ch, _ in msgs if sc is not None}
+    tf = next(json.loads(m.data) for _, ch, m in msgs if ch.topic == "/tf")
+    np.testing.assert_allclose(transform_matrix(tf), T, atol=1e-9)  # what the export reads back
     calib = next(json.loads(m.data) for _, ch, m in msgs if ch.topic.endswith("calibration"))
     assert calib["K"] == [50, 0, 32, 0, 50, 24, 0, 0, 1]  # row-major 3x3, what Foxglove reads
     assert schemas == {
