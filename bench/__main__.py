@@ -5,15 +5,18 @@ from __future__ import annotations
 import asyncio
 import sys
 
-from bench import bus, manipulation, orchestrator, parser, recording
+from bench import bus, manipulation, orchestrator, parser, recording, reliability
 
 
 def main() -> int:
-    which = set(sys.argv[1:])
+    which = {a for a in sys.argv[1:] if not a.startswith("--") and not a.isdigit()}
     if not which or "bus" in which:
         asyncio.run(bus.main())
     if not which or "manipulation" in which:
         asyncio.run(manipulation.main())
+    if not which or "reliability" in which:
+        rest = [a for a in sys.argv[1:] if a.startswith("--") or a.isdigit()]
+        reliability.main(rest)
     if not which or "parser" in which:
         parser.main()
     if not which or "recording" in which:

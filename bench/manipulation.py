@@ -1,6 +1,6 @@
 """Manipulation benchmark: IK, grasp planning, rendering, sim real-time factor, and one full
-pick-and-place over the bus vs the same chain in-process; plus single-attempt success per
-object category over seeded placements with the default plan.
+pick-and-place over the bus vs the same chain in-process. Success rates per category and
+context live in ``bench.reliability``.
 """
 
 from __future__ import annotations
@@ -25,7 +25,6 @@ from sim.model import CATEGORIES, joint_limits
 from sim.world import HOME_RAD, SimWorld
 
 CELL = "benchmanip"
-SEEDS = (1, 2, 3, 4, 5)
 
 
 def basket_task(world: SimWorld, obj: str) -> PickPlaceTask:
@@ -129,14 +128,6 @@ async def main() -> None:
             *[[f"grasp plan: {o} (ms)", v] for o, v in per_obj.items()],
         ],
     )
-    table: dict[str, list[bool]] = {o: [] for o in CATEGORIES}
-    ip_wall, ip_sim = [], []
-    for obj in CATEGORIES:
-        for seed in SEEDS:
-            ok, wall, sim = await inprocess_pick(obj, seed)
-            table[obj].append(ok)
-            ip_wall.append(wall)
-            ip_sim.append(sim)
     with router() as endpoint:
         env = child_env(Z2S_CELL=CELL, Z2S_ZENOH_CONNECT=endpoint)
         procs = [
@@ -149,12 +140,16 @@ async def main() -> None:
                 if await watcher.wait_for({"sim", "perception", "grasp", "motion"}, 60):
                     raise RuntimeError("services did not start")
                 bus_wall, bus_sim, pairs = [], [], []
+                ip_wall: list[float] = []
+                ip_sim: list[float] = []
                 for obj in ("banana", "avocado", "grape"):
-                    ok, wall, sim = await bus_pick(bus, obj, 1)
+                    _ok, wall, sim = await bus_pick(bus, obj, 1)
                     bus_wall.append(wall)
                     bus_sim.append(sim)
-                    _, w_ip, _ = await inprocess_pick(obj, 1)
+                    _, w_ip, s_ip = await inprocess_pick(obj, 1)
                     pairs.append((wall, w_ip))
+                    ip_wall.append(w_ip)
+                    ip_sim.append(s_ip)
         finally:
             for p in procs:
                 p.send_signal(signal.SIGINT)
@@ -180,11 +175,6 @@ async def main() -> None:
             ],
             ["ratio bus / in-process", bus_w / ip_w, "", ""],
         ],
-    )
-    print_table(
-        f"Single-attempt success per category, default plan, seeds {SEEDS} (in-process)",
-        ["category", "successes", "rate"],
-        [[o, f"{sum(v)}/{len(v)}", sum(v) / len(v)] for o, v in table.items()],
     )
 
 

@@ -66,6 +66,8 @@ class GraspRequest(Wire):
     arm: Arm
     depth_offset_m: float = 0.0
     fresh: bool = True
+    # where the object will be put down (arm base frame): the plan reports the surface there
+    place_xy_m: tuple[float, float] | None = None
 
 
 class GraspFailure(StrEnum):
@@ -93,6 +95,12 @@ class GraspPlan(Wire):
     after_mask: int = 0
     detection: Detection | None = None
     capture_seq: int = -1  # which head frame the plan was made on
+    # joint solution of the pre-grasp the planner checked (seeds the phase chain's IK)
+    q_pre_grasp_rad: list[float] | None = None
+    # heights (arm base frame z, m) of the surface the object rests on and of the surface at
+    # the requested place point, read from the scene cloud; None when not measurable
+    support_z_m: float | None = None
+    place_support_z_m: float | None = None
 
 
 class PickPlaceTask(Wire):
@@ -121,6 +129,7 @@ class TaskStatus(StrEnum):
     completed = "completed"
     failed = "failed"
     rejected = "rejected"
+    fault = "fault"  # the cell reported a physics/driver fault: infrastructure, not an outcome
 
 
 class TaskResult(Wire):

@@ -35,6 +35,8 @@ __all__ = [
     "SegmentationMeta",
     "SegmentationRequest",
     "SettleRequest",
+    "SimFault",
+    "SimFaultKind",
 ]
 
 
@@ -176,13 +178,34 @@ class JointTrajectory(Wire):
     real_time: bool = False
 
 
+class SimFaultKind(StrEnum):
+    solver = "solver"  # the physics solver diverged (MuJoCo's bad-acceleration warnings)
+    thrown = "thrown"  # an object moved faster than the arms or a fall could make it
+    penetration = "penetration"  # an object deep inside another body
+    out_of_bounds = "out_of_bounds"  # an object left the room
+
+
+class SimFault(Wire):
+    """A physics fault the sim detected while stepping: an infrastructure problem, not a
+    manipulation outcome. The sim restores the scene as it was before the trajectory."""
+
+    kind: SimFaultKind
+    detail: str
+    object: str | None = None
+    sim_time_s: float = 0.0
+
+
 class ExecutionResult(Wire):
+    """The arm's state after a trajectory; ``fault`` set when the sim detected a physics fault
+    during it (the trajectory was cut short and the scene restored to its start)."""
+
     arm: Arm
     final_rad: list[float]
     final_gripper_m: float
     max_tracking_error_rad: float
     sim_time_s: float
     steps: int
+    fault: SimFault | None = None
 
 
 class SegmentationRequest(Wire):

@@ -27,12 +27,19 @@ class WorldExecutor:
     async def execute(self, traj: JointTrajectory) -> ExecutionResult:
         w = self.world
         steps, max_err = 0, 0.0
+        start = w.checkpoint()
         for q, g in zip(traj.positions_rad, traj.gripper_m, strict=True):
             w.set_arm_target(traj.arm, np.asarray(q), g)
             steps += w.step_for(traj.dt_s)
-        if traj.settle_s:
+            if w.fault is not None:
+                break
+        if traj.settle_s and w.fault is None:
             steps += w.step_for(traj.settle_s)
+        fault = w.fault
+        if fault is not None:
+            w.restore(start)
         return ExecutionResult(
+            fault=fault,
             arm=traj.arm,
             final_rad=[float(v) for v in w.arm_q(traj.arm)],
             final_gripper_m=w.gripper_m(traj.arm),
@@ -77,5 +84,11 @@ class WorldGrasps:
             self.min_score,
         )
         return plan_grasp(
-            frame, req.arm, w.T_world_base(req.arm), self.ik, np.array(HOME_RAD), req.depth_offset_m
+            frame,
+            req.arm,
+            w.T_world_base(req.arm),
+            self.ik,
+            np.array(HOME_RAD),
+            req.depth_offset_m,
+            place_xy_m=req.place_xy_m,
         )

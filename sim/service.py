@@ -9,6 +9,7 @@ calls stay responsive. Ground truth and segmentation are simulation-only endpoin
 from __future__ import annotations
 
 import asyncio
+import logging
 import time
 
 import numpy as np
@@ -40,6 +41,7 @@ from sim.world import HOME_RAD, SimWorld, SimWorldError
 __all__ = ["SimService"]
 
 CAMERAS = ("head", "left_wrist", "right_wrist")
+log = logging.getLogger("z2s.sim")
 
 
 class SimService:
@@ -162,10 +164,13 @@ class SimService:
             try:
                 max_err, steps = 0.0, 0
                 start_wall, start_sim = time.monotonic(), w.time_s
+                start = w.checkpoint()
                 for i, (q, g) in enumerate(zip(traj.positions_rad, traj.gripper_m, strict=True)):
                     target = np.asarray(q)
                     w.set_arm_target(traj.arm, target, g)
                     steps += w.step_for(traj.dt_s)
+                    if w.fault is not None:
+                        break
                     if i > 0:  # tracking error against the previous target (one-step lag)
                         err = np.abs(w.arm_q(traj.arm) - np.asarray(traj.positions_rad[i - 1]))
                         max_err = max(max_err, float(err.max()))
@@ -177,16 +182,24 @@ class SimService:
                         await asyncio.sleep(max(0.0, lag))
                     else:
                         await asyncio.sleep(0)
-                if traj.settle_s > 0:
+                if traj.settle_s > 0 and w.fault is None:
                     n = max(1, round(traj.settle_s / traj.dt_s))
                     for _ in range(n):
                         steps += w.step_for(traj.dt_s)
+                        if w.fault is not None:
+                            break
                         self.publish_joints(moving=True)
                         if w.time_s - self._last_camera_sim_s >= cam_period - 1e-9:
                             self.publish_cameras()
                         await asyncio.sleep(0)
+                fault = w.fault
+                if fault is not None:  # the sim, not a person, puts the scene back
+                    log.warning("physics fault during %s: %s; scene restored", traj.phase, fault)
+                    w.restore(start)
+                    self.publish_cameras()
                 self.publish_joints(moving=False)
                 return ExecutionResult(
+                    fault=fault,
                     arm=traj.arm,
                     final_rad=[float(v) for v in w.arm_q(traj.arm)],
                     final_gripper_m=w.gripper_m(traj.arm),

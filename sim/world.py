@@ -24,6 +24,8 @@ from schemas.sim import (
     ObjectPlacement,
     ObjectState,
     SceneReset,
+    SimFault,
+    SimFaultKind,
 )
 from sim.model import ARM_JOINTS, ARMS, CATEGORIES, GRIPPER_MAX_M, scene_path
 
@@ -32,6 +34,20 @@ __all__ = ["HOME_RAD", "ContainerBox", "SimWorld", "SimWorldError"]
 # Home posture of each arm (rad): folded up and back with the gripper forward, clear of the
 # head camera's view of the table.
 HOME_RAD = (0.0, 0.25, -0.9, 0.0, 0.75, 0.0)
+
+# The fault watch (every WATCH_EVERY_STEPS physics steps): an object faster than anything the
+# arms move or a fall from the lift height produces (~2.2 m/s), deeper than this inside another
+# body, or outside the room is a physics fault, not a manipulation outcome.
+WATCH_EVERY_STEPS = 8
+FAULT_SPEED_M_S = 4.5
+FAULT_PENETRATION_M = 0.012
+ROOM_HALF_M = 2.0
+WATCHED_WARNINGS = (
+    mujoco.mjtWarning.mjWARN_BADQACC,
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+)
+FLOOR_Z_M = -0.75
 
 # Where objects may be placed on the table (world frame, m), clear of the arms' pedestals.
 PLACE_X_M = (0.16, 0.48)
@@ -109,6 +125,8 @@ class SimWorld:
             r.close()
         self._renderers.clear()
         self.data = mujoco.MjData(self.model)
+        self.fault: SimFault | None = None
+        self._warnings = dict.fromkeys(WATCHED_WARNINGS, 0)
         self._index()
         self.objects = list(request.objects)
         rng = np.random.default_rng(request.seed)
@@ -119,6 +137,7 @@ class SimWorld:
             self.data.qpos[self._arm_qpos[arm]] = HOME_RAD
         mujoco.mj_forward(self.model, self.data)
         self.step_for(0.4)
+        self.fault = None  # objects dropped into place may bounce: not a fault of a motion
 
     def _index(self) -> None:
         m = self.model
@@ -219,6 +238,14 @@ class SimWorld:
             )
         return out
 
+    def support_z(self, x: float, y: float) -> float:
+        """Height of the surface an object put down at (x, y) rests on: a container's floor
+        inside its walls, else the table top."""
+        for c in self.containers.values():
+            if c.x[0] < x < c.x[1] and c.y[0] < y < c.y[1]:
+                return c.floor_z
+        return 0.0
+
     def _clear_of_containers(self, x: float, y: float, margin: float) -> bool:
         return all(
             not (c.x[0] - margin < x < c.x[1] + margin and c.y[0] - margin < y < c.y[1] + margin)
@@ -241,7 +268,8 @@ class SimWorld:
                     else (0, 0)
                 )
                 bottom = float(np.min(self._obj_points[name][:, 2])) * 1.25
-                d.qpos[adr : adr + 3] = (p.x_m + noise[0], p.y_m + noise[1], -bottom + 0.003)
+                x, y = p.x_m + noise[0], p.y_m + noise[1]
+                d.qpos[adr : adr + 3] = (x, y, self.support_z(x, y) - bottom + 0.003)
                 d.qpos[adr + 3 : adr + 7] = (math.cos(p.yaw_rad / 2), 0, 0, math.sin(p.yaw_rad / 2))
             else:  # out of the scene, resting on the floor under the table
                 d.qpos[adr : adr + 3] = (0.9 + 0.15 * (i % 4), -0.3 + 0.2 * (i // 4), -0.70)
@@ -253,6 +281,7 @@ class SimWorld:
         self._place(placements, np.random.default_rng(seed))
         mujoco.mj_forward(self.model, self.data)
         self.step_for(0.3)
+        self.fault = None
 
     # --- stepping ------------------------------------------------------------------------
     @property
@@ -268,9 +297,82 @@ class SimWorld:
         self.data.ctrl[self._grip_ctrl[arm.value]] = float(np.clip(gripper_m, 0, GRIPPER_MAX_M))
 
     def step_for(self, seconds: float) -> int:
+        """Step ``seconds`` of sim time, watching for physics faults every few steps; the
+        first fault seen is kept in :attr:`fault` until :meth:`restore` or :meth:`reset`."""
         n = max(1, round(seconds / self.model.opt.timestep))
-        mujoco.mj_step(self.model, self.data, n)
+        done = 0
+        while done < n:
+            k = min(WATCH_EVERY_STEPS, n - done)
+            mujoco.mj_step(self.model, self.data, k)
+            done += k
+            if self.fault is None:
+                self.fault = self._watch()
         return n
+
+    def _watch(self) -> SimFault | None:
+        """A physics fault now: the solver diverged, an object moves faster than anything
+        the arms can throw, sits deep inside another body, or left the room."""
+        d = self.data
+        for w in WATCHED_WARNINGS:
+            if d.warning[w].number > self._warnings[w]:
+                self._warnings[w] = d.warning[w].number
+                return SimFault(
+                    kind=SimFaultKind.solver,
+                    detail=f"MuJoCo warning {w.name}",
+                    sim_time_s=self.time_s,
+                )
+        for name in self.objects:
+            dof = self._obj_dof[name]
+            v = float(np.linalg.norm(d.qvel[dof : dof + 3]))
+            pos = d.xpos[self._obj_body[name]]
+            if not np.isfinite(v) or v > FAULT_SPEED_M_S:
+                return SimFault(
+                    kind=SimFaultKind.thrown,
+                    object=name,
+                    detail=f"{name} moving at {v:.1f} m/s",
+                    sim_time_s=self.time_s,
+                )
+            if not (
+                abs(pos[0]) < ROOM_HALF_M
+                and abs(pos[1]) < ROOM_HALF_M
+                and pos[2] > FLOOR_Z_M - 0.05
+            ):
+                return SimFault(
+                    kind=SimFaultKind.out_of_bounds,
+                    object=name,
+                    detail=f"{name} outside the cell at {np.round(pos, 2).tolist()}",
+                    sim_time_s=self.time_s,
+                )
+        for i in range(d.ncon):
+            c = d.contact[i]
+            if c.dist < -FAULT_PENETRATION_M:
+                b1 = int(self.model.geom_bodyid[c.geom1])
+                b2 = int(self.model.geom_bodyid[c.geom2])
+                names = [n for n in self.objects if self._obj_body[n] in (b1, b2)]
+                if names:
+                    other = self.model.body(b2 if self._obj_body[names[0]] == b1 else b1).name
+                    return SimFault(
+                        kind=SimFaultKind.penetration,
+                        object=names[0],
+                        detail=f"{names[0]} {-c.dist * 1000:.0f} mm inside {other}",
+                        sim_time_s=self.time_s,
+                    )
+        return None
+
+    def checkpoint(self) -> np.ndarray:
+        """The full physics state (to restore after a fault)."""
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        state = np.empty(mujoco.mj_stateSize(self.model, spec))
+        mujoco.mj_getState(self.model, self.data, state, spec)
+        return state
+
+    def restore(self, state: np.ndarray) -> None:
+        """Back to a checkpoint, the fault cleared (sim time moves on from the fault)."""
+        now = self.data.time
+        mujoco.mj_setState(self.model, self.data, state, mujoco.mjtState.mjSTATE_INTEGRATION)
+        self.data.time = now
+        mujoco.mj_forward(self.model, self.data)
+        self.fault = None
 
     def arm_q(self, arm: Arm) -> np.ndarray:
         return self.data.qpos[self._arm_qpos[arm.value]].copy()

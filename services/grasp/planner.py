@@ -25,6 +25,7 @@ MAX_IK_CHECKS = 20
 SHOULDER_M = np.array(arm_model().body("link2").pos) + np.array(arm_model().body("link1").pos)
 REACH_M = 0.62
 MAX_APPROACH_JOINT_STEP_RAD = 0.6
+SUPPORT_PROBE_M = 0.035  # radius of the patch read for the surface height at the place point
 
 
 _READY: dict[int, np.ndarray] = {}
@@ -47,6 +48,40 @@ def _within_reach(T_base_tcp: np.ndarray) -> bool:
     return float(np.linalg.norm(flange - SHOULDER_M)) <= REACH_M
 
 
+def _surface_z(points: np.ndarray, xy: np.ndarray, r0: float, r1: float, q: float) -> float | None:
+    """Percentile ``q`` of the heights of scene points in the ring r0..r1 (m) around ``xy``."""
+    d = np.linalg.norm(points[:, :2] - xy, axis=1)
+    ring = points[(d >= r0) & (d <= r1), 2]
+    return float(np.percentile(ring, q)) if len(ring) >= 10 else None
+
+
+def _measure_support(
+    plan: GraspPlan,
+    points: np.ndarray,
+    on_target: np.ndarray,
+    T_world_base: np.ndarray,
+    place_xy_m: tuple[float, float] | None,
+) -> None:
+    """The surface under the target (just outside its footprint, below its lowest point:
+    the table or a container's floor) and the surface at the place point (the highest of
+    what lies there: a floor, or objects already put down), in the arm's base frame."""
+    target, rest = points[on_target], points[~on_target]
+    if len(target) < 10 or len(rest) < 10:
+        return
+    base_z = float(T_world_base[2, 3])
+    centre = target[:, :2].mean(axis=0)
+    radius = float(np.max(np.linalg.norm(target[:, :2] - centre, axis=1)))
+    low = rest[rest[:, 2] < float(target[:, 2].min()) + 0.004]
+    under = _surface_z(low, centre, radius + 0.005, radius + 0.04, 50)
+    if under is not None:
+        plan.support_z_m = under - base_z
+    if place_xy_m is not None:
+        p = T_world_base @ np.array([place_xy_m[0], place_xy_m[1], 0.0, 1.0])
+        there = _surface_z(rest, p[:2], 0.0, SUPPORT_PROBE_M, 90)
+        if there is not None:
+            plan.place_support_z_m = there - base_z
+
+
 def tcp_to_flange(T_base_tcp: np.ndarray) -> np.ndarray:
     T = np.eye(4)
     T[2, 3] = -gripper_geometry().tcp_offset_m
@@ -62,6 +97,7 @@ def plan_grasp(
     depth_offset_m: float = 0.0,
     cfg: SamplerConfig | None = None,
     candidates: GraspCandidates | None = None,
+    place_xy_m: tuple[float, float] | None = None,
 ) -> GraspPlan:
     """The best reachable grasp on the frame's target. ``candidates`` from a plug-in sampler
     (an AnyGrasp-style endpoint) replace the embedded sampling; the report's filter chain,
@@ -83,6 +119,7 @@ def plan_grasp(
     on_target = mask.reshape(-1)[frame.arrays["pixel"]]
     target = points[on_target]
     T_world_cam = np.asarray(meta.T_world_cam)
+    _measure_support(plan, points, on_target, T_world_base, place_xy_m)
     cands = (
         candidates
         if candidates is not None
@@ -128,6 +165,7 @@ def plan_grasp(
         # the straight approach must not need a branch flip (it would sweep through the scene)
         if not r.ok or float(np.max(np.abs(r.q - r_pre.q))) > MAX_APPROACH_JOINT_STEP_RAD:
             continue
+        plan.q_pre_grasp_rad = [float(v) for v in r_pre.q]
         plan.T_base_tcp = T_base_tcp.tolist()
         plan.T_base_flange = tcp_to_flange(T_base_tcp).tolist()
         plan.width_m = float(cands.widths[i])

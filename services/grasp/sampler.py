@@ -4,7 +4,9 @@ For points sampled on the target's surface, candidate hand frames are built from
 normal (approach = -normal, swept toward straight down) and a set of rolls about the approach.
 Each frame is pushed in over a few depths; the deepest one whose jaws and palm clear every
 scene point (table included) is kept. Scoring: antipodality of the contact normals along the
-closing axis, points between the jaws, centring. All vectorized over frames x points.
+closing axis, points between the jaws, centring, balance (the target's centroid near the
+line between the jaws, so a long object does not pivot out) and enclosure (jaws around the
+object's middle, not its top cap). All vectorized over frames x points.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ class SamplerConfig:
     crop_margin_m: float = 0.075  # > the hand's half-extent across the approach
     min_points_between: int = 6
     clearance_m: float = 0.003
+    lever_scale_m: float = 0.04  # centroid this far off the jaws' line scores zero for balance
     seed: int = 0
 
 
@@ -93,6 +96,23 @@ def _frames(normals: np.ndarray, cfg: SamplerConfig) -> np.ndarray:
     R = np.stack([x, y, z], axis=-1)  # (S, A, R, 3, 3), columns x, y, z
     R[dup] = np.nan
     return R.reshape(-1, 3, 3)
+
+
+def _enclosure(obj: np.ndarray, pos: np.ndarray, R: np.ndarray, g: GripperGeometry) -> np.ndarray:
+    """0..1 per candidate: how far the TCP reaches past the object's first surface along the
+    approach, relative to half the object's seen extent there. Jaws that squeeze only the top
+    cap of a round object push it out of the hand; jaws around its middle hold it."""
+    out = np.zeros(len(pos))
+    for lo in range(0, len(pos), 256):
+        sl = slice(lo, lo + 256)
+        rel = np.matmul(obj[None, :, :] - pos[sl, None, :], R[sl])  # (m, K, 3) hand coords
+        jaw = (np.abs(rel[..., 0]) < g.pad_half_x_m) & (np.abs(rel[..., 1]) < g.open_half_m)
+        z = np.where(jaw, rel[..., 2], np.nan)
+        with np.errstate(all="ignore"):
+            top, bottom = np.nanmin(z, axis=1), np.nanmax(z, axis=1)
+            frac = -top / np.maximum(0.5 * (bottom - top), 0.005)
+        out[sl] = np.clip(np.nan_to_num(frac, nan=0.0), 0, 1)
+    return out
 
 
 def sample_grasps(
@@ -199,9 +219,14 @@ def sample_grasps(
         )
     d = depths[best_depth[keep]]
     pos = anchor[keep] + R[keep][:, :, 2] * d[:, None]
+    # lever arm: how far the target's centroid lies off the jaws' line along the pad width
+    # (hand x); a grasp at one end of a long object lets it pivot out of the jaws
+    lever = np.abs(np.einsum("ni,ni->n", obj.mean(axis=0) - pos, R[keep][:, :, 0]))
     score = (
-        0.5 * antipodal[keep]
-        + 0.3 * np.minimum(n_between[keep] / 60.0, 1.0)
-        + 0.2 * np.clip(centred[keep], 0, 1)
+        0.35 * antipodal[keep]
+        + 0.15 * np.minimum(n_between[keep] / 60.0, 1.0)
+        + 0.1 * np.clip(centred[keep], 0, 1)
+        + 0.2 * np.clip(1 - lever / cfg.lever_scale_m, 0, 1)
+        + 0.2 * _enclosure(obj, pos, R[keep], g)
     )
     return GraspCandidates(R[keep], pos, width[keep], d, score, n, int(keep.sum()))

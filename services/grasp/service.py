@@ -87,4 +87,5 @@ class GraspService:
                 req.depth_offset_m,
                 cfg,
                 candidates,
+                req.place_xy_m,
             )

@@ -34,6 +34,7 @@ RETRACT_M = 0.08
 RATE_HZ = 30.0
 MAX_JOINT_SPEED_RAD_S = 1.2
 MIN_PHASE_S = 0.6
+MIN_LOWER_M = 0.02  # even onto a high pile, the last part of the way down is a lowering
 
 
 class PhaseChainError(Exception):
@@ -121,16 +122,26 @@ def plan_phase_chain(
     home_rad: np.ndarray,
     closed_m: float = 0.0,
     close_settle_s: float = 0.5,
+    release_z_m: float | None = None,
+    pre_grasp_seed: np.ndarray | None = None,
 ) -> list[Phase]:
     """Joint targets of every phase; raises :class:`PhaseChainError` naming the phase whose
-    pose the arm cannot reach. Nothing moves here."""
+    pose the arm cannot reach. Nothing moves here.
+
+    ``release_z_m`` (base frame) is the TCP height at which to let go: the object's grasp
+    height above what it rested on, over the surface at the place point, so it is put down
+    rather than dropped; None lowers the report's fixed ``LOWER_M``. ``pre_grasp_seed`` is the
+    grasp planner's checked pre-grasp solution, tried first."""
     T_grasp = np.asarray(T_base_tcp, dtype=float)
     pre = T_grasp.copy()
     pre[:3, 3] -= T_grasp[:3, 2] * pre_grasp_backoff_m
     lifted = _translated(T_grasp, dz=LIFT_M)
     carry = _top_down(lifted)
     transport = _translated(carry, xy=place_xy_m)
-    lower = _translated(transport, dz=-LOWER_M)
+    drop = LOWER_M
+    if release_z_m is not None:
+        drop = float(np.clip(transport[2, 3] - release_z_m, MIN_LOWER_M, LIFT_M + LOWER_M))
+    lower = _translated(transport, dz=-drop)
     retract = _translated(lower, dz=RETRACT_M)
     opened, closed = GRIPPER_MAX_M, closed_m
     steps: list[tuple[str, np.ndarray | None, IKMode, float, float]] = [
@@ -150,6 +161,8 @@ def plan_phase_chain(
             phases.append(Phase(name, q, grip, settle, duration_s=0.3))
             continue
         res = cache.solve(T, q, mode)
+        if not res.ok and name == "pre_grasp" and pre_grasp_seed is not None:
+            res = cache.ik.solve(T, np.asarray(pre_grasp_seed, dtype=float), mode=mode)
         if not res.ok:
             raise PhaseChainError(name, f"pose unreachable ({res.describe()})")
         q = res.q

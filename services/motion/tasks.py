@@ -49,6 +49,7 @@ REACH_TOL_LOADED_RAD = 0.06  # carrying an object
 HELD_MIN_M = 0.0015  # per-finger opening below this after closing: nothing between the jaws
 LOADED_PHASES = {"lift", "transport", "lower"}
 GENTLE_SQUEEZE_M = 0.003  # a gentle grip closes each finger only this far past the contact
+PLACE_CLEARANCE_M = 0.012  # released this far above the surface it is put down on
 
 
 class GuardViolation(Exception):
@@ -113,6 +114,7 @@ class TaskRunner:
                 arm=task.arm,
                 depth_offset_m=task.depth_offset_m,
                 fresh=fresh,
+                place_xy_m=(task.x_place_m, task.y_place_m),
             )
         )
         if plan.failure is not None or plan.T_base_tcp is None:
@@ -126,6 +128,11 @@ class TaskRunner:
         T_grasp = np.asarray(plan.T_base_tcp)
         T_grasp[:2, 3] += task.nudge_xy_m
         closed = 0.0 if task.grip != "gentle" else max(0.0, plan.width_m / 2 - GENTLE_SQUEEZE_M)
+        release_z = None
+        if plan.support_z_m is not None and plan.place_support_z_m is not None:
+            # put it down as high above the place surface as it was held above its support
+            above = float(T_grasp[2, 3]) - plan.support_z_m
+            release_z = plan.place_support_z_m + above + PLACE_CLEARANCE_M
         try:
             phases = plan_phase_chain(
                 self.ik[task.arm],
@@ -135,6 +142,10 @@ class TaskRunner:
                 self.home,
                 closed_m=closed,
                 close_settle_s=0.9 if task.grip == "firm" else 0.5,
+                release_z_m=release_z,
+                pre_grasp_seed=(
+                    np.asarray(plan.q_pre_grasp_rad) if plan.q_pre_grasp_rad is not None else None
+                ),
             )
         except PhaseChainError as exc:
             return TaskResult(
@@ -148,6 +159,16 @@ class TaskRunner:
         for phase in phases:
             res = await self._move(task.arm, phase, real_time)
             sim_t = res.sim_time_s
+            if res.fault is not None:  # the scene was restored to this phase's start
+                await self._recover(task.arm, real_time)
+                return TaskResult(
+                    task=task,
+                    status=TaskStatus.fault,
+                    failed_phase=phase.name,
+                    reason=f"cell fault ({res.fault.kind.value}): {res.fault.detail}",
+                    grasp=plan,
+                    sim_time_s=sim_t,
+                )
             problem = self._check(phase, res)
             if problem:
                 await self._recover(task.arm, real_time)

@@ -20,7 +20,9 @@ from typing import Any
 from schemas.criteria import CollectionCriterion, ResetCriterion
 from schemas.run import AlertInfo, EpisodeResult, PhaseKind, Plan, RunCreate, RunPhase
 
-__all__ = ["Journal", "RunRecord", "apply", "replay"]
+__all__ = ["FREE_CELL_FAULTS", "Journal", "RunRecord", "apply", "replay"]
+
+FREE_CELL_FAULTS = 3
 
 
 class Journal:
@@ -65,6 +67,9 @@ class RunRecord:
     passed: set[tuple[str, int]] = field(default_factory=set)
     # verdicts since the last feedback, per (phase, k): the spent retry budget
     spent: dict[tuple[str, int], int] = field(default_factory=dict)
+    # attempts cut short by a cell (physics) fault, per (phase, k): not charged to the budget
+    # up to FREE_CELL_FAULTS times, so a fault that keeps recurring still ends in an ALERT
+    cell_faults: dict[tuple[str, int], int] = field(default_factory=dict)
     attempts_total: dict[tuple[str, int], int] = field(default_factory=dict)
     episodes: list[EpisodeResult] = field(default_factory=list)
     alert: AlertInfo | None = None
@@ -138,7 +143,10 @@ def apply(rec: RunRecord, e: dict[str, Any]) -> None:
             if "verify_only" in e:
                 rec.verify_only = False
         case "verdict":
-            rec.spent[key] = rec.spent.get(key, 0) + 1
+            if e.get("cell_fault"):  # an infrastructure problem: free, a few times over
+                rec.cell_faults[key] = rec.cell_faults.get(key, 0) + 1
+            free = e.get("cell_fault") and rec.cell_faults[key] <= FREE_CELL_FAULTS
+            rec.spent[key] = rec.spent.get(key, 0) + (0 if free else 1)
             rec.attempts_total[key] = rec.attempts_total.get(key, 0) + 1
             if e.get("episode"):
                 rec.episodes.append(EpisodeResult.model_validate(e["episode"]))

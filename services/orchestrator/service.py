@@ -505,7 +505,21 @@ class OrchestratorService:
                 rec.state = RunPhase.verify if phase is PhaseKind.collect else RunPhase.verify_reset
                 self._emit(rec, "state", "verifying")
                 criterion = self._criterion(rec, phase)
-                verdict = await self._verify(rec, criterion, phase, k, attempt)
+                fault = next(
+                    (r for r in (batch.results if batch else []) if r.status is TaskStatus.fault),
+                    None,
+                )
+                if fault is not None:  # the cell's physics failed, not the routine: no verdict
+                    from schemas.criteria import render_prompt
+
+                    verdict = Verdict(
+                        verdict=VerdictValue.unknown,
+                        prompt=render_prompt(criterion),
+                        justification=f"infrastructure: {fault.reason} (scene restored)",
+                        infrastructure_error=True,
+                    )
+                else:
+                    verdict = await self._verify(rec, criterion, phase, k, attempt)
                 t2 = time.monotonic()
                 episode = None
                 if phase is PhaseKind.collect:
@@ -516,6 +530,7 @@ class OrchestratorService:
                     phase=phase.value,
                     k=k,
                     attempt=attempt,
+                    cell_fault=fault is not None,
                     timing={
                         "command_s": t1 - t0,
                         "verify_s": t2 - t1,

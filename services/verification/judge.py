@@ -44,11 +44,27 @@ def judge(c: CollectionCriterion | ResetCriterion, truth: GroundTruth, seed: int
     return _reset(c, states, rng)
 
 
+def _gone(o: ObjectState) -> bool:
+    """Off the table and in no container: on the floor or thrown, out of the camera's view."""
+    return not o.on_table and o.container is None
+
+
+def _cannot_see(names: list[str]) -> str:
+    return f"I cannot see the {_and(names)} on the table or in any container"
+
+
+def _and(names: list[str]) -> str:
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or the " + names[-1]
+
+
 def _collection(
     c: CollectionCriterion, states: dict[str, ObjectState], rng: np.random.Generator
 ) -> str:
-    problems = []
+    gone = [n for n in c.objects if _gone(states[n])]
+    problems = [_cannot_see(gone)] if gone else []
     for name in c.objects:
+        if name in gone:
+            continue
         cont = c.container_of(name)
         f = _apparent_fraction(states[name], cont, rng)
         label = cont.replace("_", " ")
@@ -69,18 +85,28 @@ def _collection(
 
 def _reset(c: ResetCriterion, states: dict[str, ObjectState], rng: np.random.Generator) -> str:
     cont = c.container.replace("_", " ")
+    gone = [n for n in c.objects if _gone(states[n])]
     outside = [
         n
         for n in c.objects
         if _apparent_fraction(states[n], c.container, rng) <= PARTLY_INSIDE and states[n].on_table
     ]
-    inside = [n for n in c.objects if n not in outside]
+    inside = [n for n in c.objects if n not in outside and n not in gone]
     if c.mode is ResetMode.any_outside:
         if outside:
             return f"YES. The {outside[0]} is out of the {cont} on the table."
+        if gone:
+            return "NO. " + _sentence([_cannot_see(gone)])
         return f"NO. Every object is still in the {cont}."
-    if inside:
-        return "NO. " + _sentence([f"the {n} is still in the {cont}" for n in inside])
+    if inside or gone:
+        parts = [_cannot_see(gone)] if gone else []
+        parts += [
+            f"the {n} is still in the {states[n].container.replace('_', ' ')}"
+            if states[n].container
+            else f"the {n} is not on the table"
+            for n in inside
+        ]
+        return "NO. " + _sentence(parts)
     if c.mode is ResetMode.all_outside:
         return f"YES. All objects are out of the {cont} and on the table."
     far = []

@@ -7,7 +7,7 @@
 <mujoco>
   <default>
     <default class="produce">
-      <geom condim="4" friction="1.2 0.02 0.002" solref="0.004 1" density="0"/>
+      <geom condim="6" friction="1.2 0.05 0.005" solref="0.004 1" density="0"/>
     </default>
   </default>
   <worldbody>

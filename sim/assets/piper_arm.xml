@@ -30,7 +30,7 @@
         <position kp="120" forcerange="-12 12"/>
       </default>
       <default class="pad">
-        <geom type="box" rgba="0.15 0.15 0.15 1" condim="4" friction="1.4 0.02 0.002"
+        <geom type="box" rgba="0.15 0.15 0.15 1" condim="6" friction="1.6 0.05 0.005"
               solref="0.004 1" solimp="0.95 0.99 0.001"/>
       </default>
       <default class="finger">
@@ -92,7 +92,7 @@
     <position name="joint4" joint="joint4" class="wrist" ctrlrange="-1.745 1.745"/>
     <position name="joint5" joint="joint5" class="wrist" ctrlrange="-1.22 1.22"/>
     <position name="joint6" joint="joint6" class="wrist" ctrlrange="-2.094 2.094"/>
-    <position name="gripper" joint="finger_left" class="piper" kp="600" forcerange="-14 14"
+    <position name="gripper" joint="finger_left" class="piper" kp="1000" forcerange="-25 25"
               ctrlrange="0 0.035"/>
   </actuator>
 </mujoco>

@@ -26,9 +26,9 @@ failure_modes:
     phase: reset
     match: ["from where it started"]
     sentences: ["the reset is fine once the objects are out of the basket anywhere on the table"]
-  - name: reset left an object inside
+  - name: object off the table          # on the floor or out of reach: only a person can fix it
     phase: reset
-    match: ["still in the basket"]
+    match: ["I cannot see"]
     physical: true
 human_time:
   plan_confirmation_s: 60

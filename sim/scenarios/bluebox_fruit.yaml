@@ -26,9 +26,9 @@ failure_modes:
     phase: reset
     match: ["from where it started"]
     sentences: ["you don't need to put things back exactly where they were"]
-  - name: reset left an object inside
+  - name: object off the table          # on the floor or out of reach: only a person can fix it
     phase: reset
-    match: ["still in the blue box"]
+    match: ["I cannot see"]
     physical: true
 human_time:
   plan_confirmation_s: 60

@@ -26,9 +26,9 @@ failure_modes:
     phase: reset
     match: ["from where it started"]
     sentences: ["reset is fine as long as the objects are out of the baskets"]
-  - name: reset left an object inside
+  - name: object off the table          # on the floor or out of reach: only a person can fix it
     phase: reset
-    match: ["still in the"]
+    match: ["I cannot see"]
     physical: true
 human_time:
   plan_confirmation_s: 60

@@ -1,0 +1,393 @@
+"""Reliability of the simulated cell: single-attempt pick-and-place per category and context,
+a soak of pick/place/reset cycles counting physics faults, and reset success per scene.
+
+``python -m bench reliability [--trials N] [--soak N] [--json]``. Every trial is seeded and
+in-process (the same logic modules the bus services run: perception, grasp planning, the
+motion task runner, the sim world), no failure knob on. A trial succeeds when the task
+completes, the object ends where it was sent (inside the container, or on the open table
+outside every container) and no object left the table or tripped the sim's fault watch.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import math
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+
+from bench.harness import print_table
+from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
+from schemas.sim import Arm, ObjectPlacement, SceneReset
+from services.motion.tasks import TaskRunner
+from sim.inprocess import WorldExecutor, WorldGrasps
+from sim.model import CATEGORIES
+from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
+
+__all__ = ["CONTEXTS", "TrialResult", "reset_trial", "soak_cycle", "trial", "wilson"]
+
+# context -> (scene, container the object starts in; None: the open table)
+CONTEXTS: dict[str, tuple[str, str | None]] = {
+    "table": ("basket", None),
+    "next_to": ("basket", None),
+    "basket": ("basket", "basket"),
+    "blue_box": ("bluebox", "blue_box"),
+    "fruit_basket": ("sorting", "fruit_basket"),
+    "vegetable_basket": ("sorting", "vegetable_basket"),
+}
+SCENE_CONTAINER = {"basket": "basket", "bluebox": "blue_box", "sorting": "fruit_basket"}
+NEIGHBOUR_GAP_M = 0.015  # footprint to footprint, for "next to another object"
+
+
+@dataclass(frozen=True, slots=True)
+class TrialResult:
+    category: str
+    context: str
+    seed: int
+    ok: bool
+    reason: str
+    wall_s: float
+    fault: bool
+
+
+def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Wilson score 95 % interval of a success rate k / n."""
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    den = 1 + z * z / n
+    mid = (p + z * z / (2 * n)) / den
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    return max(0.0, mid - half), min(1.0, mid + half)
+
+
+def _nearest_arm(world: SimWorld, xy: tuple[float, float]) -> Arm:
+    return min(Arm, key=lambda a: float(np.hypot(*(np.asarray(xy) - world.T_world_base(a)[:2, 3]))))
+
+
+def _in_base(world: SimWorld, arm: Arm, xy: tuple[float, float]) -> tuple[float, float]:
+    p = np.linalg.inv(world.T_world_base(arm)) @ np.array([xy[0], xy[1], 0.0, 1.0])
+    return float(p[0]), float(p[1])
+
+
+def _inside_spot(
+    world: SimWorld, container: str, name: str, rng: np.random.Generator
+) -> tuple[float, float, float]:
+    """A seeded pose (x, y, yaw) at which the object lies flat inside the container's walls,
+    as the robot or a person would have put it there."""
+    c = world.containers[container]
+    pts = world._obj_points[name][:, :2]
+    for _ in range(2000):
+        x = float(rng.uniform(*c.x))
+        y = float(rng.uniform(*c.y))
+        yaw = float(rng.uniform(-np.pi, np.pi))
+        rot = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
+        p = pts @ rot.T * 1.05 + (x, y)
+        if (
+            p[:, 0].min() > c.x[0] + 0.004
+            and p[:, 0].max() < c.x[1] - 0.004
+            and p[:, 1].min() > c.y[0] + 0.004
+            and p[:, 1].max() < c.y[1] - 0.004
+        ):
+            return x, y, yaw
+    raise RuntimeError(f"{name} does not fit flat inside {container}")
+
+
+def _table_spot(
+    world: SimWorld, name: str, rng: np.random.Generator, avoid: list[tuple[float, float]]
+) -> tuple[float, float]:
+    r = world.footprint_radius(name)
+    for _ in range(500):
+        x, y = float(rng.uniform(*PLACE_X_M)), float(rng.uniform(*PLACE_Y_M))
+        if world._clear_of_containers(x, y, r + 0.03) and all(
+            math.hypot(x - ax, y - ay) > r + 0.08 for ax, ay in avoid
+        ):
+            return x, y
+    raise RuntimeError(f"no free table spot for {name}")
+
+
+def _centre(world: SimWorld, container: str) -> tuple[float, float]:
+    c = world.containers[container]
+    return (c.x[0] + c.x[1]) / 2, (c.y[0] + c.y[1]) / 2
+
+
+def _scene_problem(world: SimWorld, names: list[str]) -> str | None:
+    """An object off the table: on the floor or thrown (a person would have to fetch it)."""
+    for n in names:
+        st = world.object_state(n)
+        if not st.on_table and st.container is None:
+            return f"{n} left the table (at {tuple(round(v, 2) for v in st.position_m)})"
+    return None
+
+
+async def _run(world: SimWorld, tasks: list[PickPlaceTask]) -> list[TaskResult]:
+    runner = TaskRunner(WorldGrasps(world), WorldExecutor(world), np.array(HOME_RAD))
+    return (await runner.run(TaskBatch(tasks=tasks))).results
+
+
+def _why(results: list[TaskResult]) -> str:
+    bad = [r for r in results if r.status is not TaskStatus.completed]
+    return "; ".join(f"{r.task.text_prompt}: {r.failed_phase}: {r.reason}" for r in bad)
+
+
+def _task(world: SimWorld, name: str, arm: Arm, goal: tuple[float, float]) -> PickPlaceTask:
+    px, py = _in_base(world, arm, goal)
+    return PickPlaceTask(text_prompt=name, object=name, arm=arm, x_place_m=px, y_place_m=py)
+
+
+def trial(category: str, context: str, seed: int) -> TrialResult:
+    """One seeded single-attempt pick-and-place of ``category`` in ``context``."""
+    scene, start_in = CONTEXTS[context]
+    rng = np.random.default_rng([seed, CATEGORIES.index(category), list(CONTEXTS).index(context)])
+    world = SimWorld(SceneReset(scene=scene, objects=[category], seed=seed))
+    names = [category]
+    try:
+        if start_in is not None:
+            x, y, yaw = _inside_spot(world, start_in, category, rng)
+            world.place_objects([ObjectPlacement(name=category, x_m=x, y_m=y, yaw_rad=yaw)])
+            goal = _table_spot(world, category, rng, [])
+            arm = _nearest_arm(world, goal)
+            want: str | None = None
+        else:
+            if context == "next_to":
+                other = CATEGORIES[(CATEGORIES.index(category) + 1 + seed % 7) % len(CATEGORIES)]
+                world.reset(SceneReset(scene=scene, objects=[category, other], seed=seed))
+                names = [category, other]
+                p = world.data.body(category).xpos
+                gap = world.footprint_radius(category) + world.footprint_radius(other)
+                gap += NEIGHBOUR_GAP_M
+                for _ in range(100):
+                    a = float(rng.uniform(0, 2 * np.pi))
+                    q = (float(p[0] + gap * np.cos(a)), float(p[1] + gap * np.sin(a)))
+                    r = world.footprint_radius(other)
+                    if (
+                        PLACE_X_M[0] < q[0] < PLACE_X_M[1]
+                        and PLACE_Y_M[0] < q[1] < PLACE_Y_M[1]
+                        and world._clear_of_containers(q[0], q[1], r + 0.02)
+                    ):
+                        break
+                world.place_objects(
+                    [
+                        ObjectPlacement(
+                            name=category,
+                            x_m=float(p[0]),
+                            y_m=float(p[1]),
+                            yaw_rad=world.object_state(category).yaw_rad,
+                        ),
+                        ObjectPlacement(
+                            name=other,
+                            x_m=q[0],
+                            y_m=q[1],
+                            yaw_rad=float(rng.uniform(-np.pi, np.pi)),
+                        ),
+                    ]
+                )
+            xy0 = world.data.body(category).xpos
+            arm = _nearest_arm(world, (float(xy0[0]), float(xy0[1])))
+            goal = _centre(world, SCENE_CONTAINER[scene])
+            want = SCENE_CONTAINER[scene]
+        t0 = time.perf_counter()
+        results = asyncio.run(_run(world, [_task(world, category, arm, goal)]))
+        wall = time.perf_counter() - t0
+        fault = any(r.status is TaskStatus.fault for r in results)
+        reason = _scene_problem(world, names) or _why(results)
+        state = world.object_state(category)
+        if not reason:
+            if want is not None and state.container != want:
+                reason = f"ended in {state.container or 'no container'}, not {want}"
+            if want is None and (state.container is not None or not state.on_table):
+                reason = f"ended in {state.container}, not on the open table"
+        return TrialResult(category, context, seed, not reason, reason, wall, fault)
+    finally:
+        world.close()
+
+
+# the scenarios' object sets, for resets and the soak
+SCENE_OBJECTS = {
+    "basket": ("banana", "chili", "avocado", "plate"),
+    "bluebox": ("banana", "grape", "carambola", "avocado"),
+    "sorting": ("banana", "grape", "pepper", "chili", "gourd"),
+}
+
+
+@dataclass(frozen=True, slots=True)
+class CycleResult:
+    scene: str
+    seed: int
+    ok: bool
+    reason: str
+    faults: int
+    left_table: int
+    wall_s: float
+
+
+def reset_trial(scene: str, seed: int, n_objects: int = 2) -> CycleResult:
+    """Objects inside the scene's container(s) as a collection leaves them; the reset routine
+    takes each out and lays it out on the table (fresh seeded spots); success when every one
+    is on the open table and none left it."""
+    rng = np.random.default_rng([seed, 7, list(SCENE_OBJECTS).index(scene)])
+    pool = SCENE_OBJECTS[scene]
+    names = [str(n) for n in rng.choice(pool, size=n_objects, replace=False)]
+    world = SimWorld(SceneReset(scene=scene, objects=names, seed=seed))
+    try:
+        placements, spots = [], []
+        for i, n in enumerate(names):
+            cont = list(world.containers)[i % len(world.containers)]
+            for _ in range(50):
+                x, y, yaw = _inside_spot(world, cont, n, rng)
+                if all(math.hypot(x - a, y - b) > 0.07 for a, b in spots):
+                    break
+            spots.append((x, y))
+            placements.append(ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw))
+        world.place_objects(placements)
+        goals: list[tuple[float, float]] = []
+        tasks = []
+        for n in names:
+            goal = _table_spot(world, n, rng, goals)
+            goals.append(goal)
+            tasks.append(_task(world, n, _nearest_arm(world, goal), goal))
+        t0 = time.perf_counter()
+        results = asyncio.run(_run(world, tasks))
+        wall = time.perf_counter() - t0
+        gone = [n for n in names if _scene_problem(world, [n])]
+        still = [n for n in names if world.object_state(n).container is not None]
+        reason = _why(results)
+        if gone or still:
+            reason = f"left the table: {gone}; still inside: {still}; {reason}"
+        faults = sum(r.status is TaskStatus.fault for r in results)
+        return CycleResult(scene, seed, not (gone or still), reason, faults, len(gone), wall)
+    finally:
+        world.close()
+
+
+def soak_cycle(index: int) -> CycleResult:
+    """Cycle ``index``: a seeded object of a scene picked from the table into a container,
+    then picked out and put back on the table; counts the physics faults the sim reported."""
+    scene = list(SCENE_OBJECTS)[index % len(SCENE_OBJECTS)]
+    name = CATEGORIES[(index // len(SCENE_OBJECTS)) % len(CATEGORIES)]
+    world = SimWorld(SceneReset(scene=scene, objects=[name], seed=index))
+    rng = np.random.default_rng([index, 11])
+    try:
+        xy = world.data.body(name).xpos
+        start = (float(xy[0]), float(xy[1]))
+        cont = list(world.containers)[index % len(world.containers)]
+        t0 = time.perf_counter()
+        results = asyncio.run(
+            _run(world, [_task(world, name, _nearest_arm(world, start), _centre(world, cont))])
+        )
+        goal = _table_spot(world, name, rng, [])
+        results += asyncio.run(_run(world, [_task(world, name, _nearest_arm(world, goal), goal)]))
+        wall = time.perf_counter() - t0
+        gone = _scene_problem(world, [name])
+        faults = sum(r.status is TaskStatus.fault for r in results)
+        ok = not gone and not _why(results)
+        return CycleResult(scene, index, ok, gone or _why(results), faults, int(bool(gone)), wall)
+    finally:
+        world.close()
+
+
+def _trial_args(a: tuple[str, str, int]) -> TrialResult:
+    return trial(*a)
+
+
+def _reset_args(a: tuple[str, int]) -> CycleResult:
+    return reset_trial(*a)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m bench reliability", description=__doc__)
+    ap.add_argument("--trials", type=int, default=50, help="trials per category x context cell")
+    ap.add_argument("--soak", type=int, default=504, help="pick/place/reset cycles in the soak")
+    ap.add_argument("--resets", type=int, default=50, help="reset trials per scene")
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--json", action="store_true", help="print one JSON object last")
+    args = ap.parse_args(argv)
+    jobs = [(c, ctx, s) for ctx in CONTEXTS for c in CATEGORIES for s in range(args.trials)]
+    with ProcessPoolExecutor(args.workers) as pool:
+        table = list(pool.map(_trial_args, jobs, chunksize=4))
+        resets = list(
+            pool.map(_reset_args, [(sc, s) for sc in SCENE_OBJECTS for s in range(args.resets)])
+        )
+        soak = list(pool.map(soak_cycle, range(args.soak), chunksize=4))
+    rows = []
+    rates = []
+    for c in CATEGORIES:
+        row: list[object] = [c]
+        for ctx in CONTEXTS:
+            cell = [r for r in table if r.category == c and r.context == ctx]
+            k = sum(r.ok for r in cell)
+            lo, hi = wilson(k, len(cell))
+            rates.append(k / len(cell))
+            row.append(f"{k}/{len(cell)} [{lo:.2f}, {hi:.2f}]")
+        rows.append(row)
+    print_table(
+        f"Single-attempt pick-and-place, no failure knob ({args.trials} seeded layouts per cell;"
+        " successes/trials [Wilson 95 %])",
+        ["category", *CONTEXTS],
+        rows,
+    )
+    reset_rows = []
+    for sc in SCENE_OBJECTS:
+        cell = [r for r in resets if r.scene == sc]
+        k = sum(r.ok for r in cell)
+        lo, hi = wilson(k, len(cell))
+        reset_rows.append(
+            [sc, f"{k}/{len(cell)}", f"[{lo:.2f}, {hi:.2f}]", sum(r.left_table for r in cell)]
+        )
+    print_table(
+        "Reset in software (2 objects out of the container(s) onto the table)",
+        ["scene", "successes", "Wilson 95 %", "objects off the table"],
+        reset_rows,
+    )
+    walls = np.array([r.wall_s for r in table])
+    faults = sum(r.faults for r in soak) + sum(r.fault for r in table)
+    print_table(
+        "Soak and timing",
+        ["measure", "value"],
+        [
+            ["soak cycles (pick into a container, pick out onto the table)", len(soak)],
+            ["physics faults in the soak (target 0)", sum(r.faults for r in soak)],
+            ["physics faults in the table trials", sum(r.fault for r in table)],
+            ["objects off the table in the soak", sum(r.left_table for r in soak)],
+            ["soak cycles fully successful", sum(r.ok for r in soak)],
+            ["pick-and-place wall time, median (s)", float(np.median(walls))],
+            ["pick-and-place wall time, p95 (s)", float(np.percentile(walls, 95))],
+        ],
+    )
+    failures: dict[str, int] = {}
+    for r in table:
+        if not r.ok:
+            parts = r.reason.split(": ")
+            why = (
+                "left the table" if "left the table" in r.reason else parts[min(1, len(parts) - 1)]
+            )
+            failures[why] = failures.get(why, 0) + 1
+    print_table(
+        "Failures by phase (table trials)",
+        ["phase", "count"],
+        sorted(failures.items(), key=lambda kv: -kv[1]),
+    )
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "trials_per_cell": args.trials,
+                    "overall_rate": sum(r.ok for r in table) / len(table),
+                    "min_cell_rate": min(rates),
+                    "reset_rate": sum(r.ok for r in resets) / max(1, len(resets)),
+                    "soak_cycles": len(soak),
+                    "soak_faults": faults,
+                    "pick_place_wall_s_median": float(np.median(walls)),
+                }
+            )
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
