@@ -226,10 +226,11 @@ class CycleResult:
     wall_s: float
 
 
-def reset_trial(scene: str, seed: int, n_objects: int = 2) -> CycleResult:
+def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) -> CycleResult:
     """Objects inside the scene's container(s) as a collection leaves them; the reset routine
-    takes each out and lays it out on the table (fresh seeded spots); success when every one
-    is on the open table and none left it."""
+    takes each out and lays it out on the table (fresh seeded spots), up to ``attempts``
+    rounds for what is still inside (the loop's retry budget); success when every one is on
+    the open table and none left it."""
     rng = np.random.default_rng([seed, 7, list(SCENE_OBJECTS).index(scene)])
     pool = SCENE_OBJECTS[scene]
     names = [str(n) for n in rng.choice(pool, size=n_objects, replace=False)]
@@ -253,6 +254,11 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2) -> CycleResult:
             tasks.append(_task(world, n, _nearest_arm(world, goal), goal))
         t0 = time.perf_counter()
         results = asyncio.run(_run(world, tasks))
+        for _ in range(attempts - 1):
+            again = [t for t in tasks if world.object_state(t.text_prompt).container is not None]
+            if not again:
+                break
+            results += asyncio.run(_run(world, again))
         wall = time.perf_counter() - t0
         gone = [n for n in names if _scene_problem(world, [n])]
         still = [n for n in names if world.object_state(n).container is not None]

@@ -34,6 +34,7 @@ RETRACT_M = 0.08
 RATE_HZ = 30.0
 MAX_JOINT_SPEED_RAD_S = 1.2
 MIN_PHASE_S = 0.6
+CARRY_POS_TOL_M = 0.004  # position tolerance of the position-first (carry) phases
 MIN_LOWER_M = 0.02  # even onto a high pile, the last part of the way down is a lowering
 
 
@@ -67,7 +68,10 @@ class IKCache:
             self.hits += 1
             self._cache.move_to_end(key)
             return self._cache[key]
-        res = self.ik.solve(T, seed, mode=mode)
+        if mode is IKMode.position_first:  # the carry: a few mm off is harmless
+            res = self.ik.solve(T, seed, mode=mode, pos_tol_m=CARRY_POS_TOL_M)
+        else:
+            res = self.ik.solve(T, seed, mode=mode)
         self._cache[key] = res
         if len(self._cache) > self.size:
             self._cache.popitem(last=False)

@@ -1,0 +1,105 @@
+"""The simulated cell's competence and honesty: physics faults are caught and undone by the sim,
+seeded pick/place/reset cycles never throw an object off the table, a reset empties the
+container with the default plan, and the verifier never calls an object that left the table
+"still in the basket"."""
+
+from __future__ import annotations
+
+import asyncio
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from bench.reliability import reset_trial, soak_cycle
+from schemas.criteria import ResetCriterion, ResetMode
+from schemas.run import RunCreate
+from schemas.sim import Arm, JointTrajectory, SceneReset, SimFaultKind
+from services.orchestrator.journal import FREE_CELL_FAULTS, Journal, replay
+from services.verification.judge import judge
+from sim.inprocess import WorldExecutor
+from sim.world import HOME_RAD, SimWorld
+
+pytestmark = pytest.mark.unit
+
+
+def test_a_thrown_object_is_a_sim_fault_and_the_sim_restores_the_scene() -> None:
+    world = SimWorld(SceneReset(scene="basket", objects=["banana", "avocado"], seed=0))
+    before = world.data.body("avocado").xpos.copy()
+    dof = world._obj_dof["avocado"]
+    world.data.qvel[dof : dof + 3] = (0.0, 30.0, 8.0)  # a solver blow-up's kick
+    traj = JointTrajectory(arm=Arm.left, positions_rad=[list(HOME_RAD)] * 3, gripper_m=[0.035] * 3)
+    res = asyncio.run(WorldExecutor(world).execute(traj))
+    assert res.fault is not None
+    assert res.fault.kind is SimFaultKind.thrown
+    assert res.fault.object == "avocado"
+    after = world.data.body("avocado").xpos
+    assert np.linalg.norm(after - before) < 0.01  # put back by the sim, not a person
+    assert world.fault is None
+    assert world.object_state("avocado").on_table
+
+
+def test_quiet_motion_raises_no_fault() -> None:
+    world = SimWorld(SceneReset(scene="sorting", objects=["banana", "pepper"], seed=3))
+    traj = JointTrajectory(arm=Arm.right, positions_rad=[list(HOME_RAD)] * 30, gripper_m=[0.0] * 30)
+    res = asyncio.run(WorldExecutor(world).execute(traj))
+    assert res.fault is None
+
+
+@pytest.mark.parametrize("index", range(6), ids=lambda i: f"cycle{i}")
+def test_pick_place_reset_cycles_never_throw_an_object(index: int) -> None:
+    # scenes cycle basket/bluebox/sorting; categories advance every three cycles
+    r = soak_cycle(index)
+    assert r.faults == 0, r.reason
+    assert r.left_table == 0, r.reason
+
+
+@pytest.mark.parametrize("scene", ["basket", "bluebox", "sorting"])
+def test_reset_never_throws_an_object_off_the_table(scene: str) -> None:
+    for seed in range(2):
+        r = reset_trial(scene, seed, attempts=3)
+        assert r.left_table == 0, r.reason
+        assert r.faults == 0, r.reason
+
+
+@pytest.mark.parametrize("scene", ["basket", "bluebox"])
+def test_reset_takes_every_object_out_of_the_container(scene: str) -> None:
+    # two seeded resets per scene, with the loop's retry budget (N = 3) for what stays inside
+    # (the sorting baskets are not there yet: the chili slips out of them; bench reliability)
+    results = [reset_trial(scene, seed, attempts=3) for seed in range(2)]
+    assert all(r.ok for r in results), [r.reason for r in results if not r.ok]
+
+
+def test_verifier_never_calls_an_object_off_the_table_still_in_the_basket() -> None:
+    """The make-run case: both objects thrown off the table after a reset attempt."""
+    world = SimWorld(SceneReset(scene="basket", objects=["banana", "avocado"], seed=0))
+    for name, pos in (("banana", (-0.03, 6.45, -0.73)), ("avocado", (-3.03, -1.9, -0.72))):
+        adr = world._obj_qpos[name]
+        world.data.qpos[adr : adr + 3] = pos
+    mujoco.mj_forward(world.model, world.data)
+    truth = world.ground_truth()
+    for mode in ResetMode:
+        c = ResetCriterion(
+            objects=["banana", "avocado"],
+            container="basket",
+            mode=mode,
+            original_xy_m={"banana": (0.2, 0.2), "avocado": (0.2, -0.2)},
+        )
+        text = judge(c, truth, seed=1)
+        assert text.startswith("NO."), text
+        assert "still in" not in text, text
+        assert "cannot see the banana" in text, text
+        assert "avocado" in text, text
+
+
+def test_a_cell_fault_is_not_charged_to_the_retry_budget_unless_it_recurs(tmp_path: Path) -> None:
+    j = Journal(tmp_path / "r1" / "journal.jsonl")
+    j.append("run_created", run_id="r1", create=RunCreate(retry_limit=2).model_dump(mode="json"))
+    verdict = {"verdict": "UNKNOWN", "prompt": "p", "justification": "infrastructure: fault"}
+    for a in range(1, FREE_CELL_FAULTS + 2):
+        j.append("attempt_started", phase="collect", k=0, attempt=a)
+        j.append("verdict", phase="collect", k=0, attempt=a, verdict=verdict, cell_fault=True)
+    rec = replay(j.entries(), j.path.parent)
+    assert rec.attempts_total[("collect", 0)] == FREE_CELL_FAULTS + 1
+    assert rec.spent[("collect", 0)] == 1  # only the fault past the free ones is charged
