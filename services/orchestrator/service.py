@@ -27,7 +27,7 @@ import numpy as np
 from pydantic import TypeAdapter
 
 from schemas import topics
-from schemas.criteria import CollectionCriterion, ResetCriterion, ResetMode
+from schemas.criteria import CollectionCriterion, ResetCriterion, ResetMode, render_prompt
 from schemas.manipulation import (
     PerceiveRequest,
     PerceptionMeta,
@@ -510,8 +510,6 @@ class OrchestratorService:
                     None,
                 )
                 if fault is not None:  # the cell's physics failed, not the routine: no verdict
-                    from schemas.criteria import render_prompt
-
                     verdict = Verdict(
                         verdict=VerdictValue.unknown,
                         prompt=render_prompt(criterion),
@@ -811,8 +809,6 @@ class OrchestratorService:
                 timeout_s=self.settings.verify_timeout_s,
             )
         except RpcError as exc:
-            from schemas.criteria import render_prompt
-
             return Verdict(
                 verdict=VerdictValue.unknown,
                 prompt=render_prompt(criterion),
