@@ -14,15 +14,16 @@ import time
 import numpy as np
 
 from bench.harness import REPO, child_env, print_table, router
+from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas import topics
 from schemas.manipulation import GraspRequest, PickPlaceTask, TaskBatch, TaskBatchResult, TaskStatus
 from schemas.sim import Arm, GroundTruth, GroundTruthRequest, SceneReset, SceneState
 from services.bus import Bus, BusSettings
-from services.motion.ik import ArmIK
 from services.motion.tasks import TaskRunner
-from sim.inprocess import WorldExecutor, WorldGrasps
-from sim.model import CATEGORIES, joint_limits
 from sim.world import HOME_RAD, SimWorld
+from z2s.robot.ik import ArmIK
+from z2s.robot.model import joint_limits
+from z2s.taxonomy import CATEGORIES
 
 CELL = "benchmanip"
 

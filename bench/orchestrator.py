@@ -22,7 +22,7 @@ from schemas.criteria import Containment, ResetMode
 from schemas.run import Feedback, PlanConfirm, RunCreate, RunPhase, RunPublic, RunQuery
 from schemas.sim import GroundTruth, GroundTruthRequest, SceneReset
 from services.bus import Bus, BusSettings
-from services.orchestrator.journal import Journal
+from z2s.journal import Journal
 
 CELL = "benchorch"
 SERVICES = {

@@ -22,12 +22,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from bench.harness import print_table
+from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
 from schemas.sim import Arm, ObjectPlacement, SceneReset
 from services.motion.tasks import TaskRunner
-from sim.inprocess import WorldExecutor, WorldGrasps
-from sim.model import CATEGORIES
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
+from z2s.taxonomy import CATEGORIES
 
 __all__ = ["CONTEXTS", "TrialResult", "reset_trial", "soak_cycle", "trial", "wilson"]
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from sim.model import CATEGORIES, scenes
+from sim.model import scenes
+from z2s.taxonomy import CATEGORIES
 
 __all__ = ["SimSettings"]
 

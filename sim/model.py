@@ -1,54 +1,21 @@
-"""Where the models live and the facts every consumer reads from them (one source of truth).
+"""Where the scene files live; the arm they attach comes from :mod:`z2s.robot.model`.
 
-``ARM_XML`` is the arm that MuJoCo attaches twice into every scene and that Pinocchio loads for
-IK. Constants here are read off the model files, never re-typed.
+Scenes include ``workcell.xml``, which attaches the arm description by the name
+``piper_arm.xml``; the loader hands MuJoCo that file from the robot library, so the simulator,
+IK and every test read the same arm.
 """
 
 from __future__ import annotations
 
-from functools import cache
 from pathlib import Path
 
 import mujoco
-import numpy as np
 
-__all__ = [
-    "ARMS",
-    "ARM_JOINTS",
-    "ARM_XML",
-    "ASSETS",
-    "CATEGORIES",
-    "GRIPPER_MAX_M",
-    "TCP_OFFSET_M",
-    "arm_model",
-    "scene_path",
-    "scenes",
-]
+from z2s.robot.model import ARM_XML
+
+__all__ = ["ASSETS", "scene_model", "scene_path", "scene_spec", "scenes"]
 
 ASSETS = Path(__file__).resolve().parent / "assets"
-ARM_XML = ASSETS / "piper_arm.xml"
-ARMS = ("left", "right")
-ARM_JOINTS = tuple(f"joint{i}" for i in range(1, 7))
-CATEGORIES = ("banana", "grape", "pepper", "chili", "avocado", "gourd", "carambola", "plate")
-
-
-@cache
-def arm_model() -> mujoco.MjModel:
-    return mujoco.MjModel.from_xml_path(str(ARM_XML))
-
-
-def _tcp_offset() -> float:
-    m = arm_model()
-    return float(m.site("tcp").pos[2])
-
-
-def _gripper_max() -> float:
-    m = arm_model()
-    return float(m.jnt_range[m.joint("finger_left").id][1])
-
-
-TCP_OFFSET_M = _tcp_offset()  # flange -> TCP along the flange z axis
-GRIPPER_MAX_M = _gripper_max()  # per-finger opening at full stroke
 
 
 def scene_path(scene: str) -> Path:
@@ -63,7 +30,12 @@ def scenes() -> list[str]:
     return sorted(p.stem.removeprefix("scene_") for p in ASSETS.glob("scene_*.xml"))
 
 
-def joint_limits() -> np.ndarray:
-    """(6, 2) lower/upper limits of the arm joints, from the arm file."""
-    m = arm_model()
-    return np.array([m.jnt_range[m.joint(j).id] for j in ARM_JOINTS])
+def scene_spec(scene: str) -> mujoco.MjSpec:
+    """The scene as an editable spec, with the robot library's arm attached."""
+    return mujoco.MjSpec.from_file(
+        str(scene_path(scene)), include={ARM_XML.name: ARM_XML.read_bytes()}
+    )
+
+
+def scene_model(scene: str) -> mujoco.MjModel:
+    return scene_spec(scene).compile()

@@ -35,8 +35,8 @@ from schemas.sim import (
 )
 from services.bus import Bus, Frame, Rejected
 from sim.config import SimSettings
-from sim.model import ARM_JOINTS, ARMS
 from sim.world import HOME_RAD, SimWorld, SimWorldError
+from z2s.robot.model import ARM_JOINTS, ARMS
 
 __all__ = ["SimService"]
 

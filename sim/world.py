@@ -27,7 +27,9 @@ from schemas.sim import (
     SimFault,
     SimFaultKind,
 )
-from sim.model import ARM_JOINTS, ARMS, CATEGORIES, GRIPPER_MAX_M, scene_path
+from sim.model import scene_spec
+from z2s.robot.model import ARM_JOINTS, ARMS, GRIPPER_MAX_M
+from z2s.taxonomy import CATEGORIES, VOCABULARY
 
 __all__ = ["HOME_RAD", "ContainerBox", "SimWorld", "SimWorldError"]
 
@@ -52,18 +54,6 @@ FLOOR_Z_M = -0.75
 # Where objects may be placed on the table (world frame, m), clear of the arms' pedestals.
 PLACE_X_M = (0.16, 0.48)
 PLACE_Y_M = (-0.40, 0.40)
-
-# Phrases the embedded segmenter knows for each object; the first is the category name.
-VOCABULARY: dict[str, list[str]] = {
-    "banana": ["banana", "yellow banana"],
-    "grape": ["grape", "grapes", "grape bunch", "bunch of grapes", "purple grapes"],
-    "pepper": ["pepper", "bell pepper", "red pepper"],
-    "chili": ["chili", "chilli", "chili pepper", "red chili", "small red pepper"],
-    "avocado": ["avocado", "dark green avocado"],
-    "gourd": ["gourd", "green gourd", "bottle gourd", "light green gourd"],
-    "carambola": ["carambola", "star fruit", "starfruit", "yellow star fruit"],
-    "plate": ["plate", "white plate", "small plate", "toy plate"],
-}
 
 
 class SimWorldError(Exception):
@@ -108,7 +98,7 @@ class SimWorld:
             raise SimWorldError("each object may be placed once")
         self.request = request
         self.knobs: FailureKnobs = request.knobs
-        spec = mujoco.MjSpec.from_file(str(scene_path(request.scene)))
+        spec = scene_spec(request.scene)
         for ob in request.knobs.obstacles:
             spec.worldbody.add_geom(
                 name=f"obstacle_{ob.name}",

@@ -11,7 +11,7 @@ import json
 from pydantic import ValidationError
 
 from schemas.memory import Correction, CorrectionKind, ParseRequest
-from services.chat import ChatClient, ChatError, ChatTimeout
+from z2s.chat import ChatClient, ChatError, ChatTimeout
 
 __all__ = ["SYSTEM_PROMPT", "LLMParser"]
 

@@ -38,27 +38,13 @@ from schemas.memory import (
     Skip,
     Trigger,
 )
-from schemas.objects import ATTRIBUTES, OBJECT_ATTRIBUTES
 from schemas.sim import Arm
 from schemas.workspace import GUARDS
+from z2s.taxonomy import ALIASES, ATTRIBUTES, OBJECT_ATTRIBUTES, sorting_basket
 
 __all__ = ["EmbeddedParser", "Encoder", "extract_length_m", "sentence_encoder"]
 
 INTENTS = Path(__file__).with_name("intents.yaml")
-ALIASES = {
-    "grapes": "grape",
-    "bunch": "grape",
-    "chilli": "chili",
-    "chilies": "chili",
-    "chillies": "chili",
-    "star fruit": "carambola",
-    "starfruit": "carambola",
-    "peppers": "pepper",
-    "bananas": "banana",
-    "avocados": "avocado",
-    "gourds": "gourd",
-    "plates": "plate",
-}
 WORD_NUMBERS = {
     "a": 1,
     "an": 1,
@@ -268,12 +254,7 @@ class EmbeddedParser:
                     c for c in ctx.containers if c.replace("_", " ") in low
                 ] or ctx.containers
                 if "fruit" in low and "vegetable" in low:
-                    from services.orchestrator.planner import FRUIT
-
-                    assign = {
-                        o: ("fruit_basket" if o in FRUIT else "vegetable_basket")
-                        for o in ctx.objects or list(OBJECT_ATTRIBUTES)
-                    }
+                    assign = {o: sorting_basket(o) for o in ctx.objects or list(OBJECT_ATTRIBUTES)}
                 elif objs and containers:
                     assign = dict.fromkeys(objs, containers[0])
                 else:

@@ -8,7 +8,6 @@ feeds live streams and notifications, and one outbox task per configured notifie
 from __future__ import annotations
 
 import asyncio
-import base64
 import contextlib
 import logging
 import socket
@@ -27,7 +26,7 @@ from services.gateway.config import GatewaySettings
 from services.gateway.hub import EventHub
 from services.gateway.notify import Outbox, notifiers_from
 from services.gateway.phone import DeliveryLog
-from services.verification.vlm import encode_jpeg
+from z2s.imaging import encode_jpeg
 
 __all__ = ["GatewayService"]
 
@@ -55,7 +54,7 @@ class GatewayService:
             )
         except TimeoutError:
             return None
-        return base64.b64decode(encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70))
+        return encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70)
 
     async def setup(self) -> None:
         s = self.settings

@@ -14,7 +14,7 @@ import numpy as np
 
 from schemas.sensors import CameraIntrinsics
 from services.grasp.sampler import GraspCandidates
-from services.perception.cloud import project
+from z2s.robot.camera import project
 
 __all__ = ["approach_rerank", "canonicalize_camera_up", "mask_projection", "nms"]
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cache
 
-from sim.model import GRIPPER_MAX_M, TCP_OFFSET_M, arm_model
+from z2s.robot.model import GRIPPER_MAX_M, TCP_OFFSET_M, arm_model
 
 __all__ = ["GripperGeometry", "gripper_geometry"]
 

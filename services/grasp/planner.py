@@ -14,12 +14,12 @@ from services.bus.codec import Frame
 from services.grasp.filters import approach_rerank, canonicalize_camera_up, mask_projection, nms
 from services.grasp.gripper import gripper_geometry
 from services.grasp.sampler import GraspCandidates, SamplerConfig, sample_grasps
-from services.motion.ik import ArmIK
-from sim.model import arm_model
+from z2s.robot.ik import ArmIK
+from z2s.robot.model import arm_model
+from z2s.robot.phases import PRE_GRASP_BACKOFF_M
 
-__all__ = ["PRE_GRASP_BACKOFF_M", "plan_grasp", "tcp_to_flange"]
+__all__ = ["plan_grasp", "tcp_to_flange"]
 
-PRE_GRASP_BACKOFF_M = 0.08  # pre-grasp: this far back along the approach
 MAX_IK_CHECKS = 20
 # the shoulder (joint 2's origin) from the arm model; Piper reach is ~0.63 m shoulder to flange
 SHOULDER_M = np.array(arm_model().body("link2").pos) + np.array(arm_model().body("link1").pos)

@@ -20,7 +20,7 @@ from services.grasp.config import GraspSettings
 from services.grasp.http_backend import GraspBackendError, HttpGraspBackend
 from services.grasp.planner import plan_grasp
 from services.grasp.sampler import SamplerConfig
-from services.motion.ik import ArmIK
+from z2s.robot.ik import ArmIK
 
 __all__ = ["GraspService"]
 

@@ -34,10 +34,10 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from schemas.memory import EntryEdit, MemoryEntry, NewEntry, Situation, Trigger
-from schemas.objects import attributes_of
+from schemas.memory import EntryEdit, MemoryEntry, NewEntry, Situation
+from z2s.rules import matches
 
-__all__ = ["CorrectiveMemory", "MemoryParseError", "matches", "parse_markdown", "render_markdown"]
+__all__ = ["CorrectiveMemory", "MemoryParseError", "parse_markdown", "render_markdown"]
 
 HEADER = (
     "# Corrective Memory\n\n"
@@ -140,25 +140,6 @@ def parse_markdown(text: str) -> list[MemoryEntry]:
     if dup:
         raise MemoryParseError(0, f"duplicate entry ids {sorted(dup)}")
     return entries
-
-
-def matches(trigger: Trigger, s: Situation) -> bool:
-    if trigger.phase and s.phase and trigger.phase != s.phase:
-        return False
-    if trigger.arm and s.arm and trigger.arm != s.arm:
-        return False
-    if trigger.scene and s.scene and trigger.scene != s.scene:
-        return False
-    if trigger.near and trigger.near not in s.near:
-        return False
-    if trigger.objects or trigger.attributes:
-        if s.object is None:
-            return False
-        named = s.object in trigger.objects
-        has = bool(trigger.attributes) and set(trigger.attributes) <= attributes_of(s.object)
-        if not (named or has):
-            return False
-    return True
 
 
 class CorrectiveMemory:

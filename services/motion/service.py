@@ -20,7 +20,7 @@ from services.bus import Bus, Rejected, RpcError
 from services.bus.bridge import Overflow
 from services.motion.config import MotionSettings
 from services.motion.tasks import GuardViolation, TaskRunner
-from sim.model import ARM_JOINTS
+from z2s.robot.model import ARM_JOINTS
 
 __all__ = ["BusExecutor", "BusGrasps", "MotionService"]
 

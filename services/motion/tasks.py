@@ -29,9 +29,10 @@ from schemas.manipulation import (
 )
 from schemas.sim import Arm, ExecutionResult, JointTrajectory
 from schemas.workspace import GUARDS, WorkspaceGuards
-from services.grasp.planner import PRE_GRASP_BACKOFF_M
-from services.motion.ik import ArmIK, IKMode
-from services.motion.phases import (
+from z2s.robot.ik import ArmIK, IKMode
+from z2s.robot.model import GRIPPER_MAX_M
+from z2s.robot.phases import (
+    PRE_GRASP_BACKOFF_M,
     RETRACT_M,
     IKCache,
     Phase,
@@ -40,7 +41,6 @@ from services.motion.phases import (
     phase_duration,
     plan_phase_chain,
 )
-from sim.model import GRIPPER_MAX_M
 
 __all__ = ["Executor", "GraspSource", "GuardViolation", "TaskRunner"]
 

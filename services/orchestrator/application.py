@@ -31,7 +31,7 @@ from schemas.memory import (
 )
 from schemas.run import PhaseKind, Plan
 from schemas.sim import Arm
-from services.memory.store import matches
+from z2s.rules import matches
 
 __all__ = ["NEAR_M", "Round", "apply_memory"]
 

@@ -18,11 +18,10 @@ from schemas.criteria import CollectionCriterion, Containment, ResetCriterion, R
 from schemas.manipulation import PickPlaceTask
 from schemas.run import Plan
 from schemas.sim import Arm
+from z2s.taxonomy import sorting_basket
 
-__all__ = ["FRUIT", "Observation", "embedded_plan", "load_plan", "save_plan"]
+__all__ = ["Observation", "embedded_plan", "load_plan", "save_plan"]
 
-# category-wise sorting: what goes in the fruit basket; everything else is a vegetable
-FRUIT = {"banana", "grape", "avocado", "carambola", "plate"}
 STAGING_XY_BASE_M = (0.25, 0.0)  # where an object with no known origin is put back
 
 
@@ -51,7 +50,7 @@ def embedded_plan(instruction: str, obs: Observation) -> Plan:
         raise ValueError("the scene has no container to clear the table into")
     names = sorted(obs.containers)
     if "fruit_basket" in obs.containers and "vegetable_basket" in obs.containers:
-        assignments = {o: "fruit_basket" if o in FRUIT else "vegetable_basket" for o in obs.objects}
+        assignments = {o: sorting_basket(o) for o in obs.objects}
         container = "fruit_basket"
     else:
         container = names[0]

@@ -85,12 +85,12 @@ from schemas.verification import Verdict, VerdictValue, VerifyRequest
 from services.bus import Bus, Rejected, RpcError
 from services.orchestrator.application import Round, apply_memory
 from services.orchestrator.config import OrchestratorSettings
-from services.orchestrator.journal import Journal, RunRecord, apply, replay
 from services.orchestrator.layout import layout_seed, scatter_reset, scattered
 from services.orchestrator.llm_planner import LLMPlanner
 from services.orchestrator.planner import Observation, embedded_plan, save_plan
-from services.orchestrator.summary import summarize
-from services.verification.vlm import encode_jpeg
+from z2s.imaging import encode_jpeg, to_b64
+from z2s.journal import Journal, RunRecord, apply, replay
+from z2s.summary import summarize
 
 __all__ = ["OrchestratorService"]
 
@@ -900,7 +900,7 @@ class OrchestratorService:
             )
         except TimeoutError:
             return ""
-        return encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70)
+        return to_b64(encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70))
 
     async def _apply_feedback(self, run: _Run, phase: PhaseKind, k: int, fb: Feedback) -> str:
         """Journal the operator's answer; returns what was understood. A sentence with no

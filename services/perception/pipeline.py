@@ -7,8 +7,8 @@ import numpy as np
 from schemas.manipulation import Detection, PerceptionMeta
 from schemas.sensors import CameraIntrinsics
 from services.bus.codec import Frame
-from services.perception.cloud import backproject
 from services.perception.segmentation import Segment
+from z2s.robot.camera import backproject
 
 __all__ = ["perception_frame"]
 

@@ -37,11 +37,12 @@ import pyarrow.parquet as pq
 import torch
 from torch import nn
 
-from services.motion.ik import ArmIK, IKMode
-from services.recording.consolidate import VIDEO_KEY
+from z2s.dataset import INFO_PATH, data_file, video_file
+from z2s.robot.ik import ArmIK, IKMode
+from z2s.robot.model import ARMS, GRIPPER_MAX_M
+from z2s.robot.phases import PhaseName
 
 __all__ = [
-    "ARMS",
     "KEYFRAMES",
     "Calibration",
     "KeyframePolicy",
@@ -55,18 +56,24 @@ __all__ = [
     "train",
 ]
 
-KEYFRAMES = ("pregrasp", "grasp", "lift", "transport", "release")
+# the policy predicts the targets that end these phases of the chain
+KEYFRAMES = (
+    PhaseName.pre_grasp,
+    PhaseName.approach,
+    PhaseName.lift,
+    PhaseName.transport,
+    PhaseName.lower,
+)
 RELATIVE = (True, False, True, False, False)  # keyframe positions relative to the grasp point
 IMAGE_W, IMAGE_H = 160, 120
 STRIDE = 2  # heatmap pixels per image pixel
-OPEN_M = 0.035
-CLOSING_M = 0.033  # an opening below this after being open: the gripper is closing
+OPEN_M = GRIPPER_MAX_M
+CLOSING_M = OPEN_M - 0.002  # an opening below this after being open: the gripper is closing
 STILL_RAD = 0.002  # per-frame joint motion below this: the arm is between phases
 MIN_PHASE_FRAMES = 6
 MIN_PHASE_RAD = 0.03
 POSE_DIM = 9  # position + 6-D rotation (the first two columns of the rotation matrix)
 DENSE = len(KEYFRAMES) * POSE_DIM
-ARMS = ("left", "right")
 LABEL_SIGMA_PX = 1.0  # the grasp-pixel target is a Gaussian this wide (heatmap pixels)
 
 
@@ -189,7 +196,7 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
 
 def extract_samples(dataset: Path) -> Samples:
     """Every task of every episode in a LeRobot export, with the head image at its start."""
-    info = json.loads((dataset / "meta" / "info.json").read_text())
+    info = json.loads((dataset / INFO_PATH).read_text())
     if "calibration" not in info:
         raise ValueError(
             f"{dataset} carries no camera calibration (meta/info.json 'calibration'): "
@@ -197,11 +204,11 @@ def extract_samples(dataset: Path) -> Samples:
             "arm base frames on /tf"
         )
     calibration = Calibration.from_info(info["calibration"])
-    table = pq.read_table(dataset / "data" / "chunk-000" / "file-000.parquet")
+    table = pq.read_table(data_file(dataset))
     states_all = np.asarray(table.column("observation.state").to_pylist(), np.float32)
     ep_index = np.asarray(table.column("episode_index").to_pylist())
     frames: list[np.ndarray] = []
-    video = dataset / "videos" / VIDEO_KEY / "chunk-000" / "file-000.mp4"
+    video = video_file(dataset)
     cap = cv2.VideoCapture(str(video))
     while True:
         ok, bgr = cap.read()

@@ -28,17 +28,17 @@ from schemas.rpc import RejectReason
 from schemas.sensors import CameraFrameMeta
 from schemas.sim import Arm, ExecutionResult, JointTrajectory, SceneInfo, SceneInfoRequest
 from services.bus import Bus, Rejected
-from services.motion.ik import ArmIK
-from services.motion.phases import min_jerk, phase_duration
 from services.policy.config import PolicySettings
 from services.policy.model import (
-    ARMS,
     OPEN_M,
     Calibration,
     KeyframePolicy,
     keyframe_joints,
     load_policy,
 )
+from z2s.robot.ik import ArmIK
+from z2s.robot.model import ARMS, RATE_HZ
+from z2s.robot.phases import PhaseName, min_jerk, phase_duration
 
 __all__ = ["PolicyService"]
 
@@ -133,21 +133,21 @@ class PolicyService:
         sim_s = 0.0
         q = home
         plan = [
-            ("pregrasp", kf[0], OPEN_M),
-            ("approach", kf[1], OPEN_M),
-            ("close", None, 0.0),
-            ("lift", kf[2], 0.0),
-            ("transport", kf[3], 0.0),
-            ("lower", kf[4], 0.0),
-            ("release", None, OPEN_M),
-            ("retract", kf[3], OPEN_M),
-            ("home", home, OPEN_M),
+            (PhaseName.pre_grasp, kf[0], OPEN_M),
+            (PhaseName.approach, kf[1], OPEN_M),
+            (PhaseName.close, None, 0.0),
+            (PhaseName.lift, kf[2], 0.0),
+            (PhaseName.transport, kf[3], 0.0),
+            (PhaseName.lower, kf[4], 0.0),
+            (PhaseName.release, None, OPEN_M),
+            (PhaseName.retract, kf[3], OPEN_M),
+            (PhaseName.home, home, OPEN_M),
         ]
         status, failed, reason = TaskStatus.completed, None, ""
         for phase, target, grip in plan:
             if target is None:
                 hold = s.close_hold_s if phase == "close" else s.open_hold_s
-                traj = np.repeat(q[None], max(1, int(hold * 30)), axis=0)
+                traj = np.repeat(q[None], max(1, int(hold * RATE_HZ)), axis=0)
             else:
                 traj = min_jerk(q, target, phase_duration(q, target))
             res = await self._execute(arm, traj, grip, phase)

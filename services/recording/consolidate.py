@@ -18,7 +18,6 @@ and the LeRobot layout: ``meta/info.json``, ``meta/stats.json``, ``meta/tasks.pa
 from __future__ import annotations
 
 import argparse
-import base64
 import hashlib
 import json
 import shutil
@@ -33,19 +32,26 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from schemas.run import EpisodeResult, ExecutionLabel, OutcomeLabel, Rating
-from services.orchestrator.journal import Journal, replay
 from services.recording.mcap_log import read_messages, transform_matrix
 from services.recording.rejudge import label_criterion
+from z2s.dataset import (
+    DATA_PATH,
+    FPS,
+    INFO_PATH,
+    STATE_NAMES,
+    STATS_PATH,
+    TASKS_PATH,
+    VIDEO_KEY,
+    VIDEO_PATH,
+    VIDEO_SIZE,
+    data_file,
+    episodes_file,
+    video_file,
+)
+from z2s.imaging import decode_image, from_b64
+from z2s.journal import Journal, replay
 
 __all__ = ["Selection", "consolidate", "select", "write_dataset"]
-
-FPS = 30
-VIDEO_KEY = "observation.images.head"
-VIDEO_SIZE = (320, 240)
-STATE_NAMES = [f"{a}_joint{i}" for a in ("left", "right") for i in range(1, 7)] + [
-    "left_gripper",
-    "right_gripper",
-]
 
 
 @dataclass
@@ -103,9 +109,8 @@ def _episode_arrays(
     for _schema, channel, msg in read_messages(folder / "episode.mcap"):
         body = json.loads(msg.data)
         if channel.topic == "/camera/head":
-            raw = np.frombuffer(base64.b64decode(body["data"]), np.uint8)
-            bgr = cv2.imdecode(raw, cv2.IMREAD_COLOR)
-            latest = cv2.resize(bgr, VIDEO_SIZE, interpolation=cv2.INTER_AREA)
+            rgb = decode_image(from_b64(body["data"]))
+            latest = cv2.resize(rgb[:, :, ::-1], VIDEO_SIZE, interpolation=cv2.INTER_AREA)
         elif channel.topic == "/joint_states":
             pos = dict(zip(body["names"], body["position_rad"], strict=True))
             states.append([pos[n] for n in STATE_NAMES])
@@ -167,9 +172,8 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
     """Write the LeRobot layout and the manifest for the episodes ``sel`` keeps (in order)."""
     if out.exists():
         shutil.rmtree(out)
-    (out / "meta" / "episodes" / "chunk-000").mkdir(parents=True)
-    (out / "data" / "chunk-000").mkdir(parents=True)
-    (out / "videos" / VIDEO_KEY / "chunk-000").mkdir(parents=True)
+    for f in (episodes_file(out), data_file(out), video_file(out)):
+        f.parent.mkdir(parents=True)
     tasks = sorted({sel.instructions[ep.run_id] for _, ep in sel.kept})
     task_index = {t: i for i, t in enumerate(tasks)}
     cols: dict[str, list[Any]] = {
@@ -186,7 +190,7 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
     }
     episodes: list[dict[str, Any]] = []
     video = cv2.VideoWriter(
-        str(out / "videos" / VIDEO_KEY / "chunk-000" / "file-000.mp4"),
+        str(video_file(out)),
         cv2.VideoWriter.fourcc(*"mp4v"),
         FPS,
         VIDEO_SIZE,
@@ -239,10 +243,8 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
             "task_index": pa.array(cols["task_index"], type=pa.int64()),
         }
     )
-    pq.write_table(table, out / "data" / "chunk-000" / "file-000.parquet")
-    pq.write_table(
-        pa.Table.from_pylist(episodes), out / "meta" / "episodes" / "chunk-000" / "file-000.parquet"
-    )
+    pq.write_table(table, data_file(out))
+    pq.write_table(pa.Table.from_pylist(episodes), episodes_file(out))
     pq.write_table(
         pa.table(
             {
@@ -250,7 +252,7 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
                 "task": pa.array(tasks, type=pa.string()),
             }
         ),
-        out / "meta" / "tasks.parquet",
+        out / TASKS_PATH,
     )
     state = np.asarray(cols["observation.state"], dtype=np.float32).reshape(-1, len(STATE_NAMES))
     stats = {
@@ -259,7 +261,7 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
         if len(state)
         else {},
     }
-    (out / "meta" / "stats.json").write_text(json.dumps(stats, indent=1))
+    (out / STATS_PATH).write_text(json.dumps(stats, indent=1))
     feature = {"dtype": "float32", "shape": [len(STATE_NAMES)], "names": STATE_NAMES}
     info = {
         "codebase_version": "v3.0",
@@ -272,8 +274,8 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
         "data_files_size_in_mb": 100,
         "video_files_size_in_mb": 500,
         "splits": {"train": f"0:{len(sel.kept)}"},
-        "data_path": "data/chunk-{chunk_index:03d}/file-{file_index:03d}.parquet",
-        "video_path": "videos/{video_key}/chunk-{chunk_index:03d}/file-{file_index:03d}.mp4",
+        "data_path": DATA_PATH,
+        "video_path": VIDEO_PATH,
         "features": {
             "observation.state": feature,
             "action": feature,
@@ -297,7 +299,7 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
     }
     if calibration:  # the head camera and the arm bases: pixels to the arms' frames
         info["calibration"] = calibration
-    (out / "meta" / "info.json").write_text(json.dumps(info, indent=1))
+    (out / INFO_PATH).write_text(json.dumps(info, indent=1))
     manifest = {
         "rule": sel.rule,
         "episodes": [

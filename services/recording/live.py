@@ -14,7 +14,7 @@ from foxglove.messages import CompressedImage, Log, LogLevel, Timestamp
 
 from schemas.run import RunEvent
 from schemas.sensors import JointState
-from services.verification.vlm import encode_jpeg
+from z2s.imaging import encode_jpeg
 
 __all__ = ["LiveView"]
 
@@ -57,9 +57,8 @@ class LiveView:
     def image(self, camera: str, rgb: np.ndarray, stamp_ns: int) -> None:
         if camera not in self._images:
             self._images[camera] = CompressedImageChannel(f"/camera/{camera}", context=self.context)
-        import base64
 
-        data = base64.b64decode(encode_jpeg(rgb))
+        data = encode_jpeg(rgb)
         self._images[camera].log(
             CompressedImage(timestamp=_ts(stamp_ns), frame_id=camera, data=data, format="jpeg"),
             log_time=stamp_ns,

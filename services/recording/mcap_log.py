@@ -28,7 +28,7 @@ from mcap.writer import CompressionType, Writer
 from pydantic import BaseModel
 
 from schemas.sensors import CameraIntrinsics
-from services.verification.vlm import encode_jpeg
+from z2s.imaging import encode_jpeg, to_b64
 
 __all__ = ["FOXGLOVE_SCHEMAS", "EpisodeLog", "read_messages", "recover", "transform_matrix"]
 
@@ -192,7 +192,7 @@ class EpisodeLog:
         body = {
             "timestamp": _stamp(stamp_ns),
             "frame_id": frame_id,
-            "data": encode_jpeg(rgb),
+            "data": to_b64(encode_jpeg(rgb)),
             "format": "jpeg",
         }
         self.write_json(

@@ -24,8 +24,8 @@ from schemas.run import EpisodeResult, OutcomeLabel, Relabel
 from schemas.sim import GroundTruth
 from schemas.verification import Verdict, VerdictValue, VerifyRequest
 from services.bus import Bus, BusSettings, RpcError, load_settings
-from services.orchestrator.journal import Journal, replay
 from services.recording.episode import write_atomic
+from z2s.journal import Journal, replay
 
 __all__ = ["final_criterion", "main", "rejudge_episode"]
 

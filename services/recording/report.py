@@ -16,10 +16,10 @@ from pathlib import Path
 import plotly.graph_objects as go
 
 from schemas.run import EpisodeResult
-from services.orchestrator.journal import Journal, replay
-from services.orchestrator.summary import summarize
 from services.recording.episode import load_stats
 from services.recording.quality import aggregate
+from z2s.journal import Journal, replay
+from z2s.summary import summarize
 
 __all__ = ["render_report"]
 

@@ -23,13 +23,13 @@ from schemas.sensors import CameraFrameMeta, JointState
 from schemas.sim import GroundTruth, GroundTruthRequest, SceneInfo, SceneInfoRequest
 from services.bus import Bus, BusError, Overflow, Rejected, RpcError, Subscription
 from services.bus.codec import Frame
-from services.orchestrator.journal import Journal, replay
 from services.recording.config import RecordingSettings
 from services.recording.episode import EpisodeRecorder, load_stats, write_atomic
 from services.recording.live import LiveView
 from services.recording.mcap_log import EpisodeLog, recover
 from services.recording.quality import EpisodeStats
 from services.recording.report import render_report
+from z2s.journal import Journal, replay
 
 __all__ = ["RecordingService", "reconcile"]
 

@@ -8,11 +8,8 @@ camera or an unreachable backend gives UNKNOWN with ``infrastructure_error``, ne
 from __future__ import annotations
 
 import asyncio
-import base64
+import logging
 import time
-
-import cv2
-import numpy as np
 
 from schemas import topics
 from schemas.criteria import render_prompt
@@ -24,8 +21,11 @@ from services.verification.config import VerifySettings
 from services.verification.judge import judge
 from services.verification.verdict import parse_verdict
 from services.verification.vlm import VLMClient
+from z2s.imaging import ImageDecodeError, decode_image, from_b64
 
 __all__ = ["VerificationService"]
+
+log = logging.getLogger("z2s.verification")
 
 
 class VerificationService:
@@ -115,10 +115,10 @@ class VerificationService:
         if self.vlm is not None:
             images = []
             for b64 in req.images_png_b64.values():
-                raw = np.frombuffer(base64.b64decode(b64), np.uint8)
-                bgr = cv2.imdecode(raw, cv2.IMREAD_COLOR)
-                if bgr is not None:
-                    images.append(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+                try:
+                    images.append(decode_image(from_b64(b64)))
+                except ImageDecodeError as exc:
+                    log.warning("a stored image is unreadable: %s", exc)
             return await self.vlm.verify(prompt, images)
         if req.ground_truth is None:
             return Verdict(

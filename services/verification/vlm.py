@@ -6,25 +6,17 @@ or a reply without choices yields UNKNOWN with ``infrastructure_error`` set.
 
 from __future__ import annotations
 
-import base64
 import time
 from typing import Any
 
-import cv2
 import numpy as np
 
 from schemas.verification import Verdict, VerdictValue
-from services.chat import ChatClient, ChatError, ChatTimeout
 from services.verification.verdict import PREAMBLE, parse_verdict
+from z2s.chat import ChatClient, ChatError, ChatTimeout
+from z2s.imaging import encode_jpeg, to_b64
 
-__all__ = ["VLMClient", "encode_jpeg"]
-
-
-def encode_jpeg(rgb: np.ndarray, quality: int = 85) -> str:
-    ok, buf = cv2.imencode(".jpg", rgb[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, quality])
-    if not ok:
-        raise ValueError("JPEG encoding failed")
-    return base64.b64encode(buf.tobytes()).decode()
+__all__ = ["VLMClient"]
 
 
 class VLMClient:
@@ -40,7 +32,7 @@ class VLMClient:
             content.append(
                 {
                     "type": "image_url",
-                    "image_url": {"url": f"data:image/jpeg;base64,{encode_jpeg(img)}"},
+                    "image_url": {"url": f"data:image/jpeg;base64,{to_b64(encode_jpeg(img))}"},
                 }
             )
         return [{"role": "system", "content": PREAMBLE}, {"role": "user", "content": content}]

@@ -24,10 +24,10 @@ from schemas.run import (
 )
 from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings, RpcRemoteError
-from services.orchestrator.journal import Journal, replay
 from services.recording.mcap_log import read_messages
 from tests.cluster import Cluster, cluster
 from tests.conftest import child_env
+from z2s.journal import Journal, replay
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(900)]
 

@@ -22,8 +22,8 @@ from schemas.sim import (
     SceneState,
 )
 from services.bus import Bus, BusSettings, RpcRemoteError
-from sim.model import CATEGORIES
 from tests.cluster import cluster
+from z2s.taxonomy import CATEGORIES
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(600)]
 

@@ -12,14 +12,14 @@ import mujoco
 import numpy as np
 import pytest
 
+from bench.inprocess import WorldExecutor
 from bench.reliability import reset_trial, soak_cycle
 from schemas.criteria import ResetCriterion, ResetMode
 from schemas.run import RunCreate
 from schemas.sim import Arm, JointTrajectory, SceneReset, SimFaultKind
-from services.orchestrator.journal import FREE_CELL_FAULTS, Journal, replay
 from services.verification.judge import judge
-from sim.inprocess import WorldExecutor
 from sim.world import HOME_RAD, SimWorld
+from z2s.journal import FREE_CELL_FAULTS, Journal, replay
 
 pytestmark = pytest.mark.unit
 

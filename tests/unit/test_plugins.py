@@ -21,11 +21,11 @@ from services.grasp.http_backend import (
 )
 from services.grasp.planner import plan_grasp
 from services.grasp.sampler import sample_grasps
-from services.motion.ik import ArmIK
 from services.perception.pipeline import perception_frame
 from services.perception.segmentation import HttpSegmenter, SegmentationError
 from sim.world import HOME_RAD, SimWorld
 from tests.chat_server import serve_app
+from z2s.robot.ik import ArmIK
 
 pytestmark = pytest.mark.unit
 

@@ -6,8 +6,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from services.motion.ik import ArmIK
-from services.motion.phases import min_jerk
 from services.policy.model import (
     IMAGE_H,
     IMAGE_W,
@@ -17,6 +15,8 @@ from services.policy.model import (
     keyframe_joints,
     train,
 )
+from z2s.robot.ik import ArmIK
+from z2s.robot.phases import min_jerk
 
 pytestmark = pytest.mark.unit
 

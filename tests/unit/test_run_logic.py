@@ -11,7 +11,6 @@ import pytest
 from schemas.criteria import Containment, ResetMode
 from schemas.run import PhaseKind, RunCreate, RunPhase
 from schemas.sim import Arm
-from services.orchestrator.journal import Journal, replay
 from services.orchestrator.layout import (
     CONTAINER_KEEP_OUT_M,
     OBJECT_SPACING_M,
@@ -19,7 +18,8 @@ from services.orchestrator.layout import (
     scattered,
 )
 from services.orchestrator.planner import Observation, embedded_plan, load_plan, save_plan
-from services.orchestrator.summary import summarize
+from z2s.journal import Journal, replay
+from z2s.summary import summarize
 
 pytestmark = pytest.mark.unit
 

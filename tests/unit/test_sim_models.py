@@ -9,9 +9,11 @@ import pinocchio as pin
 import pytest
 
 from schemas.sim import FailureKnobs, Obstacle, SceneReset
-from services.motion.ik import ArmIK, IKMode
-from sim.model import ARM_XML, CATEGORIES, joint_limits, scene_path, scenes
+from sim.model import scene_path, scenes
 from sim.world import SimWorld
+from z2s.robot.ik import ArmIK, IKMode
+from z2s.robot.model import ARM_XML, joint_limits
+from z2s.taxonomy import CATEGORIES
 
 pytestmark = pytest.mark.unit
 

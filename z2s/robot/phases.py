@@ -11,31 +11,63 @@ from __future__ import annotations
 
 from collections import OrderedDict
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
-from services.motion.ik import ArmIK, IKMode, IKResult
-from sim.model import GRIPPER_MAX_M
+from z2s.robot.ik import ArmIK, IKMode, IKResult
+from z2s.robot.model import GRIPPER_MAX_M, RATE_HZ
 
 __all__ = [
+    "CHAIN",
     "LIFT_M",
     "LOWER_M",
+    "PRE_GRASP_BACKOFF_M",
     "RETRACT_M",
     "IKCache",
     "Phase",
     "PhaseChainError",
+    "PhaseName",
     "min_jerk",
     "plan_phase_chain",
 ]
 
+PRE_GRASP_BACKOFF_M = 0.08  # pre-grasp: this far back along the approach
 LIFT_M = 0.20
 LOWER_M = 0.13
 RETRACT_M = 0.08
-RATE_HZ = 30.0
 MAX_JOINT_SPEED_RAD_S = 1.2
 MIN_PHASE_S = 0.6
 CARRY_POS_TOL_M = 0.004  # position tolerance of the position-first (carry) phases
 MIN_LOWER_M = 0.02  # even onto a high pile, the last part of the way down is a lowering
+
+
+class PhaseName(StrEnum):
+    """The phases of the chain, as the motion service, the policy and failure reports name them."""
+
+    home = "home"
+    pre_grasp = "pre_grasp"
+    approach = "approach"
+    close = "close"
+    lift = "lift"
+    transport = "transport"
+    lower = "lower"
+    release = "release"
+    retract = "retract"
+    recover = "recover"  # lift clear after a failure, then home
+
+
+# home -> pre-grasp -> approach -> close -> lift -> transport -> lower -> release -> retract -> home
+CHAIN: tuple[PhaseName, ...] = (
+    PhaseName.pre_grasp,
+    PhaseName.approach,
+    PhaseName.close,
+    PhaseName.lift,
+    PhaseName.transport,
+    PhaseName.lower,
+    PhaseName.release,
+    PhaseName.retract,
+)
 
 
 class PhaseChainError(Exception):
@@ -149,27 +181,28 @@ def plan_phase_chain(
     retract = _translated(lower, dz=RETRACT_M)
     opened, closed = GRIPPER_MAX_M, closed_m
     steps: list[tuple[str, np.ndarray | None, IKMode, float, float]] = [
-        ("pre_grasp", pre, IKMode.pose, opened, 0.2),
-        ("approach", T_grasp, IKMode.pose, opened, 0.4),
-        ("close", None, IKMode.pose, closed, close_settle_s),
-        ("lift", lifted, IKMode.position_first, closed, 0.0),
-        ("transport", transport, IKMode.position_first, closed, 0.2),
-        ("lower", lower, IKMode.position_first, closed, 0.2),
-        ("release", None, IKMode.pose, opened, 0.4),
-        ("retract", retract, IKMode.position_first, opened, 0.0),
+        (PhaseName.pre_grasp, pre, IKMode.pose, opened, 0.2),
+        (PhaseName.approach, T_grasp, IKMode.pose, opened, 0.4),
+        (PhaseName.close, None, IKMode.pose, closed, close_settle_s),
+        (PhaseName.lift, lifted, IKMode.position_first, closed, 0.0),
+        (PhaseName.transport, transport, IKMode.position_first, closed, 0.2),
+        (PhaseName.lower, lower, IKMode.position_first, closed, 0.2),
+        (PhaseName.release, None, IKMode.pose, opened, 0.4),
+        (PhaseName.retract, retract, IKMode.position_first, opened, 0.0),
     ]
-    phases = [Phase("home", np.asarray(home_rad, dtype=float), opened)]
+    assert tuple(s[0] for s in steps) == CHAIN
+    phases = [Phase(PhaseName.home, np.asarray(home_rad, dtype=float), opened)]
     q = phases[0].q
     for name, T, mode, grip, settle in steps:
         if T is None:
             phases.append(Phase(name, q, grip, settle, duration_s=0.3))
             continue
         res = cache.solve(T, q, mode)
-        if not res.ok and name == "pre_grasp" and pre_grasp_seed is not None:
+        if not res.ok and name is PhaseName.pre_grasp and pre_grasp_seed is not None:
             res = cache.ik.solve(T, np.asarray(pre_grasp_seed, dtype=float), mode=mode)
         if not res.ok:
             raise PhaseChainError(name, f"pose unreachable ({res.describe()})")
         q = res.q
         phases.append(Phase(name, q, grip, settle))
-    phases.append(Phase("home", np.asarray(home_rad, dtype=float), opened))
+    phases.append(Phase(PhaseName.home, np.asarray(home_rad, dtype=float), opened))
     return phases

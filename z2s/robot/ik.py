@@ -20,7 +20,7 @@ from enum import Enum
 import numpy as np
 import pinocchio as pin
 
-from sim.model import ARM_XML
+from z2s.robot.model import ARM_XML
 
 __all__ = ["ArmIK", "IKMode", "IKResult"]
 

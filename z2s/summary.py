@@ -14,7 +14,7 @@ from __future__ import annotations
 import time
 
 from schemas.run import OutcomeLabel, RunSummary
-from services.orchestrator.journal import RunRecord
+from z2s.journal import RunRecord
 
 __all__ = ["summarize"]
 

@@ -12,10 +12,10 @@ from schemas.manipulation import GraspPlan, GraspRequest
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, ExecutionResult, JointTrajectory
 from services.grasp.planner import plan_grasp
-from services.motion.ik import ArmIK
 from services.perception.pipeline import perception_frame
 from services.perception.segmentation import VocabularySegmenter
 from sim.world import HOME_RAD, SimWorld
+from z2s.robot.ik import ArmIK
 
 __all__ = ["WorldExecutor", "WorldGrasps"]
 

@@ -1,0 +1,1 @@
+"""The robot as every consumer sees it: arm model, IK, phase chain, camera projection."""

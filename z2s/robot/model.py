@@ -1,0 +1,56 @@
+"""The arm: its description file and the facts every consumer reads from it (one source).
+
+``ARM_XML`` is the arm that the simulator attaches twice into every scene and that Pinocchio
+loads for IK. Constants here are read off the model file, never re-typed; ``RATE_HZ`` is the one
+trajectory and joint-state rate of the cell (the phase chain samples at it, the sim publishes at
+it, the recorder and the dataset export use it).
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+__all__ = [
+    "ARMS",
+    "ARM_JOINTS",
+    "ARM_XML",
+    "GRIPPER_MAX_M",
+    "RATE_HZ",
+    "TCP_OFFSET_M",
+    "arm_model",
+    "joint_limits",
+]
+
+ARM_XML = Path(__file__).resolve().parent / "assets" / "piper_arm.xml"
+ARMS = ("left", "right")
+ARM_JOINTS = tuple(f"joint{i}" for i in range(1, 7))
+RATE_HZ = 30.0  # joint targets, joint states and recorded frames
+
+
+@cache
+def arm_model() -> mujoco.MjModel:
+    return mujoco.MjModel.from_xml_path(str(ARM_XML))
+
+
+def _tcp_offset() -> float:
+    m = arm_model()
+    return float(m.site("tcp").pos[2])
+
+
+def _gripper_max() -> float:
+    m = arm_model()
+    return float(m.jnt_range[m.joint("finger_left").id][1])
+
+
+TCP_OFFSET_M = _tcp_offset()  # flange -> TCP along the flange z axis
+GRIPPER_MAX_M = _gripper_max()  # per-finger opening at full stroke
+
+
+def joint_limits() -> np.ndarray:
+    """(6, 2) lower/upper limits of the arm joints, from the arm file."""
+    m = arm_model()
+    return np.array([m.jnt_range[m.joint(j).id] for j in ARM_JOINTS])
