@@ -18,9 +18,11 @@ import time
 
 import numpy as np
 
+from bench.bus_server import PING
 from bench.harness import REPO, child_env, percentile_us, print_table, router
 from schemas import topics
-from schemas.health import Ping, Pong, Text
+from schemas.endpoints import Topic, camera
+from schemas.health import Ping, Text
 from schemas.sensors import CameraFrameMeta, CameraIntrinsics
 from services.bus import Bus, BusSettings, Frame, Overflow
 
@@ -28,16 +30,15 @@ CELL = "bench"
 
 
 async def _rpc(bus: Bus, n: int) -> tuple[list[float], list[float]]:
-    typed_key = topics.rpc(CELL, "bench", "ping")
     raw_key = topics.rpc(CELL, "bench", "raw")
     payload = Ping(payload="x" * 64).model_dump_json().encode()
     for _ in range(200):  # warm up both paths
-        await bus.call(typed_key, Ping(payload="x" * 64), Pong)
+        await bus.call(PING, Ping(payload="x" * 64))
         list(bus.session.get(raw_key, payload=payload))
     typed, raw = [], []
     for _ in range(n):  # interleaved, so both see the same machine state
         t = time.perf_counter()
-        await bus.call(typed_key, Ping(payload="x" * 64), Pong)
+        await bus.call(PING, Ping(payload="x" * 64))
         typed.append(time.perf_counter() - t)
         t = time.perf_counter()
         replies = list(bus.session.get(raw_key, payload=payload))
@@ -72,9 +73,9 @@ async def _throughput(tx: Bus, rx: Bus, n: int) -> tuple[float, float]:
     raw_rate = n / (time.perf_counter() - t)
     sub.undeclare()
     # typed
-    key = topics.topic(CELL, "bench", "typed_tp")
-    tsub = rx.subscribe(key, Text, maxsize=1024, overflow=Overflow.BACKPRESSURE)
-    pub = tx.publisher(key, Text)
+    topic = Topic("bench", "typed_tp", Text)
+    tsub = rx.subscribe(topic, maxsize=1024, overflow=Overflow.BACKPRESSURE)
+    pub = tx.publisher(topic)
     await asyncio.sleep(0.3)
 
     async def consume() -> None:
@@ -95,9 +96,8 @@ async def _throughput(tx: Bus, rx: Bus, n: int) -> tuple[float, float]:
 
 
 async def _frames(tx: Bus, rx: Bus, seconds: float) -> tuple[float, float, int]:
-    key = topics.camera(CELL, "head")
-    sub = rx.subscribe_frames(key, CameraFrameMeta, maxsize=4)
-    pub = tx.frame_publisher(key, CameraFrameMeta)
+    sub = rx.subscribe_frames(camera("head"), maxsize=4)
+    pub = tx.frame_publisher(camera("head"))
     await asyncio.sleep(0.3)
     rng = np.random.default_rng(0)
     rgb = rng.integers(0, 256, (480, 640, 3), dtype=np.uint8)

@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 from schemas import topics
+from schemas.endpoints import Endpoint
 from schemas.health import Ping, Pong
 from services.bus import Bus, run_service
+
+PING = Endpoint("bench", "ping", Ping, Pong)
 
 
 class BenchServer:
@@ -20,7 +23,7 @@ class BenchServer:
             q.drop()  # type: ignore[attr-defined]
 
         self._raw = self.bus.session.declare_queryable(topics.rpc(cell, "bench", "raw"), raw)
-        self.bus.serve(topics.rpc(cell, "bench", "ping"), Ping, self.ping)
+        self.bus.serve(PING, self.ping)
 
     async def ping(self, req: Ping) -> Pong:
         return Pong(payload=req.payload, served_by="bench")

@@ -15,9 +15,9 @@ import numpy as np
 
 from bench.harness import REPO, child_env, print_table, router
 from bench.inprocess import WorldExecutor, WorldGrasps
-from schemas import topics
-from schemas.manipulation import GraspRequest, PickPlaceTask, TaskBatch, TaskBatchResult, TaskStatus
-from schemas.sim import Arm, GroundTruth, GroundTruthRequest, SceneReset, SceneState
+from schemas import endpoints as ep
+from schemas.manipulation import GraspRequest, PickPlaceTask, TaskBatch, TaskStatus
+from schemas.sim import Arm, GroundTruthRequest, SceneReset
 from services.bus import Bus, BusSettings
 from services.motion.tasks import TaskRunner
 from sim.world import HOME_RAD, SimWorld
@@ -93,24 +93,14 @@ async def inprocess_pick(obj: str, seed: int) -> tuple[bool, float, float]:
 
 
 async def bus_pick(bus: Bus, obj: str, seed: int) -> tuple[bool, float, float]:
-    cell = bus.cell
-    state = await bus.call(
-        topics.rpc(cell, "sim", "reset"), SceneReset(objects=[obj], seed=seed), SceneState
-    )
+    state = await bus.call(ep.SIM_RESET, SceneReset(objects=[obj], seed=seed))
     world = SimWorld(SceneReset(objects=[obj], seed=seed))  # same seed: the same task
     task = basket_task(world, obj)
     world.close()
     t0 = time.perf_counter()
-    res = await bus.call(
-        topics.rpc(cell, "motion", "run_tasks"),
-        TaskBatch(tasks=[task]),
-        TaskBatchResult,
-        timeout_s=300,
-    )
+    res = await bus.call(ep.MOTION_RUN_TASKS, TaskBatch(tasks=[task]), timeout_s=300)
     wall = time.perf_counter() - t0
-    truth = await bus.call(
-        topics.rpc(cell, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-    )
+    truth = await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
     ok = res.results[0].status is TaskStatus.completed and truth.objects[0].container == "basket"
     return ok, wall, truth.sim_time_s - state.sim_time_s
 

@@ -17,10 +17,10 @@ from pathlib import Path
 import numpy as np
 
 from bench.harness import REPO, child_env, print_table, router
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.criteria import Containment, ResetMode
 from schemas.run import Feedback, PlanConfirm, RunCreate, RunPhase, RunPublic, RunQuery
-from schemas.sim import GroundTruth, GroundTruthRequest, SceneReset
+from schemas.sim import GroundTruthRequest, SceneReset
 from services.bus import Bus, BusSettings
 from z2s.journal import Journal
 
@@ -38,43 +38,33 @@ SERVICES = {
 
 
 async def _run(bus: Bus, k: int) -> tuple[RunPublic, float, float]:
-    def rpc(m: str) -> str:
-        return topics.rpc(CELL, "orchestrator", m)
-
     run = await bus.call(
-        rpc("start"),
+        ep.RUN_START,
         RunCreate(target_episodes=k, scenario=SceneReset(objects=["banana", "avocado"], seed=1)),
-        RunPublic,
-        timeout_s=120,
     )
     t0 = time.perf_counter()
-    truth0 = await bus.call(
-        topics.rpc(CELL, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-    )
+    truth0 = await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
     while (
-        st := await bus.call(rpc("status"), RunQuery(run_id=run.run_id), RunPublic)
+        st := await bus.call(ep.RUN_STATUS, RunQuery(run_id=run.run_id))
     ).state is not RunPhase.await_confirm:
         await asyncio.sleep(0.1)
     assert st.plan is not None
     plan = st.plan.model_copy(deep=True)
     plan.collection_criterion.containment = Containment.partly
     plan.reset_criterion.mode = ResetMode.all_outside
-    await bus.call(rpc("confirm"), PlanConfirm(run_id=run.run_id, plan=plan), RunPublic)
+    await bus.call(ep.RUN_CONFIRM, PlanConfirm(run_id=run.run_id, plan=plan))
     while True:
-        st = await bus.call(rpc("status"), RunQuery(run_id=run.run_id), RunPublic)
+        st = await bus.call(ep.RUN_STATUS, RunQuery(run_id=run.run_id))
         if st.state in (RunPhase.done, RunPhase.aborted):
             break
         if st.state is RunPhase.await_feedback:
             await bus.call(
-                rpc("feedback"),
+                ep.RUN_FEEDBACK,
                 Feedback(run_id=run.run_id, utterance="reset by hand", physical_reset=True),
-                RunPublic,
             )
         await asyncio.sleep(0.2)
     wall = time.perf_counter() - t0
-    truth1 = await bus.call(
-        topics.rpc(CELL, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-    )
+    truth1 = await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
     return st, wall, truth1.sim_time_s - truth0.sim_time_s
 
 
@@ -108,12 +98,12 @@ async def main(k: int = 20) -> None:
     starts = [e for e in entries if e["kind"] == "attempt_started"]
     verdicts = [e for e in entries if e["kind"] == "verdict" and "timing" in e]
     timings = [v["timing"] for v in verdicts]
-    overhead = []
+    overhead_ms: list[float] = []
     for a, b, v in zip(starts, starts[1:], verdicts, strict=False):
         gap = (b["t_ns"] - a["t_ns"]) / 1e9
         if not any(e["kind"] == "alert" and a["t_ns"] < e["t_ns"] < b["t_ns"] for e in entries):
-            overhead.append((gap - v["timing"]["command_s"] - v["timing"]["verify_s"]) * 1e3)
-    overhead = np.array(overhead)
+            overhead_ms.append((gap - v["timing"]["command_s"] - v["timing"]["verify_s"]) * 1e3)
+    overhead = np.array(overhead_ms)
     command = np.array([t["command_s"] for t in timings])
     verify = np.array([t["verify_s"] for t in timings]) * 1e3
     s = st.summary

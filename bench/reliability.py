@@ -236,7 +236,8 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
     names = [str(n) for n in rng.choice(pool, size=n_objects, replace=False)]
     world = SimWorld(SceneReset(scene=scene, objects=names, seed=seed))
     try:
-        placements, spots = [], []
+        placements: list[ObjectPlacement] = []
+        spots: list[tuple[float, float]] = []
         for i, n in enumerate(names):
             cont = list(world.containers)[i % len(world.containers)]
             for _ in range(50):
@@ -339,11 +340,16 @@ def main(argv: list[str] | None = None) -> int:
     )
     reset_rows = []
     for sc in SCENE_OBJECTS:
-        cell = [r for r in resets if r.scene == sc]
-        k = sum(r.ok for r in cell)
-        lo, hi = wilson(k, len(cell))
+        reset_cell = [r for r in resets if r.scene == sc]
+        k = sum(r.ok for r in reset_cell)
+        lo, hi = wilson(k, len(reset_cell))
         reset_rows.append(
-            [sc, f"{k}/{len(cell)}", f"[{lo:.2f}, {hi:.2f}]", sum(r.left_table for r in cell)]
+            [
+                sc,
+                f"{k}/{len(reset_cell)}",
+                f"[{lo:.2f}, {hi:.2f}]",
+                sum(r.left_table for r in reset_cell),
+            ]
         )
     print_table(
         "Reset in software (2 objects out of the container(s) onto the table)",
@@ -376,7 +382,7 @@ def main(argv: list[str] | None = None) -> int:
     print_table(
         "Failures by phase (table trials)",
         ["phase", "count"],
-        sorted(failures.items(), key=lambda kv: -kv[1]),
+        [[k, v] for k, v in sorted(failures.items(), key=lambda kv: -kv[1])],
     )
     if args.json:
         print(

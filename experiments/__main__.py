@@ -19,9 +19,8 @@ from experiments import exp1, exp2, exp3
 from experiments.cell import Cell, running_cell
 from experiments.config import ExperimentConfig, load_config
 from experiments.report import render
-from schemas import topics
-from schemas.policy import PolicyInfo, PolicyLoad
-from schemas.run import Collector
+from schemas import endpoints as ep
+from schemas.policy import PolicyLoad
 from schemas.scenario import load_scenario
 from services.bus import Bus
 from services.bus.config import REPO_ROOT
@@ -43,9 +42,9 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path) -> dict[str, Any
 
         # --- Experiment 1 ------------------------------------------------------------------
         runs: dict[str, exp1.SourceRun] = {}
-        for source in (Collector.zero2skill, Collector.scripted, Collector.teleop):
-            _say(f"exp1: {source.value}, {cfg.exp1.episodes} episodes of {scenario.name}")
-            runs[source.value] = await exp1.collect(
+        for source in ("zero2skill", "scripted", "teleop"):
+            _say(f"exp1: {source}, {cfg.exp1.episodes} episodes of {scenario.name}")
+            runs[source] = await exp1.collect(
                 cell, scenario, source, cfg.exp1.episodes, cfg.exp1.retry_limit
             )
         results["exp1"] = {
@@ -107,15 +106,11 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path) -> dict[str, Any
         # --- Flywheel ----------------------------------------------------------------------
         if "zero2skill" in policies:
             _say(f"flywheel: the policy collects {cfg.flywheel.episodes} episodes in the loop")
-            await bus.call(
-                topics.rpc(bus.cell, "policy", "load"),
-                PolicyLoad(path=str(policies["zero2skill"])),
-                PolicyInfo,
-            )
+            await bus.call(ep.POLICY_LOAD, PolicyLoad(path=str(policies["zero2skill"])))
             loop_run = await exp1.collect(
                 cell,
                 scenario,
-                Collector.policy,
+                "policy",
                 cfg.flywheel.episodes,
                 cfg.exp1.retry_limit,
                 max_alerts=cfg.flywheel.max_alerts,

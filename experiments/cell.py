@@ -4,6 +4,7 @@ own ports, data folder and cell name, plus the clients an experiment drives it w
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import signal
 import socket
@@ -70,7 +71,11 @@ def running_cell(data_dir: Path, name: str = "exp", timeout_s: float = 300) -> I
         Z2S_GATEWAY_TOKENS=f'["{cell.token}"]',
         Z2S_GATEWAY_WEBHOOK_SECRET=cell.webhook_secret,
         Z2S_GATEWAY_WEBHOOK_ALLOWED_SENDERS='["simulated-operator"]',
-        Z2S_REC_LIVE_PORT="0",
+        Z2S_RECORDING_LIVE_PORT="0",
+        # the baselines plug into the orchestrator's collector interface
+        Z2S_ORCHESTRATOR_COLLECTORS=json.dumps(
+            ["experiments.collectors:SCRIPTED", "experiments.collectors:TELEOP"]
+        ),
         Z2S_LOG_LEVEL=env.get("Z2S_LOG_LEVEL", "WARNING"),
     )
     proc = subprocess.Popen(

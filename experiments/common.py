@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.manipulation import TaskBatch, TaskBatchResult
 from schemas.memory import (
     Correction,
@@ -22,7 +22,6 @@ from schemas.scenario import Scenario
 from schemas.sim import (
     GroundTruth,
     GroundTruthRequest,
-    SceneInfo,
     SceneInfoRequest,
     SceneReset,
     SceneState,
@@ -46,37 +45,29 @@ __all__ = [
 ]
 
 
-def _rpc(bus: Bus, service: str, method: str) -> str:
-    return topics.rpc(bus.cell, service, method)
-
-
 async def reset_scene(bus: Bus, scene: SceneReset) -> SceneState:
-    return await bus.call(_rpc(bus, "sim", "reset"), scene, SceneState, timeout_s=60)
+    return await bus.call(ep.SIM_RESET, scene, timeout_s=60)
 
 
 async def ground_truth(bus: Bus) -> GroundTruth:
-    return await bus.call(_rpc(bus, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth)
+    return await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
 
 
 async def run_tasks(bus: Bus, batch: TaskBatch, service: str = "motion") -> TaskBatchResult:
-    out = await bus.call(_rpc(bus, service, "run_tasks"), batch, TaskBatchResult, timeout_s=600)
-    await bus.call(_rpc(bus, "sim", "settle"), SettleRequest(seconds=0.5), SceneState)
+    endpoint = ep.POLICY_RUN_TASKS if service == "policy" else ep.MOTION_RUN_TASKS
+    out = await bus.call(endpoint, batch)
+    await bus.call(ep.SIM_SETTLE, SettleRequest(seconds=0.5))
     return out
 
 
 async def verify(bus: Bus, criterion: Any, seed: int) -> Verdict:
-    return await bus.call(
-        _rpc(bus, "verification", "verify"),
-        VerifyRequest(criterion=criterion, seed=seed),
-        Verdict,
-        timeout_s=120,
-    )
+    return await bus.call(ep.VERIFY, VerifyRequest(criterion=criterion, seed=seed), timeout_s=120)
 
 
 async def plan_for_scene(bus: Bus, instruction: str) -> Plan:
     """The embedded planner's plan for the scene as it is (positions from the sim state, as
     an ideal perception would give them)."""
-    info = await bus.call(_rpc(bus, "sim", "scene_info"), SceneInfoRequest(), SceneInfo)
+    info = await bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
     truth = await ground_truth(bus)
     obs = Observation(
         scene=info.scene,
@@ -104,10 +95,7 @@ async def corrected_round(
             containers=list(plan.containers),
         )
         c = await bus.call(
-            _rpc(bus, "correction", "parse"),
-            ParseRequest(utterance=text, context=ctx, memory=entries),
-            Correction,
-            timeout_s=60,
+            ep.PARSE, ParseRequest(utterance=text, context=ctx, memory=entries), timeout_s=60
         )
         parsed.append(c)
         for j, e in enumerate(c.entries):

@@ -18,7 +18,7 @@ import httpx
 from experiments.cell import Cell
 from experiments.common import EpisodeLabel, label_episodes
 from experiments.operator import SimulatedOperator
-from schemas.run import Collector, EpisodeResult, RunCreate
+from schemas.run import EpisodeResult, RunCreate
 from schemas.scenario import Scenario
 from services.recording.episode import load_stats
 from services.recording.quality import aggregate
@@ -70,14 +70,14 @@ def expert_plan(plan: dict[str, Any], scenario: Scenario) -> dict[str, Any]:
 async def collect(
     cell: Cell,
     scenario: Scenario,
-    source: Collector,
+    source: str,
     episodes: int,
     retry_limit: int = 3,
     instruction: str | None = None,
     max_alerts: int | None = None,
 ) -> SourceRun:
     human_time = scenario.human_time
-    if source is Collector.scripted:  # someone has to watch an unverified loop all along
+    if source == "scripted":  # someone has to watch an unverified loop all along
         human_time = human_time.model_copy(update={"monitoring_fraction": 1.0})
     create = RunCreate(
         instruction=instruction or scenario.instruction,
@@ -91,14 +91,14 @@ async def collect(
     async with httpx.AsyncClient(base_url=cell.gateway_url, headers=headers, timeout=180) as web:
         r = await web.post("/runs", json=create.model_dump(mode="json"))
         if r.status_code != 201:
-            raise RuntimeError(f"{source.value} run refused ({r.status_code}): {r.text}")
+            raise RuntimeError(f"{source} run refused ({r.status_code}): {r.text}")
         run_id = r.json()["run_id"]
         # the operator confirms the plan with the scenario's reset scatter (every source: one
         # placement distribution); the teleoperating expert adds what it knows
         while (run := (await web.get(f"/runs/{run_id}")).json())["plan"] is None:
             await asyncio.sleep(0.3)
         edit = {**run["plan"], "reset_scatter_m": scenario.reset_scatter_m}
-        if source is Collector.teleop:
+        if source == "teleop":
             edit = expert_plan(edit, scenario)
     limit = max_alerts if max_alerts is not None else 4 * episodes + 4
     operator = SimulatedOperator(cell, scenario, max_alerts=limit)
@@ -106,7 +106,7 @@ async def collect(
     folder = Path(final["folder"])
     await _recorded(cell, run_id, folder)
     return SourceRun(
-        source=source.value,
+        source=source,
         run_id=run_id,
         folder=folder,
         public=final,

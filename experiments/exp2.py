@@ -27,7 +27,7 @@ from experiments.common import (
     run_tasks,
     verify,
 )
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.manipulation import PickPlaceTask, TaskBatch
 from schemas.run import PhaseKind, Plan
 from schemas.scenario import Scenario
@@ -38,7 +38,6 @@ from schemas.sim import (
     Obstacle,
     PlaceRequest,
     SceneReset,
-    SceneState,
 )
 from schemas.verification import VerdictValue
 from services.bus import Bus
@@ -47,9 +46,7 @@ __all__ = ["arm_selection", "object_success", "verifier_accuracy"]
 
 
 async def _place(bus: Bus, placements: list[ObjectPlacement]) -> None:
-    await bus.call(
-        topics.rpc(bus.cell, "sim", "place"), PlaceRequest(placements=placements), SceneState
-    )
+    await bus.call(ep.SIM_PLACE, PlaceRequest(placements=placements))
 
 
 async def verifier_accuracy(

@@ -18,17 +18,15 @@ import numpy as np
 
 from experiments.common import ground_truth, reset_scene, run_tasks
 from experiments.exp1 import SourceRun
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.manipulation import PickPlaceTask, TaskBatch
-from schemas.policy import PolicyInfo, PolicyLoad
+from schemas.policy import PolicyLoad
 from schemas.scenario import Scenario
 from schemas.sim import (
     Arm,
     ObjectPlacement,
     PlaceRequest,
-    SceneInfo,
     SceneInfoRequest,
-    SceneState,
 )
 from services.bus import Bus
 from services.orchestrator.layout import scattered
@@ -44,7 +42,7 @@ YAW_SPREAD_RAD = 0.3  # resets set objects down turned a little; so do deploymen
 async def deployment_scene(bus: Bus, scenario: Scenario, trial: int) -> None:
     """The scenario's episode-0 scene, its objects laid out afresh within the reset scatter."""
     await reset_scene(bus, scenario.reset(0))
-    info = await bus.call(topics.rpc(bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo)
+    info = await bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
     truth = await ground_truth(bus)
     start = {o.name: (o.position_m[0], o.position_m[1]) for o in truth.objects}
     yaw = {o.name: o.yaw_rad for o in truth.objects}
@@ -57,9 +55,7 @@ async def deployment_scene(bus: Bus, scenario: Scenario, trial: int) -> None:
         )
         for n, (x, y) in targets.items()
     ]
-    await bus.call(
-        topics.rpc(bus.cell, "sim", "place"), PlaceRequest(placements=placements), SceneState
-    )
+    await bus.call(ep.SIM_PLACE, PlaceRequest(placements=placements))
 
 
 def export(runs: list[SourceRun], out: Path) -> tuple[Path, int]:
@@ -93,7 +89,7 @@ def fit(
 
 
 async def deploy(bus: Bus, scenario: Scenario, policy: Path, trials: int) -> dict[str, Any]:
-    await bus.call(topics.rpc(bus.cell, "policy", "load"), PolicyLoad(path=str(policy)), PolicyInfo)
+    await bus.call(ep.POLICY_LOAD, PolicyLoad(path=str(policy)))
     successes, placed, rows = 0, 0, []
     for t in range(trials):
         await deployment_scene(bus, scenario, t)

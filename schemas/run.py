@@ -21,7 +21,6 @@ from schemas.verification import Verdict
 
 __all__ = [
     "AlertInfo",
-    "Collector",
     "EpisodeList",
     "EpisodeResult",
     "ExecutionLabel",
@@ -96,20 +95,6 @@ class Plan(Wire):
     reset_scatter_m: float = Field(default=0.0, ge=0.0, le=0.15)
 
 
-class Collector(StrEnum):
-    """Who collects. ``zero2skill``: the verified loop (retries, ALERT, language, memory).
-    ``scripted``: the same routines looped once per episode, no verification, retries or
-    language; the operator monitors and restores the scene by hand when a reset fails.
-    ``teleop``: a scripted-expert stand-in for teleoperation: the operator sets each scene up
-    and demonstrates it (charged the demonstration's duration plus set-up), no verification.
-    ``policy``: the policy service runs the collection phase inside the verified loop."""
-
-    zero2skill = "zero2skill"
-    scripted = "scripted"
-    teleop = "teleop"
-    policy = "policy"
-
-
 class RunCreate(Wire):
     instruction: str = Field(default="learn to tidy the tabletop", min_length=3)
     target_episodes: int = Field(default=5, ge=1, le=10000)
@@ -117,7 +102,10 @@ class RunCreate(Wire):
     # simulation only: reset the sim to this scenario before planning (None: use the scene as is)
     scenario: SceneReset | None = None
     auto_confirm: bool = False  # confirm the plan without waiting (charged as a confirmation)
-    collector: Collector = Collector.zero2skill
+    # Who collects: "zero2skill", the verified loop (retries, ALERT, language, memory);
+    # "policy", the policy service runs the collection phase inside that loop; or the name of
+    # a collector registered with the orchestrator (Z2S_ORCHESTRATOR_COLLECTORS).
+    collector: str = Field(default="zero2skill", pattern=r"^[a-z][a-z0-9_]{0,39}$")
     human_time: HumanTimeModel = Field(default_factory=HumanTimeModel)
 
 

@@ -4,19 +4,9 @@ Layout: ``z2s/<cell>/<service>/<topic>``; RPC endpoints are ``z2s/<cell>/<servic
 liveliness tokens are ``z2s/<cell>/alive/<service>``. ``<cell>`` names one robot work cell, so
 several cells share one Zenoh network.
 
-Who talks to whom:
-
-==========================  ==============  ================================
-key                         producer        consumers
-==========================  ==============  ================================
-sim/joint_states            sim             motion, recording, orchestrator
-sim/camera/<name>           sim             perception, recording, verifier
-sim/rpc/*                   sim             motion, perception, orchestrator
-perception/rpc/*            perception      grasp, task interface
-grasp/rpc/*                 grasp           task interface
-motion/rpc/*                motion          orchestrator
-alive/<service>             every service   orchestrator, gateway
-==========================  ==============  ================================
+The endpoints and topics themselves are declared once, typed, in :mod:`schemas.endpoints`;
+who serves and who uses each is written in ``deploy/cell.yaml`` (checked against the services
+by a test).
 """
 
 from __future__ import annotations
@@ -27,9 +17,7 @@ __all__ = [
     "PREFIX",
     "alive",
     "alive_any",
-    "camera",
     "cell_prefix",
-    "joint_states",
     "rpc",
     "service_from_alive",
     "topic",
@@ -75,11 +63,3 @@ def alive_any(cell: str) -> str:
 def service_from_alive(key: str) -> str:
     """The service name from a liveliness key built by :func:`alive`."""
     return key.rsplit("/", 1)[-1]
-
-
-def joint_states(cell: str) -> str:
-    return topic(cell, "sim", "joint_states")
-
-
-def camera(cell: str, name: str) -> str:
-    return topic(cell, "sim", "camera", name)

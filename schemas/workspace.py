@@ -18,6 +18,23 @@ class WorkspaceGuards(Wire):
     x_place_max_m: float = 0.60
     y_place_abs_max_m: float = 0.60
     depth_offset_abs_max_m: float = 0.05
+    # where the TCP may go along any commanded trajectory (arm base frame, m): the table top is
+    # at z = -0.15 (0.15 m pedestals), so a TCP 1 cm below it means fingers in the table
+    tcp_x_range_m: tuple[float, float] = (-0.30, 0.75)
+    tcp_y_abs_max_m: float = 0.65
+    tcp_z_range_m: tuple[float, float] = (-0.16, 0.65)
+
+    def tcp_violations(self, p_base_m: tuple[float, float, float]) -> list[str]:
+        """Why a TCP position (arm base frame) is outside the commanded-motion box; empty if in."""
+        x, y, z = p_base_m
+        out: list[str] = []
+        if not self.tcp_x_range_m[0] <= x <= self.tcp_x_range_m[1]:
+            out.append(f"TCP x={x:.3f} outside {list(self.tcp_x_range_m)} m")
+        if abs(y) > self.tcp_y_abs_max_m:
+            out.append(f"TCP y={y:.3f} exceeds |y| <= {self.tcp_y_abs_max_m} m")
+        if not self.tcp_z_range_m[0] <= z <= self.tcp_z_range_m[1]:
+            out.append(f"TCP z={z:.3f} outside {list(self.tcp_z_range_m)} m")
+        return out
 
     def violations(self, x_place_m: float, y_place_m: float, depth_offset_m: float) -> list[str]:
         """Human-readable violations, each naming the field; empty when the command is safe."""

@@ -14,7 +14,8 @@ import time
 
 import numpy as np
 
-from schemas import topics
+from schemas import endpoints as ep
+from schemas.endpoints import CAMERAS
 from schemas.sensors import CameraFrameMeta, CameraIntrinsics, JointState
 from schemas.sim import (
     Arm,
@@ -40,7 +41,6 @@ from z2s.robot.model import ARM_JOINTS, ARMS
 
 __all__ = ["SimService"]
 
-CAMERAS = ("head", "left_wrist", "right_wrist")
 log = logging.getLogger("z2s.sim")
 
 
@@ -56,19 +56,16 @@ class SimService:
         self._last_camera_sim_s = -1.0
 
     async def setup(self) -> None:
-        cell = self.bus.cell
-        self.joint_pub = self.bus.publisher(topics.joint_states(cell), JointState)
-        self.cam_pubs = {
-            c: self.bus.frame_publisher(topics.camera(cell, c), CameraFrameMeta) for c in CAMERAS
-        }
+        self.joint_pub = self.bus.publisher(ep.JOINT_STATES)
+        self.cam_pubs = {c: self.bus.frame_publisher(ep.camera(c)) for c in CAMERAS}
         serve = self.bus.serve
-        serve(topics.rpc(cell, "sim", "reset"), SceneReset, self.reset)
-        serve(topics.rpc(cell, "sim", "execute"), JointTrajectory, self.execute)
-        serve(topics.rpc(cell, "sim", "place"), PlaceRequest, self.place)
-        serve(topics.rpc(cell, "sim", "scene_info"), SceneInfoRequest, self.scene_info)
-        serve(topics.rpc(cell, "sim", "ground_truth"), GroundTruthRequest, self.ground_truth)
-        serve(topics.rpc(cell, "sim", "segment"), SegmentationRequest, self.segment)
-        serve(topics.rpc(cell, "sim", "settle"), SettleRequest, self.settle)
+        serve(ep.SIM_RESET, self.reset)
+        serve(ep.SIM_EXECUTE, self.execute)
+        serve(ep.SIM_PLACE, self.place)
+        serve(ep.SIM_SCENE_INFO, self.scene_info)
+        serve(ep.SIM_GROUND_TRUTH, self.ground_truth)
+        serve(ep.SIM_SEGMENT, self.segment)
+        serve(ep.SIM_SETTLE, self.settle)
 
     async def run(self) -> None:
         cam_period = 1.0 / self.settings.idle_camera_hz

@@ -297,7 +297,7 @@ class SimWorld:
             done += k
             if self.fault is None:
                 self.fault = self._watch()
-        return n
+        return int(n)
 
     def _watch(self) -> SimFault | None:
         """A physics fault now: the solver diverged, an object moves faster than anything
@@ -365,10 +365,10 @@ class SimWorld:
         self.fault = None
 
     def arm_q(self, arm: Arm) -> np.ndarray:
-        return self.data.qpos[self._arm_qpos[arm.value]].copy()
+        return np.array(self.data.qpos[self._arm_qpos[arm.value]])
 
     def arm_qvel(self, arm: Arm) -> np.ndarray:
-        return self.data.qvel[self._arm_dof[arm.value]].copy()
+        return np.array(self.data.qvel[self._arm_dof[arm.value]])
 
     def gripper_m(self, arm: Arm) -> float:
         return float(self.data.qpos[self._grip_qpos[arm.value]])
@@ -449,7 +449,7 @@ class SimWorld:
     # --- ground truth (evaluation only) --------------------------------------------------
     def object_world_points(self, name: str) -> np.ndarray:
         body = self.data.body(name)
-        return self._obj_points[name] @ body.xmat.reshape(3, 3).T + body.xpos
+        return np.asarray(self._obj_points[name] @ body.xmat.reshape(3, 3).T + body.xpos)
 
     def object_state(self, name: str) -> ObjectState:
         body = self.data.body(name)
@@ -466,10 +466,11 @@ class SimWorld:
             and PLACE_X_M[0] - 0.2 < pos[0] < 0.7
             and abs(pos[1]) < 0.6
         )
+        q = body.xquat
         return ObjectState(
             name=name,
             position_m=(float(pos[0]), float(pos[1]), float(pos[2])),
-            quat_wxyz=tuple(float(v) for v in body.xquat),  # type: ignore[arg-type]
+            quat_wxyz=(float(q[0]), float(q[1]), float(q[2]), float(q[3])),
             on_table=on_table,
             container=best if frac > 0.05 else None,
             fraction_inside=round(frac, 3) if frac > 0.05 else 0.0,

@@ -142,7 +142,11 @@ def apply(rec: RunRecord, e: dict[str, Any]) -> None:
                 rec.pending_one_shot = []
             if "verify_only" in e:
                 rec.verify_only = False
+        case "executed":  # the command ran; the verifier judges next
+            rec.state = RunPhase.verify if key[0] == "collect" else RunPhase.verify_reset
         case "verdict":
+            if key[0] == "collect" and e.get("episode"):
+                rec.state = RunPhase.record
             if e.get("cell_fault"):  # an infrastructure problem: free, a few times over
                 rec.cell_faults[key] = rec.cell_faults.get(key, 0) + 1
             free = e.get("cell_fault") and rec.cell_faults[key] <= FREE_CELL_FAULTS

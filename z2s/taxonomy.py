@@ -38,7 +38,9 @@ class Category:
     sorting_basket: str
 
 
-def _c(name: str, attrs: str, phrases: tuple[str, ...], aliases: tuple[str, ...], basket: str):
+def _c(
+    name: str, attrs: str, phrases: tuple[str, ...], aliases: tuple[str, ...], basket: str
+) -> Category:
     return Category(name, frozenset(attrs.split()), (name, *phrases), aliases, basket)
 
 

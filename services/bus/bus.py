@@ -21,13 +21,14 @@ import logging
 import time
 from collections.abc import AsyncIterator, Awaitable, Callable, Coroutine
 from enum import Enum
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, TypeVar, overload
 
 import zenoh
 from pydantic import BaseModel, ValidationError
 
 from schemas import topics
 from schemas.base import Header
+from schemas.endpoints import Endpoint, FrameEndpoint, FrameTopic, Topic
 from schemas.rpc import RpcErrorKind, RpcErrorReply
 from services.bus.bridge import AsyncBridge, Overflow
 from services.bus.codec import (
@@ -342,16 +343,18 @@ class Bus:
         return Header(cell=self.cell, source=self.service, seq=seq, **context)
 
     # --- pub/sub -------------------------------------------------------------------------
-    def publisher(self, key: str, model: type[M]) -> Publisher[M]:
-        """Control messages on ``key``: reliable, and blocking (never dropped) under congestion."""
+    def publisher(self, topic: Topic[M]) -> Publisher[M]:
+        """Control messages on ``topic``: reliable, blocking (never dropped) under congestion."""
+        key, model = topic.key(self.cell), topic.model
         pub = self._check_open().declare_publisher(
             key, congestion_control=zenoh.CongestionControl.BLOCK
         )
         self._entities.append(pub)
         return Publisher(self, key, model, pub)
 
-    def frame_publisher(self, key: str, meta_type: type[M]) -> FramePublisher[M]:
-        """Sensor frames on ``key``: dropped rather than queued when the network is congested."""
+    def frame_publisher(self, topic: FrameTopic[M]) -> FramePublisher[M]:
+        """Sensor frames on ``topic``: dropped rather than queued when the network is congested."""
+        key, meta_type = topic.key(self.cell), topic.meta
         pub = self._check_open().declare_publisher(
             key, congestion_control=zenoh.CongestionControl.DROP
         )
@@ -373,34 +376,36 @@ class Bus:
 
     def subscribe(
         self,
-        key: str,
-        model: type[M],
+        topic: Topic[M],
         *,
         maxsize: int = 64,
         overflow: Overflow = Overflow.BACKPRESSURE,
     ) -> Subscription[M]:
-        """Messages of ``model`` on ``key``; control traffic applies backpressure by default."""
-        return self._subscribe(key, lambda b: decode_model(model, b), maxsize, overflow)
+        """Messages on ``topic``; control traffic applies backpressure by default."""
+        model = topic.model
+        return self._subscribe(
+            topic.key(self.cell), lambda b: decode_model(model, b), maxsize, overflow
+        )
 
     def subscribe_frames(
         self,
-        key: str,
-        meta_type: type[M],
+        topic: FrameTopic[M],
         *,
         maxsize: int = 2,
         overflow: Overflow = Overflow.KEEP_NEWEST,
     ) -> Subscription[Frame[M]]:
-        """Sensor frames on ``key``; keeps the newest ``maxsize`` by default."""
-        return self._subscribe(key, lambda b: decode_frame(meta_type, b), maxsize, overflow)
+        """Sensor frames on ``topic``; keeps the newest ``maxsize`` by default."""
+        meta = topic.meta
+        return self._subscribe(
+            topic.key(self.cell), lambda b: decode_frame(meta, b), maxsize, overflow
+        )
 
-    async def capture(
-        self, key: str, meta_type: type[M], timeout_s: float, *, skip: int = 1
-    ) -> Frame[M]:
+    async def capture(self, topic: FrameTopic[M], timeout_s: float, *, skip: int = 1) -> Frame[M]:
         """A frame produced after this call: subscribe on demand, drop ``skip`` frames that
         may have been in flight, return the next. ``TimeoutError`` if the topic stays silent."""
         loop = self.loop
         deadline = loop.time() + timeout_s
-        async with self.subscribe_frames(key, meta_type, maxsize=1) as sub:
+        async with self.subscribe_frames(topic, maxsize=1) as sub:
             for _ in range(skip):
                 await sub.next(max(0.0, deadline - loop.time()))
             return await sub.next(max(0.0, deadline - loop.time()))
@@ -420,21 +425,32 @@ class Bus:
             log.error("task %s failed", task.get_name(), exc_info=task.exception())
 
     # --- RPC -----------------------------------------------------------------------------
+    @overload
+    def serve(
+        self, endpoint: Endpoint[Req, Rep], handler: Callable[[Req], Awaitable[Rep]]
+    ) -> None: ...
+
+    @overload
+    def serve(
+        self, endpoint: FrameEndpoint[Req, M], handler: Callable[[Req], Awaitable[Frame[M]]]
+    ) -> None: ...
+
     def serve(
         self,
-        key: str,
-        request_type: type[Req],
-        handler: Callable[[Req], Awaitable[BaseModel | Frame[Any]]],
+        endpoint: Endpoint[Req, Any] | FrameEndpoint[Req, Any],
+        handler: Callable[[Req], Awaitable[Any]],
     ) -> None:
-        """Answer queries on ``key`` with ``await handler(request)``.
+        """Answer queries on ``endpoint`` with ``await handler(request)``.
 
-        The reply is a pydantic model (JSON) or a :class:`Frame` (binary, for sensor data;
-        the caller uses :meth:`call_frame`). A request that does not validate, or a handler
+        The reply is the endpoint's model (JSON) or, for a :class:`FrameEndpoint`, a
+        :class:`Frame` (binary, for sensor data). A request that does not validate, or a handler
         that raises, gets a typed :class:`RpcErrorReply`; the handler only sees valid requests.
         """
         session = self._check_open()
         loop = self.loop
-        method = key.rsplit("/", 1)[-1]
+        key = endpoint.key(self.cell)
+        method = endpoint.method
+        request_type = endpoint.request
 
         async def answer(query: zenoh.Query) -> None:
             try:
@@ -491,35 +507,36 @@ class Bus:
 
     async def call(
         self,
-        key: str,
-        request: BaseModel,
-        reply_type: type[Rep],
+        endpoint: Endpoint[Req, Rep],
+        request: Req,
         *,
         timeout_s: float | None = None,
     ) -> Rep:
-        """Send ``request`` to the queryable on ``key`` and return its typed reply.
+        """Send ``request`` to ``endpoint`` and return its typed reply.
 
-        Raises :class:`RpcUnavailableError` (nobody serves ``key``), :class:`RpcTimeoutError`
-        (no reply within ``timeout_s``) or :class:`RpcRemoteError` (a typed error reply).
+        Waits ``timeout_s`` or, when None, the endpoint's declared timeout. Raises
+        :class:`RpcUnavailableError` (nobody serves it), :class:`RpcTimeoutError` (no reply in
+        time) or :class:`RpcRemoteError` (a typed error reply).
         """
-        body = await self._request(key, request, timeout_s)
+        key = endpoint.key(self.cell)
+        body = await self._request(key, request, timeout_s or endpoint.timeout_s)
         try:
-            return decode_model(reply_type, body)
+            return decode_model(endpoint.reply, body)
         except DecodeError as exc:
             raise self._undecodable(key, exc) from exc
 
     async def call_frame(
         self,
-        key: str,
-        request: BaseModel,
-        meta_type: type[M],
+        endpoint: FrameEndpoint[Req, M],
+        request: Req,
         *,
         timeout_s: float | None = None,
     ) -> Frame[M]:
-        """Like :meth:`call`, for a handler that replies with a binary :class:`Frame`."""
-        body = await self._request(key, request, timeout_s)
+        """Like :meth:`call`, for an endpoint that replies with a binary :class:`Frame`."""
+        key = endpoint.key(self.cell)
+        body = await self._request(key, request, timeout_s or endpoint.timeout_s)
         try:
-            return decode_frame(meta_type, body)
+            return decode_frame(endpoint.meta, body)
         except DecodeError as exc:
             raise self._undecodable(key, exc) from exc
 

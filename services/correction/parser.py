@@ -219,7 +219,7 @@ class EmbeddedParser:
         group = GROUPS.get(intent, "")
 
         def persistent(trigger: Trigger, adj: object, scope: str, what: str) -> Correction:
-            entry = NewEntry(group=group, trigger=trigger, correction=adj, scope=scope)  # type: ignore[arg-type]
+            entry = NewEntry(group=group, trigger=trigger, correction=adj, scope=scope)
             return Correction(
                 kind=CorrectionKind.persistent,
                 entries=[entry],

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import asyncio
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.memory import Correction, CorrectionKind, DepthOffset, Nudge, ParseRequest
 from schemas.workspace import GUARDS
 from services.bus import Bus
@@ -54,7 +54,7 @@ class CorrectionService:
     async def setup(self) -> None:
         if self.llm is None:  # load the embedding model before declaring ourselves alive
             self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
-        self.bus.serve(topics.rpc(self.bus.cell, "correction", "parse"), ParseRequest, self.parse)
+        self.bus.serve(ep.PARSE, self.parse)
 
     async def run(self) -> None:
         await asyncio.Event().wait()

@@ -206,7 +206,7 @@ def create_app(
     )
     async def confirm(run_id: RUN_ID, body: ConfirmBody | None = None) -> RunPublic:  # type: ignore[valid-type]
         """Confirm the proposed plan, or send an edited plan that replaces it."""
-        fields = body.model_dump(exclude_unset=True) if body is not None else {}
+        fields: dict[str, Any] = body.model_dump(exclude_unset=True) if body is not None else {}
         return await cluster.confirm(PlanConfirm(run_id=run_id, **fields))
 
     @app.post(
@@ -215,7 +215,8 @@ def create_app(
     async def feedback(run_id: RUN_ID, body: FeedbackBody) -> RunPublic:  # type: ignore[valid-type]
         """Answer the run's ALERT. ``state`` stays AWAIT_FEEDBACK when the sentence was not
         understood (``message`` says why); otherwise the phase resumes."""
-        return await cluster.feedback(Feedback(run_id=run_id, **body.model_dump()))
+        fields: dict[str, Any] = body.model_dump()  # type: ignore[attr-defined]
+        return await cluster.feedback(Feedback(run_id=run_id, **fields))
 
     @app.post("/runs/{run_id}/pause", response_model=RunPublic, dependencies=auth, responses=ON_RUN)
     async def pause(run_id: RUN_ID) -> RunPublic:
@@ -229,7 +230,7 @@ def create_app(
 
     @app.post("/runs/{run_id}/abort", response_model=RunPublic, dependencies=auth, responses=ON_RUN)
     async def abort(run_id: RUN_ID, body: AbortBody | None = None) -> RunPublic:  # type: ignore[valid-type]
-        fields = body.model_dump(exclude_unset=True) if body is not None else {}
+        fields: dict[str, Any] = body.model_dump(exclude_unset=True) if body is not None else {}
         return await cluster.abort(RunAbort(run_id=run_id, **fields))
 
     @app.get(
@@ -415,4 +416,5 @@ def create_app(
 
 
 def _errors(exc: ValidationError) -> list[dict[str, Any]]:
-    return json.loads(exc.json(include_url=False, include_context=False))
+    errors: list[dict[str, Any]] = json.loads(exc.json(include_url=False, include_context=False))
+    return errors

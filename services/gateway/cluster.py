@@ -12,7 +12,8 @@ from typing import Any, TypeVar
 from fastapi import HTTPException
 from pydantic import BaseModel
 
-from schemas import topics
+from schemas import endpoints as ep
+from schemas.endpoints import Endpoint
 from schemas.memory import MemoryChange, MemoryList, MemoryQuery
 from schemas.rpc import RejectReason, RpcErrorKind
 from schemas.run import (
@@ -31,6 +32,7 @@ from services.bus import Bus, RpcError, RpcRemoteError
 
 __all__ = ["ClusterClient", "http_error"]
 
+Q = TypeVar("Q", bound=BaseModel)
 R = TypeVar("R", bound=BaseModel)
 
 
@@ -55,62 +57,51 @@ class ClusterClient:
         self.bus = bus
         self.timeout_s = timeout_s
 
-    async def _call(
-        self,
-        service: str,
-        method: str,
-        req: BaseModel,
-        rep: type[R],
-        timeout_s: float | None = None,
-    ) -> R:
+    async def _call(self, endpoint: Endpoint[Q, R], req: Q) -> R:
+        """The gateway's RPC timeout is a floor: a slow endpoint keeps its own, longer one."""
         try:
             return await self.bus.call(
-                topics.rpc(self.bus.cell, service, method),
-                req,
-                rep,
-                timeout_s=timeout_s or self.timeout_s,
+                endpoint, req, timeout_s=max(endpoint.timeout_s, self.timeout_s)
             )
         except RpcError as exc:
             raise http_error(exc) from exc
 
     # --- runs ----------------------------------------------------------------------------
     async def start(self, create: RunCreate) -> RunPublic:
-        return await self._call("orchestrator", "start", create, RunPublic, timeout_s=120)
+        return await self._call(ep.RUN_START, create)
 
     async def status(self, run_id: str | None) -> RunPublic:
-        return await self._call("orchestrator", "status", RunQuery(run_id=run_id), RunPublic)
+        return await self._call(ep.RUN_STATUS, RunQuery(run_id=run_id))
 
     async def runs(self) -> RunList:
-        return await self._call("orchestrator", "list", RunQuery(), RunList)
+        return await self._call(ep.RUN_LIST, RunQuery())
 
     async def confirm(self, req: PlanConfirm) -> RunPublic:
-        return await self._call("orchestrator", "confirm", req, RunPublic)
+        return await self._call(ep.RUN_CONFIRM, req)
 
     async def feedback(self, req: Feedback) -> RunPublic:
         # a sentence goes through the correction service (an LLM parser may take a while)
-        return await self._call("orchestrator", "feedback", req, RunPublic, timeout_s=120)
+        return await self._call(ep.RUN_FEEDBACK, req)
 
     async def pause(self, run_id: str) -> RunPublic:
-        return await self._call("orchestrator", "pause", RunControl(run_id=run_id), RunPublic)
+        return await self._call(ep.RUN_PAUSE, RunControl(run_id=run_id))
 
     async def resume(self, run_id: str) -> RunPublic:
-        return await self._call("orchestrator", "resume", RunControl(run_id=run_id), RunPublic)
+        return await self._call(ep.RUN_RESUME, RunControl(run_id=run_id))
 
     async def abort(self, req: RunAbort) -> RunPublic:
-        return await self._call("orchestrator", "abort", req, RunPublic)
+        return await self._call(ep.RUN_ABORT, req)
 
     async def episodes(self, run_id: str) -> EpisodeList:
-        return await self._call("orchestrator", "episodes", RunQuery(run_id=run_id), EpisodeList)
+        return await self._call(ep.RUN_EPISODES, RunQuery(run_id=run_id))
 
     async def report(self, run_id: str | None) -> RunReport:
-        return await self._call(
-            "recording", "report", RunQuery(run_id=run_id), RunReport, timeout_s=120
-        )
+        return await self._call(ep.REPORT, RunQuery(run_id=run_id))
 
     # --- Corrective Memory ---------------------------------------------------------------
     async def memory(self, include_inactive: bool) -> MemoryList:
         q = MemoryQuery(include_inactive=include_inactive)
-        return await self._call("memory", "list", q, MemoryList)
+        return await self._call(ep.MEMORY_LIST, q)
 
     async def memory_change(self, change: MemoryChange) -> MemoryList:
-        return await self._call("memory", "change", change, MemoryList)
+        return await self._call(ep.MEMORY_CHANGE, change)

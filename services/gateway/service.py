@@ -16,9 +16,7 @@ from collections.abc import Generator
 import numpy as np
 import uvicorn
 
-from schemas import topics
-from schemas.run import RunEvent
-from schemas.sensors import CameraFrameMeta
+from schemas import endpoints as ep
 from services.bus import Bus
 from services.gateway.api import create_app
 from services.gateway.cluster import ClusterClient
@@ -49,9 +47,7 @@ class GatewayService:
 
     async def head_jpeg(self) -> bytes | None:
         try:
-            frame = await self.bus.capture(
-                topics.camera(self.bus.cell, "head"), CameraFrameMeta, 3.0
-            )
+            frame = await self.bus.capture(ep.camera("head"), 3.0)
         except TimeoutError:
             return None
         return encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70)
@@ -69,9 +65,7 @@ class GatewayService:
             for n in notifiers_from(s)
         ]
         self.hub = EventHub(self.outboxes, s.public_url)
-        self.events = self.bus.subscribe(
-            topics.topic(self.bus.cell, "orchestrator", "events"), RunEvent, maxsize=512
-        )
+        self.events = self.bus.subscribe(ep.RUN_EVENTS, maxsize=512)
         self.cluster = ClusterClient(self.bus, s.rpc_timeout_s)
         deliveries = DeliveryLog(s.data_dir / "gateway" / "deliveries.jsonl")
         self.app = create_app(s, self.cluster, self.hub, deliveries, self.head_jpeg)

@@ -38,7 +38,7 @@ def _b64(a: np.ndarray) -> str:
 
 def decode_request(body: dict[str, object]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(points, colors, target mask) of a request body: for endpoint implementations."""
-    n = int(body["n_points"])  # type: ignore[arg-type]
+    n = int(str(body["n_points"]))
     pts = np.frombuffer(base64.b64decode(str(body["points_m_b64"])), np.float32).reshape(n, 3)
     col = np.frombuffer(base64.b64decode(str(body["colors_b64"])), np.uint8).reshape(n, 3)
     tgt = np.frombuffer(base64.b64decode(str(body["target_b64"])), np.bool_).reshape(n)

@@ -12,8 +12,8 @@ import asyncio
 
 import numpy as np
 
-from schemas import topics
-from schemas.manipulation import GraspPlan, GraspRequest, PerceiveRequest, PerceptionMeta
+from schemas import endpoints as ep
+from schemas.manipulation import GraspPlan, GraspRequest, PerceiveRequest
 from schemas.sim import Arm, SceneInfo, SceneInfoRequest
 from services.bus import Bus, Rejected, RpcError
 from services.grasp.config import GraspSettings
@@ -38,7 +38,7 @@ class GraspService:
             self.http = HttpGraspBackend(settings.http_url)
 
     async def setup(self) -> None:
-        self.bus.serve(topics.rpc(self.bus.cell, "grasp", "plan"), GraspRequest, self.plan)
+        self.bus.serve(ep.GRASP_PLAN, self.plan)
 
     async def run(self) -> None:
         await asyncio.Event().wait()
@@ -46,21 +46,19 @@ class GraspService:
     async def robot(self) -> SceneInfo:
         """Arm mounts and home posture, from the robot driver (sim or hardware)."""
         if self._robot is None:
-            key = topics.rpc(self.bus.cell, "sim", "scene_info")
-            self._robot = await self.bus.call(key, SceneInfoRequest(), SceneInfo)
+            self._robot = await self.bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
         return self._robot
 
     async def plan(self, req: GraspRequest) -> GraspPlan:
         try:
             robot = await self.robot()
             frame = await self.bus.call_frame(
-                topics.rpc(self.bus.cell, "perception", "perceive"),
+                ep.PERCEIVE,
                 PerceiveRequest(
                     text_prompt=req.text_prompt,
                     fresh=req.fresh,
                     timeout_s=self.settings.perception_timeout_s * 0.8,
                 ),
-                PerceptionMeta,
                 timeout_s=self.settings.perception_timeout_s,
             )
         except RpcError as exc:

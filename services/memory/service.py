@@ -8,7 +8,7 @@ from __future__ import annotations
 import asyncio
 import logging
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.memory import MemoryChange, MemoryList, MemoryQuery
 from schemas.rpc import RejectReason
 from services.bus import Bus, Rejected
@@ -27,9 +27,8 @@ class MemoryService:
         self.memory = CorrectiveMemory(settings.file())
 
     async def setup(self) -> None:
-        cell = self.bus.cell
-        self.bus.serve(topics.rpc(cell, "memory", "list"), MemoryQuery, self.list)
-        self.bus.serve(topics.rpc(cell, "memory", "change"), MemoryChange, self.change)
+        self.bus.serve(ep.MEMORY_LIST, self.list)
+        self.bus.serve(ep.MEMORY_CHANGE, self.change)
 
     async def run(self) -> None:
         last_error = None

@@ -93,9 +93,9 @@ def parse_markdown(text: str) -> list[MemoryEntry]:
                 MemoryEntry(
                     id=str(current["id"]),
                     group=str(current["group"]),
-                    trigger=current["trigger"],  # type: ignore[arg-type]
+                    trigger=current["trigger"],
                     correction=current["correction"],
-                    scope=str(current["scope"]),  # type: ignore[arg-type]
+                    scope=str(current["scope"]),
                     source_utterance=str(current["source"]),
                     created=str(current["created"]),
                     active=current["active"] is True,

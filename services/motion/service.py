@@ -4,6 +4,10 @@
 plans from ``grasp/rpc/plan``, joint trajectories to ``sim/rpc/execute`` (the robot driver),
 reach checks against the joint feedback it returns. A batch that violates the workspace guards
 is rejected before any motion with the offending fields named. One batch runs at a time.
+
+``motion/rpc/execute`` (JointTrajectory -> ExecutionResult) is the guarded way for any other
+source of motion (a learned policy) to move an arm: a trajectory outside the joint limits or
+whose TCP leaves the workspace box is refused (reason ``guard``) before it reaches the driver.
 """
 
 from __future__ import annotations
@@ -12,14 +16,17 @@ import asyncio
 
 import numpy as np
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.manipulation import GraspPlan, GraspRequest, TaskBatch, TaskBatchResult
+from schemas.rpc import RejectReason
 from schemas.sensors import JointState
-from schemas.sim import Arm, ExecutionResult, JointTrajectory, SceneInfo, SceneInfoRequest
+from schemas.sim import Arm, ExecutionResult, JointTrajectory, SceneInfoRequest
 from services.bus import Bus, Rejected, RpcError
 from services.bus.bridge import Overflow
 from services.motion.config import MotionSettings
 from services.motion.tasks import GuardViolation, TaskRunner
+from z2s.robot.guards import trajectory_violations
+from z2s.robot.ik import ArmIK
 from z2s.robot.model import ARM_JOINTS
 
 __all__ = ["BusExecutor", "BusGrasps", "MotionService"]
@@ -30,8 +37,7 @@ class BusGrasps:
         self.bus, self.timeout_s = bus, timeout_s
 
     async def plan(self, req: GraspRequest) -> GraspPlan:
-        key = topics.rpc(self.bus.cell, "grasp", "plan")
-        return await self.bus.call(key, req, GraspPlan, timeout_s=self.timeout_s)
+        return await self.bus.call(ep.GRASP_PLAN, req, timeout_s=self.timeout_s)
 
 
 class BusExecutor:
@@ -47,9 +53,8 @@ class BusExecutor:
 
     async def execute(self, traj: JointTrajectory) -> ExecutionResult:
         duration = len(traj.positions_rad) * traj.dt_s + traj.settle_s
-        key = topics.rpc(self.bus.cell, "sim", "execute")
         res = await self.bus.call(
-            key, traj, ExecutionResult, timeout_s=duration * 2 + self.settings.execute_margin_s
+            ep.SIM_EXECUTE, traj, timeout_s=duration * 2 + self.settings.execute_margin_s
         )
         self._state[traj.arm] = (np.asarray(res.final_rad), res.final_gripper_m)
         return res
@@ -81,24 +86,35 @@ class MotionService:
         self.grasps = BusGrasps(bus, settings.grasp_timeout_s)
         self._runner: TaskRunner | None = None
         self._busy = asyncio.Lock()
+        self._ik: ArmIK | None = None
 
     async def setup(self) -> None:
-        cell = self.bus.cell
-        self.joints = self.bus.subscribe(
-            topics.joint_states(cell), JointState, maxsize=4, overflow=Overflow.KEEP_NEWEST
-        )
-        self.bus.serve(topics.rpc(cell, "motion", "run_tasks"), TaskBatch, self.run_tasks)
+        self.joints = self.bus.subscribe(ep.JOINT_STATES, maxsize=4, overflow=Overflow.KEEP_NEWEST)
+        self.bus.serve(ep.MOTION_RUN_TASKS, self.run_tasks)
+        self.bus.serve(ep.MOTION_EXECUTE, self.execute)
 
     async def run(self) -> None:
         await self.joints.run(self.executor.on_joint_state)
 
     async def runner(self) -> TaskRunner:
         if self._runner is None:
-            info = await self.bus.call(
-                topics.rpc(self.bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo
-            )
+            info = await self.bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
             self._runner = TaskRunner(self.grasps, self.executor, np.asarray(info.arms[0].home_rad))
         return self._runner
+
+    async def execute(self, traj: JointTrajectory) -> ExecutionResult:
+        """One trajectory from outside the phase chain, checked by the guards first."""
+        if self._ik is None:
+            self._ik = ArmIK()
+        problems = trajectory_violations(traj, self._ik)
+        if problems:
+            raise Rejected(
+                f"trajectory refused by the workspace guards: {'; '.join(problems)}",
+                reason=RejectReason.guard,
+            )
+        if self._busy.locked():
+            raise Rejected("a task batch is running; trajectories wait for it to finish")
+        return await self.executor.execute(traj)
 
     async def run_tasks(self, batch: TaskBatch) -> TaskBatchResult:
         if self._busy.locked():

@@ -10,6 +10,7 @@ rewrite the criterion the verifier is asked with; a retry-limit entry sets N.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -74,7 +75,7 @@ def apply_memory(
     collection: CollectionCriterion,
     reset: ResetCriterion,
     entries: list[MemoryEntry],
-    one_shot: list[object] = (),  # type: ignore[assignment]
+    one_shot: Sequence[object] = (),
 ) -> Round:
     applied: list[str] = []
     skipped: set[str] = set()

@@ -14,8 +14,8 @@ import argparse
 import asyncio
 import sys
 
-from schemas import topics
-from schemas.run import Feedback, PlanConfirm, RunCreate, RunEvent, RunPhase, RunPublic, RunQuery
+from schemas import endpoints as ep
+from schemas.run import Feedback, PlanConfirm, RunCreate, RunPhase, RunPublic, RunQuery
 from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings, RpcError
 from services.bus.lifecycle import load_settings
@@ -25,26 +25,17 @@ __all__ = ["main", "start_run"]
 
 async def start_run(bus: Bus, create: RunCreate) -> RunPublic:
     """The one entry point that starts a run (the gateway calls the same RPC)."""
-    return await bus.call(
-        topics.rpc(bus.cell, "orchestrator", "start"), create, RunPublic, timeout_s=120
-    )
+    return await bus.call(ep.RUN_START, create, timeout_s=120)
 
 
 async def _follow(bus: Bus, run: RunPublic, interactive: bool) -> int:
-    key = topics.topic(bus.cell, "orchestrator", "events")
-    async with bus.subscribe(key, RunEvent, maxsize=256) as events:
-        status = await bus.call(
-            topics.rpc(bus.cell, "orchestrator", "status"), RunQuery(run_id=run.run_id), RunPublic
-        )
+    async with bus.subscribe(ep.RUN_EVENTS, maxsize=256) as events:
+        status = await bus.call(ep.RUN_STATUS, RunQuery(run_id=run.run_id))
         while status.state not in (RunPhase.done, RunPhase.aborted):
             try:
                 ev = await events.next(2.0)
             except TimeoutError:
-                status = await bus.call(
-                    topics.rpc(bus.cell, "orchestrator", "status"),
-                    RunQuery(run_id=run.run_id),
-                    RunPublic,
-                )
+                status = await bus.call(ep.RUN_STATUS, RunQuery(run_id=run.run_id))
                 continue
             if ev.run_id != run.run_id:
                 continue
@@ -54,17 +45,11 @@ async def _follow(bus: Bus, run: RunPublic, interactive: bool) -> int:
             if ev.kind == "alert" and interactive:
                 line = await asyncio.to_thread(input, "operator> ")
                 await bus.call(
-                    topics.rpc(bus.cell, "orchestrator", "feedback"),
-                    Feedback(run_id=run.run_id, utterance=line or "retry"),
-                    RunPublic,
+                    ep.RUN_FEEDBACK, Feedback(run_id=run.run_id, utterance=line or "retry")
                 )
             if ev.kind == "summary":
                 print(ev.data.get("summary"))
-            status = await bus.call(
-                topics.rpc(bus.cell, "orchestrator", "status"),
-                RunQuery(run_id=run.run_id),
-                RunPublic,
-            )
+            status = await bus.call(ep.RUN_STATUS, RunQuery(run_id=run.run_id))
     s = status.summary
     print(
         f"{status.state.value}: {s.successful_episodes}/{s.attempted_episodes} episodes, "
@@ -105,26 +90,16 @@ async def _main(args: argparse.Namespace) -> int:
                 print(f"run {run.run_id} started; folder {run.folder}")
                 return await _follow(bus, run, sys.stdin.isatty())
             if args.cmd == "status":
-                st = await bus.call(
-                    topics.rpc(bus.cell, "orchestrator", "status"),
-                    RunQuery(run_id=args.run_id),
-                    RunPublic,
-                )
+                st = await bus.call(ep.RUN_STATUS, RunQuery(run_id=args.run_id))
                 print(st.model_dump_json(indent=2, exclude={"plan"}))
                 return 0
             if args.cmd == "confirm":
-                st = await bus.call(
-                    topics.rpc(bus.cell, "orchestrator", "confirm"),
-                    PlanConfirm(run_id=args.run_id),
-                    RunPublic,
-                )
+                st = await bus.call(ep.RUN_CONFIRM, PlanConfirm(run_id=args.run_id))
                 print(st.state.value)
                 return 0
             if args.cmd == "feedback":
                 st = await bus.call(
-                    topics.rpc(bus.cell, "orchestrator", "feedback"),
-                    Feedback(run_id=args.run_id, utterance=args.text),
-                    RunPublic,
+                    ep.RUN_FEEDBACK, Feedback(run_id=args.run_id, utterance=args.text)
                 )
                 print(st.message)
                 return 0

@@ -1,4 +1,4 @@
-"""Settings of the orchestrator (environment prefix ``Z2S_ORCH_``)."""
+"""Settings of the orchestrator (environment prefix ``Z2S_ORCHESTRATOR_``)."""
 
 from __future__ import annotations
 
@@ -14,12 +14,12 @@ __all__ = ["OrchestratorSettings"]
 
 
 class OrchestratorSettings(BaseSettings):
-    model_config = SettingsConfigDict(env_prefix="Z2S_ORCH_", extra="ignore")
+    model_config = SettingsConfigDict(env_prefix="Z2S_ORCHESTRATOR_", extra="ignore")
 
     # Where runs live: <data_dir>/runs/<run_id>/{journal.jsonl, plan.yaml, episodes/...}.
     data_dir: Path = Field(
         default=REPO_ROOT / "var",
-        validation_alias=AliasChoices("Z2S_ORCH_DATA_DIR", "Z2S_DATA_DIR"),
+        validation_alias=AliasChoices("Z2S_ORCHESTRATOR_DATA_DIR", "Z2S_DATA_DIR"),
     )
     # Services that must be alive before the arm may move.
     required_services: list[str] = Field(
@@ -42,3 +42,9 @@ class OrchestratorSettings(BaseSettings):
     planner_llm_api_key: str | None = None
     # Timeout of one verification call (s).
     verify_timeout_s: float = Field(default=60.0, gt=0)
+    # Collectors beyond the verified loop, by import path ("package.module:NAME"), e.g. the
+    # experiments' baselines; a run names one in its ``collector``.
+    collectors: list[str] = Field(default_factory=list)
+    # What a restore "by hand" does: "sim" moves the objects back (simulation), "person"
+    # nothing (on hardware a person does it).
+    hands: Literal["sim", "person"] = "sim"

@@ -26,11 +26,11 @@ from typing import Any
 import numpy as np
 from pydantic import TypeAdapter
 
-from schemas import topics
-from schemas.criteria import CollectionCriterion, ResetCriterion, ResetMode, render_prompt
+from schemas import endpoints as ep
+from schemas.criteria import CollectionCriterion, ResetCriterion, render_prompt
+from schemas.endpoints import FrameTopic, Topic
 from schemas.manipulation import (
     PerceiveRequest,
-    PerceptionMeta,
     PickPlaceTask,
     TaskBatch,
     TaskBatchResult,
@@ -42,7 +42,6 @@ from schemas.memory import (
     CorrectionKind,
     MemoryChange,
     MemoryEntry,
-    MemoryList,
     MemoryQuery,
     OneShot,
     ParseRequest,
@@ -51,7 +50,6 @@ from schemas.memory import (
 from schemas.rpc import RejectReason
 from schemas.run import (
     AlertInfo,
-    Collector,
     EpisodeList,
     EpisodeResult,
     ExecutionLabel,
@@ -72,21 +70,31 @@ from schemas.run import (
 )
 from schemas.sensors import CameraFrameMeta, JointState
 from schemas.sim import (
-    GroundTruth,
     GroundTruthRequest,
-    ObjectPlacement,
-    PlaceRequest,
-    SceneInfo,
     SceneInfoRequest,
-    SceneState,
     SettleRequest,
 )
 from schemas.verification import Verdict, VerdictValue, VerifyRequest
 from services.bus import Bus, Rejected, RpcError
 from services.orchestrator.application import Round, apply_memory
+from services.orchestrator.collectors import CommandOutcome, load_collectors
 from services.orchestrator.config import OrchestratorSettings
-from services.orchestrator.layout import layout_seed, scatter_reset, scattered
+from services.orchestrator.hands import hands_for
+from services.orchestrator.layout import layout_seed, scatter_reset
 from services.orchestrator.llm_planner import LLMPlanner
+from services.orchestrator.machine import (
+    VERIFIED,
+    Attempt,
+    AwaitConfirm,
+    AwaitFeedback,
+    CollectEpisode,
+    Command,
+    Finish,
+    MakePlan,
+    RaiseAlert,
+    WaitUnpaused,
+    next_command,
+)
 from services.orchestrator.planner import Observation, embedded_plan, save_plan
 from z2s.imaging import encode_jpeg, to_b64
 from z2s.journal import Journal, RunRecord, apply, replay
@@ -95,8 +103,6 @@ from z2s.summary import summarize
 __all__ = ["OrchestratorService"]
 
 log = logging.getLogger("z2s.orchestrator")
-
-TELEOP_TRIES = 5  # demonstrations a teleoperator makes at most for one episode
 
 
 def _conflict(rec: RunRecord, wanted: str) -> Rejected:
@@ -119,6 +125,7 @@ class _Run:
             self.unpaused.set()
         self.feedback: asyncio.Queue[Feedback] = asyncio.Queue()
         self.task: asyncio.Task[None] | None = None
+        self.notified = 0  # raised_ns of the ALERT this process has notified
         self.attempt = 0
         self.phase: PhaseKind | None = None
 
@@ -136,28 +143,21 @@ class OrchestratorService:
         self.runs_dir.mkdir(parents=True, exist_ok=True)
         self.active: _Run | None = None
         self._latest: RunRecord | None = None
-        self._last_robot_s = 0.0
+        self.collectors = load_collectors(settings.collectors)
+        self.hands = hands_for(settings.hands, bus)
 
     # --- wiring --------------------------------------------------------------------------
-    def _rpc(self, method: str) -> str:
-        return topics.rpc(self.bus.cell, "orchestrator", method)
-
-    def _key(self, service: str, method: str) -> str:
-        return topics.rpc(self.bus.cell, service, method)
-
     async def setup(self) -> None:
-        self.events = self.bus.publisher(
-            topics.topic(self.bus.cell, "orchestrator", "events"), RunEvent
-        )
-        self.bus.serve(self._rpc("start"), RunCreate, self.start)
-        self.bus.serve(self._rpc("confirm"), PlanConfirm, self.confirm)
-        self.bus.serve(self._rpc("feedback"), Feedback, self.give_feedback)
-        self.bus.serve(self._rpc("status"), RunQuery, self.status)
-        self.bus.serve(self._rpc("list"), RunQuery, self.list_runs)
-        self.bus.serve(self._rpc("abort"), RunAbort, self.abort)
-        self.bus.serve(self._rpc("pause"), RunControl, self.pause)
-        self.bus.serve(self._rpc("resume"), RunControl, self.resume)
-        self.bus.serve(self._rpc("episodes"), RunQuery, self.episodes)
+        self.events = self.bus.publisher(ep.RUN_EVENTS)
+        self.bus.serve(ep.RUN_START, self.start)
+        self.bus.serve(ep.RUN_CONFIRM, self.confirm)
+        self.bus.serve(ep.RUN_FEEDBACK, self.give_feedback)
+        self.bus.serve(ep.RUN_STATUS, self.status)
+        self.bus.serve(ep.RUN_LIST, self.list_runs)
+        self.bus.serve(ep.RUN_ABORT, self.abort)
+        self.bus.serve(ep.RUN_PAUSE, self.pause)
+        self.bus.serve(ep.RUN_RESUME, self.resume)
+        self.bus.serve(ep.RUN_EPISODES, self.episodes)
         self.watcher = self.bus.watch_alive()
 
     async def run(self) -> None:
@@ -215,7 +215,7 @@ class OrchestratorService:
                 text=text,
                 data=data,
             )
-        )  # type: ignore[arg-type]
+        )
 
     def _find(self, run_id: str | None) -> RunRecord:
         if run_id is None or (self.active and self.active.rec.run_id == run_id):
@@ -237,15 +237,16 @@ class OrchestratorService:
                 reason=RejectReason.conflict,
                 state=self.active.rec.state.value,
             )
+        if req.collector not in VERIFIED and req.collector not in self.collectors:
+            known = sorted([*VERIFIED, *self.collectors])
+            raise Rejected(f"unknown collector {req.collector!r}; this cell has {known}")
         needed = set(self.settings.required_services)
         absent = await self.watcher.wait_for(needed, self.settings.preflight_timeout_s)
         if absent:
             raise Rejected(f"preflight failed, the arm will not move: not alive: {sorted(absent)}")
         if req.scenario is not None:
             try:
-                await self.bus.call(
-                    self._key("sim", "reset"), req.scenario, SceneState, timeout_s=60
-                )
+                await self.bus.call(ep.SIM_RESET, req.scenario, timeout_s=60)
             except RpcError as exc:
                 raise Rejected(f"cannot set up the scenario: {exc}") from exc
         missing = await self.preflight()
@@ -339,14 +340,14 @@ class OrchestratorService:
         (rating, offline relabels) where it has written one."""
         rec = self._find(req.run_id)
         out = []
-        for ep in rec.episodes:
-            path = rec.folder / "episodes" / ep.episode_id / "result.json"
+        for episode in rec.episodes:
+            path = rec.folder / "episodes" / episode.episode_id / "result.json"
             if path.exists():
                 try:
-                    ep = EpisodeResult.model_validate_json(path.read_bytes())
+                    episode = EpisodeResult.model_validate_json(path.read_bytes())
                 except ValueError as exc:
                     log.warning("unreadable %s: %s", path, exc)
-            out.append(ep)
+            out.append(episode)
         return EpisodeList(run_id=rec.run_id, episodes=out)
 
     def _live(self, run_id: str) -> _Run:
@@ -370,21 +371,19 @@ class OrchestratorService:
             f"service {s!r} is not alive" for s in sorted(await self.watcher.wait_for(needed, t))
         ]
 
-        async def heard(key: str, kind: str) -> str | None:
+        async def heard(topic: Topic[JointState] | FrameTopic[CameraFrameMeta]) -> str | None:
             try:
-                if kind == "joints":
-                    async with self.bus.subscribe(key, JointState, maxsize=1) as sub:
+                if isinstance(topic, Topic):
+                    async with self.bus.subscribe(topic, maxsize=1) as sub:
                         await sub.next(t)
                 else:
-                    await self.bus.capture(key, CameraFrameMeta, t, skip=0)
+                    await self.bus.capture(topic, t, skip=0)
             except TimeoutError:
-                return f"topic {key} published nothing in {t:.0f} s"
+                return f"topic {topic.key(self.bus.cell)} published nothing in {t:.0f} s"
             return None
 
-        checks = [heard(topics.joint_states(self.bus.cell), "joints")]
-        checks += [
-            heard(topics.camera(self.bus.cell, c), "camera") for c in self.settings.required_cameras
-        ]
+        checks = [heard(ep.JOINT_STATES)]
+        checks += [heard(ep.camera(c)) for c in self.settings.required_cameras]
         missing += [m for m in await asyncio.gather(*checks) if m]
         return missing
 
@@ -395,26 +394,8 @@ class OrchestratorService:
             while missing := await self.preflight():
                 log.warning("run %s waits for preflight: %s", rec.run_id, missing)
                 await asyncio.sleep(1.0)
-            if rec.plan is None:
-                await self._plan(run)
-            if not rec.confirmed:
-                if rec.create.auto_confirm:
-                    assert rec.plan is not None
-                    self._confirm(run, rec.plan, None)
-                await run.confirmed.wait()
-            for k in range(rec.create.target_episodes):
-                await run.unpaused.wait()
-                if rec.create.collector in (Collector.scripted, Collector.teleop):
-                    await self._unverified_episode(run, k)
-                    continue
-                if (PhaseKind.collect.value, k) not in rec.passed:
-                    await self._run_phase(run, PhaseKind.collect, k)
-                if (PhaseKind.reset.value, k) not in rec.passed:
-                    await self._run_phase(run, PhaseKind.reset, k)
-            run.log("run_done")
-            summary = summarize(rec)
-            (rec.folder / "summary.json").write_text(summary.model_dump_json(indent=2))
-            self._emit(rec, "summary", "run complete", summary=summary.model_dump(mode="json"))
+            while (cmd := next_command(rec)) is not None:
+                await self._execute(run, cmd)
         except asyncio.CancelledError:
             raise
         except Exception as exc:
@@ -422,18 +403,43 @@ class OrchestratorService:
             run.log("run_aborted", reason=f"orchestrator error: {exc}")
             self._emit(rec, "state", f"aborted: {exc}")
 
+    async def _execute(self, run: _Run, cmd: Command) -> None:
+        """Carry out one command of the state machine; what happened is journaled."""
+        rec = run.rec
+        match cmd:
+            case MakePlan():
+                await self._plan(run)
+            case AwaitConfirm(auto=True):
+                assert rec.plan is not None
+                self._confirm(run, rec.plan, None)
+            case AwaitConfirm():
+                await run.confirmed.wait()
+            case WaitUnpaused():
+                await run.unpaused.wait()
+            case Attempt():
+                await self._attempt(run, cmd)
+            case RaiseAlert(phase=phase, k=k):
+                self._raise_alert(run, phase, k)
+            case AwaitFeedback(phase=phase, k=k):
+                await self._await_feedback(run, phase, k)
+            case CollectEpisode(collector=name, k=k):
+                run.phase = PhaseKind.collect
+                await self.collectors[name].episode(_Lent(self, run), k)
+            case Finish():
+                run.log("run_done")
+                summary = summarize(rec)
+                (rec.folder / "summary.json").write_text(summary.model_dump_json(indent=2))
+                self._emit(rec, "summary", "run complete", summary=summary.model_dump(mode="json"))
+
     async def _plan(self, run: _Run) -> None:
         rec = run.rec
         self._emit(rec, "state", "planning")
-        info = await self.bus.call(self._key("sim", "scene_info"), SceneInfoRequest(), SceneInfo)
+        info = await self.bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
         positions: dict[str, tuple[float, float]] = {}
         for obj in info.objects:
             try:
                 frame = await self.bus.call_frame(
-                    self._key("perception", "perceive"),
-                    PerceiveRequest(text_prompt=obj),
-                    PerceptionMeta,
-                    timeout_s=30,
+                    ep.PERCEIVE, PerceiveRequest(text_prompt=obj), timeout_s=30
                 )
             except RpcError as exc:
                 log.warning("planning could not perceive %s: %s", obj, exc)
@@ -467,268 +473,93 @@ class OrchestratorService:
         assert c is not None
         return c
 
-    async def _run_phase(self, run: _Run, phase: PhaseKind, k: int) -> None:
+    async def _attempt(self, run: _Run, cmd: Attempt) -> None:
+        """One attempt: the round's tasks (memory applied), the command, the verdict."""
         rec = run.rec
-        key = (phase.value, k)
-        run.phase = phase
-        while True:
-            while rec.spent.get(key, 0) < rec.retry_limit:
-                await run.unpaused.wait()
-                attempt = rec.attempts_total.get(key, 0) + 1
-                run.attempt = attempt
-                rnd = await self._round(rec, phase, k)
-                verify_only = rec.verify_only and phase is PhaseKind.reset
-                run.log(
-                    "attempt_started",
-                    phase=phase.value,
-                    k=k,
-                    attempt=attempt,
-                    applied=rnd.applied,
-                    one_shot_used=bool(rec.pending_one_shot),
-                    verify_only=verify_only,
-                    retry_limit=rnd.retry_limit,
-                    collection=rnd.collection.model_dump(mode="json"),
-                    reset=rnd.reset.model_dump(mode="json"),
-                )
-                self._emit(
-                    rec,
-                    "attempt",
-                    f"{phase.value} {k + 1}/{rec.create.target_episodes} attempt {attempt}",
-                    phase=phase.value,
-                    k=k,
-                    attempt=attempt,
-                )
-                started = time.time_ns()
-                t0 = time.monotonic()
-                batch, exec_error = await self._command(rec, [] if verify_only else rnd.tasks)
-                t1 = time.monotonic()
-                rec.state = RunPhase.verify if phase is PhaseKind.collect else RunPhase.verify_reset
-                self._emit(rec, "state", "verifying")
-                criterion = self._criterion(rec, phase)
-                fault = next(
-                    (r for r in (batch.results if batch else []) if r.status is TaskStatus.fault),
-                    None,
-                )
-                if fault is not None:  # the cell's physics failed, not the routine: no verdict
-                    verdict = Verdict(
-                        verdict=VerdictValue.unknown,
-                        prompt=render_prompt(criterion),
-                        justification=f"infrastructure: {fault.reason} (scene restored)",
-                        infrastructure_error=True,
-                    )
-                else:
-                    verdict = await self._verify(rec, criterion, phase, k, attempt)
-                t2 = time.monotonic()
-                episode = None
-                if phase is PhaseKind.collect:
-                    rec.state = RunPhase.record
-                    episode = self._episode(rec, k, attempt, batch, exec_error, verdict, started)
-                run.log(
-                    "verdict",
-                    phase=phase.value,
-                    k=k,
-                    attempt=attempt,
-                    cell_fault=fault is not None,
-                    timing={
-                        "command_s": t1 - t0,
-                        "verify_s": t2 - t1,
-                        "attempt_s": time.monotonic() - t0,
-                        "robot_s": self._robot_s(batch),
-                    },
-                    verdict=verdict.model_dump(mode="json"),
-                    episode=episode.model_dump(mode="json") if episode else None,
-                )
-                self._emit(
-                    rec,
-                    "verdict",
-                    f"{verdict.verdict.value}: {verdict.justification}",
-                    phase=phase.value,
-                    k=k,
-                    attempt=attempt,
-                    verdict=verdict.verdict.value,
-                )
-                if episode is not None:
-                    self._emit(
-                        rec,
-                        "episode",
-                        episode.episode_id,
-                        outcome=episode.outcome_label.value,
-                        counted=episode.counted,
-                        result=episode.model_dump(mode="json"),
-                    )
-                if verdict.passed:
-                    return
-            await self._alert(run, phase, k)
-
-    def _robot_s(self, batch: TaskBatchResult | None) -> float:
-        """Sim seconds the last command took, settling included (0 when it never ran)."""
-        return self._last_robot_s if batch is not None else 0.0
-
-    async def _unverified_episode(self, run: _Run, k: int) -> None:
-        """One episode of a baseline collector: one collection attempt, no verification, no
-        retry, no language; the operator's part is charged as the collector defines it."""
-        rec = run.rec
-        assert rec.plan is not None
-        key = (PhaseKind.collect.value, k)
-        if key in rec.passed:
-            return
-        model = rec.create.human_time
-        teleop = rec.create.collector is Collector.teleop
-        run.phase, run.attempt = PhaseKind.collect, 1
-        # the demonstrator redoes a demonstration that went wrong (each try is recorded and
-        # charged); the scripted loop never knows, so it tries once
-        tries = TELEOP_TRIES if teleop else 1
-        for attempt in range(rec.attempts_total.get(key, 0) + 1, tries + 1):
-            if teleop and rec.create.scenario is not None and (k > 0 or attempt > 1):
-                await self._teleop_setup(rec, k, attempt)
-            run.log(
-                "attempt_started",
-                phase=PhaseKind.collect.value,
-                k=k,
-                attempt=attempt,
-                applied=[],
-                collection=rec.plan.collection_criterion.model_dump(mode="json"),
-                reset=rec.plan.reset_criterion.model_dump(mode="json"),
-            )
-            self._emit(
-                rec,
-                "attempt",
-                f"collect {k + 1}/{rec.create.target_episodes} ({rec.create.collector.value})",
-                phase="collect",
-                k=k,
-                attempt=attempt,
-            )
-            started = time.time_ns()
-            batch, exec_error = await self._command(rec, list(rec.plan.collection))
-            robot_s = self._robot_s(batch)
-            done = True
-            if teleop and attempt < tries:
-                done = await self._looks_done(rec.plan)
+        phase, k, attempt = cmd.phase, cmd.k, cmd.attempt
+        run.phase, run.attempt = phase, attempt
+        rnd = await self._round(rec, phase, k)
+        run.log(
+            "attempt_started",
+            phase=phase.value,
+            k=k,
+            attempt=attempt,
+            applied=rnd.applied,
+            one_shot_used=bool(rec.pending_one_shot),
+            verify_only=cmd.verify_only,
+            retry_limit=rnd.retry_limit,
+            collection=rnd.collection.model_dump(mode="json"),
+            reset=rnd.reset.model_dump(mode="json"),
+        )
+        self._emit(
+            rec,
+            "attempt",
+            f"{phase.value} {k + 1}/{rec.create.target_episodes} attempt {attempt}",
+            phase=phase.value,
+            k=k,
+            attempt=attempt,
+        )
+        started = time.time_ns()
+        t0 = time.monotonic()
+        out = await self._command(rec, [] if cmd.verify_only else rnd.tasks)
+        t1 = time.monotonic()
+        run.log("executed", phase=phase.value, k=k, attempt=attempt, error=out.error)
+        self._emit(rec, "state", "verifying")
+        criterion = self._criterion(rec, phase)
+        fault = next(
+            (r for r in (out.batch.results if out.batch else []) if r.status is TaskStatus.fault),
+            None,
+        )
+        if fault is not None:  # the cell's physics failed, not the routine: no verdict
             verdict = Verdict(
                 verdict=VerdictValue.unknown,
-                prompt="",
-                justification=f"not verified ({rec.create.collector.value} collector)"
-                + ("" if done else "; the demonstrator saw it fail and does it again"),
+                prompt=render_prompt(criterion),
+                justification=f"infrastructure: {fault.reason} (scene restored)",
+                infrastructure_error=True,
             )
-            rec.state = RunPhase.record
-            episode = self._episode(rec, k, attempt, batch, exec_error, verdict, started)
-            episode = episode.model_copy(update={"counted": done})
-            if teleop:
-                run.log("human", what="teleoperation", duration_s=robot_s)
-                run.log("human", what="physical", duration_s=model.teleop_overhead_s)
-            run.log(
-                "verdict",
-                phase="collect",
-                k=k,
-                attempt=attempt,
-                collected=done,
-                timing={"robot_s": robot_s},
-                verdict=verdict.model_dump(mode="json"),
-                episode=episode.model_dump(mode="json"),
-            )
+        else:
+            verdict = await self._verify(rec, criterion, phase, k, attempt)
+        t2 = time.monotonic()
+        episode = None
+        if phase is PhaseKind.collect:
+            episode = self._episode(rec, k, attempt, out, verdict, started)
+        run.log(
+            "verdict",
+            phase=phase.value,
+            k=k,
+            attempt=attempt,
+            cell_fault=fault is not None,
+            timing={
+                "command_s": t1 - t0,
+                "verify_s": t2 - t1,
+                "attempt_s": time.monotonic() - t0,
+                "robot_s": out.robot_s,
+            },
+            verdict=verdict.model_dump(mode="json"),
+            episode=episode.model_dump(mode="json") if episode else None,
+        )
+        self._emit(
+            rec,
+            "verdict",
+            f"{verdict.verdict.value}: {verdict.justification}",
+            phase=phase.value,
+            k=k,
+            attempt=attempt,
+            verdict=verdict.verdict.value,
+        )
+        if episode is not None:
             self._emit(
                 rec,
                 "episode",
                 episode.episode_id,
                 outcome=episode.outcome_label.value,
-                counted=done,
+                counted=episode.counted,
                 result=episode.model_dump(mode="json"),
             )
-            if done:
-                break
-        if teleop:
-            return
-        # the scripted reset routine, once; the watching operator restores what it leaves
-        rec.state = RunPhase.reset
-        # (its reset is never checked, so the plan's scatter applies whatever the criterion)
-        tasks = scatter_reset(
-            rec.plan, ResetMode.all_outside, list(rec.plan.reset), layout_seed(rec.run_id, k)
-        )
-        batch, _ = await self._command(rec, tasks)
-        reset_s = self._robot_s(batch)
-        fixed = False
-        try:
-            truth = await self.bus.call(
-                self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-            )
-            left = [o.name for o in truth.objects if o.container or not o.on_table]
-            if left:
-                await self._physical_reset(rec)
-                run.log("human", what="physical", duration_s=model.physical_intervention_s)
-                fixed = True
-        except RpcError as exc:
-            log.warning("the monitor could not see the scene: %s", exc)
-        run.log(
-            "verdict",
-            phase="reset",
-            k=k,
-            attempt=1,
-            collected=True,
-            timing={"robot_s": reset_s},
-            verdict=Verdict(
-                verdict=VerdictValue.unknown,
-                prompt="",
-                justification="not verified; "
-                + ("restored by hand" if fixed else "left as the routine did"),
-            ).model_dump(mode="json"),
-            episode=None,
-        )
-
-    async def _teleop_setup(self, rec: RunRecord, k: int, attempt: int) -> None:
-        """The demonstrator sets the scene up by hand: with a reset scatter, a layout from the
-        same distribution the verified loop's resets produce; without, a fresh placement."""
-        assert rec.plan is not None
-        assert rec.create.scenario is not None
-        try:
-            if rec.plan.reset_scatter_m > 0 and rec.plan.reset_criterion.original_xy_m:
-                truth = await self.bus.call(
-                    self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-                )
-                yaw = {o.name: o.yaw_rad for o in truth.objects}
-                targets = scattered(
-                    rec.plan.reset_criterion.original_xy_m,
-                    rec.plan.container_xy_m,
-                    rec.plan.reset_scatter_m,
-                    layout_seed(rec.run_id, k, attempt),
-                )
-                placements = [
-                    ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw.get(n, 0.0))
-                    for n, (x, y) in targets.items()
-                ]
-                await self.bus.call(
-                    self._key("sim", "place"), PlaceRequest(placements=placements), SceneState
-                )
-                return
-            seed = rec.create.scenario.seed + k + 1000 * (attempt - 1)
-            scene = rec.create.scenario.model_copy(update={"seed": seed})
-            await self.bus.call(self._key("sim", "reset"), scene, SceneState, timeout_s=60)
-        except RpcError as exc:
-            log.warning("teleop scene set-up failed: %s", exc)
-
-    async def _looks_done(self, plan: Plan) -> bool:
-        """What a person demonstrating sees: every object mostly in its container."""
-        try:
-            truth = await self.bus.call(
-                self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-            )
-        except RpcError:
-            return True
-        states = {o.name: o for o in truth.objects}
-        c = plan.collection_criterion
-        return all(
-            (o := states.get(n)) is not None
-            and o.container == c.container_of(n)
-            and o.fraction_inside > 0.5
-            for n in c.objects
-        )
 
     async def _memory(self) -> list[MemoryEntry]:
         try:
-            return (
-                await self.bus.call(
-                    self._key("memory", "list"), MemoryQuery(), MemoryList, timeout_s=10
-                )
-            ).entries
+            return (await self.bus.call(ep.MEMORY_LIST, MemoryQuery(), timeout_s=10)).entries
         except RpcError as exc:
             log.warning("Corrective Memory unavailable, this round runs without it: %s", exc)
             return []
@@ -748,46 +579,41 @@ class OrchestratorService:
             rnd.tasks = scatter_reset(rec.plan, rnd.reset.mode, rnd.tasks, seed)
         return rnd
 
-    async def _command(
-        self, rec: RunRecord, tasks: list[PickPlaceTask]
-    ) -> tuple[TaskBatchResult | None, str | None]:
+    async def _command(self, rec: RunRecord, tasks: list[PickPlaceTask]) -> CommandOutcome:
+        """The phase's tasks on the arms, then the scene settles; the cell's seconds it took."""
         assert rec.plan is not None
-        self._last_robot_s = 0.0
         if not tasks:
-            return TaskBatchResult(results=[], completed=0, wall_time_s=0.0), None
+            return CommandOutcome(
+                TaskBatchResult(results=[], completed=0, wall_time_s=0.0), None, 0.0
+            )
         started = await self._sim_clock()
         # the policy replaces the collection routine only; resets stay scripted
-        policy = rec.create.collector is Collector.policy and rec.state is RunPhase.collect
-        service = "policy" if policy else "motion"
+        policy = rec.create.collector == "policy" and rec.state is RunPhase.collect
+        endpoint = ep.POLICY_RUN_TASKS if policy else ep.MOTION_RUN_TASKS
         try:
             batch = await self.bus.call(
-                self._key(service, "run_tasks"),
+                endpoint,
                 TaskBatch(tasks=tasks, mode=rec.plan.mode),
-                TaskBatchResult,
                 timeout_s=self.settings.phase_timeout_s,
             )
         except RpcError as exc:
-            return None, f"infrastructure: {exc}"
+            return CommandOutcome(None, f"infrastructure: {exc}", 0.0)
+        robot_s = 0.0
         try:
             state = await self.bus.call(
-                self._key("sim", "settle"),
-                SettleRequest(seconds=self.settings.settle_s),
-                SceneState,
-                timeout_s=30,
+                ep.SIM_SETTLE, SettleRequest(seconds=self.settings.settle_s)
             )
             if started is not None:
-                self._last_robot_s = max(0.0, state.sim_time_s - started)
+                robot_s = max(0.0, state.sim_time_s - started)
         except RpcError as exc:
             log.warning("settle failed: %s", exc)
-        return batch, None
+        return CommandOutcome(batch, None, robot_s)
 
     async def _sim_clock(self) -> float | None:
         """The cell's clock (sim seconds) before a command: what the arms' time is measured by.
         Read from the scene state, which does not step the physics (None on hardware)."""
         try:
-            truth = await self.bus.call(
-                self._key("sim", "ground_truth"), GroundTruthRequest(), GroundTruth, timeout_s=30
-            )
+            truth = await self.bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest(), timeout_s=30)
         except RpcError:
             return None
         return truth.sim_time_s
@@ -803,9 +629,8 @@ class OrchestratorService:
         seed = zlib.crc32(f"{rec.run_id}:{phase.value}:{k}:{attempt}".encode())
         try:
             return await self.bus.call(
-                self._key("verification", "verify"),
+                ep.VERIFY,
                 VerifyRequest(criterion=criterion, seed=seed),
-                Verdict,
                 timeout_s=self.settings.verify_timeout_s,
             )
         except RpcError as exc:
@@ -821,12 +646,12 @@ class OrchestratorService:
         rec: RunRecord,
         k: int,
         attempt: int,
-        batch: TaskBatchResult | None,
-        exec_error: str | None,
+        out: CommandOutcome,
         verdict: Verdict,
         started: int,
     ) -> EpisodeResult:
         failed = None
+        batch, exec_error = out.batch, out.error
         detail = exec_error or ""
         if batch is not None:
             bad = [r for r in batch.results if r.status is not TaskStatus.completed]
@@ -861,29 +686,34 @@ class OrchestratorService:
         )
         return ep
 
-    async def _alert(self, run: _Run, phase: PhaseKind, k: int) -> None:
-        """Halt, raise the ALERT (once, even across a restart), wait for feedback."""
+    def _raise_alert(self, run: _Run, phase: PhaseKind, k: int) -> None:
+        """Halt: journal the ALERT (once; the run then waits for the operator)."""
+        info = AlertInfo(
+            phase=phase,
+            episode_index=k,
+            attempts=run.rec.spent.get((phase.value, k), 0),
+            reasons=self._recent_reasons(run, phase, k),
+            raised_ns=time.time_ns(),
+        )
+        run.log("alert", phase=phase.value, k=k, alert=info.model_dump(mode="json"))
+
+    async def _await_feedback(self, run: _Run, phase: PhaseKind, k: int) -> None:
+        """Notify the operator (once per process, so again after a restart) and wait for the
+        answer that ``give_feedback`` journals."""
         rec = run.rec
-        if rec.alert is None:  # not already raised before a restart
-            info = AlertInfo(
-                phase=phase,
-                episode_index=k,
-                attempts=rec.spent.get((phase.value, k), 0),
-                reasons=self._recent_reasons(run, phase, k),
-                raised_ns=time.time_ns(),
-            )
-            run.log("alert", phase=phase.value, k=k, alert=info.model_dump(mode="json"))
         alert = rec.alert
         assert alert is not None
-        image = await self._head_jpeg()
-        self._emit(
-            rec,
-            "alert",
-            f"ALERT: {phase.value} failed {alert.attempts} times: " + " | ".join(alert.reasons),
-            alert=alert.model_dump(mode="json"),
-            image_jpeg_b64=image,
-        )
-        while rec.state is RunPhase.await_feedback:  # give_feedback journals it, then signals
+        if run.notified != alert.raised_ns:
+            run.notified = alert.raised_ns
+            image = await self._head_jpeg()
+            self._emit(
+                rec,
+                "alert",
+                f"ALERT: {phase.value} failed {alert.attempts} times: " + " | ".join(alert.reasons),
+                alert=alert.model_dump(mode="json"),
+                image_jpeg_b64=image,
+            )
+        while rec.state is RunPhase.await_feedback:
             await run.feedback.get()
 
     def _recent_reasons(self, run: _Run, phase: PhaseKind, k: int) -> list[str]:
@@ -895,9 +725,7 @@ class OrchestratorService:
 
     async def _head_jpeg(self) -> str:
         try:
-            frame = await self.bus.capture(
-                topics.camera(self.bus.cell, "head"), CameraFrameMeta, 3.0
-            )
+            frame = await self.bus.capture(ep.camera("head"), 3.0)
         except TimeoutError:
             return ""
         return to_b64(encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70))
@@ -925,13 +753,12 @@ class OrchestratorService:
             if correction.entries or correction.edits:
                 try:
                     await self.bus.call(
-                        self._key("memory", "change"),
+                        ep.MEMORY_CHANGE,
                         MemoryChange(
                             add=correction.entries,
                             edits=correction.edits,
                             source_utterance=fb.utterance,
                         ),
-                        MemoryList,
                         timeout_s=10,
                     )
                 except RpcError as exc:
@@ -952,7 +779,7 @@ class OrchestratorService:
         if fb.reset_criterion is not None:
             data["reset_criterion"] = fb.reset_criterion.model_dump(mode="json")
         if physical:
-            await self._physical_reset(rec)
+            await self.hands.restore(rec)
             run.log("human", what="physical", duration_s=model.physical_intervention_s)
             if phase is PhaseKind.reset:  # the person did the reset: check it, do not redo it
                 data["verify_only"] = True
@@ -972,9 +799,8 @@ class OrchestratorService:
         )
         try:
             return await self.bus.call(
-                self._key("correction", "parse"),
+                ep.PARSE,
                 ParseRequest(utterance=utterance, context=ctx, memory=await self._memory()),
-                Correction,
                 timeout_s=60,
             )
         except RpcError as exc:
@@ -984,17 +810,31 @@ class OrchestratorService:
                 "nothing was changed, please answer again",
             )
 
-    async def _physical_reset(self, rec: RunRecord) -> None:
-        """The operator put the objects back by hand (in sim: teleported to their origins)."""
-        c = rec.reset_criterion
-        if c is None or not c.original_xy_m:
-            return
-        placements = [
-            ObjectPlacement(name=n, x_m=x, y_m=y) for n, (x, y) in c.original_xy_m.items()
-        ]
-        try:
-            await self.bus.call(
-                self._key("sim", "place"), PlaceRequest(placements=placements), SceneState
-            )
-        except RpcError as exc:
-            log.warning("physical reset in sim failed: %s", exc)
+
+class _Lent:
+    """The orchestrator as a registered collector sees it (:class:`CollectorContext`)."""
+
+    def __init__(self, service: OrchestratorService, run: _Run) -> None:
+        self._service, self._run = service, run
+        self.bus = service.bus
+        self.rec = run.rec
+
+    def log(self, kind: str, **data: Any) -> dict[str, Any]:
+        return self._run.log(kind, **data)
+
+    def emit(self, kind: str, text: str = "", **data: Any) -> None:
+        self._service._emit(self.rec, kind, text, **data)
+
+    def at(self, phase: PhaseKind, attempt: int) -> None:
+        self._run.phase, self._run.attempt = phase, attempt
+
+    async def command(self, tasks: list[PickPlaceTask]) -> CommandOutcome:
+        return await self._service._command(self.rec, tasks)
+
+    def episode_result(
+        self, k: int, attempt: int, out: CommandOutcome, verdict: Verdict, started_ns: int
+    ) -> EpisodeResult:
+        return self._service._episode(self.rec, k, attempt, out, verdict, started_ns)
+
+    async def restore_by_hand(self) -> None:
+        await self._service.hands.restore(self.rec)

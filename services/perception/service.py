@@ -14,10 +14,10 @@ import logging
 
 import numpy as np
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.manipulation import PerceiveRequest, PerceptionMeta
 from schemas.sensors import CameraFrameMeta
-from schemas.sim import SegmentationMeta, SegmentationRequest
+from schemas.sim import SegmentationRequest
 from services.bus import Bus, Frame, Rejected, RpcError
 from services.perception.config import PerceptionSettings
 from services.perception.pipeline import perception_frame
@@ -50,16 +50,14 @@ class PerceptionService:
         self._captured: Frame[CameraFrameMeta] | None = None
 
     async def setup(self) -> None:
-        cell = self.bus.cell
-        self.camera_key = topics.camera(cell, "head")
-        self.bus.serve(topics.rpc(cell, "perception", "perceive"), PerceiveRequest, self.perceive)
+        self.bus.serve(ep.PERCEIVE, self.perceive)
 
     async def run(self) -> None:
         await asyncio.Event().wait()
 
     async def _fresh_frame(self, timeout_s: float) -> Frame[CameraFrameMeta]:
         try:
-            return await self.bus.capture(self.camera_key, CameraFrameMeta, timeout_s)
+            return await self.bus.capture(ep.camera("head"), timeout_s)
         except TimeoutError:
             raise Rejected(f"camera 'head' published no frame for {timeout_s:.1f} s") from None
 
@@ -90,9 +88,7 @@ class PerceptionService:
 
     async def _refresh_embedded(self) -> None:
         try:
-            seg = await self.bus.call_frame(
-                topics.rpc(self.bus.cell, "sim", "segment"), SegmentationRequest(), SegmentationMeta
-            )
+            seg = await self.bus.call_frame(ep.SIM_SEGMENT, SegmentationRequest())
         except RpcError as exc:
             raise Rejected(f"embedded segmentation needs the sim's object ids: {exc}") from exc
         self.embedded.update(seg.arrays["segmentation"], seg.meta.labels, seg.meta.vocabulary)

@@ -111,7 +111,7 @@ class Calibration:
         """(N, 3) world points -> (N, 2) pixel coordinates at the policy's image size."""
         p = np.c_[p_world, np.ones(len(p_world))] @ np.linalg.inv(self.T_world_cam).T
         uvw = p[:, :3] @ self.K.T
-        return uvw[:, :2] / uvw[:, 2:3]
+        return np.asarray(uvw[:, :2] / uvw[:, 2:3])
 
     def ray_at_height(self, uv: np.ndarray, z_world: float) -> np.ndarray:
         """The world point at height ``z_world`` seen at pixel ``uv``."""
@@ -119,7 +119,7 @@ class Calibration:
         R, o = self.T_world_cam[:3, :3], self.T_world_cam[:3, 3]
         d = R @ d_cam
         t = (z_world - o[2]) / d[2]
-        return o + t * d
+        return np.asarray(o + t * d)
 
 
 @dataclass
@@ -322,6 +322,11 @@ def _block(c_in: int, c_out: int, dilation: int = 1) -> nn.Sequential:
 
 
 class KeyframePolicy(nn.Module):
+    coords: torch.Tensor
+    pixel_mean: torch.Tensor
+    dense_mean: torch.Tensor
+    dense_std: torch.Tensor
+
     def __init__(self, channels: int = 32) -> None:
         super().__init__()
         c = channels

@@ -21,13 +21,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskBatchResult, TaskResult, TaskStatus
 from schemas.policy import PolicyInfo, PolicyLoad
 from schemas.rpc import RejectReason
-from schemas.sensors import CameraFrameMeta
-from schemas.sim import Arm, ExecutionResult, JointTrajectory, SceneInfo, SceneInfoRequest
-from services.bus import Bus, Rejected
+from schemas.sim import Arm, ExecutionResult, JointTrajectory, SceneInfoRequest
+from services.bus import Bus, Rejected, RpcRemoteError
 from services.policy.config import PolicySettings
 from services.policy.model import (
     OPEN_M,
@@ -56,9 +55,8 @@ class PolicyService:
         torch.set_num_threads(settings.torch_threads)
 
     async def setup(self) -> None:
-        cell = self.bus.cell
-        self.bus.serve(topics.rpc(cell, "policy", "run_tasks"), TaskBatch, self.run_tasks)
-        self.bus.serve(topics.rpc(cell, "policy", "load"), PolicyLoad, self.load)
+        self.bus.serve(ep.POLICY_RUN_TASKS, self.run_tasks)
+        self.bus.serve(ep.POLICY_LOAD, self.load)
         if self.settings.path is not None:
             await self.load(PolicyLoad(path=str(self.settings.path)))
 
@@ -78,7 +76,7 @@ class PolicyService:
 
     async def _execute(self, arm: Arm, q: np.ndarray, grip: float, phase: str) -> ExecutionResult:
         return await self.bus.call(
-            topics.rpc(self.bus.cell, "sim", "execute"),
+            ep.MOTION_EXECUTE,
             JointTrajectory(
                 arm=arm,
                 positions_rad=q.tolist(),
@@ -86,7 +84,6 @@ class PolicyService:
                 settle_s=0.1,
                 phase=phase,
             ),
-            ExecutionResult,
             timeout_s=120,
         )
 
@@ -94,16 +91,12 @@ class PolicyService:
         if self.model is None:
             raise Rejected("no policy is loaded (policy/rpc/load)", reason=RejectReason.conflict)
         t0 = time.monotonic()
-        info = await self.bus.call(
-            topics.rpc(self.bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo
-        )
+        info = await self.bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
         home = {a.arm: np.asarray(a.home_rad) for a in info.arms}
         bases = {a.arm.value: np.asarray(a.T_world_base) for a in info.arms}
         results = []
         for task in batch.tasks:
-            frame = await self.bus.capture(
-                topics.camera(self.bus.cell, "head"), CameraFrameMeta, 5.0
-            )
+            frame = await self.bus.capture(ep.camera("head"), 5.0)
             m = frame.meta
             i = m.intrinsics
             calib = Calibration.scaled(
@@ -150,7 +143,14 @@ class PolicyService:
                 traj = np.repeat(q[None], max(1, int(hold * RATE_HZ)), axis=0)
             else:
                 traj = min_jerk(q, target, phase_duration(q, target))
-            res = await self._execute(arm, traj, grip, phase)
+            try:
+                res = await self._execute(arm, traj, grip, phase)
+            except RpcRemoteError as exc:
+                if exc.reply.reason is not RejectReason.guard:
+                    raise
+                # the motion service refused a predicted motion: nothing moved, the task failed
+                status, failed, reason = TaskStatus.failed, str(phase), exc.reply.message
+                break
             sim_s += res.sim_time_s
             q = np.asarray(res.final_rad)
             if phase == "close" and res.final_gripper_m < 0.001 and status is TaskStatus.completed:

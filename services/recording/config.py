@@ -1,4 +1,4 @@
-"""Settings of the recording service (environment prefix ``Z2S_REC_``)."""
+"""Settings of the recording service (environment prefix ``Z2S_RECORDING_``)."""
 
 from __future__ import annotations
 
@@ -13,11 +13,12 @@ __all__ = ["RecordingSettings"]
 
 
 class RecordingSettings(BaseSettings):
-    model_config = SettingsConfigDict(env_prefix="Z2S_REC_", extra="ignore")
+    model_config = SettingsConfigDict(env_prefix="Z2S_RECORDING_", extra="ignore")
 
     # Same folder as the orchestrator's: episodes land in <data_dir>/runs/<run>/episodes/.
     data_dir: Path = Field(
-        default=REPO_ROOT / "var", validation_alias=AliasChoices("Z2S_REC_DATA_DIR", "Z2S_DATA_DIR")
+        default=REPO_ROOT / "var",
+        validation_alias=AliasChoices("Z2S_RECORDING_DATA_DIR", "Z2S_DATA_DIR"),
     )
     # Cameras recorded during an episode's motion.
     cameras: list[str] = Field(default_factory=lambda: ["head", "left_wrist", "right_wrist"])

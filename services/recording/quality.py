@@ -174,7 +174,7 @@ def episode_stats(
 ) -> EpisodeStats:
     per_camera = {}
     for cam, fs in frames.items():
-        idx = (
+        idx: np.ndarray | list[int] = (
             np.linspace(0, len(fs) - 1, min(len(fs), max_frames_per_camera)).round().astype(int)
             if fs
             else []

@@ -18,11 +18,11 @@ import time
 import zlib
 from pathlib import Path
 
-from schemas import topics
+from schemas import endpoints
 from schemas.criteria import CollectionCriterion, Containment, render_prompt
 from schemas.run import EpisodeResult, OutcomeLabel, Relabel
 from schemas.sim import GroundTruth
-from schemas.verification import Verdict, VerdictValue, VerifyRequest
+from schemas.verification import VerdictValue, VerifyRequest
 from services.bus import Bus, BusSettings, RpcError, load_settings
 from services.recording.episode import write_atomic
 from z2s.journal import Journal, replay
@@ -65,9 +65,7 @@ async def rejudge_episode(
         ground_truth=truth,
         seed=zlib.crc32(ep.episode_id.encode()),
     )
-    verdict = await bus.call(
-        topics.rpc(bus.cell, "verification", "verify"), req, Verdict, timeout_s=120
-    )
+    verdict = await bus.call(endpoints.VERIFY, req, timeout_s=120)
     relabel = Relabel(
         criterion=criterion,
         prompt=verdict.prompt or render_prompt(criterion),

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import html
+from collections.abc import Sequence
 from pathlib import Path
 
 import plotly.graph_objects as go
@@ -37,7 +38,7 @@ th{background:#f0f0f0}.good{color:#080}.marginal{color:#a60}.bad{color:#c00}
 .plots{display:flex;flex-wrap:wrap}.plots>div{width:min(100%,420px)}"""
 
 
-def _table(header: list[str], rows: list[list[object]]) -> str:
+def _table(header: list[str], rows: Sequence[Sequence[object]]) -> str:
     head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
     body = ""
     for r in rows:

@@ -16,11 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.rpc import RejectReason
 from schemas.run import EpisodeResult, RunEvent, RunQuery, RunReport
 from schemas.sensors import CameraFrameMeta, JointState
-from schemas.sim import GroundTruth, GroundTruthRequest, SceneInfo, SceneInfoRequest
+from schemas.sim import GroundTruthRequest, SceneInfoRequest
 from services.bus import Bus, BusError, Overflow, Rejected, RpcError, Subscription
 from services.bus.codec import Frame
 from services.recording.config import RecordingSettings
@@ -44,18 +44,18 @@ def reconcile(runs_dir: Path) -> list[str]:
             rec = replay(Journal(journal).entries(), journal.parent)
         except (ValueError, KeyError):
             continue
-        for ep in rec.episodes:
-            folder = journal.parent / "episodes" / ep.episode_id
+        for episode in rec.episodes:
+            folder = journal.parent / "episodes" / episode.episode_id
             if (folder / "result.json").exists():
                 continue
             folder.mkdir(parents=True, exist_ok=True)
             mcap = folder / "episode.mcap"
             if mcap.exists():
                 kept = recover(mcap, folder / "episode.recovered.mcap")
-                log.warning("recovered %d messages of %s", kept, ep.episode_id)
-            result = ep.model_copy(update={"recording_complete": False, "rating": None})
+                log.warning("recovered %d messages of %s", kept, episode.episode_id)
+            result = episode.model_copy(update={"recording_complete": False, "rating": None})
             write_atomic(folder / "result.json", result.model_dump_json(indent=2))
-            fixed.append(ep.episode_id)
+            fixed.append(episode.episode_id)
     return fixed
 
 
@@ -72,17 +72,14 @@ class RecordingService:
         self._bases: dict[str, np.ndarray] | None = None  # arm -> T_world_base, from scene_info
 
     async def setup(self) -> None:
-        cell = self.bus.cell
-        self.events = self.bus.subscribe(
-            topics.topic(cell, "orchestrator", "events"), RunEvent, maxsize=256
-        )
+        self.events = self.bus.subscribe(ep.RUN_EVENTS, maxsize=256)
         self.joints = self.bus.subscribe(
-            topics.joint_states(cell), JointState, maxsize=2048, overflow=Overflow.BACKPRESSURE
+            ep.JOINT_STATES, maxsize=2048, overflow=Overflow.BACKPRESSURE
         )
         if self.settings.live_port:
             self.live = LiveView(self.settings.live_host, self.settings.live_port)
             log.info("live view on ws://%s:%d", self.settings.live_host, self.live.port)
-        self.bus.serve(topics.rpc(cell, "recording", "report"), RunQuery, self.report)
+        self.bus.serve(ep.REPORT, self.report)
         for eid in reconcile(self.runs_dir):
             log.warning("rebuilt result.json of %s after a crash", eid)
 
@@ -156,9 +153,7 @@ class RecordingService:
         await self._arm_bases(self.current, ev.header.stamp_ns)
         await self._stop_cameras()
         for cam in self.settings.cameras:
-            sub = self.bus.subscribe_frames(
-                topics.camera(self.bus.cell, cam), CameraFrameMeta, maxsize=8
-            )
+            sub = self.bus.subscribe_frames(ep.camera(cam), maxsize=8)
             self._cams.append(sub)
             self._cam_tasks.append(asyncio.ensure_future(sub.run(self._on_frame)))
 
@@ -167,12 +162,7 @@ class RecordingService:
         log alone places the joint states in the cameras' world."""
         if self._bases is None:
             try:
-                info = await self.bus.call(
-                    topics.rpc(self.bus.cell, "sim", "scene_info"),
-                    SceneInfoRequest(),
-                    SceneInfo,
-                    timeout_s=5,
-                )
+                info = await self.bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest(), timeout_s=5)
             except RpcError as exc:
                 log.warning("no arm base frames for the episode log: %s", exc)
                 return
@@ -203,20 +193,14 @@ class RecordingService:
         for cam in self.settings.cameras:
             try:
                 f = await self.bus.capture(
-                    topics.camera(self.bus.cell, cam),
-                    CameraFrameMeta,
+                    ep.camera(cam),
                     self.settings.final_timeout_s,
                 )
                 rec.final_observation(cam, np.asarray(f.arrays["rgb"]))
             except (TimeoutError, BusError) as exc:
                 log.warning("no final observation from %s: %s", cam, exc)
         try:
-            truth = await self.bus.call(
-                topics.rpc(self.bus.cell, "sim", "ground_truth"),
-                GroundTruthRequest(),
-                GroundTruth,
-                timeout_s=5,
-            )
+            truth = await self.bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest(), timeout_s=5)
             rec.ground_truth(truth.model_dump(mode="json"))
         except RpcError:
             pass  # a real cell has no ground truth

@@ -1,4 +1,4 @@
-"""Settings of the verification service (environment prefix ``Z2S_VERIFY_``)."""
+"""Settings of the verification service (environment prefix ``Z2S_VERIFICATION_``)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ __all__ = ["VerifySettings"]
 
 
 class VerifySettings(BaseSettings):
-    model_config = SettingsConfigDict(env_prefix="Z2S_VERIFY_", extra="ignore")
+    model_config = SettingsConfigDict(env_prefix="Z2S_VERIFICATION_", extra="ignore")
 
     # "embedded": the scene judge on the simulator's state; "vlm": an OpenAI-compatible VLM.
     backend: Literal["embedded", "vlm"] = "embedded"
@@ -28,6 +28,6 @@ class VerifySettings(BaseSettings):
     def _vlm_needs_url(self) -> VerifySettings:
         if self.backend == "vlm" and not self.vlm_base_url:
             raise ValueError(
-                "backend=vlm needs Z2S_VERIFY_VLM_BASE_URL, e.g. http://127.0.0.1:8000/v1"
+                "backend=vlm needs Z2S_VERIFICATION_VLM_BASE_URL, e.g. http://127.0.0.1:8000/v1"
             )
         return self

@@ -101,7 +101,7 @@ def _reset(c: ResetCriterion, states: dict[str, ObjectState], rng: np.random.Gen
     if inside or gone:
         parts = [_cannot_see(gone)] if gone else []
         parts += [
-            f"the {n} is still in the {states[n].container.replace('_', ' ')}"
+            f"the {n} is still in the {(states[n].container or '').replace('_', ' ')}"
             if states[n].container
             else f"the {n} is not on the table"
             for n in inside

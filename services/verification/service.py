@@ -11,9 +11,8 @@ import asyncio
 import logging
 import time
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.criteria import render_prompt
-from schemas.sensors import CameraFrameMeta
 from schemas.sim import GroundTruth, GroundTruthRequest
 from schemas.verification import Verdict, VerdictValue, VerifyRequest
 from services.bus import Bus, RpcError
@@ -43,9 +42,7 @@ class VerificationService:
             )
 
     async def setup(self) -> None:
-        self.bus.serve(
-            topics.rpc(self.bus.cell, "verification", "verify"), VerifyRequest, self.verify
-        )
+        self.bus.serve(ep.VERIFY, self.verify)
 
     async def run(self) -> None:
         import asyncio
@@ -59,12 +56,7 @@ class VerificationService:
             return await self._offline(req, prompt, start)
         # fresh frames from every camera at once (each capture waits for a new frame)
         captures = await asyncio.gather(
-            *(
-                self.bus.capture(
-                    topics.camera(self.bus.cell, c), CameraFrameMeta, req.fresh_timeout_s
-                )
-                for c in req.cameras
-            ),
+            *(self.bus.capture(ep.camera(c), req.fresh_timeout_s) for c in req.cameras),
             return_exceptions=True,
         )
         images = []
@@ -83,9 +75,7 @@ class VerificationService:
         if self.vlm is not None:
             return await self.vlm.verify(prompt, images)
         try:
-            truth = await self.bus.call(
-                topics.rpc(self.bus.cell, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-            )
+            truth = await self.bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
         except RpcError as exc:
             return Verdict(
                 verdict=VerdictValue.unknown,

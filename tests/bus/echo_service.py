@@ -5,9 +5,13 @@ from __future__ import annotations
 
 import asyncio
 
-from schemas import topics
+from schemas.endpoints import Endpoint, Topic
 from schemas.health import Ping, Pong, Text
 from services.bus import Bus, Rejected, run_service
+
+PING = Endpoint("echo", "ping", Ping, Pong)
+ECHO_IN = Topic("echo", "in", Text)
+ECHO_OUT = Topic("echo", "out", Text)
 
 
 class EchoService:
@@ -23,10 +27,9 @@ class EchoService:
         return Pong(payload=req.payload, served_by=self.bus.service)
 
     async def setup(self) -> None:
-        cell = self.bus.cell
-        self.bus.serve(topics.rpc(cell, "echo", "ping"), Ping, self.ping)
-        self.out = self.bus.publisher(topics.topic(cell, "echo", "out"), Text)
-        self.inbox = self.bus.subscribe(topics.topic(cell, "echo", "in"), Text)
+        self.bus.serve(PING, self.ping)
+        self.out = self.bus.publisher(ECHO_OUT)
+        self.inbox = self.bus.subscribe(ECHO_IN)
 
     async def run(self) -> None:
         async for msg in self.inbox:

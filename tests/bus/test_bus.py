@@ -12,7 +12,8 @@ from collections.abc import AsyncIterator, Iterator
 import numpy as np
 import pytest
 
-from schemas import topics
+from schemas import endpoints
+from schemas.endpoints import Endpoint, Topic
 from schemas.health import Ping, Pong, Text
 from schemas.rpc import RpcErrorKind
 from schemas.sensors import CameraFrameMeta, CameraIntrinsics
@@ -26,6 +27,7 @@ from services.bus import (
     RpcTimeoutError,
     RpcUnavailableError,
 )
+from tests.bus.echo_service import ECHO_IN, ECHO_OUT, PING
 from tests.conftest import REPO
 
 pytestmark = pytest.mark.bus
@@ -55,8 +57,8 @@ async def wait_alive(bus: Bus, service: str, timeout_s: float = 15.0) -> None:
 
 async def test_typed_pubsub_round_trip_across_processes(bus: Bus, echo_proc: object) -> None:
     await wait_alive(bus, "echo")
-    out = bus.subscribe(topics.topic(bus.cell, "echo", "out"), Text)
-    pub = bus.publisher(topics.topic(bus.cell, "echo", "in"), Text)
+    out = bus.subscribe(ECHO_OUT)
+    pub = bus.publisher(ECHO_IN)
     await asyncio.sleep(0.3)  # let the echo's subscription reach the router
     pub.put(Text(header=pub.header(run_id="r1"), text="hello"))
     msg = await out.next(timeout_s=5)
@@ -67,50 +69,45 @@ async def test_typed_pubsub_round_trip_across_processes(bus: Bus, echo_proc: obj
 
 async def test_rpc_success_and_typed_errors(bus: Bus, echo_proc: object) -> None:
     await wait_alive(bus, "echo")
-    key = topics.rpc(bus.cell, "echo", "ping")
-    reply = await bus.call(key, Ping(payload="x"), Pong)
+    reply = await bus.call(PING, Ping(payload="x"))
     assert reply == Pong(payload="x", served_by="echo")
 
     with pytest.raises(RpcRemoteError) as err:
-        await bus.call(key, Ping(payload="raise"), Pong)
+        await bus.call(PING, Ping(payload="raise"))
     assert err.value.kind is RpcErrorKind.handler_error
     assert err.value.reply.service == "echo"
     assert err.value.reply.method == "ping"
     assert "asked to fail" in str(err.value)
 
     with pytest.raises(RpcRemoteError) as err:
-        await bus.call(key, Ping(payload="reject"), Pong)
+        await bus.call(PING, Ping(payload="reject"))
     assert err.value.kind is RpcErrorKind.rejected
 
 
 async def test_request_that_fails_validation_gets_error_reply(bus: Bus, echo_proc: object) -> None:
     await wait_alive(bus, "echo")
-    key = topics.rpc(bus.cell, "echo", "ping")
+    # a client that speaks the wrong request type (what a foreign or stale peer would send)
+    wrong: Endpoint[Text, Pong] = Endpoint("echo", "ping", Text, Pong)
     with pytest.raises(RpcRemoteError) as err:
-        await bus.call(key, Text(header=bus.header(), text="wrong type"), Pong)
+        await bus.call(wrong, Text(header=bus.header(), text="wrong type"))
     assert err.value.kind is RpcErrorKind.invalid_request
     assert "not a valid Ping" in err.value.reply.message
     # the service survives a bad request
-    assert (await bus.call(key, Ping(payload="still here"), Pong)).payload == "still here"
+    assert (await bus.call(PING, Ping(payload="still here"))).payload == "still here"
 
 
 async def test_rpc_timeout_is_raised_within_bound(bus: Bus, echo_proc: object) -> None:
     await wait_alive(bus, "echo")
     start = time.monotonic()
     with pytest.raises(RpcTimeoutError):
-        await bus.call(
-            topics.rpc(bus.cell, "echo", "ping"),
-            Ping(payload="slow", delay_s=5),
-            Pong,
-            timeout_s=0.5,
-        )
+        await bus.call(PING, Ping(payload="slow", delay_s=5), timeout_s=0.5)
     assert time.monotonic() - start < 1.5
 
 
 async def test_call_to_missing_service_fails_at_once(bus: Bus) -> None:
     start = time.monotonic()
     with pytest.raises(RpcUnavailableError):
-        await bus.call(topics.rpc(bus.cell, "nobody", "ping"), Ping(), Pong, timeout_s=5)
+        await bus.call(Endpoint("nobody", "ping", Ping, Pong), Ping(), timeout_s=5)
     assert time.monotonic() - start < 2.0
 
 
@@ -131,9 +128,10 @@ async def test_killed_service_leaves_the_watcher(bus: Bus, bus_env: dict[str, st
 
 
 async def test_garbage_payload_is_dropped_and_next_message_arrives(bus: Bus) -> None:
-    key = topics.topic(bus.cell, "tester", "text")
-    sub = bus.subscribe(key, Text)
-    pub = bus.publisher(key, Text)
+    topic = Topic("tester", "text", Text)
+    key = topic.key(bus.cell)
+    sub = bus.subscribe(topic)
+    pub = bus.publisher(topic)
     await asyncio.sleep(0.1)
     bus.session.put(key, b"\x00\xffnot json")
     bus.session.put(key, b'{"header": {"cell": "x", "source": "y"}, "txt": "typo"}')
@@ -144,9 +142,8 @@ async def test_garbage_payload_is_dropped_and_next_message_arrives(bus: Bus) -> 
 
 
 async def test_frames_travel_binary_and_bit_exact(bus: Bus) -> None:
-    key = topics.camera(bus.cell, "head")
-    sub = bus.subscribe_frames(key, CameraFrameMeta)
-    pub = bus.frame_publisher(key, CameraFrameMeta)
+    sub = bus.subscribe_frames(endpoints.camera("head"))
+    pub = bus.frame_publisher(endpoints.camera("head"))
     await asyncio.sleep(0.1)
     rng = np.random.default_rng(0)
     rgb = rng.integers(0, 256, (480, 640, 3), dtype=np.uint8)
@@ -167,9 +164,9 @@ async def test_frames_travel_binary_and_bit_exact(bus: Bus) -> None:
 
 
 async def test_keep_newest_stream_drops_oldest_for_slow_consumer(bus: Bus) -> None:
-    key = topics.topic(bus.cell, "tester", "burst")
-    sub = bus.subscribe(key, Text, maxsize=2, overflow=Overflow.KEEP_NEWEST)
-    pub = bus.publisher(key, Text)
+    topic = Topic("tester", "burst", Text)
+    sub = bus.subscribe(topic, maxsize=2, overflow=Overflow.KEEP_NEWEST)
+    pub = bus.publisher(topic)
     await asyncio.sleep(0.1)
     for i in range(50):
         pub.put(Text(header=pub.header(), text=str(i)))
@@ -182,11 +179,11 @@ async def test_keep_newest_stream_drops_oldest_for_slow_consumer(bus: Bus) -> No
 async def test_closed_bus_refuses_use(bus_settings: BusSettings) -> None:
     bus = Bus(bus_settings, "tester")
     with pytest.raises(BusClosedError):
-        bus.publisher("z2s/x/y", Text)
+        bus.publisher(Topic("x", "y", Text))
     bus.open()
     bus.close()
     with pytest.raises(BusClosedError):
-        bus.publisher("z2s/x/y", Text)
+        bus.publisher(Topic("x", "y", Text))
     with pytest.raises(BusClosedError):
         bus.open()
 

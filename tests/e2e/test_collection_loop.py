@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.criteria import Containment, ResetMode
 from schemas.run import (
     EpisodeResult,
@@ -17,7 +17,6 @@ from schemas.run import (
     OutcomeLabel,
     PlanConfirm,
     RunCreate,
-    RunEvent,
     RunPhase,
     RunPublic,
     RunQuery,
@@ -58,7 +57,7 @@ def cell(router_endpoint: str, data_dir: Path) -> Iterator[tuple[str, dict[str, 
         Z2S_ZENOH_CONNECT=router_endpoint,
         Z2S_LOG_LEVEL="WARNING",
         Z2S_DATA_DIR=str(data_dir),
-        Z2S_ORCH_PREFLIGHT_TIMEOUT_S="5",
+        Z2S_ORCHESTRATOR_PREFLIGHT_TIMEOUT_S="5",
     )
     with cluster(env, SERVICES) as c:
         yield name, env, c
@@ -74,12 +73,8 @@ async def bus(
         yield b
 
 
-def rpc(bus: Bus, method: str) -> str:
-    return topics.rpc(bus.cell, "orchestrator", method)
-
-
 async def status(bus: Bus, run_id: str) -> RunPublic:
-    return await bus.call(rpc(bus, "status"), RunQuery(run_id=run_id), RunPublic)
+    return await bus.call(ep.RUN_STATUS, RunQuery(run_id=run_id))
 
 
 async def wait_state(
@@ -102,7 +97,7 @@ def scenario(
 
 
 async def start(bus: Bus, create: RunCreate) -> RunPublic:
-    return await bus.call(rpc(bus, "start"), create, RunPublic, timeout_s=120)
+    return await bus.call(ep.RUN_START, create, timeout_s=120)
 
 
 async def confirm_relaxed(bus: Bus, run: RunPublic) -> None:
@@ -112,7 +107,7 @@ async def confirm_relaxed(bus: Bus, run: RunPublic) -> None:
     plan = st.plan.model_copy(deep=True)
     plan.collection_criterion.containment = Containment.partly
     plan.reset_criterion.mode = ResetMode.all_outside
-    await bus.call(rpc(bus, "confirm"), PlanConfirm(run_id=run.run_id, plan=plan), RunPublic)
+    await bus.call(ep.RUN_CONFIRM, PlanConfirm(run_id=run.run_id, plan=plan))
 
 
 async def finish(bus: Bus, run_id: str, max_alerts: int = 20) -> RunPublic:
@@ -124,9 +119,8 @@ async def finish(bus: Bus, run_id: str, max_alerts: int = 20) -> RunPublic:
         if st.state is not RunPhase.await_feedback:
             return st
         await bus.call(
-            rpc(bus, "feedback"),
+            ep.RUN_FEEDBACK,
             Feedback(run_id=run_id, utterance="I reset the scene by hand", physical_reset=True),
-            RunPublic,
         )
     raise AssertionError(f"more than {max_alerts} alerts")
 
@@ -177,7 +171,7 @@ async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: B
 
 
 async def test_criterion_that_always_fails_raises_alert_and_feedback_resumes(bus: Bus) -> None:
-    events = bus.subscribe(topics.topic(bus.cell, "orchestrator", "events"), RunEvent, maxsize=512)
+    events = bus.subscribe(ep.RUN_EVENTS, maxsize=512)
     # a tall pepper never sits *fully* inside the shallow blue box
     run = await start(
         bus,
@@ -205,19 +199,18 @@ async def test_criterion_that_always_fails_raises_alert_and_feedback_resumes(bus
     assert (await status(bus, run.run_id)).state is RunPhase.await_feedback
     # illegal in this state: confirming again
     with pytest.raises(RpcRemoteError, match="not AWAIT_CONFIRM"):
-        await bus.call(rpc(bus, "confirm"), PlanConfirm(run_id=run.run_id), RunPublic)
+        await bus.call(ep.RUN_CONFIRM, PlanConfirm(run_id=run.run_id))
     assert st.plan is not None
     relaxed = st.plan.collection_criterion.model_copy(update={"containment": Containment.partly})
     relaxed_reset = st.plan.reset_criterion.model_copy(update={"mode": ResetMode.all_outside})
     await bus.call(
-        rpc(bus, "feedback"),
+        ep.RUN_FEEDBACK,
         Feedback(
             run_id=run.run_id,
             utterance="an object counts as inside if any part of it is inside",
             collection_criterion=relaxed,
             reset_criterion=relaxed_reset,
         ),
-        RunPublic,
     )
     st = await finish(bus, run.run_id)
     assert st.state is RunPhase.done
@@ -227,7 +220,7 @@ async def test_criterion_that_always_fails_raises_alert_and_feedback_resumes(bus
 
 async def test_feedback_outside_alert_is_refused(bus: Bus) -> None:
     with pytest.raises(RpcRemoteError, match="unknown run"):
-        await bus.call(rpc(bus, "feedback"), Feedback(run_id="r-nope", utterance="hi"), RunPublic)
+        await bus.call(ep.RUN_FEEDBACK, Feedback(run_id="r-nope", utterance="hi"))
 
 
 async def test_preflight_refuses_when_a_camera_is_silent(bus: Bus) -> None:
@@ -261,11 +254,10 @@ async def test_killed_orchestrator_resumes_without_losing_or_doubling_episodes(
             break
         if rec.state is RunPhase.await_feedback:
             await bus.call(
-                rpc(bus, "feedback"),
+                ep.RUN_FEEDBACK,
                 Feedback(
                     run_id=run.run_id, utterance="I reset the scene by hand", physical_reset=True
                 ),
-                RunPublic,
             )
         assert loop.time() < deadline
         await asyncio.sleep(0.1)
@@ -304,7 +296,7 @@ async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_
     assert st.plan is not None
     relaxed = st.plan.collection_criterion.model_copy(update={"containment": Containment.partly})
     await bus.call(
-        rpc(bus, "feedback"),
+        ep.RUN_FEEDBACK,
         Feedback(
             run_id=run.run_id,
             utterance="any part inside the box counts",
@@ -313,7 +305,6 @@ async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_
                 update={"mode": ResetMode.all_outside}
             ),
         ),
-        RunPublic,
     )
     assert (await finish(bus, run.run_id)).state is RunPhase.done
     await asyncio.sleep(2.0)
@@ -392,14 +383,12 @@ async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
     assert st.alert.phase == "collect"
     # nonsense changes nothing and the run keeps waiting
     reply = await bus.call(
-        rpc(bus, "feedback"), Feedback(run_id=run.run_id, utterance="what a lovely day"), RunPublic
+        ep.RUN_FEEDBACK, Feedback(run_id=run.run_id, utterance="what a lovely day")
     )
     assert "rephrase" in reply.message
     assert reply.state is RunPhase.await_feedback
     sentence = "an object counts as inside if any part of it is inside"
-    reply = await bus.call(
-        rpc(bus, "feedback"), Feedback(run_id=run.run_id, utterance=sentence), RunPublic
-    )
+    reply = await bus.call(ep.RUN_FEEDBACK, Feedback(run_id=run.run_id, utterance=sentence))
     assert reply.message.startswith("Stored")
     memory = (data_dir / "corrective_memory.md").read_text()
     assert f'"{sentence}"' in memory
@@ -417,16 +406,14 @@ async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
                 f"the corrected collection failure alerted again: {st.alert.reasons}"
             )
             await bus.call(
-                rpc(bus, "feedback"),
-                Feedback(run_id=run.run_id, utterance="I reset the scene by hand"),
-                RunPublic,
+                ep.RUN_FEEDBACK, Feedback(run_id=run.run_id, utterance="I reset the scene by hand")
             )
             continue
         if not reset_sentence_used:
             text, reset_sentence_used = "the reset does not need the exact original positions", True
         else:
             text = "I reset the scene by hand"
-        await bus.call(rpc(bus, "feedback"), Feedback(run_id=run.run_id, utterance=text), RunPublic)
+        await bus.call(ep.RUN_FEEDBACK, Feedback(run_id=run.run_id, utterance=text))
     assert st.state is RunPhase.done
     rec = replay(Journal(Path(run.folder) / "journal.jsonl").entries(), Path(run.folder))
     collect_alerts = sum(

@@ -55,8 +55,8 @@ def gateway(
         Z2S_ZENOH_CONNECT=router_endpoint,
         Z2S_LOG_LEVEL="WARNING",
         Z2S_DATA_DIR=str(tmp_path_factory.mktemp("var")),
-        Z2S_ORCH_PREFLIGHT_TIMEOUT_S="5",
-        Z2S_REC_LIVE_PORT="0",
+        Z2S_ORCHESTRATOR_PREFLIGHT_TIMEOUT_S="5",
+        Z2S_RECORDING_LIVE_PORT="0",
         Z2S_GATEWAY_PORT=str(port),
         Z2S_GATEWAY_TOKENS=f'["{TOKEN}"]',
         Z2S_GATEWAY_TELEGRAM_SECRET_TOKEN=TG_SECRET,
@@ -164,7 +164,9 @@ async def end_and_forget(api: httpx.AsyncClient, run_id: str) -> None:
         assert (await api.delete(f"/memory/{e['id']}")).status_code == 200
 
 
-def signed(body: dict[str, Any] | bytes, ts: float | None = None, secret: str = HOOK_SECRET):
+def signed(
+    body: dict[str, Any] | bytes, ts: float | None = None, secret: str = HOOK_SECRET
+) -> tuple[bytes, dict[str, str]]:
     raw = body if isinstance(body, bytes) else json.dumps(body).encode()
     stamp = str(int(ts if ts is not None else time.time()))
     headers = {
@@ -398,7 +400,7 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
             log = browser.find_element(By.ID, "log").text[:500]
             raise AssertionError(f"no new attempt; reply {result!r}, state {state}: {log}") from exc
         browser.save_screenshot(str(tmp_path / "resumed.png"))
-        return shown + "\n" + result
+        return f"{shown}\n{result}"
 
     text = await asyncio.to_thread(in_browser)
     assert reasons[0] in text

@@ -35,7 +35,7 @@ def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path:
         Z2S_DATA_DIR=str(tmp_path),
         Z2S_GATEWAY_PORT=str(gateway),
         Z2S_GATEWAY_TOKENS=f'["{token}"]',
-        Z2S_REC_LIVE_PORT="0",
+        Z2S_RECORDING_LIVE_PORT="0",
         Z2S_LOG_LEVEL="INFO",
     )
     proc = subprocess.Popen(

@@ -8,15 +8,12 @@ from collections.abc import AsyncIterator, Iterator
 import numpy as np
 import pytest
 
-from schemas import topics
+from schemas import endpoints as ep
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskBatchResult, TaskStatus
 from schemas.rpc import RpcErrorKind
-from schemas.sensors import JointState
 from schemas.sim import (
     Arm,
-    GroundTruth,
     GroundTruthRequest,
-    SceneInfo,
     SceneInfoRequest,
     SceneReset,
     SceneState,
@@ -62,19 +59,13 @@ async def bus(cell_env: tuple[str, dict[str, str]], router_endpoint: str) -> Asy
 
 
 async def reset(bus: Bus, objects: list[str], seed: int, **kw: object) -> SceneState:
-    return await bus.call(
-        topics.rpc(bus.cell, "sim", "reset"),
-        SceneReset(objects=objects, seed=seed, **kw),
-        SceneState,
-    )
+    return await bus.call(ep.SIM_RESET, SceneReset(objects=objects, seed=seed, **kw))
 
 
 async def basket_task(bus: Bus, obj: str, depth_offset_m: float = 0.0) -> PickPlaceTask:
     """Place in the basket's centre with the arm on the object's side (the default plan)."""
-    info = await bus.call(topics.rpc(bus.cell, "sim", "scene_info"), SceneInfoRequest(), SceneInfo)
-    truth = await bus.call(
-        topics.rpc(bus.cell, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-    )
+    info = await bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
+    truth = await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
     pos = next(o for o in truth.objects if o.name == obj).position_m
     arm = Arm.left if pos[1] > 0 else Arm.right
     T = np.asarray(next(a for a in info.arms if a.arm is arm).T_world_base)
@@ -89,18 +80,11 @@ async def basket_task(bus: Bus, obj: str, depth_offset_m: float = 0.0) -> PickPl
 
 
 async def run(bus: Bus, tasks: list[PickPlaceTask]) -> TaskBatchResult:
-    return await bus.call(
-        topics.rpc(bus.cell, "motion", "run_tasks"),
-        TaskBatch(tasks=tasks),
-        TaskBatchResult,
-        timeout_s=300,
-    )
+    return await bus.call(ep.MOTION_RUN_TASKS, TaskBatch(tasks=tasks), timeout_s=300)
 
 
 async def container_of(bus: Bus, obj: str) -> str | None:
-    truth = await bus.call(
-        topics.rpc(bus.cell, "sim", "ground_truth"), GroundTruthRequest(), GroundTruth
-    )
+    truth = await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
     return next(o for o in truth.objects if o.name == obj).container
 
 
@@ -120,7 +104,7 @@ async def test_each_category_is_picked_into_the_basket(bus: Bus, obj: str) -> No
 
 async def test_guards_reject_with_the_field_named_and_no_motion(bus: Bus) -> None:
     await reset(bus, ["banana"], 2)
-    before = await bus.subscribe(topics.joint_states(bus.cell), JointState).next(5)
+    before = await bus.subscribe(ep.JOINT_STATES).next(5)
     task = await basket_task(bus, "banana")
     bad = [
         task.model_copy(update={"x_place_m": 0.9}),
@@ -132,7 +116,7 @@ async def test_guards_reject_with_the_field_named_and_no_motion(bus: Bus) -> Non
             await run(bus, [task, t])  # the good first task must not run either
         assert err.value.kind is RpcErrorKind.rejected
         assert f"tasks[1].{field}" in err.value.reply.message
-    after = await bus.subscribe(topics.joint_states(bus.cell), JointState).next(5)
+    after = await bus.subscribe(ep.JOINT_STATES).next(5)
     assert np.allclose(before.position_rad, after.position_rad, atol=1e-3)
     assert await container_of(bus, "banana") is None
 
@@ -151,12 +135,7 @@ async def test_missing_object_reports_no_mask(bus: Bus) -> None:
 async def test_schedule_mode_decides_whether_to_recapture(bus: Bus, mode: str) -> None:
     await reset(bus, ["grape", "avocado"], 1)
     tasks = [await basket_task(bus, "grape"), await basket_task(bus, "avocado")]
-    result = await bus.call(
-        topics.rpc(bus.cell, "motion", "run_tasks"),
-        TaskBatch(tasks=tasks, mode=mode),
-        TaskBatchResult,
-        timeout_s=300,
-    )
+    result = await bus.call(ep.MOTION_RUN_TASKS, TaskBatch(tasks=tasks, mode=mode), timeout_s=300)
     seqs = [r.grasp.capture_seq for r in result.results if r.grasp is not None]
     assert len(seqs) == 2
     if mode == "lazy":

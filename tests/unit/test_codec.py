@@ -81,7 +81,7 @@ def test_topics_refuse_wildcards_and_slashes() -> None:
     assert topics.rpc("cell0", "grasp", "plan") == "z2s/cell0/grasp/rpc/plan"
     for bad in ["a/b", "*", "a b", "$x", ""]:
         with pytest.raises(ValueError, match="one key chunk"):
-            topics.joint_states(bad)
+            topics.topic(bad, "sim", "joint_states")
 
 
 def test_settings_fail_early_with_fix_it_messages(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -25,6 +25,7 @@ from services.perception.pipeline import perception_frame
 from services.perception.segmentation import HttpSegmenter, SegmentationError
 from sim.world import HOME_RAD, SimWorld
 from tests.chat_server import serve_app
+from z2s.imaging import decode_image, from_b64
 from z2s.robot.ik import ArmIK
 
 pytestmark = pytest.mark.unit
@@ -44,8 +45,7 @@ async def test_http_segmenter_and_grasp_endpoint_drive_the_same_chain(world: Sim
     @app.post("/segment")
     async def segment(body: dict[str, Any]) -> dict[str, Any]:
         seen["prompt"] = body["text_prompt"]
-        img = cv2.imdecode(np.frombuffer(base64.b64decode(body["image_png_b64"]), np.uint8), 1)
-        seen["shape"] = img.shape
+        seen["shape"] = decode_image(from_b64(body["image_png_b64"])).shape
         if body["text_prompt"] != "banana":
             return {"detections": []}
         _, png = cv2.imencode(".png", banana.astype(np.uint8) * 255)
@@ -99,10 +99,10 @@ async def test_http_segmenter_and_grasp_endpoint_drive_the_same_chain(world: Sim
         )
         assert plan.failure is None, plan.reason
         assert plan.T_base_flange is not None
-        broken = HttpGraspBackend(f"http://127.0.0.1:{port}/broken")
+        unreachable = HttpGraspBackend(f"http://127.0.0.1:{port}/broken")
         with pytest.raises(GraspBackendError):
-            await broken.sample(frame.arrays["points_m"], frame.arrays["colors"], on)
-        await broken.aclose()
+            await unreachable.sample(frame.arrays["points_m"], frame.arrays["colors"], on)
+        await unreachable.aclose()
         await backend.aclose()
 
 
@@ -111,6 +111,7 @@ async def test_live_view_speaks_the_foxglove_websocket_protocol() -> None:
     import json
 
     import websockets
+    from websockets.typing import Subprotocol
 
     from schemas.base import Header
     from schemas.sensors import JointState
@@ -119,7 +120,7 @@ async def test_live_view_speaks_the_foxglove_websocket_protocol() -> None:
     view = LiveView("127.0.0.1", 0)
     try:
         url = f"ws://127.0.0.1:{view.port}"
-        async with websockets.connect(url, subprotocols=["foxglove.sdk.v1"]) as ws:
+        async with websockets.connect(url, subprotocols=[Subprotocol("foxglove.sdk.v1")]) as ws:
             assert json.loads(await ws.recv())["op"] == "serverInfo"
             js = JointState(
                 header=Header(cell="c", source="sim", stamp_ns=7),

@@ -18,6 +18,7 @@ from schemas.run import Rating
 from schemas.sensors import CameraIntrinsics
 from services.recording.mcap_log import EpisodeLog, read_messages, recover, transform_matrix
 from services.recording.quality import (
+    EpisodeStats,
     action_stats,
     aggregate,
     diversity,
@@ -94,7 +95,9 @@ def test_aggregate_uses_sample_std_and_diversity_is_zero_for_copies() -> None:
     assert diversity([seq, seq + 1.0]) == pytest.approx(1.0)
 
 
-def _moving_episode(rng: np.random.Generator, jerk_scale: float = 1.0, brightness: int = 120):
+def _moving_episode(
+    rng: np.random.Generator, jerk_scale: float = 1.0, brightness: int = 120
+) -> EpisodeStats:
     t = np.linspace(0, 2 * np.pi, 90)
     q = np.stack([0.5 * np.sin(t + k) for k in range(12)], 1)
     q += rng.normal(0, 0.0005 * jerk_scale, q.shape)

@@ -148,7 +148,8 @@ def test_resets_lay_objects_out_afresh_only_where_the_criterion_allows() -> None
         world = {}
         for t in moved:
             p = np.asarray(plan.arm_bases[t.arm.value]) @ np.array([t.x_place_m, t.y_place_m, 0, 1])
-            world[t.object] = (float(p[0]), float(p[1]))
+            world[str(t.object)] = (float(p[0]), float(p[1]))
+            assert t.object is not None
             x0, y0 = plan.reset_criterion.original_xy_m[t.object]
             assert np.hypot(p[0] - x0, p[1] - y0) <= 0.05 + 1e-9
             assert np.hypot(p[0] - 0.3, p[1] - 0.0) > CONTAINER_KEEP_OUT_M

@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 from schemas.sim import FailureKnobs, Obstacle, SceneReset
-from sim.model import scene_path, scenes
+from sim.model import scene_model, scenes
 from sim.world import SimWorld
 from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import ARM_XML, joint_limits
@@ -20,7 +20,7 @@ pytestmark = pytest.mark.unit
 
 @pytest.mark.parametrize("scene", scenes())
 def test_scene_compiles_and_steps_without_warnings(scene: str) -> None:
-    model = mujoco.MjModel.from_xml_path(str(scene_path(scene)))
+    model = scene_model(scene)
     data = mujoco.MjData(model)
     rng = np.random.default_rng(0)
     for _ in range(200):

@@ -30,8 +30,8 @@ def backproject(
 ) -> SceneCloud:
     h, w = depth_m.shape
     rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(
-        o3d.geometry.Image(np.ascontiguousarray(rgb)),
-        o3d.geometry.Image(np.ascontiguousarray(depth_m, dtype=np.float32)),
+        o3d.geometry.Image(np.ascontiguousarray(rgb)),  # type: ignore[call-overload]
+        o3d.geometry.Image(np.ascontiguousarray(depth_m, dtype=np.float32)),  # type: ignore[call-overload]
         depth_scale=1.0,
         depth_trunc=MAX_DEPTH_M,
         convert_rgb_to_intensity=False,

@@ -156,4 +156,4 @@ class ArmIK:
         N = np.eye(n) - Jp_pinv @ Jp
         JrN = Jr @ N
         dq2 = N @ (JrN.T @ np.linalg.solve(JrN @ JrN.T + 1e-2 * np.eye(3), e_rot - Jr @ dq1))
-        return dq1 + 0.5 * dq2
+        return np.asarray(dq1 + 0.5 * dq2)

@@ -51,7 +51,7 @@ class PhaseName(StrEnum):
     close = "close"
     lift = "lift"
     transport = "transport"
-    lower = "lower"
+    lower = "lower"  # type: ignore[assignment]  # the phase, not str.lower
     release = "release"
     retract = "retract"
     recover = "recover"  # lift clear after a failure, then home
@@ -117,7 +117,7 @@ def min_jerk(
     n = max(1, int(np.ceil(duration_s * rate_hz)))
     s = np.arange(1, n + 1) / n
     blend = 10 * s**3 - 15 * s**4 + 6 * s**5
-    return q0[None, :] + blend[:, None] * (q1 - q0)[None, :]
+    return np.asarray(q0[None, :] + blend[:, None] * (q1 - q0)[None, :])
 
 
 def phase_duration(q0: np.ndarray, q1: np.ndarray) -> float:

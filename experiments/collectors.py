@@ -1,0 +1,218 @@
+"""The experiments' baseline collectors, registered with the orchestrator by import path
+(``Z2S_ORCHESTRATOR_COLLECTORS='["experiments.collectors:SCRIPTED",
+"experiments.collectors:TELEOP"]'``, which :mod:`experiments.cell` sets).
+
+- ``scripted``: the plan's collection and reset routines looped once per episode with no
+  verification, no retries and no language; the monitoring operator restores by hand what a
+  reset leaves unusable.
+- ``teleop``: a stand-in for a person teleoperating: sets each scene up, demonstrates it,
+  and redoes a demonstration they saw fail (each try recorded and charged: the demonstration's
+  duration plus the set-up overhead).
+
+Both are sim-only: the set-up and "what the person sees" read the simulator.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+from schemas import endpoints as ep
+from schemas.criteria import ResetMode
+from schemas.run import PhaseKind, Plan
+from schemas.sim import GroundTruthRequest, ObjectPlacement, PlaceRequest
+from schemas.verification import Verdict, VerdictValue
+from services.bus import Bus, RpcError
+from services.orchestrator.collectors import CollectorContext, CommandOutcome
+from services.orchestrator.layout import layout_seed, scatter_reset, scattered
+from z2s.journal import RunRecord
+
+__all__ = ["SCRIPTED", "TELEOP", "ScriptedCollector", "TeleopCollector"]
+
+log = logging.getLogger("z2s.experiments")
+
+TELEOP_TRIES = 5  # demonstrations a teleoperator makes at most for one episode
+
+
+def _unverified(why: str) -> Verdict:
+    return Verdict(verdict=VerdictValue.unknown, prompt="", justification=why)
+
+
+async def _demonstrate(
+    ctx: CollectorContext, name: str, k: int, attempt: int
+) -> tuple[CommandOutcome, int]:
+    """Journal the attempt's start and run the plan's collection routine once."""
+    rec = ctx.rec
+    assert rec.plan is not None
+    ctx.at(PhaseKind.collect, attempt)
+    ctx.log(
+        "attempt_started",
+        phase=PhaseKind.collect.value,
+        k=k,
+        attempt=attempt,
+        applied=[],
+        collection=rec.plan.collection_criterion.model_dump(mode="json"),
+        reset=rec.plan.reset_criterion.model_dump(mode="json"),
+    )
+    ctx.emit(
+        "attempt",
+        f"collect {k + 1}/{rec.create.target_episodes} ({name})",
+        phase="collect",
+        k=k,
+        attempt=attempt,
+    )
+    started = time.time_ns()
+    return await ctx.command(list(rec.plan.collection)), started
+
+
+def _record(
+    ctx: CollectorContext,
+    k: int,
+    attempt: int,
+    out: CommandOutcome,
+    verdict: Verdict,
+    started: int,
+    counted: bool,
+) -> None:
+    episode = ctx.episode_result(k, attempt, out, verdict, started)
+    episode = episode.model_copy(update={"counted": counted})
+    ctx.log(
+        "verdict",
+        phase="collect",
+        k=k,
+        attempt=attempt,
+        collected=counted,
+        timing={"robot_s": out.robot_s},
+        verdict=verdict.model_dump(mode="json"),
+        episode=episode.model_dump(mode="json"),
+    )
+    ctx.emit(
+        "episode",
+        episode.episode_id,
+        outcome=episode.outcome_label.value,
+        counted=counted,
+        result=episode.model_dump(mode="json"),
+    )
+
+
+class ScriptedCollector:
+    """The report's scripted baseline: collect once, reset once, never check either."""
+
+    name = "scripted"
+
+    async def episode(self, ctx: CollectorContext, k: int) -> None:
+        rec = ctx.rec
+        assert rec.plan is not None
+        attempt = rec.attempts_total.get((PhaseKind.collect.value, k), 0) + 1
+        out, started = await _demonstrate(ctx, self.name, k, attempt)
+        _record(
+            ctx, k, attempt, out, _unverified("not verified (scripted collector)"), started, True
+        )
+        # the scripted reset routine, once; its reset is never checked, so the plan's scatter
+        # applies whatever the criterion says
+        ctx.at(PhaseKind.reset, 1)
+        tasks = scatter_reset(
+            rec.plan, ResetMode.all_outside, list(rec.plan.reset), layout_seed(rec.run_id, k)
+        )
+        reset = await ctx.command(tasks)
+        fixed = False
+        try:  # the watching operator restores what the reset left unusable
+            truth = await ctx.bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
+            if any(o.container or not o.on_table for o in truth.objects):
+                await ctx.restore_by_hand()
+                ctx.log(
+                    "human",
+                    what="physical",
+                    duration_s=rec.create.human_time.physical_intervention_s,
+                )
+                fixed = True
+        except RpcError as exc:
+            log.warning("the monitor could not see the scene: %s", exc)
+        ctx.log(
+            "verdict",
+            phase="reset",
+            k=k,
+            attempt=1,
+            collected=True,
+            timing={"robot_s": reset.robot_s},
+            verdict=_unverified(
+                "not verified; " + ("restored by hand" if fixed else "left as the routine did")
+            ).model_dump(mode="json"),
+            episode=None,
+        )
+
+
+class TeleopCollector:
+    """A capable person teleoperating: sets the scene up, demonstrates, redoes a failure."""
+
+    name = "teleop"
+
+    async def episode(self, ctx: CollectorContext, k: int) -> None:
+        rec = ctx.rec
+        assert rec.plan is not None
+        model = rec.create.human_time
+        first = rec.attempts_total.get((PhaseKind.collect.value, k), 0) + 1
+        for attempt in range(first, TELEOP_TRIES + 1):
+            if rec.create.scenario is not None and (k > 0 or attempt > 1):
+                await self._set_up(ctx.bus, rec.plan, rec, k, attempt)
+            out, started = await _demonstrate(ctx, self.name, k, attempt)
+            done = True
+            if attempt < TELEOP_TRIES:
+                done = await self._looks_done(ctx.bus, rec.plan)
+            verdict = _unverified(
+                "not verified (teleop collector)"
+                + ("" if done else "; the demonstrator saw it fail and does it again")
+            )
+            ctx.log("human", what="teleoperation", duration_s=out.robot_s)
+            ctx.log("human", what="physical", duration_s=model.teleop_overhead_s)
+            _record(ctx, k, attempt, out, verdict, started, done)
+            if done:
+                return
+
+    @staticmethod
+    async def _set_up(bus: Bus, plan: Plan, rec: RunRecord, k: int, attempt: int) -> None:
+        """The demonstrator sets the scene up by hand: with a reset scatter, a layout from the
+        same distribution the verified loop's resets produce; without, a fresh placement."""
+        assert rec.create.scenario is not None
+        try:
+            if plan.reset_scatter_m > 0 and plan.reset_criterion.original_xy_m:
+                truth = await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
+                yaw = {o.name: o.yaw_rad for o in truth.objects}
+                targets = scattered(
+                    plan.reset_criterion.original_xy_m,
+                    plan.container_xy_m,
+                    plan.reset_scatter_m,
+                    layout_seed(rec.run_id, k, attempt),
+                )
+                placements = [
+                    ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw.get(n, 0.0))
+                    for n, (x, y) in targets.items()
+                ]
+                await bus.call(ep.SIM_PLACE, PlaceRequest(placements=placements))
+                return
+            seed = rec.create.scenario.seed + k + 1000 * (attempt - 1)
+            await bus.call(ep.SIM_RESET, rec.create.scenario.model_copy(update={"seed": seed}))
+        except RpcError as exc:
+            log.warning("teleop scene set-up failed: %s", exc)
+
+    @staticmethod
+    async def _looks_done(bus: Bus, plan: Plan) -> bool:
+        """What a person demonstrating sees: every object mostly in its container. A person
+        who cannot see the scene assumes the demonstration failed and does it again."""
+        try:
+            truth = await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
+        except RpcError as exc:
+            log.warning("the demonstrator cannot see the scene: %s", exc)
+            return False
+        states = {o.name: o for o in truth.objects}
+        c = plan.collection_criterion
+        return all(
+            (o := states.get(n)) is not None
+            and o.container == c.container_of(n)
+            and o.fraction_inside > 0.5
+            for n in c.objects
+        )
+
+
+SCRIPTED = ScriptedCollector()
+TELEOP = TeleopCollector()
