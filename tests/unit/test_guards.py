@@ -1,0 +1,81 @@
+"""The motion service's guard on trajectories from outside the phase chain (a learned policy):
+the real MotionService over the in-memory bus, a robot driver that records what reached it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from schemas import endpoints as ep
+from schemas.rpc import RejectReason, RpcErrorKind
+from schemas.sim import Arm, ExecutionResult, JointTrajectory
+from services.bus import RpcRemoteError
+from services.bus.memory import MemoryNetwork
+from services.motion.config import MotionSettings
+from services.motion.service import MotionService
+from z2s.robot.guards import trajectory_violations
+from z2s.robot.ik import ArmIK
+from z2s.robot.model import joint_limits
+
+pytestmark = pytest.mark.unit
+
+HOME = [0.0, 0.25, -0.9, 0.0, 0.75, 0.0]
+
+
+def _traj(*points: list[float]) -> JointTrajectory:
+    return JointTrajectory(
+        arm=Arm.left, positions_rad=[list(p) for p in points], gripper_m=[0.035] * len(points)
+    )
+
+
+def test_guard_names_the_point_and_the_joint() -> None:
+    lim = joint_limits()
+    beyond = list(HOME)
+    beyond[1] = float(lim[1, 1]) + 0.3
+    why = trajectory_violations(_traj(HOME, beyond), ArmIK())
+    assert any("point 1" in w and "joint2" in w for w in why), why
+    assert trajectory_violations(_traj(HOME, HOME), ArmIK()) == []
+
+
+def test_guard_refuses_a_tcp_inside_the_table() -> None:
+    ik = ArmIK()
+    down = np.eye(4)
+    down[:3, :3] = np.diag([1.0, -1.0, -1.0])  # gripper pointing straight down
+    down[:3, 3] = (0.35, 0.0, -0.20)  # 5 cm below the table top (z = -0.15 in the base frame)
+    res = ik.solve(down, np.asarray(HOME))
+    assert res.pos_err_m < 0.01, res.describe()
+    why = trajectory_violations(_traj(HOME, list(res.q)), ik)
+    assert any("TCP z" in w for w in why), why
+
+
+async def test_a_policy_keyframe_out_of_bounds_never_reaches_the_driver() -> None:
+    net = MemoryNetwork("guards")
+    executed: list[JointTrajectory] = []
+
+    async def execute(traj: JointTrajectory) -> ExecutionResult:
+        executed.append(traj)
+        return ExecutionResult(
+            arm=traj.arm,
+            final_rad=traj.positions_rad[-1],
+            final_gripper_m=0.035,
+            max_tracking_error_rad=0.0,
+            sim_time_s=0.1,
+            steps=len(traj.positions_rad),
+        )
+
+    async with net.bus("sim") as sim, net.bus("motion") as mbus, net.bus("policy") as policy:
+        sim.serve(ep.SIM_EXECUTE, execute)
+        service = MotionService(mbus, MotionSettings())
+        await service.setup()
+        lim = joint_limits()
+        out = list(HOME)
+        out[0] = float(lim[0, 1]) + 0.5
+        with pytest.raises(RpcRemoteError) as err:
+            await policy.call(ep.MOTION_EXECUTE, _traj(HOME, out))
+        assert err.value.kind is RpcErrorKind.rejected
+        assert err.value.reply.reason is RejectReason.guard
+        assert "joint1" in err.value.reply.message
+        assert executed == []
+        ok = await policy.call(ep.MOTION_EXECUTE, _traj(HOME, HOME))
+        assert ok.final_rad == HOME
+        assert len(executed) == 1
