@@ -36,7 +36,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install -q -e '.[dev]'
 	@touch $(STAMP)
 
-# The whole cell (deploy/Procfile) and a demo collection run in sim; Ctrl-C stops everything.
+# The whole cell (deploy/cell.yaml) and a demo collection run in sim; Ctrl-C stops everything.
 run: setup
 	$(BIN)/python -m services.launch --demo
 

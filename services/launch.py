@@ -3,7 +3,7 @@
     python -m services.launch --demo        # router + every service + a demo collection run
     python -m services.launch               # the cluster only; start runs with the REST API
 
-The processes are those of ``deploy/Procfile``, run by honcho's process manager; their logs go
+The processes are those of ``deploy/cell.yaml``, run by honcho's process manager; their logs go
 to ``<data dir>/logs/cluster.log`` so the terminal shows only the run's progress. The launcher
 waits until every service is alive on the bus and the gateway answers, then (``--demo``)
 starts a run through the gateway and prints its phases, verdicts, episodes and alerts, with
@@ -24,7 +24,6 @@ from pathlib import Path
 from typing import Any, TextIO
 
 import httpx
-from honcho.environ import parse_procfile
 from honcho.manager import Manager
 from honcho.printer import Printer
 
@@ -33,18 +32,16 @@ from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings, load_settings
 from services.bus.config import REPO_ROOT
 from services.gateway.config import GatewaySettings
+from z2s.cell import CELL_FILE, load_cell
 
 __all__ = ["cell_services", "main"]
 
 DEFAULT_TOKEN = "z2s-dev-token"
 
 
-PROCFILE = REPO_ROOT / "deploy" / "Procfile"
-
-
-def cell_services(procfile: Path = PROCFILE) -> list[str]:
-    """The services a cell runs (every Procfile process but the router), in Procfile order."""
-    return [n for n in parse_procfile(procfile.read_text()).processes if n != "router"]
+def cell_services(cell_file: Path = CELL_FILE) -> list[str]:
+    """The services a cell runs (every process of the cell file but the router), in order."""
+    return load_cell(cell_file).services
 
 
 def _say(line: str) -> None:
@@ -143,15 +140,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--demo", action="store_true", help="start a demo collection run in sim")
     p.add_argument("--episodes", type=int, default=3)
     p.add_argument("--objects", default="banana,avocado")
-    p.add_argument("--procfile", type=Path, default=PROCFILE)
+    p.add_argument("--cell", type=Path, default=CELL_FILE, help="the cell file (processes)")
     p.add_argument("--log", type=Path, default=None, help="cluster log (default: <data>/logs)")
     args = p.parse_args(argv)
 
     gateway = load_settings(GatewaySettings)
     log_path = args.log or gateway.data_dir / "logs" / "cluster.log"
     log_path.parent.mkdir(parents=True, exist_ok=True)
-    procfile = parse_procfile(args.procfile.read_text())
-    services = cell_services(args.procfile)
+    cell = load_cell(args.cell)
+    services = cell.services
     demo = None
     if args.demo:
         demo = RunCreate(
@@ -170,10 +167,10 @@ def main(argv: list[str] | None = None) -> int:
 
     out: TextIO = log_path.open("a", buffering=1, encoding="utf-8")
     manager = Manager(Printer(out, colour=False))
-    for name, cmd in procfile.processes.items():
+    for name in cell.processes:
         # exec: the service itself (not a shell around it) gets the signal and reports its code
-        manager.add_process(name, f"exec {cmd}", env=env, cwd=str(REPO_ROOT))
-    _say(f"starting {len(procfile.processes)} processes from {args.procfile}; log: {log_path}")
+        manager.add_process(name, f"exec {cell.command(name)}", env=env, cwd=str(REPO_ROOT))
+    _say(f"starting {len(cell.processes)} processes from {args.cell}; log: {log_path}")
     follower = Follower(services, demo, gateway)
     threading.Thread(target=follower.run, name="follower", daemon=True).start()
     t0 = time.monotonic()

@@ -10,20 +10,9 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from tests.conftest import REPO
+from z2s.cell import load_cell
 
-MODULES = {
-    "sim": "sim",
-    "perception": "services.perception",
-    "grasp": "services.grasp",
-    "motion": "services.motion",
-    "verification": "services.verification",
-    "orchestrator": "services.orchestrator",
-    "recording": "services.recording",
-    "correction": "services.correction",
-    "memory": "services.memory",
-    "gateway": "services.gateway",
-    "policy": "services.policy",
-}
+MODULES = {n: load_cell().processes[n].module for n in load_cell().services}
 
 
 @dataclass

@@ -9,6 +9,7 @@ from pydantic import AliasChoices, Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from services.bus.config import REPO_ROOT
+from z2s.cell import load_cell
 
 __all__ = ["OrchestratorSettings"]
 
@@ -21,14 +22,10 @@ class OrchestratorSettings(BaseSettings):
         default=REPO_ROOT / "var",
         validation_alias=AliasChoices("Z2S_ORCHESTRATOR_DATA_DIR", "Z2S_DATA_DIR"),
     )
-    # Services that must be alive before the arm may move.
-    required_services: list[str] = Field(
-        default_factory=lambda: ["sim", "perception", "grasp", "motion", "verification"]
-    )
-    # Cameras whose topics must have published before the arm may move.
-    required_cameras: list[str] = Field(
-        default_factory=lambda: ["head", "left_wrist", "right_wrist"]
-    )
+    # Services that must be alive before the arm may move (default: the cell file's preflight).
+    required_services: list[str] = Field(default_factory=lambda: load_cell().preflight.services)
+    # Cameras whose topics must have published before the arm may move (idem).
+    required_cameras: list[str] = Field(default_factory=lambda: load_cell().preflight.cameras)
     # How long preflight waits for services and topics (s).
     preflight_timeout_s: float = Field(default=10.0, gt=0)
     # Sim time to let the scene settle after a phase's command (s).

@@ -31,7 +31,7 @@ from tests.phone_server import PhoneServer, phone_server
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(600)]
 
-SERVICES = cell_services()  # the whole cell of deploy/Procfile, gateway included
+SERVICES = cell_services()  # the whole cell of deploy/cell.yaml, gateway included
 TOKEN = "e2e-token"
 TG_SECRET = "tg-secret"
 HOOK_SECRET = "hook-secret"

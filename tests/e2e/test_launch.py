@@ -1,5 +1,5 @@
-"""``make up`` end to end: the launcher starts every Procfile process, one POST starts a run,
-the run completes, and SIGINT (Ctrl-C) stops everything cleanly."""
+"""``make up`` end to end: the launcher starts every process of ``deploy/cell.yaml``, one POST
+starts a run, the run completes, and SIGINT (Ctrl-C) stops everything cleanly."""
 
 from __future__ import annotations
 

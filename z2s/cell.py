@@ -1,0 +1,72 @@
+"""The cell file (``deploy/cell.yaml``): the processes of one work cell, the endpoints and
+topics each serves and uses, and what preflight requires. The process manager, the
+orchestrator's preflight defaults and the test cluster all read it here.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+__all__ = ["CELL_FILE", "CellFile", "CellFileError", "Preflight", "ProcessSpec", "load_cell"]
+
+CELL_FILE = Path(__file__).resolve().parents[1] / "deploy" / "cell.yaml"
+
+
+class CellFileError(ValueError):
+    """A cell file that does not parse or validate; the message names the file and field."""
+
+
+class ProcessSpec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    module: str  # started as ``python -m <module>``
+    serves: list[str] = Field(default_factory=list)  # endpoints, "<service>/<method>"
+    uses: list[str] = Field(default_factory=list)
+    publishes: list[str] = Field(default_factory=list)  # topics, "<service>/<topic>"
+    subscribes: list[str] = Field(default_factory=list)
+
+    @field_validator("module")
+    @classmethod
+    def _module(cls, v: str) -> str:
+        if not all(part.isidentifier() for part in v.split(".")):
+            raise ValueError(f"{v!r} is not a Python module path")
+        return v
+
+
+class Preflight(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    services: list[str]  # alive before the arm may move
+    cameras: list[str]  # each must have published a frame
+
+
+class CellFile(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    processes: dict[str, ProcessSpec]
+    preflight: Preflight
+
+    @property
+    def services(self) -> list[str]:
+        """Every process but the router, in file order."""
+        return [n for n in self.processes if n != "router"]
+
+    def command(self, name: str) -> str:
+        return f"python -m {self.processes[name].module}"
+
+
+@cache
+def load_cell(path: Path = CELL_FILE) -> CellFile:
+    try:
+        raw = yaml.safe_load(path.read_text())
+        return CellFile.model_validate(raw)
+    except (OSError, yaml.YAMLError) as exc:
+        raise CellFileError(f"{path}: {exc}") from exc
+    except ValidationError as exc:
+        e = exc.errors()[0]
+        where = ".".join(str(p) for p in e["loc"])
+        raise CellFileError(f"{path}: {where}: {e['msg']}") from exc
