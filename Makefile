@@ -38,11 +38,11 @@ $(STAMP): pyproject.toml
 
 # The whole cell (deploy/cell.yaml) and a demo collection run in sim; Ctrl-C stops everything.
 run: setup
-	$(BIN)/python -m services.launch --demo
+	$(BIN)/z2s up --demo
 
 # The cell without a demo run: start runs with the REST API (README).
 up: setup
-	$(BIN)/python -m services.launch
+	$(BIN)/z2s up
 
 test: check test-packages
 	$(BIN)/python -m pytest -q

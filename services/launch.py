@@ -134,9 +134,7 @@ class Follower:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(
-        prog="python -m services.launch", description=__doc__.split("\n")[0]
-    )
+    p = argparse.ArgumentParser(prog="z2s up", description=__doc__.split("\n")[0])
     p.add_argument("--demo", action="store_true", help="start a demo collection run in sim")
     p.add_argument("--episodes", type=int, default=3)
     p.add_argument("--objects", default="banana,avocado")

@@ -1,8 +1,7 @@
 """``python -m sim``: the sim driver service."""
 
-from services.bus import load_settings, run_service
+from services.bus import service_main
+from sim import service
 from sim.config import SimSettings
-from sim.service import SimService
 
-settings = load_settings(SimSettings)
-raise SystemExit(run_service("sim", lambda bus: SimService(bus, settings)))
+raise SystemExit(service_main("sim", SimSettings, service.SimService, service.__doc__))

@@ -15,7 +15,7 @@ from services.bus.errors import (
     RpcTimeoutError,
     RpcUnavailableError,
 )
-from services.bus.lifecycle import Service, load_settings, run_service
+from services.bus.lifecycle import Service, load_settings, run_service, service_main
 
 __all__ = [
     "AliveWatcher",
@@ -44,4 +44,5 @@ __all__ = [
     "encode_model",
     "load_settings",
     "run_service",
+    "service_main",
 ]

@@ -2,18 +2,21 @@
 
 ``__main__.py`` of a service does only::
 
-    settings = load_settings(PerceptionSettings)
-    raise SystemExit(run_service("perception", lambda bus: PerceptionService(bus, settings)))
+    raise SystemExit(service_main("perception", PerceptionSettings, PerceptionService, __doc__))
 
-:func:`run_service` sets up structured logging, opens the bus (which declares the service's
-liveliness token), runs ``service.run()`` until it returns or SIGINT/SIGTERM arrives, then
+:func:`service_main` answers ``--help`` (what the service does, every environment variable with
+its default) without starting anything; otherwise it loads the settings (exit 2 naming a bad
+variable) and :func:`run_service` sets up structured logging, opens the bus (which declares the
+service's liveliness token), runs ``service.run()`` until it returns or SIGINT/SIGTERM arrives, then
 undeclares everything, closes the session and returns the exit code (0 on a clean stop).
 """
 
 from __future__ import annotations
 
+import argparse
 import asyncio
 import contextlib
+import inspect
 import json
 import logging
 import os
@@ -23,14 +26,21 @@ import time
 from collections.abc import Callable
 from typing import Any, Protocol, TypeVar
 
-from pydantic import ValidationError
+from pydantic import SecretStr, ValidationError
 from pydantic_settings import BaseSettings, SettingsError
 
 from services.bus.bus import Bus
 from services.bus.config import BusSettings
 from services.bus.errors import BusConfigError
 
-__all__ = ["Service", "configure_logging", "load_settings", "run_service"]
+__all__ = [
+    "Service",
+    "configure_logging",
+    "load_settings",
+    "run_service",
+    "service_main",
+    "settings_help",
+]
 
 S = TypeVar("S", bound=BaseSettings)
 log = logging.getLogger("z2s.service")
@@ -90,6 +100,58 @@ def load_settings(settings_type: type[S], **overrides: Any) -> S:
     except SettingsError as exc:
         print(f"invalid configuration for {settings_type.__name__}: {exc}", file=sys.stderr)
         raise SystemExit(2) from None
+
+
+def settings_help(settings_type: type[BaseSettings]) -> str:
+    """One line per environment variable of ``settings_type``: name, default, its comment."""
+    prefix = str(settings_type.model_config.get("env_prefix", ""))
+    comments: dict[str, str] = {}
+    pending: list[str] = []
+    with contextlib.suppress(OSError, TypeError):
+        for line in inspect.getsource(settings_type).splitlines():
+            text = line.strip()
+            if text.startswith("#"):
+                comment = text.lstrip("# ")
+                if not comment.startswith("---"):  # a section rule, not a field's comment
+                    pending.append(comment)
+            elif ":" in text and text.split(":", 1)[0].isidentifier():
+                comments[text.split(":", 1)[0]] = " ".join(pending)
+                pending = []
+            else:
+                pending = []
+    lines = []
+    for field, info in settings_type.model_fields.items():
+        default = info.get_default(call_default_factory=True)
+        shown = default.get_secret_value() and "***" if isinstance(default, SecretStr) else default
+        lines.append(f"  {prefix}{field.upper()}  (default: {shown!r})")
+        if comments.get(field):
+            lines.append(f"      {comments[field]}")
+    return "\n".join(lines)
+
+
+def service_main(
+    name: str,
+    settings_type: type[S],
+    build: Callable[[Bus, S], Service],
+    description: str | None,
+    argv: list[str] | None = None,
+) -> int:
+    """The entry point of one service process: ``--help`` describes it and its settings;
+    otherwise load the settings (exit 2 naming a bad variable) and run until a signal."""
+    spec = getattr(sys.modules.get("__main__"), "__spec__", None)
+    module = spec.name.removesuffix(".__main__") if spec is not None else name
+    parser = argparse.ArgumentParser(
+        prog=f"python -m {module}",
+        description=(description or "").strip(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="environment:\n"
+        + settings_help(settings_type)
+        + "\n\nthe bus (every service):\n"
+        + settings_help(BusSettings),
+    )
+    parser.parse_args(argv)
+    settings = load_settings(settings_type)
+    return run_service(name, lambda bus: build(bus, settings))
 
 
 def run_service(

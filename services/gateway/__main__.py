@@ -1,8 +1,7 @@
 """``python -m services.gateway``: the REST gateway and operator page."""
 
-from services.bus import load_settings, run_service
+from services.bus import service_main
+from services.gateway import service
 from services.gateway.config import GatewaySettings
-from services.gateway.service import GatewayService
 
-settings = load_settings(GatewaySettings)
-raise SystemExit(run_service("gateway", lambda bus: GatewayService(bus, settings)))
+raise SystemExit(service_main("gateway", GatewaySettings, service.GatewayService, service.__doc__))

@@ -1,8 +1,7 @@
 """``python -m services.memory``: the Corrective Memory service."""
 
-from services.bus import load_settings, run_service
+from services.bus import service_main
+from services.memory import service
 from services.memory.config import MemorySettings
-from services.memory.service import MemoryService
 
-settings = load_settings(MemorySettings)
-raise SystemExit(run_service("memory", lambda bus: MemoryService(bus, settings)))
+raise SystemExit(service_main("memory", MemorySettings, service.MemoryService, service.__doc__))

@@ -110,7 +110,7 @@ async def _main(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m services.orchestrator.cli")
+    p = argparse.ArgumentParser(prog="z2s")
     sub = p.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="start a collection run and follow it")
     r.add_argument("--instruction", default="learn to tidy the tabletop")

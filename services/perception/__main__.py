@@ -1,8 +1,9 @@
 """``python -m services.perception``: the perception service."""
 
-from services.bus import load_settings, run_service
+from services.bus import service_main
+from services.perception import service
 from services.perception.config import PerceptionSettings
-from services.perception.service import PerceptionService
 
-settings = load_settings(PerceptionSettings)
-raise SystemExit(run_service("perception", lambda bus: PerceptionService(bus, settings)))
+raise SystemExit(
+    service_main("perception", PerceptionSettings, service.PerceptionService, service.__doc__)
+)

@@ -1,8 +1,7 @@
 """``python -m services.policy``: the learned policy as a collection routine."""
 
-from services.bus import load_settings, run_service
+from services.bus import service_main
+from services.policy import service
 from services.policy.config import PolicySettings
-from services.policy.service import PolicyService
 
-settings = load_settings(PolicySettings)
-raise SystemExit(run_service("policy", lambda bus: PolicyService(bus, settings)))
+raise SystemExit(service_main("policy", PolicySettings, service.PolicyService, service.__doc__))

@@ -319,7 +319,7 @@ def write_dataset(sel: Selection, out: Path) -> Selection:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m services.recording.consolidate")
+    p = argparse.ArgumentParser(prog="z2s export")
     p.add_argument("runs", nargs="+", type=Path)
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--include-bad", action="store_true")

@@ -109,7 +109,7 @@ async def _main(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m services.recording.rejudge")
+    p = argparse.ArgumentParser(prog="z2s rejudge")
     p.add_argument("run", help="a run folder, var/runs/<run_id>")
     p.add_argument("--containment", choices=[c.value for c in Containment])
     p.add_argument("--prompt", help="override the prompt rendered from the criterion")

@@ -141,7 +141,7 @@ def render_report(runs: list[Path]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m services.recording.report")
+    p = argparse.ArgumentParser(prog="z2s report")
     p.add_argument("runs", nargs="+", type=Path)
     p.add_argument("--out", type=Path, default=Path("report.html"))
     args = p.parse_args(argv)

@@ -1,8 +1,9 @@
 """``python -m services.verification``: the verification service."""
 
-from services.bus import load_settings, run_service
+from services.bus import service_main
+from services.verification import service
 from services.verification.config import VerifySettings
-from services.verification.service import VerificationService
 
-settings = load_settings(VerifySettings)
-raise SystemExit(run_service("verification", lambda bus: VerificationService(bus, settings)))
+raise SystemExit(
+    service_main("verification", VerifySettings, service.VerificationService, service.__doc__)
+)
