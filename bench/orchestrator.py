@@ -19,6 +19,7 @@ import numpy as np
 from bench.harness import REPO, child_env, print_table, router
 from schemas import endpoints as ep
 from schemas.criteria import Containment, ResetMode
+from schemas.journal import Alert, AttemptStarted, VerdictRecorded
 from schemas.run import Feedback, PlanConfirm, RunCreate, RunPhase, RunPublic, RunQuery
 from schemas.sim import GroundTruthRequest, SceneReset
 from services.bus import Bus, BusSettings
@@ -95,14 +96,14 @@ async def main(k: int = 20) -> None:
         export_s = (time.perf_counter() - t_exp) / max(1, len(sel.kept))
     # overhead: the wall time between consecutive attempts not spent in the phase command
     # (motion chain + settle) or the verifier call: journaling, events, memory lookup, state
-    starts = [e for e in entries if e["kind"] == "attempt_started"]
-    verdicts = [e for e in entries if e["kind"] == "verdict" and "timing" in e]
-    timings = [v["timing"] for v in verdicts]
+    starts = [e for e in entries if isinstance(e, AttemptStarted)]
+    verdicts = [e for e in entries if isinstance(e, VerdictRecorded) and e.timing]
+    timings = [v.timing for v in verdicts]
     overhead_ms: list[float] = []
     for a, b, v in zip(starts, starts[1:], verdicts, strict=False):
-        gap = (b["t_ns"] - a["t_ns"]) / 1e9
-        if not any(e["kind"] == "alert" and a["t_ns"] < e["t_ns"] < b["t_ns"] for e in entries):
-            overhead_ms.append((gap - v["timing"]["command_s"] - v["timing"]["verify_s"]) * 1e3)
+        gap = (b.t_ns - a.t_ns) / 1e9
+        if not any(isinstance(e, Alert) and a.t_ns < e.t_ns < b.t_ns for e in entries):
+            overhead_ms.append((gap - v.timing["command_s"] - v.timing["verify_s"]) * 1e3)
     overhead = np.array(overhead_ms)
     command = np.array([t["command_s"] for t in timings])
     verify = np.array([t["verify_s"] for t in timings]) * 1e3

@@ -62,6 +62,7 @@ from schemas.verification import Verdict, VerifyRequest
 
 __all__ = [
     "CAMERAS",
+    "CAMERA_WAIT_S",
     "ENDPOINTS",
     "TOPICS",
     "Endpoint",
@@ -76,6 +77,7 @@ Rep = TypeVar("Rep", bound=BaseModel)
 M = TypeVar("M", bound=BaseModel)
 
 DEFAULT_TIMEOUT_S = 10.0
+CAMERA_WAIT_S = 3.0  # how long a consumer waits for the next frame of a camera
 
 
 @dataclass(frozen=True, slots=True)

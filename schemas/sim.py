@@ -15,6 +15,7 @@ from pydantic import Field
 from schemas.base import Wire
 
 __all__ = [
+    "RATE_HZ",
     "Arm",
     "ArmInfo",
     "CameraInfo",
@@ -162,8 +163,11 @@ class SceneInfo(Wire):
     knobs: FailureKnobs
 
 
+RATE_HZ = 30.0  # the cell's one trajectory and joint-state rate (z2s.robot.model re-exports it)
+
+
 class JointTrajectory(Wire):
-    """Joint targets for one arm, one point per ``dt_s`` (30 Hz by default).
+    """Joint targets for one arm, one point per ``dt_s`` (``RATE_HZ`` by default).
 
     ``positions_rad[i]`` holds the six arm joints; ``gripper_m[i]`` the opening of each finger
     (0 closed .. 0.035 open). ``settle_s`` keeps the last target that long after the last point.
@@ -172,7 +176,7 @@ class JointTrajectory(Wire):
     arm: Arm
     positions_rad: list[list[float]] = Field(min_length=1)
     gripper_m: list[float] = Field(min_length=1)
-    dt_s: float = Field(default=1 / 30, gt=0, le=1)
+    dt_s: float = Field(default=1 / RATE_HZ, gt=0, le=1)
     settle_s: float = Field(default=0.0, ge=0, le=5)
     phase: str = ""
     real_time: bool = False

@@ -6,6 +6,7 @@ from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from sim.model import scenes
+from z2s.robot.model import RATE_HZ
 from z2s.taxonomy import CATEGORIES
 
 __all__ = ["SimSettings"]
@@ -24,7 +25,7 @@ class SimSettings(BaseSettings):
     real_time: bool = False
     # Camera and joint-state publish rates while the arms are idle (wall-clock Hz).
     idle_camera_hz: float = Field(default=10.0, gt=0, le=60)
-    idle_joint_hz: float = Field(default=30.0, gt=0, le=200)
+    idle_joint_hz: float = Field(default=RATE_HZ, gt=0, le=200)
     # Camera publish rate while an arm moves (sim-time Hz): the recorded video rate.
     motion_camera_hz: float = Field(default=10.0, gt=0, le=60)
     # Wrist camera resolution (the head camera is 640x480 RGB-D).

@@ -1,11 +1,13 @@
 """The durable run journal: one JSON line per step, fsynced before the step counts.
 
+Entries are the typed union of :mod:`schemas.journal`, validated when written and when read.
 Killing the orchestrator at any point and starting it again replays the journal into a
 :class:`RunRecord` and the run resumes from its last durable step: a collection attempt whose
 verdict was journaled is never run again (so no episode is counted twice), an attempt that was
 interrupted before its verdict is run again (so none is lost), and the attempts already spent
 on the interrupted phase still count against its retry budget. A torn last line (a kill during
-the write) is ignored.
+the write) is ignored; a line that is whole but not a valid entry is a :class:`JournalError`
+naming the file and line.
 """
 
 from __future__ import annotations
@@ -17,12 +19,48 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from pydantic import ValidationError
+
 from schemas.criteria import CollectionCriterion, ResetCriterion
+from schemas.journal import (
+    ENTRY,
+    Alert,
+    AttemptStarted,
+    Executed,
+    FeedbackApplied,
+    HumanTime,
+    JournalEntry,
+    Paused,
+    PlanConfirmed,
+    PlanReady,
+    Resumed,
+    RunAborted,
+    RunCreated,
+    RunDone,
+    VerdictRecorded,
+)
 from schemas.run import AlertInfo, EpisodeResult, PhaseKind, Plan, RunCreate, RunPhase
 
-__all__ = ["FREE_CELL_FAULTS", "Journal", "RunRecord", "apply", "replay"]
+__all__ = [
+    "FREE_CELL_FAULTS",
+    "Journal",
+    "JournalError",
+    "RunRecord",
+    "apply",
+    "parse_entry",
+    "replay",
+]
 
 FREE_CELL_FAULTS = 3
+
+
+class JournalError(ValueError):
+    """A journal line that is not a valid entry (the message names the file and line)."""
+
+
+def parse_entry(raw: dict[str, Any]) -> JournalEntry:
+    """One entry from its JSON form (``t_ns`` defaults to now)."""
+    return ENTRY.validate_python({"t_ns": time.time_ns(), **raw})
 
 
 class Journal:
@@ -30,24 +68,35 @@ class Journal:
         self.path = path
         path.parent.mkdir(parents=True, exist_ok=True)
 
-    def append(self, kind: str, **data: Any) -> dict[str, Any]:
-        entry = {"t_ns": time.time_ns(), "kind": kind, **data}
-        line = json.dumps(entry, separators=(",", ":")) + "\n"
+    def append(self, kind: str, **data: Any) -> JournalEntry:
+        """Validate and write one entry of ``kind``; it counts once this returns (fsynced)."""
+        try:
+            entry = parse_entry({"kind": kind, **data})
+        except ValidationError as exc:
+            raise JournalError(f"not a valid {kind!r} journal entry: {exc}") from exc
+        line = entry.model_dump_json(exclude_none=True) + "\n"
         with self.path.open("a", encoding="utf-8") as f:
             f.write(line)
             f.flush()
             os.fsync(f.fileno())
         return entry
 
-    def entries(self) -> list[dict[str, Any]]:
+    def entries(self) -> list[JournalEntry]:
         if not self.path.exists():
             return []
         out = []
-        for line in self.path.read_text(encoding="utf-8").splitlines():
+        lines = self.path.read_text(encoding="utf-8").splitlines()
+        for i, line in enumerate(lines, 1):
             try:
-                out.append(json.loads(line))
+                raw = json.loads(line)
             except json.JSONDecodeError:
-                break  # a torn write at the end: everything before it stands
+                if i == len(lines):
+                    break  # a torn write at the end: everything before it stands
+                raise JournalError(f"{self.path}:{i}: not JSON") from None
+            try:
+                out.append(ENTRY.validate_python(raw))
+            except ValidationError as exc:
+                raise JournalError(f"{self.path}:{i}: {exc.errors()[0]['msg']}") from exc
         return out
 
 
@@ -96,98 +145,95 @@ class RunRecord:
         return self.state in (RunPhase.done, RunPhase.aborted)
 
 
-def replay(entries: list[dict[str, Any]], folder: Path) -> RunRecord:
-    if not entries or entries[0]["kind"] != "run_created":
-        raise ValueError(f"{folder}: journal does not start with run_created")
+def replay(entries: list[JournalEntry], folder: Path) -> RunRecord:
+    if not entries or not isinstance(entries[0], RunCreated):
+        raise JournalError(f"{folder}: journal does not start with run_created")
     first = entries[0]
-    create = RunCreate.model_validate(first["create"])
     rec = RunRecord(
-        run_id=first["run_id"],
-        create=create,
+        run_id=first.run_id,
+        create=first.create,
         folder=folder,
-        created_ns=first["t_ns"],
-        retry_limit=create.retry_limit,
+        created_ns=first.t_ns,
+        retry_limit=first.create.retry_limit,
     )
     for e in entries[1:]:
         apply(rec, e)
     return rec
 
 
-def apply(rec: RunRecord, e: dict[str, Any]) -> None:
+def apply(rec: RunRecord, e: JournalEntry) -> None:
     """Fold one journal entry into the record: the only place run state changes."""
-    kind = e["kind"]
-    key = (e.get("phase", ""), int(e.get("k", -1)))
-    match kind:
-        case "plan_ready":
-            rec.plan = Plan.model_validate(e["plan"])
-            rec.plan_ready_ns = e["t_ns"]
+    match e:
+        case PlanReady():
+            rec.plan = e.plan
+            rec.plan_ready_ns = e.t_ns
             rec.state = RunPhase.await_confirm
-        case "plan_confirmed":
-            rec.plan = Plan.model_validate(e["plan"])
-            rec.collection_criterion = rec.base_collection = rec.plan.collection_criterion
-            rec.reset_criterion = rec.base_reset = rec.plan.reset_criterion
+        case PlanConfirmed():
+            rec.plan = e.plan
+            rec.collection_criterion = rec.base_collection = e.plan.collection_criterion
+            rec.reset_criterion = rec.base_reset = e.plan.reset_criterion
             rec.confirmed = True
             rec.state = RunPhase.collect
-        case "attempt_started":
-            rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
-            if e.get("collection"):  # the criteria in force for this round, memory applied
-                rec.collection_criterion = CollectionCriterion.model_validate(e["collection"])
-            if e.get("reset"):
-                rec.reset_criterion = ResetCriterion.model_validate(e["reset"])
-            if e.get("retry_limit"):
-                rec.retry_limit = int(e["retry_limit"])
-            if "applied" in e:
-                rec.rules_applied = list(e["applied"])
-            if e.get("one_shot_used"):
+        case AttemptStarted():
+            rec.state = RunPhase.collect if e.phase is PhaseKind.collect else RunPhase.reset
+            if e.collection is not None:  # the criteria in force for this round, memory applied
+                rec.collection_criterion = e.collection
+            if e.reset is not None:
+                rec.reset_criterion = e.reset
+            if e.retry_limit:
+                rec.retry_limit = e.retry_limit
+            if e.applied is not None:
+                rec.rules_applied = list(e.applied)
+            if e.one_shot_used:
                 rec.pending_one_shot = []
-            if "verify_only" in e:
+            if e.verify_only is not None:
                 rec.verify_only = False
-        case "executed":  # the command ran; the verifier judges next
-            rec.state = RunPhase.verify if key[0] == "collect" else RunPhase.verify_reset
-        case "verdict":
-            if key[0] == "collect" and e.get("episode"):
+        case Executed():  # the command ran; the verifier judges next
+            collect = e.phase is PhaseKind.collect
+            rec.state = RunPhase.verify if collect else RunPhase.verify_reset
+        case VerdictRecorded():
+            key = (e.phase.value, e.k)
+            if e.phase is PhaseKind.collect and e.episode is not None:
                 rec.state = RunPhase.record
-            if e.get("cell_fault"):  # an infrastructure problem: free, a few times over
+            if e.cell_fault:  # an infrastructure problem: free, a few times over
                 rec.cell_faults[key] = rec.cell_faults.get(key, 0) + 1
-            free = e.get("cell_fault") and rec.cell_faults[key] <= FREE_CELL_FAULTS
+            free = e.cell_fault and rec.cell_faults[key] <= FREE_CELL_FAULTS
             rec.spent[key] = rec.spent.get(key, 0) + (0 if free else 1)
             rec.attempts_total[key] = rec.attempts_total.get(key, 0) + 1
-            if e.get("episode"):
-                rec.episodes.append(EpisodeResult.model_validate(e["episode"]))
-            rec.robot_time_s += float(e.get("timing", {}).get("robot_s", 0.0))
-            if e["verdict"]["verdict"] == "YES" or e.get("collected"):
+            if e.episode is not None:
+                rec.episodes.append(e.episode)
+            rec.robot_time_s += float(e.timing.get("robot_s", 0.0))
+            if e.verdict.passed or e.collected:
                 rec.passed.add(key)  # collected: an unverified collector's one attempt
-        case "alert":
-            rec.alert = AlertInfo.model_validate(e["alert"])
+        case Alert():
+            rec.alert = e.alert
             rec.alerts += 1
             rec.state = RunPhase.await_feedback
-        case "feedback":
+        case FeedbackApplied():
             rec.alert = None
-            rec.spent[key] = 0  # the phase resumes with a fresh retry budget
-            if e.get("collection_criterion"):
-                rec.collection_criterion = rec.base_collection = CollectionCriterion.model_validate(
-                    e["collection_criterion"]
-                )
-            if e.get("reset_criterion"):
-                rec.reset_criterion = rec.base_reset = ResetCriterion.model_validate(
-                    e["reset_criterion"]
-                )
-            rec.pending_one_shot.extend(e.get("one_shot", []))
-            if e.get("retry_limit"):
-                rec.retry_limit = int(e["retry_limit"])
-            rec.rejudge_queue.extend(e.get("rejudge", []))
-            rec.verify_only = bool(e.get("verify_only", False))
-            rec.state = RunPhase.collect if key[0] == "collect" else RunPhase.reset
-        case "human":
-            rec.human.append((e["what"], float(e["duration_s"])))
-        case "paused":
+            rec.spent[(e.phase.value, e.k)] = 0  # the phase resumes with a fresh retry budget
+            if e.collection_criterion is not None:
+                rec.collection_criterion = rec.base_collection = e.collection_criterion
+            if e.reset_criterion is not None:
+                rec.reset_criterion = rec.base_reset = e.reset_criterion
+            rec.pending_one_shot.extend(e.one_shot)
+            if e.retry_limit:
+                rec.retry_limit = e.retry_limit
+            rec.rejudge_queue.extend(e.rejudge)
+            rec.verify_only = e.verify_only
+            rec.state = RunPhase.collect if e.phase is PhaseKind.collect else RunPhase.reset
+        case HumanTime():
+            rec.human.append((e.what, e.duration_s))
+        case Paused():
             rec.paused = True
-        case "resumed":
+        case Resumed():
             rec.paused = False
-        case "run_done":
+        case RunDone():
             rec.state = RunPhase.done
-            rec.ended_ns = e["t_ns"]
-        case "run_aborted":
+            rec.ended_ns = e.t_ns
+        case RunAborted():
             rec.state = RunPhase.aborted
-            rec.ended_ns = e["t_ns"]
-            rec.message = e.get("reason", "")
+            rec.ended_ns = e.t_ns
+            rec.message = e.reason
+        case RunCreated():
+            raise JournalError(f"{rec.folder}: a second run_created entry")

@@ -47,7 +47,7 @@ class GatewayService:
 
     async def head_jpeg(self) -> bytes | None:
         try:
-            frame = await self.bus.capture(ep.camera("head"), 3.0)
+            frame = await self.bus.capture(ep.camera("head"), ep.CAMERA_WAIT_S)
         except TimeoutError:
             return None
         return encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70)

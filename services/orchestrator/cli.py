@@ -25,7 +25,7 @@ __all__ = ["main", "start_run"]
 
 async def start_run(bus: Bus, create: RunCreate) -> RunPublic:
     """The one entry point that starts a run (the gateway calls the same RPC)."""
-    return await bus.call(ep.RUN_START, create, timeout_s=120)
+    return await bus.call(ep.RUN_START, create)
 
 
 async def _follow(bus: Bus, run: RunPublic, interactive: bool) -> int:

@@ -15,6 +15,7 @@ import importlib
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
+from schemas.journal import JournalEntry
 from schemas.manipulation import PickPlaceTask, TaskBatchResult
 from schemas.run import EpisodeResult, PhaseKind
 from schemas.verification import Verdict
@@ -50,7 +51,7 @@ class CollectorContext(Protocol):
     bus: Bus
     rec: RunRecord
 
-    def log(self, kind: str, **data: Any) -> dict[str, Any]:
+    def log(self, kind: str, **data: Any) -> JournalEntry:
         """Journal one entry (the run's state changes only through here)."""
 
     def emit(self, kind: str, text: str = "", **data: Any) -> None:

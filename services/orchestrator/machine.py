@@ -15,8 +15,8 @@ whose collector is not the verified loop hands each episode to that collector.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
+from schemas.journal import JournalEntry
 from schemas.run import PhaseKind, RunPhase
 from z2s.journal import RunRecord, apply
 
@@ -140,7 +140,7 @@ def next_command(rec: RunRecord) -> Command | None:
     return Finish()
 
 
-def step(rec: RunRecord, entry: dict[str, Any]) -> tuple[RunRecord, Command | None]:
+def step(rec: RunRecord, entry: JournalEntry) -> tuple[RunRecord, Command | None]:
     """Fold one journal entry into the state and say what comes next."""
     apply(rec, entry)
     return rec, next_command(rec)

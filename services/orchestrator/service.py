@@ -29,6 +29,7 @@ from pydantic import TypeAdapter
 from schemas import endpoints as ep
 from schemas.criteria import CollectionCriterion, ResetCriterion, render_prompt
 from schemas.endpoints import FrameTopic, Topic
+from schemas.journal import JournalEntry, VerdictRecorded
 from schemas.manipulation import (
     PerceiveRequest,
     PickPlaceTask,
@@ -129,7 +130,7 @@ class _Run:
         self.attempt = 0
         self.phase: PhaseKind | None = None
 
-    def log(self, kind: str, **data: Any) -> dict[str, Any]:
+    def log(self, kind: str, **data: Any) -> JournalEntry:
         entry = self.journal.append(kind, **data)
         apply(self.rec, entry)
         return entry
@@ -246,7 +247,7 @@ class OrchestratorService:
             raise Rejected(f"preflight failed, the arm will not move: not alive: {sorted(absent)}")
         if req.scenario is not None:
             try:
-                await self.bus.call(ep.SIM_RESET, req.scenario, timeout_s=60)
+                await self.bus.call(ep.SIM_RESET, req.scenario)
             except RpcError as exc:
                 raise Rejected(f"cannot set up the scenario: {exc}") from exc
         missing = await self.preflight()
@@ -438,9 +439,7 @@ class OrchestratorService:
         positions: dict[str, tuple[float, float]] = {}
         for obj in info.objects:
             try:
-                frame = await self.bus.call_frame(
-                    ep.PERCEIVE, PerceiveRequest(text_prompt=obj), timeout_s=30
-                )
+                frame = await self.bus.call_frame(ep.PERCEIVE, PerceiveRequest(text_prompt=obj))
             except RpcError as exc:
                 log.warning("planning could not perceive %s: %s", obj, exc)
                 continue
@@ -559,7 +558,7 @@ class OrchestratorService:
 
     async def _memory(self) -> list[MemoryEntry]:
         try:
-            return (await self.bus.call(ep.MEMORY_LIST, MemoryQuery(), timeout_s=10)).entries
+            return (await self.bus.call(ep.MEMORY_LIST, MemoryQuery())).entries
         except RpcError as exc:
             log.warning("Corrective Memory unavailable, this round runs without it: %s", exc)
             return []
@@ -613,7 +612,7 @@ class OrchestratorService:
         """The cell's clock (sim seconds) before a command: what the arms' time is measured by.
         Read from the scene state, which does not step the physics (None on hardware)."""
         try:
-            truth = await self.bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest(), timeout_s=30)
+            truth = await self.bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())
         except RpcError:
             return None
         return truth.sim_time_s
@@ -719,13 +718,13 @@ class OrchestratorService:
     def _recent_reasons(self, run: _Run, phase: PhaseKind, k: int) -> list[str]:
         out = []
         for e in run.journal.entries():
-            if e["kind"] == "verdict" and e.get("phase") == phase.value and e.get("k") == k:
-                out.append(e["verdict"]["justification"])
+            if isinstance(e, VerdictRecorded) and e.phase is phase and e.k == k:
+                out.append(e.verdict.justification)
         return out[-run.rec.retry_limit :]
 
     async def _head_jpeg(self) -> str:
         try:
-            frame = await self.bus.capture(ep.camera("head"), 3.0)
+            frame = await self.bus.capture(ep.camera("head"), ep.CAMERA_WAIT_S)
         except TimeoutError:
             return ""
         return to_b64(encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70))
@@ -759,7 +758,6 @@ class OrchestratorService:
                             edits=correction.edits,
                             source_utterance=fb.utterance,
                         ),
-                        timeout_s=10,
                     )
                 except RpcError as exc:
                     raise Rejected(f"could not store the correction: {exc}") from exc
@@ -801,7 +799,6 @@ class OrchestratorService:
             return await self.bus.call(
                 ep.PARSE,
                 ParseRequest(utterance=utterance, context=ctx, memory=await self._memory()),
-                timeout_s=60,
             )
         except RpcError as exc:
             return Correction(
@@ -819,7 +816,7 @@ class _Lent:
         self.bus = service.bus
         self.rec = run.rec
 
-    def log(self, kind: str, **data: Any) -> dict[str, Any]:
+    def log(self, kind: str, **data: Any) -> JournalEntry:
         return self._run.log(kind, **data)
 
     def emit(self, kind: str, text: str = "", **data: Any) -> None:

@@ -38,6 +38,7 @@ import torch
 from torch import nn
 
 from z2s.dataset import INFO_PATH, data_file, video_file
+from z2s.robot.camera import project_K
 from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import ARMS, GRIPPER_MAX_M
 from z2s.robot.phases import PhaseName
@@ -109,9 +110,7 @@ class Calibration:
 
     def project(self, p_world: np.ndarray) -> np.ndarray:
         """(N, 3) world points -> (N, 2) pixel coordinates at the policy's image size."""
-        p = np.c_[p_world, np.ones(len(p_world))] @ np.linalg.inv(self.T_world_cam).T
-        uvw = p[:, :3] @ self.K.T
-        return np.asarray(uvw[:, :2] / uvw[:, 2:3])
+        return project_K(p_world, self.K, self.T_world_cam)
 
     def ray_at_height(self, uv: np.ndarray, z_world: float) -> np.ndarray:
         """The world point at height ``z_world`` seen at pixel ``uv``."""

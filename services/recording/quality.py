@@ -25,6 +25,7 @@ import numpy as np
 from pydantic import Field
 
 from schemas.base import Wire
+from schemas.sim import RATE_HZ
 
 __all__ = [
     "BLUR_LAPLACIAN_VAR",
@@ -41,7 +42,7 @@ __all__ = [
     "joint_stats",
 ]
 
-DT_S = 1 / 30
+DT_S = 1 / RATE_HZ
 DISCONTINUITY_RAD = 0.10
 BLUR_LAPLACIAN_VAR = 100.0
 GRIPPER_OPEN_M = 0.015  # per-finger opening above which the gripper counts as open

@@ -13,13 +13,14 @@ from collections.abc import Sequence
 import numpy as np
 
 from schemas.run import Rating
+from schemas.sim import RATE_HZ
 from services.recording.quality import EpisodeStats
 
 __all__ = ["RatingRules", "rate"]
 
 
 class RatingRules:
-    min_frames = 30  # 1 s at 30 Hz
+    min_frames = int(RATE_HZ)  # 1 s of joint states
     static_range_rad = 0.02  # no joint moved further than this
     dark_brightness = 20.0
     max_discontinuities = 5

@@ -11,10 +11,12 @@ import pytest
 
 from schemas import endpoints as ep
 from schemas.criteria import Containment, ResetMode
+from schemas.journal import Alert
 from schemas.run import (
     EpisodeResult,
     Feedback,
     OutcomeLabel,
+    PhaseKind,
     PlanConfirm,
     RunCreate,
     RunPhase,
@@ -128,6 +130,7 @@ async def finish(bus: Bus, run_id: str, max_alerts: int = 20) -> RunPublic:
 async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: Bus) -> None:
     run = await start(bus, RunCreate(target_episodes=5, scenario=scenario()))
     assert run.state is RunPhase.planning
+    await wait_state(bus, run.run_id, {RunPhase.await_confirm}, 120)
     await asyncio.sleep(1.0)
     # nothing moves before the plan is confirmed
     assert (await status(bus, run.run_id)).state is RunPhase.await_confirm
@@ -419,9 +422,9 @@ async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
     collect_alerts = sum(
         1
         for e in Journal(Path(run.folder) / "journal.jsonl").entries()
-        if e["kind"] == "alert"
-        and e["phase"] == "collect"
-        and any("partly inside" in r for r in e["alert"]["reasons"])
+        if isinstance(e, Alert)
+        and e.phase is PhaseKind.collect
+        and any("partly inside" in r for r in e.alert.reasons)
     )
     assert collect_alerts == 1  # the containment failure, once
     later = [e for e in rec.episodes if e.counted]

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from schemas.journal import JournalEntry
 from schemas.run import AlertInfo, PhaseKind, RunCreate, RunPhase
 from schemas.sim import Arm
 from services.orchestrator.machine import (
@@ -23,7 +24,7 @@ from services.orchestrator.machine import (
     step,
 )
 from services.orchestrator.planner import Observation, embedded_plan
-from z2s.journal import FREE_CELL_FAULTS, RunRecord, replay
+from z2s.journal import FREE_CELL_FAULTS, RunRecord, parse_entry, replay
 
 pytestmark = pytest.mark.unit
 
@@ -40,13 +41,13 @@ class Run:
             "run_id": "r1",
             "create": RunCreate(**create).model_dump(mode="json"),
         }
-        self.entries: list[dict[str, Any]] = [first]
+        self.entries: list[JournalEntry] = [parse_entry(first)]
         self.rec: RunRecord = replay(self.entries, Path("/nonexistent/r1"))
         self.t = 1
 
     def feed(self, kind: str, **data: Any) -> object:
         self.t += 1
-        entry = {"t_ns": self.t, "kind": kind, **data}
+        entry = parse_entry({"t_ns": self.t, "kind": kind, **data})
         self.entries.append(entry)
         self.rec, cmd = step(self.rec, entry)
         return cmd

@@ -13,7 +13,7 @@ import open3d as o3d
 
 from schemas.sensors import CameraIntrinsics
 
-__all__ = ["SceneCloud", "backproject", "project"]
+__all__ = ["SceneCloud", "backproject", "project", "project_K"]
 
 MAX_DEPTH_M = 3.0
 
@@ -53,12 +53,16 @@ def project(
     points_world: np.ndarray, intr: CameraIntrinsics, T_world_cam: np.ndarray
 ) -> np.ndarray:
     """Pixel coordinates (N, 2) float of world points; NaN behind the camera."""
+    return project_K(points_world, np.asarray(intr.matrix()), T_world_cam)
+
+
+def project_K(points_world: np.ndarray, K: np.ndarray, T_world_cam: np.ndarray) -> np.ndarray:
+    """The pinhole projection with a 3x3 intrinsic matrix (any image size it was scaled to)."""
     T = np.linalg.inv(T_world_cam)
     pc = points_world @ T[:3, :3].T + T[:3, 3]
     z = pc[:, 2]
     with np.errstate(divide="ignore", invalid="ignore"):
-        u = intr.fx_px * pc[:, 0] / z + intr.cx_px
-        v = intr.fy_px * pc[:, 1] / z + intr.cy_px
-    uv = np.stack([u, v], axis=1)
+        uvw = pc @ np.asarray(K, dtype=float).T
+        uv = uvw[:, :2] / z[:, None]
     uv[z <= 0] = np.nan
-    return uv
+    return np.asarray(uv)

@@ -14,6 +14,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from schemas.sim import RATE_HZ  # joint targets, joint states and recorded frames
+
 __all__ = [
     "ARMS",
     "ARM_JOINTS",
@@ -28,7 +30,6 @@ __all__ = [
 ARM_XML = Path(__file__).resolve().parent / "assets" / "piper_arm.xml"
 ARMS = ("left", "right")
 ARM_JOINTS = tuple(f"joint{i}" for i in range(1, 7))
-RATE_HZ = 30.0  # joint targets, joint states and recorded frames
 
 
 @cache

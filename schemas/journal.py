@@ -1,0 +1,159 @@
+"""The run journal's entries: one JSON line each, a union discriminated by ``kind``.
+
+The orchestrator writes them (``z2s.journal.Journal``); the run's state is their fold
+(``z2s.journal.apply``); recording, rejudging, consolidation and the report read them. Every
+entry carries ``t_ns`` (wall clock, ns) and ``kind``; ``phase``/``k``/``attempt`` name the
+phase of episode ``k`` an entry belongs to. An entry that does not validate is a corrupt
+journal, reported with its line.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field, TypeAdapter
+
+from schemas.base import Wire
+from schemas.criteria import CollectionCriterion, ResetCriterion
+from schemas.memory import Correction
+from schemas.run import AlertInfo, EpisodeResult, PhaseKind, Plan, RunCreate
+from schemas.verification import Verdict
+
+__all__ = [
+    "ENTRY",
+    "Alert",
+    "AttemptStarted",
+    "Executed",
+    "FeedbackApplied",
+    "HumanTime",
+    "JournalEntry",
+    "Paused",
+    "PlanConfirmed",
+    "PlanReady",
+    "Resumed",
+    "RunAborted",
+    "RunCreated",
+    "RunDone",
+    "VerdictRecorded",
+]
+
+
+class _Entry(Wire):
+    t_ns: int
+
+
+class _PhaseEntry(_Entry):
+    phase: PhaseKind
+    k: int = Field(ge=0)
+
+
+class RunCreated(_Entry):
+    kind: Literal["run_created"] = "run_created"
+    run_id: str
+    create: RunCreate
+
+
+class PlanReady(_Entry):
+    kind: Literal["plan_ready"] = "plan_ready"
+    plan: Plan
+
+
+class PlanConfirmed(_Entry):
+    kind: Literal["plan_confirmed"] = "plan_confirmed"
+    plan: Plan
+
+
+class AttemptStarted(_PhaseEntry):
+    """An attempt began, with the round's criteria (memory applied) in force."""
+
+    kind: Literal["attempt_started"] = "attempt_started"
+    attempt: int = Field(ge=1)
+    applied: list[str] | None = None  # memory entries applied this round
+    one_shot_used: bool = False  # the pending one-shot fixes were consumed
+    verify_only: bool | None = None  # set: the attempt only verifies (a person did it)
+    retry_limit: int | None = None
+    collection: CollectionCriterion | None = None
+    reset: ResetCriterion | None = None
+
+
+class Executed(_PhaseEntry):
+    """The attempt's command ran (or failed to); verification follows."""
+
+    kind: Literal["executed"] = "executed"
+    attempt: int = Field(ge=1)
+    error: str | None = None
+
+
+class VerdictRecorded(_PhaseEntry):
+    """The attempt's verdict; a collection attempt's episode with its labels."""
+
+    kind: Literal["verdict"] = "verdict"
+    attempt: int = Field(ge=1)
+    verdict: Verdict
+    episode: EpisodeResult | None = None
+    cell_fault: bool = False  # a physics fault cut it short: infrastructure, not the routine
+    collected: bool = False  # an unverified collector's attempt that counts as collected
+    timing: dict[str, float] = Field(default_factory=dict)  # command_s, verify_s, robot_s, ...
+
+
+class Alert(_PhaseEntry):
+    kind: Literal["alert"] = "alert"
+    alert: AlertInfo
+
+
+class FeedbackApplied(_PhaseEntry):
+    """The operator's answer to the ALERT, as understood; the phase resumes afresh."""
+
+    kind: Literal["feedback"] = "feedback"
+    utterance: str = ""
+    correction: Correction | None = None
+    one_shot: list[dict[str, Any]] = Field(default_factory=list)  # applied to the next round
+    collection_criterion: CollectionCriterion | None = None  # edited directly
+    reset_criterion: ResetCriterion | None = None
+    retry_limit: int | None = None
+    rejudge: list[str] = Field(default_factory=list)  # episodes to re-judge offline
+    verify_only: bool = False  # a person did the reset: check it, do not redo it
+
+
+class HumanTime(_Entry):
+    """Operator time spent (plan confirmation, language, physical, teleoperation)."""
+
+    kind: Literal["human"] = "human"
+    what: str
+    duration_s: float = Field(ge=0)
+
+
+class Paused(_Entry):
+    kind: Literal["paused"] = "paused"
+
+
+class Resumed(_Entry):
+    kind: Literal["resumed"] = "resumed"
+
+
+class RunDone(_Entry):
+    kind: Literal["run_done"] = "run_done"
+
+
+class RunAborted(_Entry):
+    kind: Literal["run_aborted"] = "run_aborted"
+    reason: str = ""
+
+
+JournalEntry = Annotated[
+    RunCreated
+    | PlanReady
+    | PlanConfirmed
+    | AttemptStarted
+    | Executed
+    | VerdictRecorded
+    | Alert
+    | FeedbackApplied
+    | HumanTime
+    | Paused
+    | Resumed
+    | RunDone
+    | RunAborted,
+    Field(discriminator="kind"),
+]
+ENTRY: TypeAdapter[JournalEntry] = TypeAdapter(JournalEntry)
