@@ -387,8 +387,11 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
         assert browser.find_element(By.ID, "state").text == "AWAIT_FEEDBACK"
         browser.find_element(By.ID, "reply").send_keys(INSIDE)
         browser.find_element(By.ID, "send").click()
-        wait.until(lambda d: d.find_element(By.ID, "reply-result").text.strip() != "")
-        result: str = browser.find_element(By.ID, "reply-result").text
+        # read the text itself: a run that resumes and finishes at once hides the ALERT panel
+        # (and with it the reply's result) before a visible-text check would see it
+        reply_js = "return document.getElementById('reply-result').textContent.trim();"
+        wait.until(lambda d: d.execute_script(reply_js) != "")
+        result: str = browser.execute_script(reply_js)
         # the run resumed: its next collection attempt shows up in the page's episode list
         # (whatever its outcome; a failed one raises an ALERT of its own, retry limit 1)
         try:
