@@ -81,71 +81,61 @@ CAMERA_WAIT_S = 3.0  # how long a consumer waits for the next frame of a camera
 
 
 @dataclass(frozen=True, slots=True)
-class Endpoint(Generic[Req, Rep]):
-    """``service``'s RPC ``method``: a ``request`` in, a ``reply`` out (JSON)."""
-
+class _Rpc:
     service: str
     method: str
+
+    def key(self, cell: str) -> str:
+        return topics.rpc(cell, self.service, self.method)
+
+    @property
+    def name(self) -> str:
+        return f"{self.service}/{self.method}"
+
+
+@dataclass(frozen=True, slots=True)
+class _Channel:
+    service: str
+    path: str
+
+    def key(self, cell: str) -> str:
+        return topics.topic(cell, self.service, *self.path.split("/"))
+
+    @property
+    def name(self) -> str:
+        return f"{self.service}/{self.path}"
+
+
+@dataclass(frozen=True, slots=True)
+class Endpoint(_Rpc, Generic[Req, Rep]):
+    """``service``'s RPC ``method``: a ``request`` in, a ``reply`` out (JSON)."""
+
     request: type[Req]
     reply: type[Rep]
     timeout_s: float = DEFAULT_TIMEOUT_S
 
-    def key(self, cell: str) -> str:
-        return topics.rpc(cell, self.service, self.method)
-
-    @property
-    def name(self) -> str:
-        return f"{self.service}/{self.method}"
-
 
 @dataclass(frozen=True, slots=True)
-class FrameEndpoint(Generic[Req, M]):
+class FrameEndpoint(_Rpc, Generic[Req, M]):
     """An RPC whose reply is a binary frame with metadata ``meta`` (sensor data)."""
 
-    service: str
-    method: str
     request: type[Req]
     meta: type[M]
     timeout_s: float = DEFAULT_TIMEOUT_S
 
-    def key(self, cell: str) -> str:
-        return topics.rpc(cell, self.service, self.method)
-
-    @property
-    def name(self) -> str:
-        return f"{self.service}/{self.method}"
-
 
 @dataclass(frozen=True, slots=True)
-class Topic(Generic[M]):
+class Topic(_Channel, Generic[M]):
     """JSON messages of ``model`` published by ``service`` on ``<service>/<path>``."""
 
-    service: str
-    path: str
     model: type[M]
-
-    def key(self, cell: str) -> str:
-        return topics.topic(cell, self.service, *self.path.split("/"))
-
-    @property
-    def name(self) -> str:
-        return f"{self.service}/{self.path}"
 
 
 @dataclass(frozen=True, slots=True)
-class FrameTopic(Generic[M]):
+class FrameTopic(_Channel, Generic[M]):
     """Binary sensor frames with metadata ``meta`` published by ``service`` on ``<path>``."""
 
-    service: str
-    path: str
     meta: type[M]
-
-    def key(self, cell: str) -> str:
-        return topics.topic(cell, self.service, *self.path.split("/"))
-
-    @property
-    def name(self) -> str:
-        return f"{self.service}/{self.path}"
 
 
 # --- the cell driver (sim, or hardware serving the same contract) ---------------------------

@@ -9,7 +9,7 @@ then ALERT -> operator feedback -> the phase resumes. REST models follow ``RunCr
 from __future__ import annotations
 
 from enum import StrEnum
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import Field
 
@@ -17,12 +17,13 @@ from schemas.base import Message, Wire
 from schemas.criteria import CollectionCriterion, ResetCriterion
 from schemas.manipulation import PickPlaceTask, ScheduleMode
 from schemas.sim import SceneReset
-from schemas.verification import Verdict
+from schemas.verification import Verdict, VerdictValue
 
 __all__ = [
     "AlertInfo",
     "EpisodeList",
     "EpisodeResult",
+    "EventData",
     "ExecutionLabel",
     "Feedback",
     "HumanTimeModel",
@@ -259,6 +260,24 @@ class EpisodeList(Wire):
     episodes: list[EpisodeResult]
 
 
+class EventData(Wire):
+    """What an event carries besides its kind and text; each kind sets the fields it has:
+    ``attempt``/``verdict``/``feedback``: phase, k, attempt (and verdict); ``episode``: outcome,
+    counted, result; ``alert``: alert and the head image (JPEG, base64; the gateway keeps it and
+    serves ``alert.jpg`` instead of pushing it down event streams); ``summary``: summary."""
+
+    phase: PhaseKind | None = None
+    k: int | None = None
+    attempt: int | None = None
+    verdict: VerdictValue | None = None
+    outcome: OutcomeLabel | None = None
+    counted: bool | None = None
+    result: EpisodeResult | None = None
+    alert: AlertInfo | None = None
+    image_jpeg_b64: str | None = None
+    summary: RunSummary | None = None
+
+
 class RunEvent(Message):
     """Published on ``orchestrator/events`` for every state change, verdict and alert."""
 
@@ -266,4 +285,4 @@ class RunEvent(Message):
     kind: Literal["state", "plan", "attempt", "verdict", "episode", "alert", "feedback", "summary"]
     state: RunPhase
     text: str = ""
-    data: dict[str, Any] = Field(default_factory=dict)
+    data: EventData = Field(default_factory=EventData)

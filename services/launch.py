@@ -115,10 +115,10 @@ class Follower:
             _say(f"  answer it at {self.base}/#run={run_id} (or from the phone channel)")
         elif kind == "episode":
             data = ev["data"]
-            mark = "counted" if data.get("counted") else data.get("outcome", "")
+            mark = "counted" if data.get("counted") else data.get("outcome") or ""
             _say(f"episode {text}: {mark}")
         elif kind == "summary":
-            s = ev["data"].get("summary", {})
+            s = ev["data"].get("summary") or {}
             _say(
                 f"run DONE: {s.get('successful_episodes')}/{s.get('attempted_episodes')} "
                 f"episodes succeeded, {s.get('alerts')} alerts, TpHM {s.get('tphm', 0):.2f}"

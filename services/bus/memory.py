@@ -142,6 +142,7 @@ class MemoryBus(Bus):
         if self.state is not BusState.NEW:
             raise BusClosedError(f"bus of {self.service} is {self.state.value}; open it once")
         self.state = BusState.OPEN
+        self._loop = asyncio.get_running_loop()  # Bus.capture and Bus.loop read it
         if self._declare_alive:
             self.net._liveliness(self.service, True)
         return self
@@ -168,19 +169,6 @@ class MemoryBus(Bus):
         if self.state is not BusState.OPEN:
             raise BusClosedError(f"bus of {self.service} is {self.state.value}")
         return None
-
-    def spawn(self, coro: Awaitable[None], name: str | None = None) -> asyncio.Task[None]:
-        task: asyncio.Task[None] = asyncio.ensure_future(coro)
-        if name:
-            task.set_name(name)
-        self._tasks.add(task)
-        task.add_done_callback(self._task_done)
-        return task
-
-    def _task_done(self, task: asyncio.Task[Any]) -> None:
-        self._tasks.discard(task)
-        if not task.cancelled() and task.exception() is not None:
-            log.error("task %s failed", task.get_name(), exc_info=task.exception())
 
     # --- pub/sub -------------------------------------------------------------------------
     def publisher(self, topic: Topic[M]) -> Publisher[M]:
@@ -223,14 +211,6 @@ class MemoryBus(Bus):
         return self._subscribe(
             topic.key(self.cell), lambda b: decode_frame(meta, b), maxsize, overflow
         )
-
-    async def capture(self, topic: FrameTopic[M], timeout_s: float, *, skip: int = 1) -> Frame[M]:
-        loop = asyncio.get_running_loop()
-        deadline = loop.time() + timeout_s
-        async with self.subscribe_frames(topic, maxsize=1) as sub:
-            for _ in range(skip):
-                await sub.next(max(0.0, deadline - loop.time()))
-            return await sub.next(max(0.0, deadline - loop.time()))
 
     # --- RPC -----------------------------------------------------------------------------
     @overload

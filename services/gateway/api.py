@@ -334,7 +334,7 @@ def create_app(
                         yield {"event": "ping", "data": str(time.time())}
                         continue
                     if run_id is None or ev.run_id == run_id:
-                        yield {"event": "run", "data": ev.model_dump_json()}
+                        yield {"event": "run", "data": ev.model_dump_json(exclude_none=True)}
 
         return EventSourceResponse(stream())
 

@@ -4,13 +4,13 @@ image per run, and the notifications derived from alerts and run ends."""
 from __future__ import annotations
 
 import asyncio
-import base64
 import contextlib
 import logging
 from collections.abc import AsyncIterator
 
 from schemas.run import RunEvent
 from services.gateway.notify import Notification, Outbox
+from z2s.imaging import from_b64
 
 __all__ = ["EventHub"]
 
@@ -44,38 +44,35 @@ class EventHub:
     async def on_event(self, ev: RunEvent) -> None:
         image = None
         if ev.kind == "alert":
-            b64 = ev.data.get("image_jpeg_b64") or ""
-            if b64:
-                image = base64.b64decode(b64)
+            if ev.data.image_jpeg_b64:
+                image = from_b64(ev.data.image_jpeg_b64)
                 self.alert_images[ev.run_id] = image
             # streams get the event without the (large) image; the page fetches alert.jpg
-            ev = ev.model_copy(
-                update={"data": {k: v for k, v in ev.data.items() if k != "image_jpeg_b64"}}
-            )
+            ev = ev.model_copy(update={"data": ev.data.model_copy(update={"image_jpeg_b64": None})})
         for q in list(self._streams):
             if q.full():
                 q.get_nowait()
             q.put_nowait(ev)
-        if ev.kind == "alert":
-            alert = ev.data.get("alert", {})
+        if ev.kind == "alert" and ev.data.alert is not None:
+            alert = ev.data.alert
             self.notify(
                 Notification(
                     kind="alert",
                     run_id=ev.run_id,
-                    title=f"Zero2Skill ALERT: {alert.get('phase', '?')} phase needs you",
-                    text=f"run {ev.run_id}, episode {int(alert.get('episode_index', 0)) + 1}: "
-                    f"failed {alert.get('attempts', '?')} times. Reply with what to change.",
-                    reasons=list(alert.get("reasons", [])),
+                    title=f"Zero2Skill ALERT: {alert.phase.value} phase needs you",
+                    text=f"run {ev.run_id}, episode {alert.episode_index + 1}: "
+                    f"failed {alert.attempts} times. Reply with what to change.",
+                    reasons=list(alert.reasons),
                     image_jpeg=image,
                     link=self._link(ev.run_id),
                 )
             )
         elif ev.kind == "summary" or (ev.kind == "state" and ev.state.value == "ABORTED"):
-            s = ev.data.get("summary", {})
+            s = ev.data.summary
             text = (
-                f"{s.get('successful_episodes', 0)}/{s.get('attempted_episodes', 0)} episodes "
-                f"succeeded, {s.get('alerts', 0)} alerts, TpHM {float(s.get('tphm', 0)):.2f}"
-                if s
+                f"{s.successful_episodes}/{s.attempted_episodes} episodes "
+                f"succeeded, {s.alerts} alerts, TpHM {s.tphm:.2f}"
+                if s is not None
                 else ev.text
             )
             self.notify(

@@ -48,7 +48,7 @@ async def _follow(bus: Bus, run: RunPublic, interactive: bool) -> int:
                     ep.RUN_FEEDBACK, Feedback(run_id=run.run_id, utterance=line or "retry")
                 )
             if ev.kind == "summary":
-                print(ev.data.get("summary"))
+                print(ev.data.summary)
             status = await bus.call(ep.RUN_STATUS, RunQuery(run_id=run.run_id))
     s = status.summary
     print(

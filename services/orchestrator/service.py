@@ -53,6 +53,7 @@ from schemas.run import (
     AlertInfo,
     EpisodeList,
     EpisodeResult,
+    EventData,
     ExecutionLabel,
     Feedback,
     OutcomeLabel,
@@ -214,7 +215,7 @@ class OrchestratorService:
                 kind=kind,
                 state=rec.state,
                 text=text,
-                data=data,
+                data=EventData.model_validate(data),
             )
         )
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from schemas import endpoints as ep
 from schemas.rpc import RejectReason
-from schemas.run import EpisodeResult, RunEvent, RunQuery, RunReport
+from schemas.run import EpisodeResult, PhaseKind, RunEvent, RunQuery, RunReport
 from schemas.sensors import CameraFrameMeta, JointState
 from schemas.sim import GroundTruthRequest, SceneInfoRequest
 from services.bus import Bus, BusError, Overflow, Rejected, RpcError, Subscription
@@ -117,10 +117,10 @@ class RecordingService:
         self._control_log(ev)
         if self.live is not None:
             self.live.event(ev)
-        if ev.kind == "attempt" and ev.data.get("phase") == "collect":
+        if ev.kind == "attempt" and ev.data.phase is PhaseKind.collect:
             await self._begin(ev)
-        elif ev.kind == "episode" and "result" in ev.data:
-            await self._end(EpisodeResult.model_validate(ev.data["result"]))
+        elif ev.kind == "episode" and ev.data.result is not None:
+            await self._end(ev.data.result)
         elif ev.kind == "summary" or ev.state.value in ("DONE", "ABORTED"):
             c = self._control.pop(ev.run_id, None)
             if c is not None:
@@ -147,7 +147,9 @@ class RecordingService:
             self.current.log.close()
         from schemas.run import episode_id
 
-        eid = episode_id(ev.run_id, int(ev.data["k"]), int(ev.data["attempt"]))
+        assert ev.data.k is not None
+        assert ev.data.attempt is not None
+        eid = episode_id(ev.run_id, ev.data.k, ev.data.attempt)
         folder = self.runs_dir / ev.run_id / "episodes" / eid
         self.current = EpisodeRecorder(folder, eid, self.settings.cameras)
         await self._arm_bases(self.current, ev.header.stamp_ns)

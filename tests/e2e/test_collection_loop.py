@@ -195,8 +195,9 @@ async def test_criterion_that_always_fails_raises_alert_and_feedback_resumes(bus
         ev = await events.next(30)
         if ev.run_id == run.run_id and ev.kind == "alert":
             alert = ev
-    assert alert.data["alert"]["reasons"] == st.alert.reasons
-    assert len(alert.data["image_jpeg_b64"]) > 1000  # the latest head image rides along
+    assert alert.data.alert is not None
+    assert alert.data.alert.reasons == st.alert.reasons
+    assert len(alert.data.image_jpeg_b64 or "") > 1000  # the latest head image rides along
     # the run waits: no attempt while in ALERT
     await asyncio.sleep(1.5)
     assert (await status(bus, run.run_id)).state is RunPhase.await_feedback
