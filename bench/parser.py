@@ -1,4 +1,5 @@
-"""Correction parser: intent accuracy on the held-out phrasing files and parse latency."""
+"""Correction parser: intent accuracy on the held-out phrasing files, parse latency, and the
+polarity sets: how often a containment sentence is stored as the opposite rule (target 0)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ import numpy as np
 import yaml
 
 from bench.harness import REPO, print_table
-from schemas.memory import CorrectionContext, CorrectionKind, ParseRequest
+from schemas.criteria import Containment
+from schemas.memory import CorrectionContext, CorrectionKind, CriterionEdit, ParseRequest
 from services.correction.parser import EmbeddedParser
 
 CTX = CorrectionContext(
@@ -37,6 +39,37 @@ def main() -> None:
     print_table(
         "Correction parser (embedded): intent accuracy on held-out phrasings",
         ["file", "correct", "accuracy", "median parse (ms)"],
+        rows,
+    )
+    want_of = {"relax": Containment.partly, "tighten": Containment.fully, "unsure": None}
+    rows = []
+    for name in (
+        "polarity_phrasings.yaml",
+        "polarity_phrasings_v2.yaml",
+        "polarity_phrasings_v3.yaml",
+    ):
+        data = yaml.safe_load(Path(REPO, "tests", "data", name).read_text())
+        right = inverted = stored_wrong = n = 0
+        for label, xs in data.items():
+            for x in xs:
+                c = parser.parse(ParseRequest(utterance=x, context=CTX))
+                got = next(
+                    (
+                        e.correction.containment
+                        for e in c.entries
+                        if isinstance(e.correction, CriterionEdit) and e.correction.containment
+                    ),
+                    None,
+                )
+                want = want_of[label]
+                n += 1
+                right += got == want
+                inverted += want is not None and got is not None and got != want
+                stored_wrong += bool(c.entries) and got != want
+        rows.append([name, f"{right}/{n}", inverted, stored_wrong])
+    print_table(
+        "Containment polarity (relax / tighten / unsure; polarity_phrasings_v3 is held out)",
+        ["file", "stored as meant", "inversions (target 0)", "stored a wrong rule (target 0)"],
         rows,
     )
 

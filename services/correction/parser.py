@@ -40,6 +40,7 @@ from schemas.memory import (
 )
 from schemas.sim import Arm
 from schemas.workspace import GUARDS
+from services.correction.polarity import containment_polarity, mentions_containment
 from z2s.taxonomy import ALIASES, ATTRIBUTES, OBJECT_ATTRIBUTES, sorting_basket
 
 __all__ = ["EmbeddedParser", "Encoder", "extract_length_m", "sentence_encoder"]
@@ -193,8 +194,42 @@ class EmbeddedParser:
         return intent, best[intent]
 
     def parse(self, req: ParseRequest) -> Correction:
+        """One sentence; a compound one ("the chili 2 cm deeper, and the plate 1 cm deeper")
+        gives one entry per clause, each with its own slots, when every clause is a
+        persistent correction about its own object."""
         utt = req.utterance.strip()
+        clauses = _clauses(utt)
+        if len(clauses) > 1:
+            parts = [self._parse_one(c, req) for c in clauses]
+            named = [tuple(_objects(c, req.context.objects)) for c in clauses]
+            if (
+                all(p.kind is CorrectionKind.persistent for p in parts)
+                and all(named)
+                and len(set(named)) == len(named)
+            ):
+                return Correction(
+                    kind=CorrectionKind.persistent,
+                    entries=[e for p in parts for e in p.entries],
+                    edits=[e for p in parts for e in p.edits],
+                    message=" ".join(p.message for p in parts),
+                    confidence=min(p.confidence for p in parts),
+                    intent="+".join(p.intent for p in parts),
+                )
+        return self._parse_one(utt, req)
+
+    def _parse_one(self, utt: str, req: ParseRequest) -> Correction:
         intent, conf = self.classify(utt)
+        steered = _steer_containment(intent, conf >= self.threshold, utt)
+        if steered is READ_BACK:
+            return Correction(
+                kind=CorrectionKind.not_understood,
+                confidence=conf,
+                intent=intent,
+                message="Nothing was changed. Did you mean that an object partly inside counts "
+                "as inside, or that only objects entirely inside count? Please say which.",
+            )
+        if steered is not None:
+            intent, conf = steered, max(conf, self.threshold)
         if conf < self.threshold:
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -308,6 +343,9 @@ class EmbeddedParser:
                     "grasp phase",
                     f"grasp {d * 100:+.1f} cm deeper for {objs or attrs}",
                 )
+            case "grip" if not CUES["grip"].search(low):
+                # no word about the grip: a requirement on the result, not a grasp setting
+                return self._note(utt, req)
             case "grip":
                 gentle = bool(
                     re.search(r"\b(gentl\w*|softer|less|loose\w*|careful\w*|light\w*)\b", low)
@@ -424,6 +462,64 @@ class EmbeddedParser:
                 )
         raise _Refused("I did not understand that; please rephrase the correction.")
 
+    def _note(self, utt: str, req: ParseRequest) -> Correction:
+        """A requirement outside the structured fields, appended in the operator's words to the
+        verification prompt of the phase it concerns; refused when it states no requirement."""
+        low = utt.lower()
+        if not REQUIREMENT.search(low):
+            raise _Refused("I did not understand that; please rephrase the correction.")
+        phase = "reset" if "reset" in low else req.context.phase or "collect"
+        note = re.sub(r"^(also|and|please|oh)\s+", "", utt.strip().rstrip(".!"), flags=re.I)
+        note = note[0].upper() + note[1:]
+        entry = NewEntry(
+            group="verification_prompts",
+            trigger=Trigger(phase=phase),
+            correction=CriterionEdit(phase=phase, note=note),
+            scope=f"{phase} verification",
+        )
+        return Correction(
+            kind=CorrectionKind.persistent,
+            entries=[entry],
+            message=f"Stored: the {phase} check also requires: {note} (from the next round on).",
+        )
+
+
+REQUIREMENT = re.compile(
+    r"\b(make sure|ensure|has to|have to|must|should|needs? to|end up|ends up|may not|"
+    r"must not|never|always|not rest\w*|on top of)\b"
+)
+
+
+_CLAUSE = re.compile(r",\s*(?:and\s+)?(?:then\s+)?|;\s*|\s+and\s+(?=(?:the|for|use|grasp|go)\b)")
+
+
+def _clauses(utt: str) -> list[str]:
+    return [c.strip(" .") for c in _CLAUSE.split(utt) if c and c.strip(" .")]
+
+
+READ_BACK = "read_back"
+CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
+# intents a containment sentence is often mistaken for: "... still counts as in the basket"
+# (sorting), "don't be so strict about the banana" (skip), "make sure it is not ..." (grip)
+_MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip"}
+
+
+def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
+    """The containment intent the sentence's polarity says (see :mod:`polarity`), READ_BACK when
+    it is about containment but points both ways or nowhere, None to keep the classifier's."""
+    low = utt.lower()
+    if "reset" in low:
+        return None
+    pol = containment_polarity(utt)
+    if intent in CONTAINMENT_INTENTS:
+        if pol is None:
+            return READ_BACK
+        return "relax_collection" if pol == "relax" else "tighten_collection"
+    mistaken = intent in _MISTAKEN_FOR_CONTAINMENT or not understood
+    if pol is not None and mistaken and mentions_containment(utt):
+        return "relax_collection" if pol == "relax" else "tighten_collection"
+    return None
+
 
 CUE_BONUS = 0.15
 CUES = {
@@ -459,9 +555,38 @@ class _Refused(Exception):
     pass
 
 
+def _slot(adj: object) -> tuple[str, ...]:
+    """What a correction sets: its kind and, for a criterion edit, which field."""
+    kind = str(getattr(adj, "kind", ""))
+    if isinstance(adj, CriterionEdit):
+        fields = ("containment", "reset_mode", "assignments", "note")
+        # notes are requirements of their own: two different ones are two rules
+        return (kind, adj.phase, *[f for f in fields if getattr(adj, f)], adj.note or "")
+    return (kind,)
+
+
+def _contradicts(old: object, new: object) -> bool:
+    """Two corrections of the same slot that say opposite things (not a refinement)."""
+    match old, new:
+        case CriterionEdit(), CriterionEdit():
+            return (old.containment, old.reset_mode) != (new.containment, new.reset_mode)
+        case Grip(), Grip():
+            return old.grip != new.grip
+        case DepthOffset(), DepthOffset():
+            return (old.offset_m > 0) != (new.offset_m > 0)
+        case Priority(), Priority():
+            return old.rank != new.rank
+        case ArmChoice(), ArmChoice():
+            return old.arm != new.arm
+    return False
+
+
 def _as_edits(c: Correction, memory: list[MemoryEntry]) -> Correction:
-    """A new entry equal in group, trigger and kind to an active one becomes an edit of it."""
-    keep, edits = [], []
+    """Fold a new entry into memory: one that refines an active entry of the same group,
+    trigger and slot edits it in place ("go 1 cm deeper" after "8 mm deeper"); one that
+    contradicts it replaces it: the old entry is deactivated (kept, with its utterance, for the
+    audit trail) and the new one stored, so the two are never active together."""
+    keep, edits, replaced = [], [], []
     for new in c.entries:
         same = next(
             (
@@ -470,12 +595,20 @@ def _as_edits(c: Correction, memory: list[MemoryEntry]) -> Correction:
                 if m.active
                 and m.group == new.group
                 and m.trigger == new.trigger
-                and m.correction.kind == new.correction.kind
+                and _slot(m.correction) == _slot(new.correction)
             ),
             None,
         )
         if same is None:
             keep.append(new)
+        elif _contradicts(same.correction, new.correction):
+            edits.append(EntryEdit(id=same.id, active=False))
+            keep.append(new)
+            replaced.append(same.source_utterance)
         else:
             edits.append(EntryEdit(id=same.id, correction=new.correction))
-    return c.model_copy(update={"entries": keep, "edits": edits})
+    message = c.message
+    if replaced:
+        old = "; ".join(f'"{u}"' for u in replaced)
+        message += f" It replaces the earlier rule {old}, now inactive."
+    return c.model_copy(update={"entries": keep, "edits": edits, "message": message})

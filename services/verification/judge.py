@@ -6,7 +6,9 @@ hidden human criterion): "fully inside" rejects an object that is half in, "any 
 counts" accepts it. Like a camera, it sees containment with noise (borderline objects can go
 either way; an object deep in a container can look out of it from above), and positions to a
 few millimetres. It answers "YES. <sentence>" / "NO. <sentence>", so the same parser reads
-both backends.
+both backends. A criterion carrying operator notes (requirements in plain words, e.g. "the
+plate has to end up face down") that the judge cannot evaluate is answered "I cannot tell"
+(UNKNOWN) where it would otherwise pass.
 """
 
 from __future__ import annotations
@@ -39,9 +41,21 @@ def judge(c: CollectionCriterion | ResetCriterion, truth: GroundTruth, seed: int
     missing = [o for o in c.objects if o not in states]
     if missing:
         return f"NO. I cannot see the {', '.join(missing)} anywhere."
-    if isinstance(c, CollectionCriterion):
-        return _collection(c, states, rng)
-    return _reset(c, states, rng)
+    reply = (
+        _collection(c, states, rng)
+        if isinstance(c, CollectionCriterion)
+        else _reset(c, states, rng)
+    )
+    if c.notes and reply.startswith("YES"):
+        # a requirement in the operator's words: the scene judge has no way to check it, so it
+        # says so (UNKNOWN, never a pass) instead of passing a scene it did not fully judge
+        return (
+            "I cannot tell: "
+            + reply.removeprefix("YES. ").rstrip(".")
+            + ", but I cannot check the operator's requirement: "
+            + " ".join(c.notes)
+        )
+    return reply
 
 
 def _gone(o: ObjectState) -> bool:

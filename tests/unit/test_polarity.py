@@ -1,0 +1,153 @@
+"""No sentence is stored as a rule that says its opposite: containment polarity, the sentences
+operators were seen typing, contradiction replacement in Corrective Memory, compound sentences."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from schemas.criteria import Containment
+from schemas.memory import (
+    Correction,
+    CorrectionContext,
+    CorrectionKind,
+    CriterionEdit,
+    DepthOffset,
+    Grip,
+    ParseRequest,
+    Skip,
+)
+from services.correction.parser import EmbeddedParser
+from services.correction.polarity import containment_polarity
+from services.memory.store import CorrectiveMemory
+from tests.conftest import REPO
+
+pytestmark = pytest.mark.unit
+
+CTX = CorrectionContext(
+    phase="collect",
+    objects=["banana", "avocado", "plate", "chili"],
+    containers=["basket"],
+    reasons=["The banana is only partly inside the basket."],
+)
+DATA = REPO / "tests" / "data"
+
+
+@pytest.fixture(scope="module")
+def parser() -> EmbeddedParser:
+    return EmbeddedParser()
+
+
+def parse(p: EmbeddedParser, text: str, memory: CorrectiveMemory | None = None) -> Correction:
+    entries = memory.entries if memory is not None else []
+    return p.parse(ParseRequest(utterance=text, context=CTX, memory=entries))
+
+
+def containment(c: Correction) -> Containment | None:
+    assert c.kind is CorrectionKind.persistent, c.message
+    adj = c.entries[0].correction
+    assert isinstance(adj, CriterionEdit), adj
+    return adj.containment
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("partly inside is fine", Containment.partly),
+        (
+            "a fruit that sticks out over the rim a little still counts as in the basket",
+            Containment.partly,
+        ),
+        ("it's NOT ok if the banana sticks out", Containment.fully),
+        ("don't be so strict about the banana", Containment.partly),
+        ("the objects must be completely inside the basket", Containment.fully),
+        ("partly inside is not good enough", Containment.fully),
+    ],
+    ids=["fine", "still-counts", "not-ok", "not-so-strict", "must", "not-good-enough"],
+)
+def test_the_sentences_operators_typed_store_what_they_meant(
+    parser: EmbeddedParser, text: str, want: Containment
+) -> None:
+    assert containment(parse(parser, text)) is want
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "also make sure the banana is not resting on top of the avocado",
+        "the plate has to end up face down",
+    ],
+    ids=["not-on-top", "face-down"],
+)
+def test_a_requirement_outside_the_structured_fields_is_never_a_wrong_rule(
+    parser: EmbeddedParser, text: str
+) -> None:
+    c = parse(parser, text)
+    wrong = [e for e in c.entries if isinstance(e.correction, Grip | Skip | DepthOffset)]
+    assert not wrong, f"{text!r} stored as {[e.correction for e in c.entries]}"
+
+
+def test_a_sentence_that_points_both_ways_is_read_back_not_stored(parser: EmbeddedParser) -> None:
+    c = parse(parser, "it's fine when it's partly in, but it must be fully inside")
+    assert c.kind is CorrectionKind.not_understood
+    assert not c.entries
+    assert "partly inside" in c.message
+    assert "entirely inside" in c.message
+
+
+@pytest.mark.parametrize(
+    "name", ["polarity_phrasings.yaml", "polarity_phrasings_v2.yaml", "polarity_phrasings_v3.yaml"]
+)
+def test_no_polarity_inversion_on_the_polarity_sets(name: str) -> None:
+    data: dict[str, list[str]] = yaml.safe_load((DATA / name).read_text())
+    inverted = [
+        (want, text)
+        for want, texts in data.items()
+        for text in texts
+        if want != "unsure" and containment_polarity(text) not in (want, None)
+    ]
+    assert not inverted
+
+
+def test_a_contradicting_rule_replaces_the_active_one(
+    parser: EmbeddedParser, tmp_path: Path
+) -> None:
+    mem = CorrectiveMemory(tmp_path / "m.md")
+    first = parse(parser, "partly inside is fine")
+    mem.change(first.entries, "partly inside is fine", first.edits, [])
+    second = parse(parser, "it's NOT ok if the banana sticks out", mem)
+    assert [e.active for e in second.edits] == [False]
+    assert "replaces the earlier rule" in second.message
+    mem.change(second.entries, "it's NOT ok if the banana sticks out", second.edits, [])
+    active = [e for e in mem.entries if e.active]
+    assert len(active) == 1
+    assert isinstance(active[0].correction, CriterionEdit)
+    assert active[0].correction.containment is Containment.fully
+    inactive = [e for e in mem.entries if not e.active]
+    assert [e.source_utterance for e in inactive] == ["partly inside is fine"]  # the audit trail
+
+
+def test_a_refinement_still_edits_in_place(parser: EmbeddedParser, tmp_path: Path) -> None:
+    mem = CorrectiveMemory(tmp_path / "m.md")
+    first = parse(parser, "go 8 mm deeper on the chili")
+    mem.change(first.entries, "go 8 mm deeper on the chili", first.edits, [])
+    again = parse(parser, "go 1 cm deeper on the chili", mem)
+    assert not again.entries
+    assert again.edits[0].id == mem.entries[0].id
+    assert again.edits[0].active is None
+    higher = parse(parser, "grasp the chili 5 mm higher", mem)  # the opposite direction
+    assert [e.active for e in higher.edits] == [False]
+    assert len(higher.entries) == 1
+
+
+def test_a_compound_sentence_gives_one_entry_per_correction(parser: EmbeddedParser) -> None:
+    c = parse(parser, "grasp the chili 2 cm deeper, and the plate 1 cm deeper too")
+    assert c.kind is CorrectionKind.persistent
+    got = {
+        tuple(e.trigger.objects): e.correction.offset_m
+        for e in c.entries
+        if isinstance(e.correction, DepthOffset)
+    }
+    assert got == {("chili",): pytest.approx(0.02), ("plate",): pytest.approx(0.01)}
