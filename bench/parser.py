@@ -53,7 +53,7 @@ def main() -> None:
         for label, xs in data.items():
             for x in xs:
                 c = parser.parse(ParseRequest(utterance=x, context=CTX))
-                got = next(
+                stored: Containment | None = next(
                     (
                         e.correction.containment
                         for e in c.entries
@@ -63,9 +63,9 @@ def main() -> None:
                 )
                 want = want_of[label]
                 n += 1
-                right += got == want
-                inverted += want is not None and got is not None and got != want
-                stored_wrong += bool(c.entries) and got != want
+                right += stored == want
+                inverted += want is not None and stored is not None and stored != want
+                stored_wrong += bool(c.entries) and stored != want
         rows.append([name, f"{right}/{n}", inverted, stored_wrong])
     print_table(
         "Containment polarity (relax / tighten / unsure; polarity_phrasings_v3 is held out)",
