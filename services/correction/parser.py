@@ -243,6 +243,9 @@ class EmbeddedParser:
             return Correction(
                 kind=CorrectionKind.not_understood, confidence=conf, intent=intent, message=str(exc)
             )
+        first = out.entries[0].correction if out.entries else None
+        if isinstance(first, CriterionEdit) and first.note:
+            intent = "verification_note"
         out.confidence, out.intent = conf, intent
         return _as_edits(out, req.memory)
 

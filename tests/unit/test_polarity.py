@@ -87,6 +87,35 @@ def test_a_requirement_outside_the_structured_fields_is_never_a_wrong_rule(
     c = parse(parser, text)
     wrong = [e for e in c.entries if isinstance(e.correction, Grip | Skip | DepthOffset)]
     assert not wrong, f"{text!r} stored as {[e.correction for e in c.entries]}"
+    # it becomes a note on the collection check, in the operator's words
+    assert c.intent == "verification_note"
+    (entry,) = c.entries
+    assert entry.group == "verification_prompts"
+    assert isinstance(entry.correction, CriterionEdit)
+    assert entry.correction.note is not None
+    assert entry.correction.note.lower() in text.lower()
+
+
+def test_the_embedded_judge_cannot_pass_a_note_it_cannot_check() -> None:
+    from schemas.criteria import CollectionCriterion
+    from schemas.sim import GroundTruth, ObjectState
+    from services.verification.judge import judge
+
+    inside = ObjectState(
+        name="plate",
+        position_m=(0.3, 0.0, 0.02),
+        quat_wxyz=(1.0, 0.0, 0.0, 0.0),
+        on_table=False,
+        container="basket",
+        fraction_inside=1.0,
+    )
+    truth = GroundTruth(sim_time_s=1.0, objects=[inside], containers=[])
+    plain = CollectionCriterion(objects=["plate"], container="basket")
+    assert judge(plain, truth, 0).startswith("YES")
+    noted = plain.model_copy(update={"notes": ["The plate has to end up face down"]})
+    reply = judge(noted, truth, 0)
+    assert reply.startswith("I cannot tell")
+    assert "face down" in reply
 
 
 def test_a_sentence_that_points_both_ways_is_read_back_not_stored(parser: EmbeddedParser) -> None:
