@@ -173,11 +173,14 @@ class Correction(Wire):
 
 
 class CorrectionContext(Wire):
+    """The ALERT being answered: what "it", "that one", "the other arm", "there" refer to."""
+
     phase: Literal["collect", "reset"] | None = None
     attempts: int = 0
     reasons: list[str] = Field(default_factory=list)
     objects: list[str] = Field(default_factory=list)
     containers: list[str] = Field(default_factory=list)
+    arms: dict[str, Arm] = Field(default_factory=dict)  # object -> the arm its task used
 
 
 class ParseRequest(Wire):

@@ -22,6 +22,7 @@ from schemas.criteria import Containment, ResetMode
 from schemas.memory import (
     ArmChoice,
     Correction,
+    CorrectionContext,
     CorrectionKind,
     CriterionEdit,
     DepthOffset,
@@ -252,7 +253,7 @@ class EmbeddedParser:
     def _build(self, intent: str, utt: str, req: ParseRequest) -> Correction:
         low = utt.lower()
         ctx = req.context
-        objs = _objects(utt, ctx.objects)
+        objs = _objects(utt, ctx.objects) or _referred(low, ctx)
         one_shot = bool(ONE_SHOT.search(low))
         group = GROUPS.get(intent, "")
 
@@ -363,7 +364,7 @@ class EmbeddedParser:
                     f"{'gentler' if gentle else 'firmer'} grasp for {objs or attrs}",
                 )
             case "arm_selection":
-                arm = _arm(low)
+                arm = _arm(low) or _other_arm(low, objs, ctx)
                 if arm is None:
                     raise _Refused("Which arm, left or right?")
                 near = next(
@@ -498,6 +499,38 @@ _CLAUSE = re.compile(r",\s*(?:and\s+)?(?:then\s+)?|;\s*|\s+and\s+(?=(?:the|for|u
 
 def _clauses(utt: str) -> list[str]:
     return [c.strip(" .") for c in _CLAUSE.split(utt) if c and c.strip(" .")]
+
+
+# words that point at what the ALERT was about instead of naming it
+_PRONOUN = re.compile(r"\b(it|its|that one|this one|that object|this object|the object|them)\b")
+_OTHER_ARM = re.compile(r"\b(other|opposite|another|second) (arm|hand|one|side)\b")
+
+
+def _in_reasons(ctx: CorrectionContext) -> list[str]:
+    """The objects the ALERT's reasons name, in the order they first appear."""
+    text = " ".join(ctx.reasons).lower()
+    named = [o for o in ctx.objects if re.search(rf"\b{re.escape(o)}s?\b", text)]
+    return sorted(named, key=lambda o: text.find(o))
+
+
+def _referred(low: str, ctx: CorrectionContext) -> list[str]:
+    """ "it" / "that one" / "them": the object(s) the ALERT is about; "it" must be one object."""
+    if not _PRONOUN.search(low):
+        return []
+    named = _in_reasons(ctx)
+    if re.search(r"\bthem\b", low):
+        return named
+    return named if len(named) == 1 else []
+
+
+def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
+    """ "the other arm": the opposite of the arm the task of the object used."""
+    if not _OTHER_ARM.search(low):
+        return None
+    used = {ctx.arms[o] for o in (objs or _in_reasons(ctx)) if o in ctx.arms}
+    if len(used) != 1:
+        return None
+    return Arm.right if used.pop() is Arm.left else Arm.left
 
 
 READ_BACK = "read_back"

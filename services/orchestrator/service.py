@@ -789,12 +789,16 @@ class OrchestratorService:
     async def _parse(self, run: _Run, phase: PhaseKind, utterance: str) -> Correction:
         rec = run.rec
         assert rec.plan is not None
+        k = rec.alert.episode_index if rec.alert else 0
+        tasks = (await self._round(rec, phase, k)).tasks
         ctx = CorrectionContext(
             phase=phase.value,
             attempts=rec.alert.attempts if rec.alert else 0,
             reasons=rec.alert.reasons if rec.alert else [],
             objects=list(rec.plan.objects),
             containers=list(rec.plan.containers),
+            # the arm each object's task of this phase used (memory applied): "the other arm"
+            arms={t.object or t.text_prompt: t.arm for t in tasks},
         )
         try:
             return await self.bus.call(

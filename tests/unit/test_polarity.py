@@ -10,6 +10,7 @@ import yaml
 
 from schemas.criteria import Containment
 from schemas.memory import (
+    ArmChoice,
     Correction,
     CorrectionContext,
     CorrectionKind,
@@ -19,6 +20,7 @@ from schemas.memory import (
     ParseRequest,
     Skip,
 )
+from schemas.sim import Arm
 from services.correction.parser import EmbeddedParser
 from services.correction.polarity import containment_polarity
 from services.memory.store import CorrectiveMemory
@@ -180,3 +182,47 @@ def test_a_compound_sentence_gives_one_entry_per_correction(parser: EmbeddedPars
         if isinstance(e.correction, DepthOffset)
     }
     assert got == {("chili",): pytest.approx(0.02), ("plate",): pytest.approx(0.01)}
+
+
+ALERT = CorrectionContext(
+    phase="collect",
+    objects=["banana", "pepper", "plate"],
+    containers=["basket"],
+    reasons=["The pepper is not inside the basket.", "The pepper is not inside the basket."],
+    arms={"banana": Arm.left, "pepper": Arm.right, "plate": Arm.left},
+)
+
+
+def _answer(p: EmbeddedParser, text: str) -> Correction:
+    return p.parse(ParseRequest(utterance=text, context=ALERT))
+
+
+def test_the_other_arm_is_the_one_the_alerts_task_did_not_use(parser: EmbeddedParser) -> None:
+    c = _answer(parser, "use the other arm for it")
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.trigger.objects == ["pepper"]
+    assert isinstance(entry.correction, ArmChoice)
+    assert entry.correction.arm is Arm.left
+
+
+@pytest.mark.parametrize(
+    ("text", "kind"),
+    [("skip it", Skip), ("hold that one more firmly", Grip), ("grasp it 1 cm deeper", DepthOffset)],
+    ids=["skip-it", "that-one", "deeper-it"],
+)
+def test_it_and_that_one_are_the_object_the_alert_is_about(
+    parser: EmbeddedParser, text: str, kind: type
+) -> None:
+    c = _answer(parser, text)
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.trigger.objects == ["pepper"]
+    assert isinstance(entry.correction, kind)
+
+
+def test_it_with_two_objects_in_the_alert_is_asked_not_guessed(parser: EmbeddedParser) -> None:
+    two = ALERT.model_copy(update={"reasons": ["The pepper is outside; the plate is outside."]})
+    c = parser.parse(ParseRequest(utterance="skip it", context=two))
+    assert c.kind is CorrectionKind.not_understood
+    assert not c.entries
