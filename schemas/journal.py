@@ -30,6 +30,8 @@ __all__ = [
     "Paused",
     "PlanConfirmed",
     "PlanReady",
+    "ReadBack",
+    "ReadBackDeclined",
     "Resumed",
     "RunAborted",
     "RunCreated",
@@ -106,6 +108,7 @@ class FeedbackApplied(_PhaseEntry):
 
     kind: Literal["feedback"] = "feedback"
     utterance: str = ""
+    confirmed_by: str | None = None  # the "yes" that confirmed a read-back reading
     correction: Correction | None = None
     one_shot: list[dict[str, Any]] = Field(default_factory=list)  # applied to the next round
     collection_criterion: CollectionCriterion | None = None  # edited directly
@@ -113,6 +116,18 @@ class FeedbackApplied(_PhaseEntry):
     retry_limit: int | None = None
     rejudge: list[str] = Field(default_factory=list)  # episodes to re-judge offline
     verify_only: bool = False  # a person did the reset: check it, do not redo it
+
+
+class ReadBack(_PhaseEntry):
+    """The parser was unsure: its reading was read back to the operator, awaiting yes / no."""
+
+    kind: Literal["read_back"] = "read_back"
+    utterance: str
+    correction: Correction
+
+
+class ReadBackDeclined(_PhaseEntry):
+    kind: Literal["read_back_declined"] = "read_back_declined"
 
 
 class HumanTime(_Entry):
@@ -149,6 +164,8 @@ JournalEntry = Annotated[
     | VerdictRecorded
     | Alert
     | FeedbackApplied
+    | ReadBack
+    | ReadBackDeclined
     | HumanTime
     | Paused
     | Resumed

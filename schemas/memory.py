@@ -158,6 +158,8 @@ class CorrectionKind(StrEnum):
     persistent = "persistent"
     one_shot = "one_shot"
     not_understood = "not_understood"
+    # the parser's best reading, unsure: nothing changes until the operator answers "yes"
+    read_back = "read_back"
 
 
 class Correction(Wire):

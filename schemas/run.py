@@ -181,6 +181,8 @@ class RunPublic(Wire):
     folder: str
     paused: bool = False
     message: str = ""
+    # the parser was unsure: its reading, asked back; answer "yes" or "no" (nothing changed yet)
+    read_back: str | None = None
 
 
 class RunList(Wire):

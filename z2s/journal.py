@@ -33,12 +33,15 @@ from schemas.journal import (
     Paused,
     PlanConfirmed,
     PlanReady,
+    ReadBack,
+    ReadBackDeclined,
     Resumed,
     RunAborted,
     RunCreated,
     RunDone,
     VerdictRecorded,
 )
+from schemas.memory import Correction
 from schemas.run import AlertInfo, EpisodeResult, PhaseKind, Plan, RunCreate, RunPhase
 
 __all__ = [
@@ -134,6 +137,9 @@ class RunRecord:
     paused: bool = False
     verify_only: bool = False  # the next reset attempt only verifies (a person reset by hand)
     robot_time_s: float = 0.0  # commanded arm time (sim seconds in sim) over all attempts
+    # a reading the parser was unsure of, read back to the operator and awaiting yes / no
+    read_back: Correction | None = None
+    read_back_utterance: str = ""
     message: str = ""
 
     @property
@@ -211,6 +217,7 @@ def apply(rec: RunRecord, e: JournalEntry) -> None:
             rec.state = RunPhase.await_feedback
         case FeedbackApplied():
             rec.alert = None
+            rec.read_back, rec.read_back_utterance = None, ""
             rec.spent[(e.phase.value, e.k)] = 0  # the phase resumes with a fresh retry budget
             if e.collection_criterion is not None:
                 rec.collection_criterion = rec.base_collection = e.collection_criterion
@@ -222,6 +229,11 @@ def apply(rec: RunRecord, e: JournalEntry) -> None:
             rec.rejudge_queue.extend(e.rejudge)
             rec.verify_only = e.verify_only
             rec.state = RunPhase.collect if e.phase is PhaseKind.collect else RunPhase.reset
+        case ReadBack():
+            rec.read_back = e.correction
+            rec.read_back_utterance = e.utterance
+        case ReadBackDeclined():
+            rec.read_back, rec.read_back_utterance = None, ""
         case HumanTime():
             rec.human.append((e.what, e.duration_s))
         case Paused():

@@ -231,6 +231,23 @@ class EmbeddedParser:
             )
         if steered is not None:
             intent, conf = steered, max(conf, self.threshold)
+        if self.threshold - READ_BACK_BAND <= conf < self.threshold:
+            try:  # close to understood: read the best reading back instead of guessing
+                guess = _as_edits(self._build(intent, utt, req), req.memory)
+            except _Refused:
+                guess = None
+            if guess is not None and guess.kind is not CorrectionKind.not_understood:
+                rule = re.sub(r"^(Stored|This round only|Noted): ", "", guess.message)
+                rule = re.sub(r" \(applies from the next round on\)\.?$|\.$", "", rule)
+                return guess.model_copy(
+                    update={
+                        "kind": CorrectionKind.read_back,
+                        "confidence": conf,
+                        "intent": intent,
+                        "message": f"Did you mean: {rule}? Answer yes, no, or rephrase "
+                        "(nothing was changed yet).",
+                    }
+                )
         if conf < self.threshold:
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -534,6 +551,7 @@ def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
 
 
 READ_BACK = "read_back"
+READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not refuse
 CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
 # intents a containment sentence is often mistaken for: "... still counts as in the basket"
 # (sorting), "don't be so strict about the banana" (skip), "make sure it is not ..." (grip)

@@ -180,6 +180,8 @@ class Operator:
                 run,
             )
         run = await self.cluster.feedback(Feedback(run_id=run.run_id, utterance=text))
+        if run.read_back is not None:
+            return run.read_back, run  # "Did you mean: ...? Answer yes, no, or rephrase"
         if run.state is RunPhase.await_feedback:
             return f"Not understood, nothing was changed: {run.message} Please rephrase.", run
         return f"Understood: {run.message}", run

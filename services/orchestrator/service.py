@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import re
 import time
 import uuid
 import zlib
@@ -105,6 +106,14 @@ from z2s.summary import summarize
 __all__ = ["OrchestratorService"]
 
 log = logging.getLogger("z2s.orchestrator")
+
+
+YES = re.compile(r"^\s*(yes|yeah|yep|yup|y|correct|right|exactly|that's right|sure)\b", re.I)
+NO = re.compile(r"^\s*(no|nope|n|wrong|not that)\b", re.I)
+
+
+def _confirmed_kind(c: Correction) -> CorrectionKind:
+    return CorrectionKind.one_shot if c.one_shot and not c.entries else CorrectionKind.persistent
 
 
 def _conflict(rec: RunRecord, wanted: str) -> Rejected:
@@ -205,6 +214,7 @@ class OrchestratorService:
             folder=str(rec.folder),
             paused=rec.paused,
             message=message or rec.message,
+            read_back=rec.read_back.message if rec.read_back is not None else None,
         )
 
     def _emit(self, rec: RunRecord, kind: str, text: str = "", **data: Any) -> None:
@@ -746,8 +756,29 @@ class OrchestratorService:
         structured = fb.collection_criterion or fb.reset_criterion or fb.physical_reset
         physical = fb.physical_reset
         if not structured:
-            correction = await self._parse(run, phase, fb.utterance)
+            pending = rec.read_back
+            if pending is not None and YES.match(fb.utterance):
+                # the operator confirmed the reading that was read back: apply it as understood
+                correction = pending.model_copy(
+                    update={"kind": _confirmed_kind(pending), "message": "Confirmed: applied."}
+                )
+                data["utterance"] = rec.read_back_utterance
+                data["confirmed_by"] = fb.utterance
+            elif pending is not None and NO.match(fb.utterance):
+                run.log("read_back_declined", phase=phase.value, k=k)
+                return "OK, nothing was changed; please say it again in other words."
+            else:
+                correction = await self._parse(run, phase, fb.utterance)
             message = correction.message
+            if correction.kind is CorrectionKind.read_back:
+                run.log(
+                    "read_back",
+                    phase=phase.value,
+                    k=k,
+                    utterance=fb.utterance,
+                    correction=correction.model_dump(mode="json"),
+                )
+                return message
             if correction.kind is CorrectionKind.not_understood:
                 return message
             if correction.entries or correction.edits:
@@ -757,7 +788,7 @@ class OrchestratorService:
                         MemoryChange(
                             add=correction.entries,
                             edits=correction.edits,
-                            source_utterance=fb.utterance,
+                            source_utterance=data["utterance"],
                         ),
                     )
                 except RpcError as exc:

@@ -16,7 +16,17 @@ import pytest
 from schemas import endpoints as ep
 from schemas.criteria import CollectionCriterion, Containment
 from schemas.manipulation import TaskBatch, TaskBatchResult, TaskResult, TaskStatus
-from schemas.memory import MemoryChange, MemoryList, MemoryQuery
+from schemas.memory import (
+    Correction,
+    CorrectionKind,
+    CriterionEdit,
+    MemoryChange,
+    MemoryList,
+    MemoryQuery,
+    NewEntry,
+    ParseRequest,
+    Trigger,
+)
 from schemas.run import Feedback, PlanConfirm, RunCreate, RunPhase, RunPublic, RunQuery
 from schemas.sensors import JointState
 from schemas.sim import (
@@ -32,7 +42,6 @@ from schemas.sim import (
     SettleRequest,
 )
 from schemas.verification import Verdict, VerdictValue, VerifyRequest
-from services.bus import Rejected
 from services.bus.memory import MemoryBus, MemoryNetwork
 from services.orchestrator.config import OrchestratorSettings
 from services.orchestrator.service import OrchestratorService
@@ -52,6 +61,8 @@ class ScriptedCell:
     verified: list[VerifyRequest] = field(default_factory=list)
     placed: list[PlaceRequest] = field(default_factory=list)
     clock_s: float = 0.0
+    memory_changes: list[MemoryChange] = field(default_factory=list)
+    parsed: list[str] = field(default_factory=list)
 
     def serve(
         self, sim: MemoryBus, motion: MemoryBus, verify: MemoryBus, memory: MemoryBus
@@ -64,6 +75,7 @@ class ScriptedCell:
         verify.serve(ep.VERIFY, self.verify)
         memory.serve(ep.MEMORY_LIST, self.memory)
         memory.serve(ep.MEMORY_CHANGE, self.memory_change)
+        memory.serve(ep.PARSE, self.parse)  # the correction service, in the memory's process
         self.joints = sim.publisher(ep.JOINT_STATES)
 
     async def publish_joints(self) -> None:
@@ -133,8 +145,22 @@ class ScriptedCell:
     async def memory(self, _req: MemoryQuery) -> MemoryList:
         return MemoryList(entries=[], path="memory.md")
 
-    async def memory_change(self, _req: MemoryChange) -> MemoryList:
-        raise Rejected("no memory edits in this test")
+    async def memory_change(self, req: MemoryChange) -> MemoryList:
+        self.memory_changes.append(req)
+        return MemoryList(entries=[], path="memory.md")
+
+    async def parse(self, req: ParseRequest) -> Correction:
+        """An unsure parser: it reads every sentence back as 'partly inside counts'."""
+        self.parsed.append(req.utterance)
+        edit = CriterionEdit(phase="collect", containment=Containment.partly)
+        entry = NewEntry(
+            group="verification_prompts", trigger=Trigger(phase="collect"), correction=edit
+        )
+        return Correction(
+            kind=CorrectionKind.read_back,
+            entries=[entry],
+            message="Did you mean: partly inside counts? Answer yes, no, or rephrase.",
+        )
 
 
 @dataclass
@@ -271,3 +297,37 @@ async def test_planning_survives_a_perception_that_is_down(make_cell: MakeCell) 
     # the cell serves no perception at all: the plan is made from the scene description
     run = await start(c, target_episodes=1)
     assert (await wait_state(c.client, run.run_id, RunPhase.done)).episodes_done == 1
+
+
+async def test_an_unsure_reading_is_read_back_and_applied_only_after_yes(
+    make_cell: MakeCell,
+) -> None:
+    no = VerdictValue.no
+    c = await make_cell([no])
+    run = await start(c, target_episodes=1, retry_limit=1)
+    await wait_state(c.client, run.run_id, RunPhase.await_feedback)
+
+    async def say(text: str) -> RunPublic:
+        return await c.client.call(ep.RUN_FEEDBACK, Feedback(run_id=run.run_id, utterance=text))
+
+    asked = await say("the half-in thing is whatever")
+    assert asked.state is RunPhase.await_feedback  # nothing changed yet
+    assert asked.message.startswith("Did you mean")
+    assert asked.read_back == asked.message  # what the page and the phone show
+    assert c.cell.memory_changes == []
+    declined = await say("no")
+    assert declined.state is RunPhase.await_feedback
+    assert "nothing was changed" in declined.message
+    assert c.cell.memory_changes == []
+    await say("half in the basket is ok I guess")  # read back again
+    confirmed = await say("yes")
+    assert confirmed.state is not RunPhase.await_feedback
+    assert confirmed.read_back is None
+    (change,) = c.cell.memory_changes
+    assert change.source_utterance == "half in the basket is ok I guess"  # not "yes"
+    assert c.cell.parsed == ["the half-in thing is whatever", "half in the basket is ok I guess"]
+    done = await wait_state(c.client, run.run_id, RunPhase.done)
+    assert done.episodes_done == 1
+    entries = journal(c, run.run_id)
+    spoken = [e for e in entries if e["kind"] == "human" and e["what"] == "language"]
+    assert len(spoken) == 4  # every utterance is charged, the "yes" and "no" included

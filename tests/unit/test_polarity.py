@@ -226,3 +226,18 @@ def test_it_with_two_objects_in_the_alert_is_asked_not_guessed(parser: EmbeddedP
     c = parser.parse(ParseRequest(utterance="skip it", context=two))
     assert c.kind is CorrectionKind.not_understood
     assert not c.entries
+
+
+def test_an_unsure_reading_is_read_back_not_stored(parser: EmbeddedParser) -> None:
+    text = "hold the banana more firmly"
+    _, conf = parser.classify(text)
+    unsure = EmbeddedParser(encoder=parser.encode, threshold=conf + 0.02)  # just out of reach
+    c = unsure.parse(ParseRequest(utterance=text, context=CTX))
+    assert c.kind is CorrectionKind.read_back
+    assert c.message.startswith("Did you mean: firmer grasp for")
+    assert "yes, no, or rephrase" in c.message
+    assert isinstance(c.entries[0].correction, Grip)  # the reading, held until a "yes"
+    far = EmbeddedParser(encoder=parser.encode, threshold=conf + 0.3)
+    assert (
+        far.parse(ParseRequest(utterance=text, context=CTX)).kind is CorrectionKind.not_understood
+    )
