@@ -1,7 +1,8 @@
 """Any OpenAI-compatible LLM as the correction parser, with the ``Correction`` JSON schema as
-its response format. The reply is validated by pydantic; an invalid one is re-asked once with
-the validation error, then refused ("not understood"); a timeout or HTTP error is refused.
-Refused corrections store nothing.
+its response format, and the ALERT's context and the current memory in the request. The reply
+is validated by pydantic; an invalid one is re-asked once with the validation error. A reply
+that is still invalid, a timeout or an HTTP error raises :class:`LLMFailed`: the correction
+service then reads the sentence with the embedded parser, never with a guess.
 """
 
 from __future__ import annotations
@@ -10,17 +11,27 @@ import json
 
 from pydantic import ValidationError
 
-from schemas.memory import Correction, CorrectionKind, ParseRequest
+from schemas.memory import Correction, ParseRequest
 from z2s.chat import ChatClient, ChatError, ChatTimeout
 
-__all__ = ["SYSTEM_PROMPT", "LLMParser"]
+__all__ = ["SYSTEM_PROMPT", "LLMFailed", "LLMParser"]
+
+
+class LLMFailed(Exception):
+    """The language model gave no usable reading (timeout, HTTP error, invalid twice)."""
+
 
 SYSTEM_PROMPT = (
     "You turn a robot operator's sentence into a structured correction for a data-collection "
     "robot. Decide whether it should persist (stored as Corrective Memory entries with a "
     "trigger, a correction and a scope, applied on every later round) or apply once "
     "(one_shot), or whether you did not understand it (not_understood, with a message asking "
-    "to rephrase). Lengths are in metres. Reply with JSON only, matching the schema."
+    "to rephrase). If you are unsure what the operator meant, answer read_back with your best "
+    "reading: it is asked back before anything changes. Never store a rule that says the "
+    "opposite of the sentence. 'state' is the ALERT being answered (its phase, reasons, "
+    "objects, containers and the arm each object's task used): resolve 'it', 'that one' and "
+    "'the other arm' from it. 'memory' holds the rules in force; a rule contradicting one of "
+    "them replaces it. Lengths are in metres. Reply with JSON only, matching the schema."
 )
 
 
@@ -49,9 +60,9 @@ class LLMParser:
             try:
                 text = await self.chat.complete(messages, response_format=fmt)
             except ChatTimeout:
-                return _refused("the language model timed out; nothing was changed")
+                raise LLMFailed("the language model timed out") from None
             except ChatError as exc:
-                return _refused(f"the language model failed ({exc}); nothing was changed")
+                raise LLMFailed(f"the language model failed ({exc})") from exc
             try:
                 return Correction.model_validate_json(text)
             except ValidationError as exc:
@@ -64,11 +75,7 @@ class LLMParser:
                             f"{exc.errors()[0]['msg']} at {exc.errors()[0]['loc']}. Reply again.",
                         },
                     ]
-        return _refused("I could not turn that into a correction; please rephrase.")
+        raise LLMFailed("the language model's reply did not match the schema twice")
 
     async def aclose(self) -> None:
         await self.chat.aclose()
-
-
-def _refused(message: str) -> Correction:
-    return Correction(kind=CorrectionKind.not_understood, message=message)

@@ -7,16 +7,19 @@ out-of-range value from either backend is refused with a message, never clipped.
 from __future__ import annotations
 
 import asyncio
+import logging
 
 from schemas import endpoints as ep
 from schemas.memory import Correction, CorrectionKind, DepthOffset, Nudge, ParseRequest
 from schemas.workspace import GUARDS
 from services.bus import Bus
 from services.correction.config import CorrectionSettings
-from services.correction.llm import LLMParser
+from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser
 
 __all__ = ["CorrectionService", "check_bounds"]
+
+log = logging.getLogger("z2s.correction")
 
 
 def check_bounds(c: Correction) -> Correction:
@@ -52,15 +55,22 @@ class CorrectionService:
             )
 
     async def setup(self) -> None:
-        if self.llm is None:  # load the embedding model before declaring ourselves alive
-            self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
+        # the embedded parser serves, or stands behind the LLM when it fails; load the
+        # embedding model before declaring ourselves alive
+        self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
         self.bus.serve(ep.PARSE, self.parse)
 
     async def run(self) -> None:
         await asyncio.Event().wait()
 
     async def parse(self, req: ParseRequest) -> Correction:
-        if self.llm is not None:
-            return check_bounds(await self.llm.parse(req))
         assert self.embedded is not None
+        if self.llm is not None:
+            try:
+                return check_bounds(await self.llm.parse(req))
+            except LLMFailed as exc:
+                log.warning("%s; the embedded parser reads the sentence", exc)
+                c = await asyncio.to_thread(self.embedded.parse, req)
+                note = f" ({exc}; read by the embedded parser)"
+                return check_bounds(c.model_copy(update={"message": c.message + note}))
         return check_bounds(await asyncio.to_thread(self.embedded.parse, req))

@@ -33,7 +33,7 @@ from schemas.memory import (
 )
 from schemas.run import PhaseKind, Plan
 from schemas.sim import Arm
-from services.correction.llm import LLMParser
+from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser, extract_length_m
 from services.correction.service import check_bounds
 from services.memory.store import CorrectiveMemory
@@ -218,23 +218,48 @@ async def test_llm_valid_reply_is_used(server: ChatServer) -> None:
     assert body["response_format"]["json_schema"]["name"] == "Correction"
 
 
-async def test_llm_invalid_reply_is_reasked_once_then_refused(server: ChatServer) -> None:
+async def test_llm_invalid_reply_is_reasked_once_then_fails(server: ChatServer) -> None:
     server.script[:] = ['{"kind": "maybe"}', "not json at all"]
     n = len(server.requests)
     llm = LLMParser(server.url("script"), "test-llm")
-    c = await llm.parse(ParseRequest(utterance="do something"))
+    with pytest.raises(LLMFailed, match="did not match the schema"):
+        await llm.parse(ParseRequest(utterance="do something"))
     await llm.aclose()
-    assert c.kind is CorrectionKind.not_understood
     assert len(server.requests) - n == 2
     assert "does not match the schema" in server.requests[-1]["messages"][-1]["content"]
 
 
-async def test_llm_timeout_is_refused(server: ChatServer) -> None:
+async def test_llm_timeout_fails(server: ChatServer) -> None:
     llm = LLMParser(server.url("slow"), "test-llm", timeout_s=0.5)
-    c = await llm.parse(ParseRequest(utterance="grasp lower"))
+    with pytest.raises(LLMFailed, match="timed out"):
+        await llm.parse(ParseRequest(utterance="grasp lower"))
     await llm.aclose()
-    assert c.kind is CorrectionKind.not_understood
-    assert "timed out" in c.message
+
+
+async def test_a_failing_llm_falls_back_to_the_embedded_parser_never_a_guess(
+    server: ChatServer,
+) -> None:
+    from schemas import endpoints as ep
+    from services.bus.memory import MemoryNetwork
+    from services.correction.config import CorrectionSettings
+    from services.correction.service import CorrectionService
+
+    server.script[:] = ['{"kind": "maybe"}', "still not a correction"]
+    settings = CorrectionSettings(backend="llm", llm_base_url=server.url("script"))
+    net = MemoryNetwork("llm-fallback")
+    async with net.bus("correction") as bus, net.bus("orchestrator") as client:
+        service = CorrectionService(bus, settings)
+        await service.setup()
+        c = await client.call(
+            ep.PARSE, ParseRequest(utterance="go two centimeters deeper on the chili", context=CTX)
+        )
+        assert c.kind is CorrectionKind.persistent
+        assert c.entries[0].correction == DepthOffset(offset_m=0.02)
+        assert "read by the embedded parser" in c.message
+        nonsense = await client.call(ep.PARSE, ParseRequest(utterance="what a lovely day"))
+        assert nonsense.kind is CorrectionKind.not_understood
+        assert service.llm is not None
+        await service.llm.aclose()
 
 
 def test_bounds_apply_to_llm_output_too() -> None:
