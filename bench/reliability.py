@@ -357,7 +357,7 @@ def main(argv: list[str] | None = None) -> int:
         reset_rows,
     )
     walls = np.array([r.wall_s for r in table])
-    faults = sum(r.faults for r in soak) + sum(r.fault for r in table)
+    soak_faults = sum(r.faults for r in soak)  # the JSON key counts the soak only
     print_table(
         "Soak and timing",
         ["measure", "value"],
@@ -393,7 +393,7 @@ def main(argv: list[str] | None = None) -> int:
                     "min_cell_rate": min(rates),
                     "reset_rate": sum(r.ok for r in resets) / max(1, len(resets)),
                     "soak_cycles": len(soak),
-                    "soak_faults": faults,
+                    "soak_faults": soak_faults,
                     "pick_place_wall_s_median": float(np.median(walls)),
                 }
             )
