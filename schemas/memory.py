@@ -39,6 +39,7 @@ __all__ = [
     "Priority",
     "RetryLimit",
     "SegmentationPrompt",
+    "SettleTime",
     "Situation",
     "Skip",
     "Trigger",
@@ -100,6 +101,13 @@ class RetryLimit(Wire):
     limit: int = Field(ge=1, le=20)
 
 
+class SettleTime(Wire):
+    """How long the scene settles after a phase's motion before the verifier looks (s)."""
+
+    kind: Literal["settle_time"] = "settle_time"
+    seconds: float = Field(ge=0, le=10)
+
+
 Adjustment = Annotated[
     CriterionEdit
     | SegmentationPrompt
@@ -108,7 +116,8 @@ Adjustment = Annotated[
     | ArmChoice
     | Skip
     | Priority
-    | RetryLimit,
+    | RetryLimit
+    | SettleTime,
     Field(discriminator="kind"),
 ]
 

@@ -52,6 +52,10 @@ nudge:
   - nudge it 2 cm to the left this time
   - move the grasp a bit to the right just this once
   - shift it slightly forward this time
+settle_time:
+  - wait a second after releasing before you check
+  - give the objects three seconds to settle before verifying
+  - pause 2 s before taking the verification picture
 physical_reset:
   - I reset the scene by hand
   - I put the objects back myself

@@ -36,6 +36,7 @@ from schemas.memory import (
     Priority,
     RetryLimit,
     SegmentationPrompt,
+    SettleTime,
     Skip,
     Trigger,
 )
@@ -81,6 +82,7 @@ _LEN = re.compile(
     _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
 )
 _COUNT = re.compile(_NUM + r"\s+(?:times|attempts|tries|retries)")
+_SECONDS = re.compile(_NUM + r"\s*(?:s|sec|secs|seconds?)\b")
 ONE_SHOT = re.compile(
     r"\b(this time|just this once|this once|only now|for now|right now|just now)\b"
 )
@@ -96,6 +98,7 @@ GROUPS = {
     "skip_object": "object_priorities",
     "priority": "object_priorities",
     "retry_limit": "retry_limits",
+    "settle_time": "verification_timing",
 }
 
 
@@ -475,6 +478,20 @@ class EmbeddedParser:
                     one_shot=[Nudge(dx_m=dx, dy_m=dy, objects=objs)],
                     message=f"This round only: nudge by ({dx * 100:+.0f}, {dy * 100:+.0f}) cm.",
                 )
+            case "settle_time":
+                m = _SECONDS.search(low)
+                if not m:
+                    raise _Refused("How many seconds should the scene settle before the check?")
+                secs = _number(m.group(1))
+                if not 0 <= secs <= 10:
+                    raise _Refused(f"Refused: {secs:g} s of settling is outside 0..10 s.")
+                phase = "reset" if "reset" in low else ctx.phase or "collect"
+                return persistent(
+                    Trigger(phase=phase),
+                    SettleTime(seconds=secs),
+                    f"{phase} verification",
+                    f"wait {secs:g} s after the motion before the {phase} check",
+                )
             case "physical_reset":
                 return Correction(
                     kind=CorrectionKind.one_shot,
@@ -593,6 +610,7 @@ CUES = {
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+)\b"),
     "nudge": re.compile(r"\b(nudge|shift|move)\b"),
     "physical_reset": re.compile(r"\b(by hand|manually|myself|by me)\b"),
+    "settle_time": re.compile(r"\b(wait|settle\w*|pause)\b.*\b(s|sec\w*|seconds?)\b"),
 }
 
 

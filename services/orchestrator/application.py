@@ -27,6 +27,7 @@ from schemas.memory import (
     Priority,
     RetryLimit,
     SegmentationPrompt,
+    SettleTime,
     Situation,
     Skip,
 )
@@ -45,6 +46,7 @@ class Round:
     collection: CollectionCriterion
     reset: ResetCriterion
     retry_limit: int | None = None
+    settle_s: float | None = None  # the scene's settling before verification, when a rule sets it
     applied: list[str] = field(default_factory=list)
 
 
@@ -92,7 +94,7 @@ def apply_memory(
             if not e.active or not matches(e.trigger, s):
                 continue
             c = e.correction
-            if isinstance(c, (CriterionEdit, RetryLimit)):
+            if isinstance(c, (CriterionEdit, RetryLimit, SettleTime)):
                 continue  # round-level, below
             match c:
                 case SegmentationPrompt():
@@ -119,7 +121,8 @@ def apply_memory(
         if obj not in skipped:
             ranked.append((rank, i, t))
     tasks = [t for _, _, t in sorted(ranked, key=lambda x: (x[0], x[1]))]
-    retry = None
+    retry: int | None = None
+    settle: float | None = None
     for e in entries:
         if not e.active:
             continue
@@ -144,11 +147,19 @@ def apply_memory(
         elif isinstance(c, RetryLimit):
             retry = c.limit
             applied.append(e.id)
+        elif isinstance(c, SettleTime) and e.trigger.phase in (None, phase.value):
+            settle = c.seconds
+            applied.append(e.id)
     if skipped:
         keep = [o for o in collection.objects if o not in skipped] or collection.objects
         collection = collection.model_copy(update={"objects": keep})
         keep_r = [o for o in reset.objects if o not in skipped] or reset.objects
         reset = reset.model_copy(update={"objects": keep_r})
     return Round(
-        tasks=tasks, collection=collection, reset=reset, retry_limit=retry, applied=applied
+        tasks=tasks,
+        collection=collection,
+        reset=reset,
+        retry_limit=retry,
+        settle_s=settle,
+        applied=applied,
     )

@@ -511,7 +511,7 @@ class OrchestratorService:
         )
         started = time.time_ns()
         t0 = time.monotonic()
-        out = await self._command(rec, [] if cmd.verify_only else rnd.tasks)
+        out = await self._command(rec, [] if cmd.verify_only else rnd.tasks, rnd.settle_s)
         t1 = time.monotonic()
         run.log("executed", phase=phase.value, k=k, attempt=attempt, error=out.error)
         self._emit(rec, "state", "verifying")
@@ -589,8 +589,11 @@ class OrchestratorService:
             rnd.tasks = scatter_reset(rec.plan, rnd.reset.mode, rnd.tasks, seed)
         return rnd
 
-    async def _command(self, rec: RunRecord, tasks: list[PickPlaceTask]) -> CommandOutcome:
-        """The phase's tasks on the arms, then the scene settles; the cell's seconds it took."""
+    async def _command(
+        self, rec: RunRecord, tasks: list[PickPlaceTask], settle_s: float | None = None
+    ) -> CommandOutcome:
+        """The phase's tasks on the arms, then the scene settles (``settle_s``, a memory rule's,
+        or the setting's); the cell's seconds it took."""
         assert rec.plan is not None
         if not tasks:
             return CommandOutcome(
@@ -610,9 +613,8 @@ class OrchestratorService:
             return CommandOutcome(None, f"infrastructure: {exc}", 0.0)
         robot_s = 0.0
         try:
-            state = await self.bus.call(
-                ep.SIM_SETTLE, SettleRequest(seconds=self.settings.settle_s)
-            )
+            wait = self.settings.settle_s if settle_s is None else settle_s
+            state = await self.bus.call(ep.SIM_SETTLE, SettleRequest(seconds=wait))
             if started is not None:
                 robot_s = max(0.0, state.sim_time_s - started)
         except RpcError as exc:

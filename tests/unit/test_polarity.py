@@ -241,3 +241,47 @@ def test_an_unsure_reading_is_read_back_not_stored(parser: EmbeddedParser) -> No
     assert (
         far.parse(ParseRequest(utterance=text, context=CTX)).kind is CorrectionKind.not_understood
     )
+
+
+def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
+    parser: EmbeddedParser,
+) -> None:
+    from schemas.memory import MemoryEntry, SettleTime
+
+    c = parse(parser, "wait 2 seconds after releasing before you check")
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.correction == SettleTime(seconds=2.0)
+    assert entry.trigger.phase == "collect"
+    too_long = parse(parser, "wait 30 seconds before you check")
+    assert too_long.kind is CorrectionKind.not_understood
+    assert "outside 0..10 s" in too_long.message
+
+    import numpy as np
+
+    from schemas.run import PhaseKind
+    from schemas.sim import Arm as A
+    from services.orchestrator.application import apply_memory
+    from services.orchestrator.planner import Observation, embedded_plan
+
+    T = {}
+    for arm, y in ((A.left, 0.3), (A.right, -0.3)):
+        m = np.eye(4)
+        m[:3, 3] = (0, y, 0.15)
+        T[arm] = m
+    obs = Observation("basket", ["banana"], {"banana": (0.3, 0.2)}, {"basket": (0.3, 0.0)}, T)
+    plan = embedded_plan("tidy", obs)
+    stored = MemoryEntry(
+        id="m-1",
+        group=entry.group,
+        trigger=entry.trigger,
+        correction=entry.correction,
+        scope=entry.scope,
+        source_utterance="wait 2 seconds after releasing before you check",
+        created="2026-12-15T00:00:00Z",
+        active=True,
+    )
+    args = (plan.collection_criterion, plan.reset_criterion, [stored])
+    assert apply_memory(plan, PhaseKind.collect, *args).settle_s == 2.0
+    assert apply_memory(plan, PhaseKind.collect, *args[:2], []).settle_s is None
+    assert apply_memory(plan, PhaseKind.reset, *args).settle_s is None  # the collect check only
