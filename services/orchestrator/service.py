@@ -574,7 +574,9 @@ class OrchestratorService:
             log.warning("Corrective Memory unavailable, this round runs without it: %s", exc)
             return []
 
-    async def _round(self, rec: RunRecord, phase: PhaseKind, k: int) -> Round:
+    async def _round(
+        self, rec: RunRecord, phase: PhaseKind, k: int, memory: list[MemoryEntry] | None = None
+    ) -> Round:
         """The round's tasks and criteria: the plan with every matching memory entry applied;
         a reset's targets scattered for episode ``k`` where the plan and criterion allow it."""
         assert rec.plan is not None
@@ -582,7 +584,12 @@ class OrchestratorService:
         assert rec.base_reset is not None
         one_shot = [TypeAdapter(OneShot).validate_python(o) for o in rec.pending_one_shot]
         rnd = apply_memory(
-            rec.plan, phase, rec.base_collection, rec.base_reset, await self._memory(), one_shot
+            rec.plan,
+            phase,
+            rec.base_collection,
+            rec.base_reset,
+            await self._memory() if memory is None else memory,
+            one_shot,
         )
         if phase is PhaseKind.reset:
             seed = layout_seed(rec.run_id, k)
@@ -823,7 +830,8 @@ class OrchestratorService:
         rec = run.rec
         assert rec.plan is not None
         k = rec.alert.episode_index if rec.alert else 0
-        tasks = (await self._round(rec, phase, k)).tasks
+        memory = await self._memory()  # one read: the round's arms and the parser see the same
+        tasks = (await self._round(rec, phase, k, memory)).tasks
         ctx = CorrectionContext(
             phase=phase.value,
             attempts=rec.alert.attempts if rec.alert else 0,
@@ -836,7 +844,7 @@ class OrchestratorService:
         try:
             return await self.bus.call(
                 ep.PARSE,
-                ParseRequest(utterance=utterance, context=ctx, memory=await self._memory()),
+                ParseRequest(utterance=utterance, context=ctx, memory=memory),
             )
         except RpcError as exc:
             return Correction(

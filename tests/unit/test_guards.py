@@ -8,11 +8,13 @@ import pytest
 
 from schemas import endpoints as ep
 from schemas.rpc import RejectReason, RpcErrorKind
-from schemas.sim import Arm, ExecutionResult, JointTrajectory
+from schemas.sim import Arm, JointTrajectory
 from services.bus import RpcRemoteError
 from services.bus.memory import MemoryNetwork
 from services.motion.config import MotionSettings
 from services.motion.service import MotionService
+from sim.config import SimSettings
+from sim.service import SimService
 from z2s.robot.guards import trajectory_violations
 from z2s.robot.ik import ArmIK
 from z2s.robot.model import joint_limits
@@ -49,24 +51,15 @@ def test_guard_refuses_a_tcp_inside_the_table() -> None:
 
 
 async def test_a_policy_keyframe_out_of_bounds_never_reaches_the_driver() -> None:
+    """The real motion service in front of the real sim driver (MuJoCo), over the in-memory bus:
+    a refused trajectory leaves the arm and the sim clock where they were."""
     net = MemoryNetwork("guards")
-    executed: list[JointTrajectory] = []
-
-    async def execute(traj: JointTrajectory) -> ExecutionResult:
-        executed.append(traj)
-        return ExecutionResult(
-            arm=traj.arm,
-            final_rad=traj.positions_rad[-1],
-            final_gripper_m=0.035,
-            max_tracking_error_rad=0.0,
-            sim_time_s=0.1,
-            steps=len(traj.positions_rad),
-        )
-
-    async with net.bus("sim") as sim, net.bus("motion") as mbus, net.bus("policy") as policy:
-        sim.serve(ep.SIM_EXECUTE, execute)
+    async with net.bus("sim") as sbus, net.bus("motion") as mbus, net.bus("policy") as policy:
+        sim = SimService(sbus, SimSettings())
+        await sim.setup()
         service = MotionService(mbus, MotionSettings())
         await service.setup()
+        q0, t0 = sim.world.joint_positions(), sim.world.time_s
         lim = joint_limits()
         out = list(HOME)
         out[0] = float(lim[0, 1]) + 0.5
@@ -75,7 +68,8 @@ async def test_a_policy_keyframe_out_of_bounds_never_reaches_the_driver() -> Non
         assert err.value.kind is RpcErrorKind.rejected
         assert err.value.reply.reason is RejectReason.guard
         assert "joint1" in err.value.reply.message
-        assert executed == []
+        assert sim.world.joint_positions() == q0  # nothing moved
+        assert sim.world.time_s == t0
         ok = await policy.call(ep.MOTION_EXECUTE, _traj(HOME, HOME))
-        assert ok.final_rad == HOME
-        assert len(executed) == 1
+        assert np.allclose(ok.final_rad, HOME, atol=0.05)
+        assert sim.world.time_s > t0  # this one reached the driver and ran

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
-from schemas.criteria import Containment
+from schemas.criteria import CollectionCriterion, Containment
 from schemas.memory import (
     ArmChoice,
     Correction,
@@ -17,13 +18,19 @@ from schemas.memory import (
     CriterionEdit,
     DepthOffset,
     Grip,
+    MemoryEntry,
     ParseRequest,
+    SettleTime,
     Skip,
 )
-from schemas.sim import Arm
+from schemas.run import PhaseKind
+from schemas.sim import Arm, GroundTruth, ObjectState
 from services.correction.parser import EmbeddedParser
 from services.correction.polarity import containment_polarity
 from services.memory.store import CorrectiveMemory
+from services.orchestrator.application import apply_memory
+from services.orchestrator.planner import Observation, embedded_plan
+from services.verification.judge import judge
 from tests.conftest import REPO
 
 pytestmark = pytest.mark.unit
@@ -99,9 +106,6 @@ def test_a_requirement_outside_the_structured_fields_is_never_a_wrong_rule(
 
 
 def test_the_embedded_judge_cannot_pass_a_note_it_cannot_check() -> None:
-    from schemas.criteria import CollectionCriterion
-    from schemas.sim import GroundTruth, ObjectState
-    from services.verification.judge import judge
 
     inside = ObjectState(
         name="plate",
@@ -246,7 +250,6 @@ def test_an_unsure_reading_is_read_back_not_stored(parser: EmbeddedParser) -> No
 def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
     parser: EmbeddedParser,
 ) -> None:
-    from schemas.memory import MemoryEntry, SettleTime
 
     c = parse(parser, "wait 2 seconds after releasing before you check")
     assert c.kind is CorrectionKind.persistent, c.message
@@ -257,15 +260,8 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
     assert too_long.kind is CorrectionKind.not_understood
     assert "outside 0..10 s" in too_long.message
 
-    import numpy as np
-
-    from schemas.run import PhaseKind
-    from schemas.sim import Arm as A
-    from services.orchestrator.application import apply_memory
-    from services.orchestrator.planner import Observation, embedded_plan
-
     T = {}
-    for arm, y in ((A.left, 0.3), (A.right, -0.3)):
+    for arm, y in ((Arm.left, 0.3), (Arm.right, -0.3)):
         m = np.eye(4)
         m[:3, 3] = (0, y, 0.15)
         T[arm] = m
