@@ -42,6 +42,7 @@ CONTEXTS: dict[str, tuple[str, str | None]] = {
 }
 SCENE_CONTAINER = {"basket": "basket", "bluebox": "blue_box", "sorting": "fruit_basket"}
 NEIGHBOUR_GAP_M = 0.015  # footprint to footprint, for "next to another object"
+EASY_REACH_M = 0.50  # a put-down spot this close to the arm's base (horizontally)
 
 
 @dataclass(frozen=True, slots=True)
@@ -99,11 +100,19 @@ def _inside_spot(
 
 
 def _table_spot(
-    world: SimWorld, name: str, rng: np.random.Generator, avoid: list[tuple[float, float]]
+    world: SimWorld,
+    name: str,
+    rng: np.random.Generator,
+    avoid: list[tuple[float, float]],
+    arm: Arm | None = None,
 ) -> tuple[float, float]:
+    """A free seeded spot on the open table; with ``arm``, one that arm reaches easily."""
     r = world.footprint_radius(name)
+    base = world.T_world_base(arm)[:2, 3] if arm is not None else None
     for _ in range(500):
         x, y = float(rng.uniform(*PLACE_X_M)), float(rng.uniform(*PLACE_Y_M))
+        if base is not None and math.hypot(x - base[0], y - base[1]) > EASY_REACH_M:
+            continue
         if world._clear_of_containers(x, y, r + 0.03) and all(
             math.hypot(x - ax, y - ay) > r + 0.08 for ax, ay in avoid
         ):
@@ -150,8 +159,8 @@ def trial(category: str, context: str, seed: int) -> TrialResult:
         if start_in is not None:
             x, y, yaw = _inside_spot(world, start_in, category, rng)
             world.place_objects([ObjectPlacement(name=category, x_m=x, y_m=y, yaw_rad=yaw)])
-            goal = _table_spot(world, category, rng, [])
-            arm = _nearest_arm(world, goal)
+            arm = _nearest_arm(world, (x, y))  # the arm nearest to where it is picked
+            goal = _table_spot(world, category, rng, [], arm)
             want: str | None = None
         else:
             if context == "next_to":

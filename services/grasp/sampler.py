@@ -27,13 +27,17 @@ class SamplerConfig:
     rolls: int = 6  # closing-axis angles per approach over [0, pi)
     approach_blend: tuple[float, ...] = (0.0, 0.6, 1.0)  # 0: -normal, 1: straight down
     # push-in beyond the sampled surface point along approach; negative: stop short of it
-    depths_m: tuple[float, ...] = (-0.012, -0.006, 0.0, 0.008, 0.016, 0.024, 0.032)
+    depths_m: tuple[float, ...] = tuple(round(-0.012 + 0.002 * i, 3) for i in range(23))
     voxel_m: float = 0.004  # target points
     scene_voxel_m: float = 0.005  # collision points
     crop_margin_m: float = 0.075  # > the hand's half-extent across the approach
     min_points_between: int = 6
     clearance_m: float = 0.003
     lever_scale_m: float = 0.04  # centroid this far off the jaws' line scores zero for balance
+    # the pads must reach this far past the middle of what lies between them (along approach):
+    # flat pads closing on a round object above its equator squeeze it out of the hand
+    past_middle_m: float = 0.003
+    near_bottom_m: float = 0.006
     seed: int = 0
 
 
@@ -68,6 +72,23 @@ class GraspCandidates:
 def _downsample(points: np.ndarray, voxel: float) -> o3d.geometry.PointCloud:
     pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points.astype(np.float64)))
     return pcd.voxel_down_sample(voxel)
+
+
+def _solid(obj: np.ndarray, voxel: float) -> np.ndarray:
+    """The seen surface filled down to its lowest seen point. One camera sees the tops and
+    near sides of what lies on a table; what is under a seen top surface is solid (an object
+    rests on its support, a wall stands on the floor), so a jaw may not go there and a grasp
+    width must span it."""
+    z0 = float(obj[:, 2].min())
+    levels = np.floor((obj[:, 2] - z0) / voxel).astype(int)
+    idx = np.repeat(np.arange(len(obj)), levels)
+    if len(idx) == 0:
+        return obj
+    step = np.concatenate([np.arange(1, k + 1) for k in levels if k > 0])
+    below = obj[idx].copy()
+    below[:, 2] -= step * voxel
+    pcd = _downsample(np.concatenate([obj, below]), voxel)
+    return np.asarray(pcd.points)
 
 
 def _frames(normals: np.ndarray, cfg: SamplerConfig) -> np.ndarray:
@@ -134,7 +155,6 @@ def sample_grasps(
     lo = target_points.min(axis=0) - cfg.crop_margin_m
     hi = target_points.max(axis=0) + cfg.crop_margin_m
     crop = scene_points[np.all((scene_points >= lo) & (scene_points <= hi), axis=1)]
-    scene = np.asarray(_downsample(crop, cfg.scene_voxel_m).points)
     obj_pcd = _downsample(target_points, cfg.voxel_m)
     obj_pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.012, max_nn=30))
     obj_pcd.orient_normals_towards_camera_location(camera_position.astype(np.float64))
@@ -142,6 +162,10 @@ def sample_grasps(
     normals = np.asarray(obj_pcd.normals)
     if len(obj) < cfg.min_points_between:
         return empty
+    solid = _solid(obj, cfg.voxel_m)
+    # the same for the scene around it: a container wall seen from above is solid to the floor
+    scene = np.concatenate([_solid(crop, cfg.scene_voxel_m), solid]) if len(crop) else solid
+    scene = np.asarray(_downsample(scene, cfg.scene_voxel_m).points)
     pick = rng.choice(len(obj), size=min(cfg.samples, len(obj)), replace=False)
     R = _frames(normals[pick], cfg)
     anchor = np.repeat(obj[pick], len(R) // len(pick), axis=0)
@@ -166,6 +190,7 @@ def sample_grasps(
     z_hi = pz1 + clr + float(depths.max())
     scene32 = scene.astype(np.float32)
     obj32 = obj.astype(np.float32)
+    solid32 = solid.astype(np.float32)
     R32 = R.astype(np.float32)
     for lo_i in range(0, n, 128):
         sl = slice(lo_i, min(n, lo_i + 128))
@@ -176,29 +201,44 @@ def sample_grasps(
         near &= (rel[..., 2] > z_lo) & (rel[..., 2] < z_hi)
         fi, pi = np.nonzero(near)
         ax, ay, az = np.abs(rel[fi, pi, 0]), np.abs(rel[fi, pi, 1]), rel[fi, pi, 2]
-        in_finger_xy = (ax < px) & (ay > y0) & (ay < y1)
+        # the open jaws' inner faces keep their clearance too: a jaw that grazes the object
+        # on the way down lands on it
+        in_finger_xy = (ax < px) & (ay > y0 - clr) & (ay < y1)
         in_palm_xy = (ax < g.palm_half_x_m + clr) & (ay < g.palm_half_y_m + clr)
-        rel_o = np.matmul(obj32[None, :, :] - at[:, None, :], Rt)  # (m, K, 3)
-        between_xy = (np.abs(rel_o[..., 0]) < g.pad_half_x_m) & (np.abs(rel_o[..., 1]) < y0)
+        # the solid decides width and reach; the seen surface (with normals) antipodality
+        rel_s = np.matmul(solid32[None, :, :] - at[:, None, :], Rt)  # (m, K, 3)
+        window = (np.abs(rel_s[..., 0]) < g.pad_half_x_m) & (np.abs(rel_s[..., 1]) < y0)
+        with np.errstate(all="ignore"):
+            zw = np.where(window, rel_s[..., 2], np.nan)
+            bottom = np.nanmax(zw, axis=1)
+            middle = 0.5 * (np.nanmin(zw, axis=1) + bottom)
+        # how deep the pad tips must reach: past the middle of a round object, or to near the
+        # bottom of a flat one (a plate's rim is lower than any middle plus clearance)
+        reach = np.nan_to_num(np.minimum(middle + cfg.past_middle_m, bottom - cfg.near_bottom_m))
+        rel_o = np.matmul(obj32[None, :, :] - at[:, None, :], Rt)
+        seen_xy = (np.abs(rel_o[..., 0]) < g.pad_half_x_m) & (np.abs(rel_o[..., 1]) < y0)
         ny = np.abs(np.einsum("ki,mi->mk", normals, Rt[:, :, 1]))
         for di, d in enumerate(depths):  # shallow to deep: the deepest clear depth wins
             zd = az - d
             hit = in_finger_xy & (zd > pz0 - clr) & (zd < pz1 + clr)
             hit |= in_palm_xy & (zd > g.palm_z_m[0]) & (zd < g.palm_z_m[1] + clr)
             collides = np.bincount(fi[hit], minlength=m) > 0
-            zo = rel_o[..., 2] - d
-            between = between_xy & (zo > pz0) & (zo < pz1)
+            zs = rel_s[..., 2] - d
+            between = window & (zs > pz0) & (zs < pz1)
             cnt = between.sum(axis=1)
             ok = ~collides & (cnt >= cfg.min_points_between)
+            ok &= pz1 + d > reach
             if not ok.any():
                 continue
-            yv = np.where(between, rel_o[..., 1], np.nan)
+            yv = np.where(between, rel_s[..., 1], np.nan)
+            zo = rel_o[..., 2] - d
+            seen = seen_xy & (zo > pz0) & (zo < pz1)
             with np.errstate(all="ignore"):
                 ymin, ymax = np.nanmin(yv, axis=1), np.nanmax(yv, axis=1)
                 wid = ymax - ymin
                 ok &= wid < 2 * y0 - 0.004
                 # contact normals near each jaw should be parallel to the closing axis
-                near_jaw = between & (
+                near_jaw = seen & (
                     (rel_o[..., 1] < ymin[:, None] + 0.005)
                     | (rel_o[..., 1] > ymax[:, None] - 0.005)
                 )
@@ -221,12 +261,12 @@ def sample_grasps(
     pos = anchor[keep] + R[keep][:, :, 2] * d[:, None]
     # lever arm: how far the target's centroid lies off the jaws' line along the pad width
     # (hand x); a grasp at one end of a long object lets it pivot out of the jaws
-    lever = np.abs(np.einsum("ni,ni->n", obj.mean(axis=0) - pos, R[keep][:, :, 0]))
+    lever = np.abs(np.einsum("ni,ni->n", solid.mean(axis=0) - pos, R[keep][:, :, 0]))
     score = (
         0.35 * antipodal[keep]
         + 0.15 * np.minimum(n_between[keep] / 60.0, 1.0)
         + 0.1 * np.clip(centred[keep], 0, 1)
         + 0.2 * np.clip(1 - lever / cfg.lever_scale_m, 0, 1)
-        + 0.2 * _enclosure(obj, pos, R[keep], g)
+        + 0.2 * _enclosure(solid, pos, R[keep], g)
     )
     return GraspCandidates(R[keep], pos, width[keep], d, score, n, int(keep.sum()))

@@ -2,7 +2,10 @@
   The eight object categories, free bodies of realistic size and mass (toy-kitchen scale).
   Body name = category name = what a human would call it. Sizes in metres, masses in kg.
   A scenario places the objects it uses on the table; the others rest on the floor, out of view.
-  Low objects (chili, plate, banana) sit under 4 cm: the ones a shallow grasp misses.
+  Low objects (chili, plate, banana) sit under 4 cm: the ones a shallow grasp misses. Every
+  object fits the 70 mm jaws with at least 20 mm to spare across its narrowest grasp: the pepper
+  and the toy plate are 50 mm across (at 58 and 66 mm the open jaws had 2 to 6 mm a side, less
+  than the error of a grasp planned from one head-camera view).
 -->
 <mujoco>
   <default>
@@ -21,7 +24,7 @@
     </body>
     <body name="pepper" pos="-0.6 0.1 -0.7" childclass="produce">
       <freejoint name="pepper"/>
-      <geom name="pepper" type="cylinder" size="0.029 0.04" mass="0.15" rgba="0.85 0.1 0.1 1"/>
+      <geom name="pepper" type="cylinder" size="0.025 0.04" mass="0.15" rgba="0.85 0.1 0.1 1"/>
     </body>
     <body name="chili" pos="-0.6 -0.1 -0.7" childclass="produce">
       <freejoint name="chili"/>
@@ -44,7 +47,7 @@
     </body>
     <body name="plate" pos="-0.8 0.0 -0.7" childclass="produce">
       <freejoint name="plate"/>
-      <geom name="plate" type="cylinder" size="0.033 0.006" mass="0.05" rgba="0.93 0.93 0.9 1"/>
+      <geom name="plate" type="cylinder" size="0.025 0.006" mass="0.05" rgba="0.93 0.93 0.9 1"/>
     </body>
   </worldbody>
 </mujoco>
