@@ -23,6 +23,10 @@ class WorkspaceGuards(Wire):
     tcp_x_range_m: tuple[float, float] = (-0.30, 0.75)
     tcp_y_abs_max_m: float = 0.65
     tcp_z_range_m: tuple[float, float] = (-0.16, 0.65)
+    # the arm's own mount: a cylinder of this radius from the table top up to the base (arm
+    # base frame); no link may pass through it or under the table top
+    mount_radius_m: float = 0.07
+    table_z_m: float = -0.15
 
     def tcp_violations(self, p_base_m: tuple[float, float, float]) -> list[str]:
         """Why a TCP position (arm base frame) is outside the commanded-motion box; empty if in."""

@@ -14,6 +14,7 @@ from services.bus.codec import Frame
 from services.grasp.filters import approach_rerank, canonicalize_camera_up, mask_projection, nms
 from services.grasp.gripper import gripper_geometry
 from services.grasp.sampler import GraspCandidates, SamplerConfig, sample_grasps
+from z2s.robot.guards import link_collision
 from z2s.robot.ik import ArmIK
 from z2s.robot.model import arm_model
 from z2s.robot.phases import PRE_GRASP_BACKOFF_M
@@ -164,6 +165,10 @@ def plan_grasp(
         r = ik.solve(T_base_tcp, r_pre.q, restarts=0, max_iter=60)
         # the straight approach must not need a branch flip (it would sweep through the scene)
         if not r.ok or float(np.max(np.abs(r.q - r_pre.q))) > MAX_APPROACH_JOINT_STEP_RAD:
+            continue
+        # the move from home and the approach must keep the links out of the mount and table
+        sweep = np.linspace(np.asarray(home_rad, dtype=float), r_pre.q, 8)
+        if any(link_collision(q) for q in [*sweep, (r_pre.q + r.q) / 2, r.q]):
             continue
         plan.q_pre_grasp_rad = [float(v) for v in r_pre.q]
         plan.T_base_tcp = T_base_tcp.tolist()

@@ -91,6 +91,15 @@ def _solid(obj: np.ndarray, voxel: float) -> np.ndarray:
     return np.asarray(pcd.points)
 
 
+def _others(crop: np.ndarray, target: np.ndarray, radius: float) -> np.ndarray:
+    """The scene points farther than ``radius`` from every target point."""
+    if len(crop) == 0:
+        return crop
+    a = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(crop.astype(np.float64)))
+    b = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target.astype(np.float64)))
+    return crop[np.asarray(a.compute_point_cloud_distance(b)) > radius]
+
+
 def _frames(normals: np.ndarray, cfg: SamplerConfig) -> np.ndarray:
     """Hand rotations (S * A * R, 3, 3) for S normals, A approach blends, R rolls; NaN where an
     approach duplicates an earlier blend of the same normal."""
@@ -164,8 +173,11 @@ def sample_grasps(
         return empty
     solid = _solid(obj, cfg.voxel_m)
     # the same for the scene around it: a container wall seen from above is solid to the floor
-    scene = np.concatenate([_solid(crop, cfg.scene_voxel_m), solid]) if len(crop) else solid
-    scene = np.asarray(_downsample(scene, cfg.scene_voxel_m).points)
+    others = _others(crop, target_points, cfg.voxel_m * 1.5)
+    if len(others):
+        others = np.asarray(_downsample(_solid(others, cfg.scene_voxel_m), cfg.scene_voxel_m).points)
+    scene = np.concatenate([others, np.asarray(_downsample(solid, cfg.scene_voxel_m).points)])
+    is_other = np.arange(len(scene)) < len(others)
     pick = rng.choice(len(obj), size=min(cfg.samples, len(obj)), replace=False)
     R = _frames(normals[pick], cfg)
     anchor = np.repeat(obj[pick], len(R) // len(pick), axis=0)
@@ -205,6 +217,9 @@ def sample_grasps(
         # on the way down lands on it
         in_finger_xy = (ax < px) & (ay > y0 - clr) & (ay < y1)
         in_palm_xy = (ax < g.palm_half_x_m + clr) & (ay < g.palm_half_y_m + clr)
+        # nothing but the target between the jaws: closing on a wall or a neighbour too
+        # would pull a jaw into it
+        in_gap_xy = is_other[pi] & (ax < g.pad_half_x_m) & (ay < y0 - clr)
         # the solid decides width and reach; the seen surface (with normals) antipodality
         rel_s = np.matmul(solid32[None, :, :] - at[:, None, :], Rt)  # (m, K, 3)
         window = (np.abs(rel_s[..., 0]) < g.pad_half_x_m) & (np.abs(rel_s[..., 1]) < y0)
@@ -222,6 +237,7 @@ def sample_grasps(
             zd = az - d
             hit = in_finger_xy & (zd > pz0 - clr) & (zd < pz1 + clr)
             hit |= in_palm_xy & (zd > g.palm_z_m[0]) & (zd < g.palm_z_m[1] + clr)
+            hit |= in_gap_xy & (zd > pz0) & (zd < pz1)
             collides = np.bincount(fi[hit], minlength=m) > 0
             zs = rel_s[..., 2] - d
             between = window & (zs > pz0) & (zs < pz1)

@@ -38,6 +38,7 @@ from z2s.robot.phases import (
     Phase,
     PhaseChainError,
     min_jerk,
+    path_trajectory,
     phase_duration,
     plan_phase_chain,
 )
@@ -195,8 +196,10 @@ class TaskRunner:
 
     async def _move(self, arm: Arm, phase: Phase, real_time: bool) -> ExecutionResult:
         q0, g0 = await self.executor.arm_state(arm)
-        duration = phase.duration_s or phase_duration(q0, phase.q)
-        points = min_jerk(q0, phase.q, duration)
+        if phase.path is not None and phase.duration_s is None:
+            points = path_trajectory(q0, phase.path)
+        else:
+            points = min_jerk(q0, phase.q, phase.duration_s or phase_duration(q0, phase.q))
         grip = np.full(len(points), phase.gripper_m)
         if phase.gripper_m != g0 and np.allclose(q0, phase.q, atol=1e-3):
             grip = g0 + (phase.gripper_m - g0) * np.linspace(1 / len(points), 1, len(points))

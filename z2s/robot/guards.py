@@ -7,16 +7,60 @@ same arm model) must stay inside :class:`schemas.workspace.WorkspaceGuards`'s bo
 
 from __future__ import annotations
 
+from functools import cache
+
+import mujoco
 import numpy as np
 
 from schemas.sim import JointTrajectory
 from schemas.workspace import GUARDS, WorkspaceGuards
 from z2s.robot.ik import ArmIK
-from z2s.robot.model import GRIPPER_MAX_M, joint_limits
+from z2s.robot.model import ARM_JOINTS, GRIPPER_MAX_M, arm_model, joint_limits
 
-__all__ = ["trajectory_violations"]
+__all__ = ["link_collision", "trajectory_violations"]
 
 LIMIT_TOL_RAD = 1e-3
+LINK_MARGIN_M = 0.01
+# the links that can swing into the mount or the table (link1 and the base sit on the mount)
+SWEPT_GEOMS = ("link2", "link3", "link4", "link5", "palm")
+
+
+@cache
+def _arm() -> tuple[mujoco.MjModel, mujoco.MjData, list[int]]:
+    m = arm_model()
+    return m, mujoco.MjData(m), [int(m.jnt_qposadr[m.joint(j).id]) for j in ARM_JOINTS]
+
+
+def _geom_points(m: mujoco.MjModel, d: mujoco.MjData, gid: int) -> tuple[np.ndarray, float]:
+    """Points along a geom's core (capsule axis ends, box corners, sphere centre) and the
+    radius to add around them, in the arm's base frame."""
+    pos, R, size = d.geom_xpos[gid], d.geom_xmat[gid].reshape(3, 3), m.geom_size[gid]
+    kind = m.geom_type[gid]
+    if kind == mujoco.mjtGeom.mjGEOM_CAPSULE:
+        ends = pos + np.outer(np.linspace(-1.0, 1.0, 5), R[:, 2] * size[1])
+        return ends, float(size[0])
+    if kind == mujoco.mjtGeom.mjGEOM_BOX:
+        signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+        return pos + (signs * size) @ R.T, 0.0
+    return pos[None, :], float(size[0])
+
+
+def link_collision(q: np.ndarray, guards: WorkspaceGuards = GUARDS) -> str | None:
+    """Which arm link at joint positions ``q`` would be inside the arm's mount or under the
+    table top (what the scene camera does not see, so the grasp's collision check cannot);
+    None when clear."""
+    m, d, adr = _arm()
+    d.qpos[adr] = np.asarray(q, dtype=float)
+    mujoco.mj_kinematics(m, d)
+    for name in SWEPT_GEOMS:
+        pts, r = _geom_points(m, d, m.geom(name).id)
+        low = pts[:, 2] - r - LINK_MARGIN_M
+        if bool(np.any(low < guards.table_z_m)):
+            return f"{name} under the table top"
+        near = np.hypot(pts[:, 0], pts[:, 1]) < guards.mount_radius_m + r + LINK_MARGIN_M
+        if bool(np.any(near & (low < 0.0))):
+            return f"{name} inside the arm's mount"
+    return None
 
 
 def trajectory_violations(

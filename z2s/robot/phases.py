@@ -29,6 +29,7 @@ __all__ = [
     "PhaseChainError",
     "PhaseName",
     "min_jerk",
+    "path_trajectory",
     "plan_phase_chain",
 ]
 
@@ -40,6 +41,13 @@ MAX_JOINT_SPEED_RAD_S = 1.2
 MIN_PHASE_S = 0.6
 CARRY_POS_TOL_M = 0.004  # position tolerance of the position-first (carry) phases
 MIN_LOWER_M = 0.02  # even onto a high pile, the last part of the way down is a lowering
+STRAIGHT_STEP_M = 0.01  # waypoint spacing of the straight-line phases
+STRAIGHT_TOL_M = 5e-4  # waypoint IK tolerance
+STRAIGHT_DEVIATION_M = 0.002  # the TCP between two waypoints stays this close to the line
+STRAIGHT_MAX_TURN_RAD = 0.08  # how far a straight pose phase may turn the hand off its target
+# the phases whose TCP moves along a straight line (near objects and container walls); a
+# joint-space interpolation between their end poses bows sideways by up to ~1 cm
+STRAIGHT: frozenset[str] = frozenset({"approach", "lift", "lower", "retract"})
 
 
 class PhaseName(StrEnum):
@@ -83,6 +91,8 @@ class Phase:
     gripper_m: float  # finger opening commanded during the phase
     settle_s: float = 0.0
     duration_s: float | None = None  # None: from the joint distance
+    # joint waypoints ending at q that keep the TCP on a straight line (None: joint space)
+    path: np.ndarray | None = None
 
 
 class IKCache:
@@ -123,6 +133,67 @@ def min_jerk(
 def phase_duration(q0: np.ndarray, q1: np.ndarray) -> float:
     # a min-jerk profile peaks at 1.875x its mean speed
     return max(MIN_PHASE_S, 1.875 * float(np.max(np.abs(q1 - q0))) / MAX_JOINT_SPEED_RAD_S)
+
+
+def path_trajectory(q0: np.ndarray, path: np.ndarray, rate_hz: float = RATE_HZ) -> np.ndarray:
+    """(N, 6) joint targets through the waypoints ``path`` from q0, on one min-jerk profile
+    over the path's length (each joint's largest step per segment), at the joint speed limit."""
+    way = np.vstack([np.asarray(q0, dtype=float)[None, :], np.asarray(path, dtype=float)])
+    seg = np.max(np.abs(np.diff(way, axis=0)), axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(seg)])
+    total = float(arc[-1])
+    if total < 1e-9:
+        return np.asarray(way[-1:])
+    duration = max(MIN_PHASE_S, 1.875 * total / MAX_JOINT_SPEED_RAD_S)
+    n = max(1, int(np.ceil(duration * rate_hz)))
+    s = np.arange(1, n + 1) / n
+    at = (10 * s**3 - 15 * s**4 + 6 * s**5) * total
+    return np.stack([np.interp(at, arc, way[:, j]) for j in range(way.shape[1])], axis=1)
+
+
+def _rot_err(A: np.ndarray, B: np.ndarray) -> float:
+    return float(np.arccos(np.clip((np.trace(A[:3, :3].T @ B[:3, :3]) - 1) / 2, -1.0, 1.0)))
+
+
+def _straight_path(
+    cache: IKCache, T_from: np.ndarray, T_to: np.ndarray, q_from: np.ndarray, mode: IKMode
+) -> np.ndarray | None:
+    """Joint waypoints (k, 6) moving the TCP from T_from to T_to in a straight line.
+
+    Each waypoint is solved position-first, seeded by the previous one with no restarts (the
+    same branch): a line through the wrist singularity (joint 5 at zero) then costs a few
+    degrees of hand orientation instead of a swing of joints 4 and 6. The last waypoint is
+    polished to T_to's full pose where that stays on the line. None where a waypoint is out of
+    reach, the hand turns more than ``STRAIGHT_MAX_TURN_RAD`` off T_to, or the TCP between two
+    waypoints leaves the line: the caller keeps the joint-space move."""
+    dist = float(np.linalg.norm(T_to[:3, 3] - T_from[:3, 3]))
+    n = int(np.ceil(dist / STRAIGHT_STEP_M))
+    if n < 2:
+        return None
+    ik = cache.ik
+    q = np.asarray(q_from, dtype=float)
+    out = []
+    for i in range(1, n + 1):
+        T = np.array(T_to, dtype=float)
+        T[:3, 3] = T_from[:3, 3] + (T_to[:3, 3] - T_from[:3, 3]) * (i / n)
+        res = ik.solve(
+            T, q, mode=IKMode.position_first, restarts=0, pos_tol_m=STRAIGHT_TOL_M
+        )
+        if i == n and mode is IKMode.pose:
+            exact = ik.solve(T, res.q, mode=IKMode.pose, restarts=0)
+            if exact.ok and float(np.max(np.abs(exact.q - res.q))) < 0.2:
+                res = exact
+        if not res.ok:
+            return None
+        line = T_from[:3, 3] + (T_to[:3, 3] - T_from[:3, 3]) * ((i - 0.5) / n)
+        mid = ik.fk((q + res.q) / 2)
+        if float(np.linalg.norm(mid[:3, 3] - line)) > STRAIGHT_DEVIATION_M:
+            return None
+        if mode is IKMode.pose and _rot_err(ik.fk(res.q), T_to) > STRAIGHT_MAX_TURN_RAD:
+            return None
+        q = res.q
+        out.append(q)
+    return np.asarray(out)
 
 
 def _translated(
@@ -193,6 +264,7 @@ def plan_phase_chain(
     assert tuple(s[0] for s in steps) == CHAIN
     phases = [Phase(PhaseName.home, np.asarray(home_rad, dtype=float), opened)]
     q = phases[0].q
+    T_prev: np.ndarray | None = None
     for name, T, mode, grip, settle in steps:
         if T is None:
             phases.append(Phase(name, q, grip, settle, duration_s=0.3))
@@ -202,7 +274,11 @@ def plan_phase_chain(
             res = cache.ik.solve(T, np.asarray(pre_grasp_seed, dtype=float), mode=mode)
         if not res.ok:
             raise PhaseChainError(name, f"pose unreachable ({res.describe()})")
-        q = res.q
-        phases.append(Phase(name, q, grip, settle))
+        path = None
+        if name in STRAIGHT and T_prev is not None:
+            path = _straight_path(cache, T_prev, T, q, mode)
+        q = res.q if path is None else path[-1]
+        phases.append(Phase(name, q, grip, settle, path=path))
+        T_prev = T
     phases.append(Phase(PhaseName.home, np.asarray(home_rad, dtype=float), opened))
     return phases
