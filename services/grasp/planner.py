@@ -15,9 +15,9 @@ from services.grasp.filters import approach_rerank, canonicalize_camera_up, mask
 from services.grasp.gripper import gripper_geometry
 from services.grasp.sampler import GraspCandidates, SamplerConfig, sample_grasps
 from z2s.robot.guards import link_collision
-from z2s.robot.ik import ArmIK
+from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import arm_model
-from z2s.robot.phases import PRE_GRASP_BACKOFF_M
+from z2s.robot.phases import MAX_APPROACH_STEP_RAD, PRE_GRASP_BACKOFF_M, straight_path
 
 __all__ = ["plan_grasp", "tcp_to_flange"]
 
@@ -25,7 +25,6 @@ MAX_IK_CHECKS = 20
 # the shoulder (joint 2's origin) from the arm model; Piper reach is ~0.63 m shoulder to flange
 SHOULDER_M = np.array(arm_model().body("link2").pos) + np.array(arm_model().body("link1").pos)
 REACH_M = 0.62
-MAX_APPROACH_JOINT_STEP_RAD = 0.6
 SUPPORT_PROBE_M = 0.035  # radius of the patch read for the surface height at the place point
 
 
@@ -162,13 +161,13 @@ def plan_grasp(
         r_pre = ik.solve(pre, _ready_seed(ik, home_rad), restarts=2, max_iter=60)
         if not r_pre.ok:
             continue
-        r = ik.solve(T_base_tcp, r_pre.q, restarts=0, max_iter=60)
-        # the straight approach must not need a branch flip (it would sweep through the scene)
-        if not r.ok or float(np.max(np.abs(r.q - r_pre.q))) > MAX_APPROACH_JOINT_STEP_RAD:
+        # the approach the motion runs: a straight line down to the grasp, no branch flip
+        path = straight_path(ik, pre, T_base_tcp, r_pre.q, IKMode.pose)
+        if path is None or float(np.max(np.abs(path[-1] - r_pre.q))) > MAX_APPROACH_STEP_RAD:
             continue
         # the move from home and the approach must keep the links out of the mount and table
         sweep = np.linspace(np.asarray(home_rad, dtype=float), r_pre.q, 8)
-        if any(link_collision(q) for q in [*sweep, (r_pre.q + r.q) / 2, r.q]):
+        if any(link_collision(q) for q in [*sweep, *path[::2], path[-1]]):
             continue
         plan.q_pre_grasp_rad = [float(v) for v in r_pre.q]
         plan.T_base_tcp = T_base_tcp.tolist()

@@ -34,10 +34,14 @@ class SamplerConfig:
     min_points_between: int = 6
     clearance_m: float = 0.003
     lever_scale_m: float = 0.04  # centroid this far off the jaws' line scores zero for balance
+    max_lever_slack_m: float = 0.004  # beyond the pads' half width
     # the pads must reach this far past the middle of what lies between them (along approach):
     # flat pads closing on a round object above its equator squeeze it out of the hand
     past_middle_m: float = 0.003
     near_bottom_m: float = 0.006
+    # jaws that close at a slant across a long object (wider than its narrowest horizontal
+    # extent by this factor, or by 1 cm) turn it in the hand and lose it
+    max_width_ratio: float = 1.3
     seed: int = 0
 
 
@@ -89,6 +93,16 @@ def _solid(obj: np.ndarray, voxel: float) -> np.ndarray:
     below[:, 2] -= step * voxel
     pcd = _downsample(np.concatenate([obj, below]), voxel)
     return np.asarray(pcd.points)
+
+
+def _narrowest(points: np.ndarray) -> float:
+    """Extent of the points along their minor horizontal principal axis (m)."""
+    xy = points[:, :2] - points[:, :2].mean(axis=0)
+    if len(xy) < 3:
+        return 0.0
+    _, vecs = np.linalg.eigh(xy.T @ xy)
+    along = xy @ vecs[:, 0]
+    return float(along.max() - along.min())
 
 
 def _others(crop: np.ndarray, target: np.ndarray, radius: float) -> np.ndarray:
@@ -172,6 +186,7 @@ def sample_grasps(
     if len(obj) < cfg.min_points_between:
         return empty
     solid = _solid(obj, cfg.voxel_m)
+    narrowest = _narrowest(solid)
     # the same for the scene around it: a container wall seen from above is solid to the floor
     others = _others(crop, target_points, cfg.voxel_m * 1.5)
     if len(others):
@@ -262,6 +277,7 @@ def sample_grasps(
                     near_jaw.sum(axis=1), 1
                 )
                 cen = 1 - np.abs((ymin + ymax) / 2) / y0
+                ok &= wid < max(cfg.max_width_ratio * narrowest, narrowest + 0.01)
             idx = np.arange(sl.start, sl.stop)[ok]
             best_depth[idx] = di
             width[idx] = wid[ok]
@@ -278,6 +294,15 @@ def sample_grasps(
     # lever arm: how far the target's centroid lies off the jaws' line along the pad width
     # (hand x); a grasp at one end of a long object lets it pivot out of the jaws
     lever = np.abs(np.einsum("ni,ni->n", solid.mean(axis=0) - pos, R[keep][:, :, 0]))
+    # and the centroid must lie within the pads' width: held off it, the object swings out
+    # under the lift's and the transport's accelerations
+    balanced = lever <= g.pad_half_x_m + cfg.max_lever_slack_m
+    if not balanced.any():
+        return GraspCandidates(
+            np.zeros((0, 3, 3)), np.zeros((0, 3)), np.zeros(0), np.zeros(0), np.zeros(0), n, 0
+        )
+    keep[np.nonzero(keep)[0][~balanced]] = False
+    d, pos, lever = d[balanced], pos[balanced], lever[balanced]
     score = (
         0.35 * antipodal[keep]
         + 0.15 * np.minimum(n_between[keep] / 60.0, 1.0)

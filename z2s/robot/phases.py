@@ -23,6 +23,7 @@ __all__ = [
     "LIFT_M",
     "LOWER_M",
     "PRE_GRASP_BACKOFF_M",
+    "MAX_APPROACH_STEP_RAD",
     "RETRACT_M",
     "IKCache",
     "Phase",
@@ -31,6 +32,7 @@ __all__ = [
     "min_jerk",
     "path_trajectory",
     "plan_phase_chain",
+    "straight_path",
 ]
 
 PRE_GRASP_BACKOFF_M = 0.08  # pre-grasp: this far back along the approach
@@ -43,6 +45,7 @@ CARRY_POS_TOL_M = 0.004  # position tolerance of the position-first (carry) phas
 MIN_LOWER_M = 0.02  # even onto a high pile, the last part of the way down is a lowering
 STRAIGHT_STEP_M = 0.01  # waypoint spacing of the straight-line phases
 STRAIGHT_TOL_M = 5e-4  # waypoint IK tolerance
+MAX_APPROACH_STEP_RAD = 0.6  # pre-grasp to grasp is 8 cm: a larger joint change is a flip
 STRAIGHT_DEVIATION_M = 0.002  # the TCP between two waypoints stays this close to the line
 STRAIGHT_MAX_TURN_RAD = 0.08  # how far a straight pose phase may turn the hand off its target
 # the phases whose TCP moves along a straight line (near objects and container walls); a
@@ -110,10 +113,11 @@ class IKCache:
             self.hits += 1
             self._cache.move_to_end(key)
             return self._cache[key]
-        if mode is IKMode.position_first:  # the carry: a few mm off is harmless
-            res = self.ik.solve(T, seed, mode=mode, pos_tol_m=CARRY_POS_TOL_M)
-        else:
-            res = self.ik.solve(T, seed, mode=mode)
+        tol = CARRY_POS_TOL_M if mode is IKMode.position_first else 1e-3  # carry: mm are fine
+        # the seed's own branch first: a restart may land on a flipped wrist far from the seed
+        res = self.ik.solve(T, seed, mode=mode, pos_tol_m=tol, restarts=0)
+        if not res.ok:
+            res = self.ik.solve(T, seed, mode=mode, pos_tol_m=tol)
         self._cache[key] = res
         if len(self._cache) > self.size:
             self._cache.popitem(last=False)
@@ -155,8 +159,8 @@ def _rot_err(A: np.ndarray, B: np.ndarray) -> float:
     return float(np.arccos(np.clip((np.trace(A[:3, :3].T @ B[:3, :3]) - 1) / 2, -1.0, 1.0)))
 
 
-def _straight_path(
-    cache: IKCache, T_from: np.ndarray, T_to: np.ndarray, q_from: np.ndarray, mode: IKMode
+def straight_path(
+    ik: ArmIK, T_from: np.ndarray, T_to: np.ndarray, q_from: np.ndarray, mode: IKMode
 ) -> np.ndarray | None:
     """Joint waypoints (k, 6) moving the TCP from T_from to T_to in a straight line.
 
@@ -170,7 +174,6 @@ def _straight_path(
     n = int(np.ceil(dist / STRAIGHT_STEP_M))
     if n < 2:
         return None
-    ik = cache.ik
     q = np.asarray(q_from, dtype=float)
     out = []
     for i in range(1, n + 1):
@@ -269,15 +272,26 @@ def plan_phase_chain(
         if T is None:
             phases.append(Phase(name, q, grip, settle, duration_s=0.3))
             continue
-        res = cache.solve(T, q, mode)
-        if not res.ok and name is PhaseName.pre_grasp and pre_grasp_seed is not None:
-            res = cache.ik.solve(T, np.asarray(pre_grasp_seed, dtype=float), mode=mode)
-        if not res.ok:
-            raise PhaseChainError(name, f"pose unreachable ({res.describe()})")
         path = None
         if name in STRAIGHT and T_prev is not None:
-            path = _straight_path(cache, T_prev, T, q, mode)
-        q = res.q if path is None else path[-1]
+            path = straight_path(cache.ik, T_prev, T, q, mode)
+        if path is not None:
+            q_end = path[-1]
+        else:
+            if name is PhaseName.pre_grasp and pre_grasp_seed is not None:
+                # the planner's checked solution (clear of the mount, no flip on the approach)
+                seed = np.asarray(pre_grasp_seed, dtype=float)
+                res = cache.ik.solve(T, seed, mode=mode, restarts=0)
+                if not res.ok:
+                    res = cache.solve(T, q, mode)
+            else:
+                res = cache.solve(T, q, mode)
+            if not res.ok:
+                raise PhaseChainError(name, f"pose unreachable ({res.describe()})")
+            q_end = res.q
+        if name is PhaseName.approach and float(np.max(np.abs(q_end - q))) > MAX_APPROACH_STEP_RAD:
+            raise PhaseChainError(name, "the straight approach needs a branch flip of the wrist")
+        q = q_end
         phases.append(Phase(name, q, grip, settle, path=path))
         T_prev = T
     phases.append(Phase(PhaseName.home, np.asarray(home_rad, dtype=float), opened))
