@@ -87,6 +87,9 @@ class GraspPlan(Wire):
     T_base_tcp: list[list[float]] | None = None
     T_base_flange: list[list[float]] | None = None
     width_m: float = 0.0
+    # per-finger opening to approach with: the object's extent plus a margin (the full
+    # stroke when the grasp source does not say)
+    opening_m: float | None = None
     grasp_depth_m: float = 0.0  # predicted push-in beyond the first contact, along approach
     depth_offset_m: float = 0.0
     score: float = 0.0
@@ -101,6 +104,10 @@ class GraspPlan(Wire):
     # the requested place point, read from the scene cloud; None when not measurable
     support_z_m: float | None = None
     place_support_z_m: float | None = None
+    # with no grasp because a wall or a neighbour crowds the object: a point on its top (arm
+    # base frame, m) and a horizontal shift (m) that slides it clear, for the motion to try once
+    slide_from_m: tuple[float, float, float] | None = None
+    slide_by_m: tuple[float, float] | None = None
 
 
 class PickPlaceTask(Wire):

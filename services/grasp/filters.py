@@ -10,6 +10,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from schemas.sensors import CameraIntrinsics
@@ -72,9 +74,7 @@ def canonicalize_camera_up(c: GraspCandidates, T_world_base: np.ndarray) -> Gras
     R = c.rotations.copy()
     R[flip, :, 0] *= -1
     R[flip, :, 1] *= -1
-    return GraspCandidates(
-        R, c.positions, c.widths, c.depths, c.scores, c.sampled, c.collision_free
-    )
+    return replace(c, rotations=R)
 
 
 def approach_rerank(
@@ -92,7 +92,4 @@ def approach_rerank(
     align = np.einsum("nj,nj->n", c.rotations[:, :, 2], desired)
     score = (1 - blend) * c.scores + blend * (align + 1) / 2
     order = np.argsort(-score, kind="stable")
-    ranked = GraspCandidates(
-        c.rotations, c.positions, c.widths, c.depths, score, c.sampled, c.collision_free
-    )
-    return ranked.take(order)
+    return replace(c, scores=score).take(order)

@@ -26,6 +26,8 @@ MAX_IK_CHECKS = 20
 SHOULDER_M = np.array(arm_model().body("link2").pos) + np.array(arm_model().body("link1").pos)
 REACH_M = 0.62
 SUPPORT_PROBE_M = 0.035  # radius of the patch read for the surface height at the place point
+CROWD_M = 0.03  # raised scene points this close outside the target's footprint crowd it
+SLIDE_M = 0.05  # how far a crowded object is slid clear before a second plan
 
 
 _READY: dict[int, np.ndarray] = {}
@@ -82,6 +84,42 @@ def _measure_support(
             plan.place_support_z_m = there - base_z
 
 
+def _slide_clear(
+    plan: GraspPlan, points: np.ndarray, on_target: np.ndarray, T_world_base: np.ndarray
+) -> None:
+    """Where no grasp fits because something raised (a container wall, a neighbour) crowds
+    the target: a point on its top and a shift away from what crowds it (arm base frame)."""
+    target, rest = points[on_target], points[~on_target]
+    if len(target) < 10 or len(rest) < 10:
+        return
+    centre = target[:, :2].mean(axis=0)
+    radius = float(np.max(np.linalg.norm(target[:, :2] - centre, axis=1)))
+    bottom, top = float(target[:, 2].min()), float(target[:, 2].max())
+    dist = np.linalg.norm(rest[:, :2] - centre, axis=1)
+    raised = rest[(dist < radius + CROWD_M) & (rest[:, 2] > bottom + 0.01)]
+    if len(raised) < 10:
+        return
+    # what crowds it: raised points within CROWD_M of the target's own points (a wall along
+    # a long object, not the far walls of its container)
+    gap = np.min(np.linalg.norm(raised[:, None, :2] - target[None, ::4, :2], axis=2), axis=1)
+    crowd = raised[gap < CROWD_M]
+    if len(crowd) < 5:
+        return
+    push = centre - crowd[:, :2]
+    away = np.sum(push / np.linalg.norm(push, axis=1, keepdims=True), axis=0)
+    if float(np.linalg.norm(away)) < 1e-6:
+        return
+    away /= np.linalg.norm(away)
+    # press where the top is highest near the centre, so the pads bear on the object
+    near = target[np.linalg.norm(target[:, :2] - centre, axis=1) < 0.4 * radius + 0.005]
+    z_top = float(np.percentile(near[:, 2], 90)) if len(near) >= 5 else top
+    T_base_world = np.linalg.inv(T_world_base)
+    p = T_base_world @ np.array([centre[0], centre[1], z_top, 1.0])
+    v = T_base_world[:3, :3] @ np.array([away[0], away[1], 0.0]) * SLIDE_M
+    plan.slide_from_m = (float(p[0]), float(p[1]), float(p[2]))
+    plan.slide_by_m = (float(v[0]), float(v[1]))
+
+
 def tcp_to_flange(T_base_tcp: np.ndarray) -> np.ndarray:
     T = np.eye(4)
     T[2, 3] = -gripper_geometry().tcp_offset_m
@@ -134,6 +172,7 @@ def plan_grasp(
     if len(cands) == 0:
         plan.failure = GraspFailure.all_in_collision
         plan.reason = f"all {cands.sampled} grasp frames collide with the scene"
+        _slide_clear(plan, points, on_target, T_world_base)
         return plan
     cands = mask_projection(cands, mask, meta.intrinsics, T_world_cam)
     plan.after_mask = len(cands)
@@ -173,9 +212,11 @@ def plan_grasp(
         plan.T_base_tcp = T_base_tcp.tolist()
         plan.T_base_flange = tcp_to_flange(T_base_tcp).tolist()
         plan.width_m = float(cands.widths[i])
+        plan.opening_m = float(cands.openings[i]) if cands.openings is not None else None
         plan.grasp_depth_m = float(cands.depths[i])
         plan.score = float(cands.scores[i])
         return plan
     plan.failure = GraspFailure.unreachable
     plan.reason = f"the {arm.value} arm cannot reach any of {len(cands)} grasps ({checked} tried)"
+    _slide_clear(plan, points, on_target, T_world_base)
     return plan

@@ -35,6 +35,8 @@ class SamplerConfig:
     clearance_m: float = 0.003
     lever_scale_m: float = 0.04  # centroid this far off the jaws' line scores zero for balance
     max_lever_slack_m: float = 0.004  # beyond the pads' half width
+    preshape_margin_m: float = 0.008  # jaws open this far past the object's extent (per side)
+    min_open_m: float = 0.012  # never pre-shaped narrower than this per finger
     # the pads must reach this far past the middle of what lies between them (along approach):
     # flat pads closing on a round object above its equator squeeze it out of the hand
     past_middle_m: float = 0.003
@@ -57,6 +59,9 @@ class GraspCandidates:
     scores: np.ndarray
     sampled: int  # frames evaluated
     collision_free: int  # frames that cleared the scene at some depth
+    # per-finger opening to approach with (m): the object's extent plus a margin, not the
+    # full stroke, so jaws fit between a wall and the object; None: fully open
+    openings: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.scores)
@@ -70,6 +75,7 @@ class GraspCandidates:
             self.scores[idx],
             self.sampled,
             self.collision_free,
+            None if self.openings is None else self.openings[idx],
         )
 
 
@@ -205,6 +211,7 @@ def sample_grasps(
     n_between = np.zeros(n)
     antipodal = np.zeros(n)
     centred = np.zeros(n)
+    opening = np.full(n, g.open_half_m)
     y0, y1 = g.open_half_m, g.open_half_m + g.pad_thickness_m + cfg.clearance_m
     px = g.pad_half_x_m + cfg.clearance_m
     pz0, pz1 = g.pad_z_m
@@ -228,16 +235,22 @@ def sample_grasps(
         near &= (rel[..., 2] > z_lo) & (rel[..., 2] < z_hi)
         fi, pi = np.nonzero(near)
         ax, ay, az = np.abs(rel[fi, pi, 0]), np.abs(rel[fi, pi, 1]), rel[fi, pi, 2]
+        # the solid decides width and reach; the seen surface (with normals) antipodality
+        rel_s = np.matmul(solid32[None, :, :] - at[:, None, :], Rt)  # (m, K, 3)
+        # pre-shape: each frame's jaws open just past the object's extent across them
+        span = (np.abs(rel_s[..., 0]) < g.pad_half_x_m) & (np.abs(rel_s[..., 1]) < y0)
+        with np.errstate(all="ignore"):
+            ext = np.nanmax(np.where(span, np.abs(rel_s[..., 1]), np.nan), axis=1)
+        yo = np.clip(np.nan_to_num(ext + cfg.preshape_margin_m, nan=y0), cfg.min_open_m, y0)
+        yo_p = yo[fi]
         # the open jaws' inner faces keep their clearance too: a jaw that grazes the object
         # on the way down lands on it
-        in_finger_xy = (ax < px) & (ay > y0 - clr) & (ay < y1)
+        in_finger_xy = (ax < px) & (ay > yo_p - clr) & (ay < yo_p + y1 - y0)
         in_palm_xy = (ax < g.palm_half_x_m + clr) & (ay < g.palm_half_y_m + clr)
         # nothing but the target between the jaws: closing on a wall or a neighbour too
         # would pull a jaw into it
-        in_gap_xy = is_other[pi] & (ax < g.pad_half_x_m) & (ay < y0 - clr)
-        # the solid decides width and reach; the seen surface (with normals) antipodality
-        rel_s = np.matmul(solid32[None, :, :] - at[:, None, :], Rt)  # (m, K, 3)
-        window = (np.abs(rel_s[..., 0]) < g.pad_half_x_m) & (np.abs(rel_s[..., 1]) < y0)
+        in_gap_xy = is_other[pi] & (ax < g.pad_half_x_m) & (ay < yo_p - clr)
+        window = (np.abs(rel_s[..., 0]) < g.pad_half_x_m) & (np.abs(rel_s[..., 1]) < yo[:, None])
         with np.errstate(all="ignore"):
             zw = np.where(window, rel_s[..., 2], np.nan)
             bottom = np.nanmax(zw, axis=1)
@@ -246,7 +259,7 @@ def sample_grasps(
         # bottom of a flat one (a plate's rim is lower than any middle plus clearance)
         reach = np.nan_to_num(np.minimum(middle + cfg.past_middle_m, bottom - cfg.near_bottom_m))
         rel_o = np.matmul(obj32[None, :, :] - at[:, None, :], Rt)
-        seen_xy = (np.abs(rel_o[..., 0]) < g.pad_half_x_m) & (np.abs(rel_o[..., 1]) < y0)
+        seen_xy = (np.abs(rel_o[..., 0]) < g.pad_half_x_m) & (np.abs(rel_o[..., 1]) < yo[:, None])
         ny = np.abs(np.einsum("ki,mi->mk", normals, Rt[:, :, 1]))
         for di, d in enumerate(depths):  # shallow to deep: the deepest clear depth wins
             zd = az - d
@@ -267,7 +280,7 @@ def sample_grasps(
             with np.errstate(all="ignore"):
                 ymin, ymax = np.nanmin(yv, axis=1), np.nanmax(yv, axis=1)
                 wid = ymax - ymin
-                ok &= wid < 2 * y0 - 0.004
+                ok &= wid < 2 * yo - 0.004
                 # contact normals near each jaw should be parallel to the closing axis
                 near_jaw = seen & (
                     (rel_o[..., 1] < ymin[:, None] + 0.005)
@@ -284,6 +297,7 @@ def sample_grasps(
             n_between[idx] = cnt[ok]
             antipodal[idx] = anti[ok]
             centred[idx] = cen[ok]
+            opening[idx] = yo[ok]
     keep = best_depth >= 0
     if not keep.any():
         return GraspCandidates(
@@ -310,4 +324,6 @@ def sample_grasps(
         + 0.2 * np.clip(1 - lever / cfg.lever_scale_m, 0, 1)
         + 0.2 * _enclosure(solid, pos, R[keep], g)
     )
-    return GraspCandidates(R[keep], pos, width[keep], d, score, n, int(keep.sum()))
+    return GraspCandidates(
+        R[keep], pos, width[keep], d, score, n, int(keep.sum()), opening[keep]
+    )

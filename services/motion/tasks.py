@@ -41,6 +41,7 @@ from z2s.robot.phases import (
     path_trajectory,
     phase_duration,
     plan_phase_chain,
+    plan_slide,
 )
 
 __all__ = ["Executor", "GraspSource", "GuardViolation", "TaskRunner"]
@@ -51,6 +52,7 @@ HELD_MIN_M = 0.0015  # per-finger opening below this after closing: nothing betw
 LOADED_PHASES = {"lift", "transport", "lower"}
 GENTLE_SQUEEZE_M = 0.003  # a gentle grip closes each finger only this far past the contact
 PLACE_CLEARANCE_M = 0.012  # released this far above the surface it is put down on
+MAX_SLIDES = 2  # a crowded object is slid clear at most this often before the task fails
 
 
 class GuardViolation(Exception):
@@ -118,6 +120,25 @@ class TaskRunner:
                 place_xy_m=(task.x_place_m, task.y_place_m),
             )
         )
+        slides = 0
+        for _ in range(MAX_SLIDES):
+            if plan.failure is None or plan.slide_by_m is None:
+                break
+            slid = await self._slide(task, plan, real_time)
+            if slid is not None:
+                return slid
+            plan = await self.grasps.plan(
+                GraspRequest(
+                    text_prompt=task.text_prompt,
+                    arm=task.arm,
+                    depth_offset_m=task.depth_offset_m,
+                    fresh=True,
+                    place_xy_m=(task.x_place_m, task.y_place_m),
+                )
+            )
+            slides += 1
+        if slides and plan.failure is not None:
+            plan.reason += f" (after sliding it clear {slides}x)"
         if plan.failure is not None or plan.T_base_tcp is None:
             return TaskResult(
                 task=task,
@@ -147,6 +168,7 @@ class TaskRunner:
                 pre_grasp_seed=(
                     np.asarray(plan.q_pre_grasp_rad) if plan.q_pre_grasp_rad is not None else None
                 ),
+                open_m=plan.opening_m if plan.opening_m is not None else GRIPPER_MAX_M,
             )
         except PhaseChainError as exc:
             return TaskResult(
@@ -213,6 +235,36 @@ class TaskRunner:
                 real_time=real_time,
             )
         )
+
+    async def _slide(
+        self, task: PickPlaceTask, plan: GraspPlan, real_time: bool
+    ) -> TaskResult | None:
+        """Slide a crowded object clear (the planner's suggestion), back home for a fresh look;
+        a result only when the slide itself could not be done."""
+        assert plan.slide_from_m is not None and plan.slide_by_m is not None
+        try:
+            phases = plan_slide(self.ik[task.arm], plan.slide_from_m, plan.slide_by_m, self.home)
+        except PhaseChainError as exc:
+            return TaskResult(
+                task=task,
+                status=TaskStatus.failed,
+                failed_phase="grasp_planning",
+                reason=f"{plan.failure}: {plan.reason}; cannot slide it clear: {exc}",
+                grasp=plan,
+            )
+        for phase in phases:
+            res = await self._move(task.arm, phase, real_time)
+            if res.fault is not None:
+                await self._recover(task.arm, real_time)
+                return TaskResult(
+                    task=task,
+                    status=TaskStatus.fault,
+                    failed_phase=phase.name,
+                    reason=f"cell fault ({res.fault.kind.value}): {res.fault.detail}",
+                    grasp=plan,
+                    sim_time_s=res.sim_time_s,
+                )
+        return None
 
     async def _recover(self, arm: Arm, real_time: bool) -> None:
         """Open, back off straight up, go home: the arm is free for the next task."""

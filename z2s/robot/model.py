@@ -20,6 +20,7 @@ __all__ = [
     "ARMS",
     "ARM_JOINTS",
     "ARM_XML",
+    "FINGERTIP_M",
     "GRIPPER_MAX_M",
     "RATE_HZ",
     "TCP_OFFSET_M",
@@ -47,7 +48,14 @@ def _gripper_max() -> float:
     return float(m.jnt_range[m.joint("finger_left").id][1])
 
 
+def _fingertip() -> float:
+    m = arm_model()
+    pad = m.geom("pad_left")
+    return float(m.body("finger_left").pos[2] + pad.pos[2] + pad.size[2]) - _tcp_offset()
+
+
 TCP_OFFSET_M = _tcp_offset()  # flange -> TCP along the flange z axis
+FINGERTIP_M = _fingertip()  # how far the pads' tips reach past the TCP along the approach
 GRIPPER_MAX_M = _gripper_max()  # per-finger opening at full stroke
 
 

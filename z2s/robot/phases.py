@@ -16,7 +16,7 @@ from enum import StrEnum
 import numpy as np
 
 from z2s.robot.ik import ArmIK, IKMode, IKResult
-from z2s.robot.model import GRIPPER_MAX_M, RATE_HZ
+from z2s.robot.model import FINGERTIP_M, GRIPPER_MAX_M, RATE_HZ
 
 __all__ = [
     "CHAIN",
@@ -32,6 +32,7 @@ __all__ = [
     "min_jerk",
     "path_trajectory",
     "plan_phase_chain",
+    "plan_slide",
     "straight_path",
 ]
 
@@ -66,6 +67,7 @@ class PhaseName(StrEnum):
     release = "release"
     retract = "retract"
     recover = "recover"  # lift clear after a failure, then home
+    slide = "slide"  # press on a crowded object's top and drag it clear, then re-plan
 
 
 # home -> pre-grasp -> approach -> close -> lift -> transport -> lower -> release -> retract -> home
@@ -234,6 +236,7 @@ def plan_phase_chain(
     close_settle_s: float = 0.5,
     release_z_m: float | None = None,
     pre_grasp_seed: np.ndarray | None = None,
+    open_m: float = GRIPPER_MAX_M,
 ) -> list[Phase]:
     """Joint targets of every phase; raises :class:`PhaseChainError` naming the phase whose
     pose the arm cannot reach. Nothing moves here.
@@ -241,7 +244,8 @@ def plan_phase_chain(
     ``release_z_m`` (base frame) is the TCP height at which to let go: the object's grasp
     height above what it rested on, over the surface at the place point, so it is put down
     rather than dropped; None lowers the report's fixed ``LOWER_M``. ``pre_grasp_seed`` is the
-    grasp planner's checked pre-grasp solution, tried first."""
+    grasp planner's checked pre-grasp solution, tried first. ``open_m`` is the per-finger
+    opening the jaws approach and release with (pre-shaped to the object)."""
     T_grasp = np.asarray(T_base_tcp, dtype=float)
     pre = T_grasp.copy()
     pre[:3, 3] -= T_grasp[:3, 2] * pre_grasp_backoff_m
@@ -253,7 +257,7 @@ def plan_phase_chain(
         drop = float(np.clip(transport[2, 3] - release_z_m, MIN_LOWER_M, LIFT_M + LOWER_M))
     lower = _translated(transport, dz=-drop)
     retract = _translated(lower, dz=RETRACT_M)
-    opened, closed = GRIPPER_MAX_M, closed_m
+    opened, closed = float(np.clip(open_m, closed_m, GRIPPER_MAX_M)), closed_m
     steps: list[tuple[str, np.ndarray | None, IKMode, float, float]] = [
         (PhaseName.pre_grasp, pre, IKMode.pose, opened, 0.2),
         (PhaseName.approach, T_grasp, IKMode.pose, opened, 0.4),
@@ -265,7 +269,7 @@ def plan_phase_chain(
         (PhaseName.retract, retract, IKMode.position_first, opened, 0.0),
     ]
     assert tuple(s[0] for s in steps) == CHAIN
-    phases = [Phase(PhaseName.home, np.asarray(home_rad, dtype=float), opened)]
+    phases = [Phase(PhaseName.home, np.asarray(home_rad, dtype=float), GRIPPER_MAX_M)]
     q = phases[0].q
     T_prev: np.ndarray | None = None
     for name, T, mode, grip, settle in steps:
@@ -294,5 +298,57 @@ def plan_phase_chain(
         q = q_end
         phases.append(Phase(name, q, grip, settle, path=path))
         T_prev = T
-    phases.append(Phase(PhaseName.home, np.asarray(home_rad, dtype=float), opened))
+    phases.append(Phase(PhaseName.home, np.asarray(home_rad, dtype=float), GRIPPER_MAX_M))
     return phases
+
+
+SLIDE_HOVER_M = 0.06  # the closed fingertips start and end this far above the object's top
+SLIDE_PRESS_M = 0.006  # and press this far into it, so that friction drags it along
+
+
+def plan_slide(
+    cache: IKCache,
+    top_m: tuple[float, float, float],
+    by_m: tuple[float, float],
+    home_rad: np.ndarray,
+) -> list[Phase]:
+    """Joint targets that slide an object clear of what crowds it (arm base frame): closed
+    jaws straight down onto its top at ``top_m``, a straight drag by ``by_m``, up, home.
+    Raises :class:`PhaseChainError` (phase ``slide``) where the arm cannot reach."""
+    d = np.array([by_m[0], by_m[1], 0.0])
+    if np.linalg.norm(d) < 1e-6:
+        raise PhaseChainError(PhaseName.slide, "no direction to slide in")
+    d /= np.linalg.norm(d)
+    z = np.array([0.0, 0.0, -1.0])
+    home = np.asarray(home_rad, dtype=float)
+    why = "no reachable hand yaw"
+    # the closed pads are about as wide as they are thick: any yaw the wrist reaches will do
+    for yaw in np.radians([90.0, 0.0, 45.0, 135.0]):
+        y = np.array([np.cos(yaw) * d[0] - np.sin(yaw) * d[1], np.sin(yaw) * d[0] + np.cos(yaw) * d[1], 0])
+        T = np.eye(4)
+        T[:3, :3] = np.stack([np.cross(y, z), y, z], axis=1)
+        T[:3, 3] = (top_m[0], top_m[1], top_m[2] + FINGERTIP_M - SLIDE_PRESS_M)
+        hover = _translated(T, dz=SLIDE_HOVER_M + SLIDE_PRESS_M)
+        drag = _translated(T, xy=(top_m[0] + by_m[0], top_m[1] + by_m[1]))
+        up = _translated(drag, dz=SLIDE_HOVER_M + SLIDE_PRESS_M)
+        res = cache.solve(hover, _SLIDE_SEED, IKMode.pose)
+        if not res.ok:
+            why = f"pose above the object unreachable ({res.describe()})"
+            continue
+        phases = [Phase(PhaseName.slide, res.q, 0.0)]
+        q, T_prev = res.q, hover
+        for T_next in (T, drag, up):
+            path = straight_path(cache.ik, T_prev, T_next, q, IKMode.pose)
+            if path is None:
+                why = "no straight line for the slide"
+                break
+            q, T_prev = path[-1], T_next
+            phases.append(Phase(PhaseName.slide, q, 0.0, settle_s=0.1, path=path))
+        else:
+            phases.append(Phase(PhaseName.home, home, GRIPPER_MAX_M))
+            return phases
+    raise PhaseChainError(PhaseName.slide, why)
+
+
+# IK seed for the slide: the arm over the middle of its workspace, gripper down
+_SLIDE_SEED = np.array([0.0, 1.85, -0.98, 0.0, 0.7, 0.0])
