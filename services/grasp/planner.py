@@ -120,6 +120,33 @@ def _slide_clear(
     plan.slide_by_m = (float(v[0]), float(v[1]))
 
 
+_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 deg about the approach (TCP z)
+
+
+def _pre_grasp(T_base_tcp: np.ndarray) -> np.ndarray:
+    pre = T_base_tcp.copy()
+    pre[:3, 3] -= T_base_tcp[:3, 2] * PRE_GRASP_BACKOFF_M
+    return pre
+
+
+def _approach(
+    ik: ArmIK, T_base_tcp: np.ndarray, home_rad: np.ndarray
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """The pre-grasp solution and the straight approach's waypoints the motion will run, or
+    None: unreachable, a branch flip on the way down, or a link in the mount or the table."""
+    pre = _pre_grasp(T_base_tcp)
+    r_pre = ik.solve(pre, _ready_seed(ik, home_rad), restarts=3, max_iter=60)
+    if not r_pre.ok:
+        return None
+    path = straight_path(ik, pre, T_base_tcp, r_pre.q, IKMode.pose)
+    if path is None or float(np.max(np.abs(path[-1] - r_pre.q))) > MAX_APPROACH_STEP_RAD:
+        return None
+    sweep = np.linspace(np.asarray(home_rad, dtype=float), r_pre.q, 8)
+    if any(link_collision(q) for q in [*sweep, *path[::2], path[-1]]):
+        return None
+    return r_pre.q, path
+
+
 def tcp_to_flange(T_base_tcp: np.ndarray) -> np.ndarray:
     T = np.eye(4)
     T[2, 3] = -gripper_geometry().tcp_offset_m
@@ -191,31 +218,25 @@ def plan_grasp(
         T_world_tcp = np.eye(4)
         T_world_tcp[:3, :3] = cands.rotations[i]
         T_world_tcp[:3, 3] = cands.positions[i] + cands.rotations[i][:, 2] * depth_offset_m
-        T_base_tcp = T_base_world @ T_world_tcp
-        pre = T_base_tcp.copy()
-        pre[:3, 3] -= T_base_tcp[:3, 2] * PRE_GRASP_BACKOFF_M
-        if not _within_reach(T_base_tcp) or not _within_reach(pre):
+        T_canon = T_base_world @ T_world_tcp
+        if not _within_reach(T_canon) or not _within_reach(_pre_grasp(T_canon)):
             continue  # cheaper than an IK failure
         checked += 1
-        r_pre = ik.solve(pre, _ready_seed(ik, home_rad), restarts=2, max_iter=60)
-        if not r_pre.ok:
-            continue
-        # the approach the motion runs: a straight line down to the grasp, no branch flip
-        path = straight_path(ik, pre, T_base_tcp, r_pre.q, IKMode.pose)
-        if path is None or float(np.max(np.abs(path[-1] - r_pre.q))) > MAX_APPROACH_STEP_RAD:
-            continue
-        # the move from home and the approach must keep the links out of the mount and table
-        sweep = np.linspace(np.asarray(home_rad, dtype=float), r_pre.q, 8)
-        if any(link_collision(q) for q in [*sweep, *path[::2], path[-1]]):
-            continue
-        plan.q_pre_grasp_rad = [float(v) for v in r_pre.q]
-        plan.T_base_tcp = T_base_tcp.tolist()
-        plan.T_base_flange = tcp_to_flange(T_base_tcp).tolist()
-        plan.width_m = float(cands.widths[i])
-        plan.opening_m = float(cands.openings[i]) if cands.openings is not None else None
-        plan.grasp_depth_m = float(cands.depths[i])
-        plan.score = float(cands.scores[i])
-        return plan
+        # the parallel jaws are symmetric: the grasp turned 180 deg about its approach is the
+        # same grasp, and may be the one the wrist's joint limits allow
+        for T_base_tcp in (T_canon, T_canon @ _FLIP):
+            q = _approach(ik, T_base_tcp, home_rad)
+            if q is None:
+                continue
+            q_pre, path = q
+            plan.q_pre_grasp_rad = [float(v) for v in q_pre]
+            plan.T_base_tcp = T_base_tcp.tolist()
+            plan.T_base_flange = tcp_to_flange(T_base_tcp).tolist()
+            plan.width_m = float(cands.widths[i])
+            plan.opening_m = float(cands.openings[i]) if cands.openings is not None else None
+            plan.grasp_depth_m = float(cands.depths[i])
+            plan.score = float(cands.scores[i])
+            return plan
     plan.failure = GraspFailure.unreachable
     plan.reason = f"the {arm.value} arm cannot reach any of {len(cands)} grasps ({checked} tried)"
     _slide_clear(plan, points, on_target, T_world_base)
