@@ -101,6 +101,28 @@ def _solid(obj: np.ndarray, voxel: float) -> np.ndarray:
     return np.asarray(pcd.points)
 
 
+def _middle_frames(solid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The grasps a person tries first: straight down onto the top of the object's middle,
+    jaws across its long axis (and turned 20 deg either way), at the middle and 1.5 cm to
+    either side along the axis. Random surface samples rarely land there exactly."""
+    xy = solid[:, :2] - solid[:, :2].mean(axis=0)
+    _, vecs = np.linalg.eigh(xy.T @ xy)
+    minor, major = vecs[:, 0], vecs[:, 1]
+    centre = solid[:, :2].mean(axis=0)
+    rots, anchors = [], []
+    for shift in (0.0, -0.015, 0.015):
+        c = centre + major * shift
+        near = solid[np.linalg.norm(solid[:, :2] - c, axis=1) < 0.008]
+        top = float(near[:, 2].max()) if len(near) else float(solid[:, 2].max())
+        for turn in np.radians([0.0, -20.0, 20.0]):
+            cs, sn = np.cos(turn), np.sin(turn)
+            y = np.array([cs * minor[0] - sn * minor[1], sn * minor[0] + cs * minor[1], 0.0])
+            z = np.array([0.0, 0.0, -1.0])
+            rots.append(np.stack([np.cross(y, z), y, z], axis=1))
+            anchors.append([c[0], c[1], top])
+    return np.asarray(rots), np.asarray(anchors)
+
+
 def _narrowest(points: np.ndarray) -> float:
     """Extent of the points along their minor horizontal principal axis (m)."""
     xy = points[:, :2] - points[:, :2].mean(axis=0)
@@ -204,6 +226,8 @@ def sample_grasps(
     anchor = np.repeat(obj[pick], len(R) // len(pick), axis=0)
     valid = ~np.isnan(R[:, 0, 0])
     R, anchor = R[valid], anchor[valid]
+    R_mid, a_mid = _middle_frames(solid)
+    R, anchor = np.concatenate([R, R_mid]), np.concatenate([anchor, a_mid])
     n = len(R)
     depths = np.asarray(cfg.depths_m)
     best_depth = np.full(n, -1)
