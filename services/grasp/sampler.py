@@ -284,37 +284,39 @@ def sample_grasps(
         reach = np.nan_to_num(np.minimum(middle + cfg.past_middle_m, bottom - cfg.near_bottom_m))
         rel_o = np.matmul(obj32[None, :, :] - at[:, None, :], Rt)
         seen_xy = (np.abs(rel_o[..., 0]) < g.pad_half_x_m) & (np.abs(rel_o[..., 1]) < yo[:, None])
-        ny = np.abs(np.einsum("ki,mi->mk", normals, Rt[:, :, 1]))
+        # the depth loop runs on the (frame, point) pairs inside the jaws' window only
+        sf, sk = np.nonzero(window)
+        s_y, s_z = rel_s[sf, sk, 1], rel_s[sf, sk, 2]
+        of, ko = np.nonzero(seen_xy)
+        o_y, o_z = rel_o[of, ko, 1], rel_o[of, ko, 2]
+        o_ny = np.abs(np.einsum("pi,pi->p", normals[ko], Rt[of, :, 1]))
+        too_wide = max(cfg.max_width_ratio * narrowest, narrowest + 0.01)
         for di, d in enumerate(depths):  # shallow to deep: the deepest clear depth wins
             zd = az - d
             hit = in_finger_xy & (zd > pz0 - clr) & (zd < pz1 + clr)
             hit |= in_palm_xy & (zd > g.palm_z_m[0]) & (zd < g.palm_z_m[1] + clr)
             hit |= in_gap_xy & (zd > pz0) & (zd < pz1)
             collides = np.bincount(fi[hit], minlength=m) > 0
-            zs = rel_s[..., 2] - d
-            between = window & (zs > pz0) & (zs < pz1)
-            cnt = between.sum(axis=1)
+            inb = (s_z - d > pz0) & (s_z - d < pz1)
+            cnt = np.bincount(sf[inb], minlength=m)
             ok = ~collides & (cnt >= cfg.min_points_between)
             ok &= pz1 + d > reach
             if not ok.any():
                 continue
-            yv = np.where(between, rel_s[..., 1], np.nan)
-            zo = rel_o[..., 2] - d
-            seen = seen_xy & (zo > pz0) & (zo < pz1)
+            ymin = np.full(m, np.inf)
+            ymax = np.full(m, -np.inf)
+            np.minimum.at(ymin, sf[inb], s_y[inb])
+            np.maximum.at(ymax, sf[inb], s_y[inb])
+            wid = ymax - ymin
+            ok &= (wid < 2 * yo - 0.004) & (wid < too_wide)
+            # contact normals near each jaw should be parallel to the closing axis
+            ins = (o_z - d > pz0) & (o_z - d < pz1)
+            near_jaw = ins & ((o_y < ymin[of] + 0.005) | (o_y > ymax[of] - 0.005))
+            hits = np.bincount(of[near_jaw], minlength=m)
+            anti = np.bincount(of[near_jaw], weights=o_ny[near_jaw], minlength=m)
+            anti = anti / np.maximum(hits, 1)
             with np.errstate(all="ignore"):
-                ymin, ymax = np.nanmin(yv, axis=1), np.nanmax(yv, axis=1)
-                wid = ymax - ymin
-                ok &= wid < 2 * yo - 0.004
-                # contact normals near each jaw should be parallel to the closing axis
-                near_jaw = seen & (
-                    (rel_o[..., 1] < ymin[:, None] + 0.005)
-                    | (rel_o[..., 1] > ymax[:, None] - 0.005)
-                )
-                anti = np.sum(np.where(near_jaw, ny, 0), axis=1) / np.maximum(
-                    near_jaw.sum(axis=1), 1
-                )
                 cen = 1 - np.abs((ymin + ymax) / 2) / y0
-                ok &= wid < max(cfg.max_width_ratio * narrowest, narrowest + 0.01)
             idx = np.arange(sl.start, sl.stop)[ok]
             best_depth[idx] = di
             width[idx] = wid[ok]
