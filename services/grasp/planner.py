@@ -7,6 +7,7 @@ Pure logic (no bus): the grasp service and the in-process benchmark both call
 from __future__ import annotations
 
 import numpy as np
+from scipy import ndimage
 
 from schemas.manipulation import GraspFailure, GraspPlan, PerceptionMeta
 from schemas.sim import Arm
@@ -26,6 +27,10 @@ MAX_IK_CHECKS = 20
 SHOULDER_M = np.array(arm_model().body("link2").pos) + np.array(arm_model().body("link1").pos)
 REACH_M = 0.62
 SUPPORT_PROBE_M = 0.035  # radius of the patch read for the surface height at the place point
+HIDDEN_RING_PX = 12  # how far around the target's mask a raised surface counts as hiding it
+HIDDEN_MARGIN_M = 0.04  # hidden space is kept this far around the target's seen extent
+HIDDEN_STEP_M = 0.005
+HIDDEN_STEPS = 16  # up to 8 cm behind the hiding surface
 CROWD_M = 0.03  # raised scene points this close outside the target's footprint crowd it
 SLIDE_M = 0.05  # how far a crowded object is slid clear before a second plan
 
@@ -120,6 +125,38 @@ def _slide_clear(
     plan.slide_by_m = (float(v[0]), float(v[1]))
 
 
+def _hidden_behind(
+    points: np.ndarray,
+    on_target: np.ndarray,
+    pixel: np.ndarray,
+    mask: np.ndarray,
+    T_world_cam: np.ndarray,
+) -> np.ndarray:
+    """Points in the space a raised surface next to the target hides from the camera (a
+    container wall in front of an object on its floor, a neighbour): along each camera ray
+    through the surface, beyond it, down to the target's lowest seen point. Part of the
+    target may be there, so no jaw may go there."""
+    ring = ndimage.binary_dilation(mask, iterations=HIDDEN_RING_PX) & ~mask
+    target = points[on_target]
+    if len(target) < 10:
+        return np.zeros((0, 3), dtype=np.float32)
+    bottom = float(target[:, 2].min())
+    lo = target.min(axis=0) - HIDDEN_MARGIN_M
+    hi = target.max(axis=0) + HIDDEN_MARGIN_M
+    near = points[ring.reshape(-1)[pixel] & ~on_target][::2]
+    near = near[near[:, 2] > bottom + 0.01]  # raised: a wall or a neighbour, not the floor
+    if len(near) == 0:
+        return np.zeros((0, 3), dtype=np.float32)
+    cam = np.asarray(T_world_cam, dtype=float)[:3, 3]
+    ray = near - cam
+    ray /= np.linalg.norm(ray, axis=1, keepdims=True)
+    steps = np.arange(1, HIDDEN_STEPS + 1) * HIDDEN_STEP_M
+    behind = near[:, None, :] + steps[None, :, None] * ray[:, None, :]
+    behind = behind.reshape(-1, 3)
+    keep = (behind[:, 2] > bottom) & np.all((behind >= lo) & (behind <= hi), axis=1)
+    return np.asarray(behind[keep], dtype=np.float32)
+
+
 _FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 deg about the approach (TCP z)
 
 
@@ -188,7 +225,13 @@ def plan_grasp(
     cands = (
         candidates
         if candidates is not None
-        else sample_grasps(points, target, T_world_cam[:3, 3], cfg)
+        else sample_grasps(
+            points,
+            target,
+            T_world_cam[:3, 3],
+            cfg,
+            hidden_points=_hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam),
+        )
     )
     plan.candidates = cands.sampled
     plan.after_collision = cands.collision_free

@@ -193,8 +193,11 @@ def sample_grasps(
     camera_position: np.ndarray,
     cfg: SamplerConfig | None = None,
     geom: GripperGeometry | None = None,
+    hidden_points: np.ndarray | None = None,
 ) -> GraspCandidates:
-    """Collision-free antipodal candidates on ``target_points`` (world frame, metres)."""
+    """Collision-free antipodal candidates on ``target_points`` (world frame, metres).
+    ``hidden_points`` fill space the camera cannot see (behind a wall next to the target):
+    a jaw may not go there, as if it were a wall."""
     cfg = cfg or SamplerConfig()
     g = geom or gripper_geometry()
     rng = np.random.default_rng(cfg.seed)
@@ -217,6 +220,8 @@ def sample_grasps(
     narrowest = _narrowest(solid)
     # the same for the scene around it: a container wall seen from above is solid to the floor
     others = _others(crop, target_points, cfg.voxel_m * 1.5)
+    if hidden_points is not None and len(hidden_points):
+        others = np.concatenate([others, hidden_points.astype(others.dtype)])
     if len(others):
         others = np.asarray(_downsample(_solid(others, cfg.scene_voxel_m), cfg.scene_voxel_m).points)
     scene = np.concatenate([others, np.asarray(_downsample(solid, cfg.scene_voxel_m).points)])
