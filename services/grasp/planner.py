@@ -230,7 +230,9 @@ def plan_grasp(
             target,
             T_world_cam[:3, 3],
             cfg,
-            hidden_points=_hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam),
+            hidden_points=_hidden_behind(
+                points, on_target, frame.arrays["pixel"], mask, T_world_cam
+            ),
         )
     )
     plan.candidates = cands.sampled
@@ -271,7 +273,7 @@ def plan_grasp(
             q = _approach(ik, T_base_tcp, home_rad)
             if q is None:
                 continue
-            q_pre, path = q
+            q_pre, _ = q
             plan.q_pre_grasp_rad = [float(v) for v in q_pre]
             plan.T_base_tcp = T_base_tcp.tolist()
             plan.T_base_flange = tcp_to_flange(T_base_tcp).tolist()

@@ -223,7 +223,8 @@ def sample_grasps(
     if hidden_points is not None and len(hidden_points):
         others = np.concatenate([others, hidden_points.astype(others.dtype)])
     if len(others):
-        others = np.asarray(_downsample(_solid(others, cfg.scene_voxel_m), cfg.scene_voxel_m).points)
+        others = _solid(others, cfg.scene_voxel_m)
+        others = np.asarray(_downsample(others, cfg.scene_voxel_m).points)
     scene = np.concatenate([others, np.asarray(_downsample(solid, cfg.scene_voxel_m).points)])
     is_other = np.arange(len(scene)) < len(others)
     pick = rng.choice(len(obj), size=min(cfg.samples, len(obj)), replace=False)
@@ -318,8 +319,8 @@ def sample_grasps(
             ins = (o_z - d > pz0) & (o_z - d < pz1)
             near_jaw = ins & ((o_y < ymin[of] + 0.005) | (o_y > ymax[of] - 0.005))
             hits = np.bincount(of[near_jaw], minlength=m)
-            anti = np.bincount(of[near_jaw], weights=o_ny[near_jaw], minlength=m)
-            anti = anti / np.maximum(hits, 1)
+            ny_sum = np.bincount(of[near_jaw], weights=o_ny[near_jaw], minlength=m)
+            anti = ny_sum / np.maximum(hits, 1)
             with np.errstate(all="ignore"):
                 cen = 1 - np.abs((ymin + ymax) / 2) / y0
             idx = np.arange(sl.start, sl.stop)[ok]
@@ -355,6 +356,4 @@ def sample_grasps(
         + 0.2 * np.clip(1 - lever / cfg.lever_scale_m, 0, 1)
         + 0.2 * _enclosure(solid, pos, R[keep], g)
     )
-    return GraspCandidates(
-        R[keep], pos, width[keep], d, score, n, int(keep.sum()), opening[keep]
-    )
+    return GraspCandidates(R[keep], pos, width[keep], d, score, n, int(keep.sum()), opening[keep])

@@ -241,7 +241,8 @@ class TaskRunner:
     ) -> TaskResult | None:
         """Slide a crowded object clear (the planner's suggestion), back home for a fresh look;
         a result only when the slide itself could not be done."""
-        assert plan.slide_from_m is not None and plan.slide_by_m is not None
+        assert plan.slide_from_m is not None
+        assert plan.slide_by_m is not None
         try:
             phases = plan_slide(self.ik[task.arm], plan.slide_from_m, plan.slide_by_m, self.home)
         except PhaseChainError as exc:

@@ -22,8 +22,8 @@ __all__ = [
     "CHAIN",
     "LIFT_M",
     "LOWER_M",
-    "PRE_GRASP_BACKOFF_M",
     "MAX_APPROACH_STEP_RAD",
+    "PRE_GRASP_BACKOFF_M",
     "RETRACT_M",
     "IKCache",
     "Phase",
@@ -181,9 +181,7 @@ def straight_path(
     for i in range(1, n + 1):
         T = np.array(T_to, dtype=float)
         T[:3, 3] = T_from[:3, 3] + (T_to[:3, 3] - T_from[:3, 3]) * (i / n)
-        res = ik.solve(
-            T, q, mode=IKMode.position_first, restarts=0, pos_tol_m=STRAIGHT_TOL_M
-        )
+        res = ik.solve(T, q, mode=IKMode.position_first, restarts=0, pos_tol_m=STRAIGHT_TOL_M)
         if i == n and mode is IKMode.pose:
             exact = ik.solve(T, res.q, mode=IKMode.pose, restarts=0)
             if exact.ok and float(np.max(np.abs(exact.q - res.q))) < 0.2:
@@ -324,7 +322,8 @@ def plan_slide(
     why = "no reachable hand yaw"
     # the closed pads are about as wide as they are thick: any yaw the wrist reaches will do
     for yaw in np.radians([90.0, 0.0, 45.0, 135.0]):
-        y = np.array([np.cos(yaw) * d[0] - np.sin(yaw) * d[1], np.sin(yaw) * d[0] + np.cos(yaw) * d[1], 0])
+        c, sn = np.cos(yaw), np.sin(yaw)
+        y = np.array([c * d[0] - sn * d[1], sn * d[0] + c * d[1], 0.0])
         T = np.eye(4)
         T[:3, :3] = np.stack([np.cross(y, z), y, z], axis=1)
         T[:3, 3] = (top_m[0], top_m[1], top_m[2] + FINGERTIP_M - SLIDE_PRESS_M)
