@@ -26,6 +26,7 @@ from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
 from schemas.sim import Arm, ObjectPlacement, SceneReset
 from services.motion.tasks import TaskRunner
+from services.orchestrator.planner import EASY_REACH_M
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
 from z2s.taxonomy import CATEGORIES
 
@@ -42,7 +43,6 @@ CONTEXTS: dict[str, tuple[str, str | None]] = {
 }
 SCENE_CONTAINER = {"basket": "basket", "bluebox": "blue_box", "sorting": "fruit_basket"}
 NEIGHBOUR_GAP_M = 0.015  # footprint to footprint, for "next to another object"
-EASY_REACH_M = 0.50  # a put-down spot this close to the arm's base (horizontally)
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,6 +69,16 @@ def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
 
 def _nearest_arm(world: SimWorld, xy: tuple[float, float]) -> Arm:
     return min(Arm, key=lambda a: float(np.hypot(*(np.asarray(xy) - world.T_world_base(a)[:2, 3]))))
+
+
+def _reset_arm(world: SimWorld, pick: tuple[float, float], place: tuple[float, float]) -> Arm:
+    """The embedded planner's reset choice: the arm nearest to the container the object is
+    picked out of, unless the place point is beyond its easy reach."""
+    arm = _nearest_arm(world, pick)
+    base = world.T_world_base(arm)[:2, 3]
+    if math.hypot(place[0] - base[0], place[1] - base[1]) <= EASY_REACH_M:
+        return arm
+    return _nearest_arm(world, place)
 
 
 def _in_base(world: SimWorld, arm: Arm, xy: tuple[float, float]) -> tuple[float, float]:
@@ -258,10 +268,10 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
         world.place_objects(placements)
         goals: list[tuple[float, float]] = []
         tasks = []
-        for n in names:
+        for n, (sx, sy) in zip(names, spots, strict=True):
             goal = _table_spot(world, n, rng, goals)
             goals.append(goal)
-            tasks.append(_task(world, n, _nearest_arm(world, goal), goal))
+            tasks.append(_task(world, n, _reset_arm(world, (sx, sy), goal), goal))
         t0 = time.perf_counter()
         results = asyncio.run(_run(world, tasks))
         for _ in range(attempts - 1):

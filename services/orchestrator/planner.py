@@ -1,7 +1,7 @@
 """Task analysis and planning: one pass from an instruction and an observation to the plan.
 
 The embedded planner makes the report's fallible default choices on purpose: the arm nearest to
-each object, strict criteria ("all objects fully inside", "every object back at its original
+each object (for a reset, to the container it is picked out of), strict criteria ("all objects fully inside", "every object back at its original
 position"). Those are what operators correct through language. The plan is a YAML file the
 operator can read and edit before confirming.
 """
@@ -23,6 +23,7 @@ from z2s.taxonomy import sorting_basket
 __all__ = ["Observation", "embedded_plan", "load_plan", "save_plan"]
 
 STAGING_XY_BASE_M = (0.25, 0.0)  # where an object with no known origin is put back
+EASY_REACH_M = 0.50  # a place point this close to an arm's base (horizontally) is easy for it
 
 
 @dataclass
@@ -45,6 +46,20 @@ def _nearest_arm(obs: Observation, xy: tuple[float, float] | None) -> Arm:
     return min(Arm, key=lambda a: float(np.hypot(*(np.asarray(xy) - obs.T_world_base[a][:2, 3]))))
 
 
+def _reset_arm(
+    obs: Observation, pick_xy: tuple[float, float], place_xy: tuple[float, float] | None
+) -> Arm:
+    """The reset picks out of a container, the harder half: the arm nearest to it, unless the
+    place point lies beyond that arm's easy reach."""
+    arm = _nearest_arm(obs, pick_xy)
+    if place_xy is None:
+        return arm
+    base = obs.T_world_base[arm][:2, 3]
+    if float(np.hypot(place_xy[0] - base[0], place_xy[1] - base[1])) <= EASY_REACH_M:
+        return arm
+    return _nearest_arm(obs, place_xy)
+
+
 def embedded_plan(instruction: str, obs: Observation) -> Plan:
     if not obs.containers:
         raise ValueError("the scene has no container to clear the table into")
@@ -64,7 +79,7 @@ def embedded_plan(instruction: str, obs: Observation) -> Plan:
         collection.append(
             PickPlaceTask(text_prompt=obj, object=obj, arm=arm, x_place_m=px, y_place_m=py)
         )
-        back_arm = _nearest_arm(obs, xy)
+        back_arm = _reset_arm(obs, obs.containers[target], xy)
         bx, by = _in_base(obs, back_arm, xy) if xy else STAGING_XY_BASE_M
         reset.append(
             PickPlaceTask(text_prompt=obj, object=obj, arm=back_arm, x_place_m=bx, y_place_m=by)

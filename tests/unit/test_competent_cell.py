@@ -12,14 +12,25 @@ import mujoco
 import numpy as np
 import pytest
 
-from bench.inprocess import WorldExecutor
+from bench.inprocess import WorldExecutor, WorldGrasps
 from bench.reliability import reset_trial, soak_cycle
 from schemas.criteria import ResetCriterion, ResetMode
+from schemas.manipulation import (
+    GraspFailure,
+    GraspPlan,
+    GraspRequest,
+    PickPlaceTask,
+    TaskBatch,
+    TaskStatus,
+)
 from schemas.run import RunCreate
-from schemas.sim import Arm, JointTrajectory, SceneReset, SimFaultKind
+from schemas.sim import Arm, JointTrajectory, ObjectPlacement, SceneReset, SimFaultKind
+from services.motion.tasks import TaskRunner
 from services.verification.judge import judge
 from sim.world import HOME_RAD, SimWorld
 from z2s.journal import FREE_CELL_FAULTS, Journal, replay
+from z2s.robot.ik import ArmIK
+from z2s.robot.phases import IKCache, PhaseName, plan_phase_chain
 
 pytestmark = pytest.mark.unit
 
@@ -66,7 +77,8 @@ def test_reset_never_throws_an_object_off_the_table(scene: str) -> None:
 @pytest.mark.parametrize("scene", ["basket", "bluebox"])
 def test_reset_takes_every_object_out_of_the_container(scene: str) -> None:
     # two seeded resets per scene, with the loop's retry budget (N = 3) for what stays inside
-    # (the sorting baskets are not there yet: the chili slips out of them; bench reliability)
+    # (not the sorting scene yet: an object in one basket whose place point lies on the far
+    # side of the table is out of easy reach of both arms; that needs a hand-over)
     results = [reset_trial(scene, seed, attempts=3) for seed in range(2)]
     assert all(r.ok for r in results), [r.reason for r in results if not r.ok]
 
@@ -103,3 +115,66 @@ def test_a_cell_fault_is_not_charged_to_the_retry_budget_unless_it_recurs(tmp_pa
     rec = replay(j.entries(), j.path.parent)
     assert rec.attempts_total[("collect", 0)] == FREE_CELL_FAULTS + 1
     assert rec.spent[("collect", 0)] == 1  # only the fault past the free ones is charged
+
+
+class _CountingGrasps(WorldGrasps):
+    def __init__(self, world: SimWorld) -> None:
+        super().__init__(world)
+        self.failures: list[GraspFailure | None] = []
+
+    async def plan(self, req: GraspRequest) -> GraspPlan:
+        plan = await super().plan(req)
+        self.failures.append(plan.failure)
+        return plan
+
+
+@pytest.mark.parametrize("wall", ["far", "side"])
+def test_a_chili_lying_along_a_basket_wall_is_slid_clear_and_picked(wall: str) -> None:
+    """No open jaw fits between the wall and the chili: the arm drags it clear, looks again,
+    and picks it out onto the table in one task."""
+    world = SimWorld(SceneReset(scene="sorting", objects=["chili"], seed=0))
+    c = world.containers["fruit_basket"]
+    gap = 0.0095 + 0.003  # the chili's radius plus 3 mm
+    x, y, yaw = {
+        "far": (c.x[1] - gap, (c.y[0] + c.y[1]) / 2, np.pi / 2),
+        "side": ((c.x[0] + c.x[1]) / 2, c.y[0] + gap, 0.0),
+    }[wall]
+    world.place_objects([ObjectPlacement(name="chili", x_m=x, y_m=y, yaw_rad=yaw)])
+    assert world.object_state("chili").container == "fruit_basket"
+    grasps = _CountingGrasps(world)
+    goal = np.linalg.inv(world.T_world_base(Arm.left)) @ np.array([0.25, 0.34, 0.0, 1.0])
+    task = PickPlaceTask(
+        text_prompt="chili", object="chili", arm=Arm.left, x_place_m=goal[0], y_place_m=goal[1]
+    )
+    runner = TaskRunner(grasps, WorldExecutor(world), np.array(HOME_RAD))
+    res = asyncio.run(runner.run(TaskBatch(tasks=[task]))).results[0]
+    assert res.status is TaskStatus.completed, res.reason
+    assert grasps.failures[0] is not None  # crowded at first: no grasp fitted
+    assert grasps.failures[-1] is None
+    state = world.object_state("chili")
+    assert state.on_table, state
+    assert state.container is None
+    world.close()
+
+
+def test_the_approach_and_the_lift_move_the_gripper_along_a_straight_line() -> None:
+    """Joint-space interpolation between two poses bows sideways by up to a centimetre: the
+    width of the jaws' clearance around an object. The chain's straight phases do not."""
+    ik = ArmIK()
+    T = np.eye(4)
+    T[:3, :3] = np.diag([-1.0, 1.0, -1.0])  # straight down
+    T[:3, 3] = (0.30, 0.12, -0.12)
+    phases = plan_phase_chain(IKCache(ik), T, 0.08, (0.3, -0.1), np.array(HOME_RAD))
+    by_name = {p.name: p for p in phases}
+    for name, start, end in (
+        (PhaseName.approach, T[:3, 3] + (0, 0, 0.08), T[:3, 3]),
+        (PhaseName.lift, T[:3, 3], T[:3, 3] + (0, 0, 0.20)),
+    ):
+        path = by_name[name].path
+        assert path is not None, name
+        line = end - start
+        for q in path:
+            p = ik.fk(q)[:3, 3]
+            off = (p - start) - np.dot(p - start, line) / np.dot(line, line) * line
+            assert float(np.linalg.norm(off)) < 0.003, (name, off)
+        assert np.linalg.norm(ik.fk(path[-1])[:3, 3] - end) < 0.003
