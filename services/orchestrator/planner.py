@@ -1,9 +1,9 @@
 """Task analysis and planning: one pass from an instruction and an observation to the plan.
 
 The embedded planner makes the report's fallible default choices on purpose: the arm nearest to
-each object (for a reset, to the container it is picked out of), strict criteria ("all objects fully inside", "every object back at its original
-position"). Those are what operators correct through language. The plan is a YAML file the
-operator can read and edit before confirming.
+each object (for a reset, to the container it is picked out of), strict criteria ("all objects
+fully inside", "every object back at its original position"). Those are what operators correct
+through language. The plan is a YAML file the operator can read and edit before confirming.
 """
 
 from __future__ import annotations
