@@ -69,7 +69,9 @@ RELATIVE = (True, False, True, False, False)  # keyframe positions relative to t
 IMAGE_W, IMAGE_H = 160, 120
 STRIDE = 2  # heatmap pixels per image pixel
 OPEN_M = GRIPPER_MAX_M
-CLOSING_M = OPEN_M - 0.002  # an opening below this after being open: the gripper is closing
+CLOSING_STEP_M = 3e-4  # the opening shrinking faster than this per frame: the jaws are closing
+HELD_M = 0.005  # an opening above this before closing: the jaws were open around something
+HOLD_FRAMES = 8  # the arm stands still at least this long after the jaws start closing on it
 STILL_RAD = 0.002  # per-frame joint motion below this: the arm is between phases
 MIN_PHASE_FRAMES = 6
 MIN_PHASE_RAD = 0.03
@@ -165,11 +167,24 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
             for s0, s1 in _segments(speed > STILL_RAD)
             if s1 - s0 >= MIN_PHASE_FRAMES and np.abs(q[s1] - q[s0]).max() > MIN_PHASE_RAD
         ]
+        starts = np.array([s0 for s0, _ in segs] + [len(g) + HOLD_FRAMES])
+        moving = np.zeros(len(g), dtype=bool)
+        for s0, s1 in segs:
+            moving[s0 : s1 + 1] = True
         i = 1
         while i < len(g):
-            if g[i] < CLOSING_M <= g[i - 1]:
+            # the grasp: the jaws closing while the arm stands still and stays still for the
+            # close (they also narrow as the arm sets off for the pre-grasp, pre-shaped to the
+            # object, and close for a slide, with the arm in motion)
+            still_after = int(starts[starts >= i].min()) - i > HOLD_FRAMES
+            closing = g[i - 1] - g[i] > CLOSING_STEP_M and g[i - 1] > HELD_M
+            if closing and not moving[i] and still_after:
                 close = i
-                opened = next((j for j in range(close, len(g)) if g[j] >= OPEN_M - 0.001), None)
+                was = g[close - 1]
+                shut = next((j for j in range(close, len(g)) if g[j] < was - 0.002), None)
+                if shut is None:
+                    break
+                opened = next((j for j in range(shut, len(g)) if g[j] >= was - 0.001), None)
                 if opened is None:
                     break
                 before = [s for s in segs if s[1] <= close]

@@ -23,17 +23,20 @@ pytestmark = pytest.mark.unit
 HOME = np.zeros(6)
 
 
-def synthetic_episode(targets: list[np.ndarray]) -> np.ndarray:
+def synthetic_episode(targets: list[np.ndarray], opening: float = 0.035) -> np.ndarray:
     """A left-arm pick-and-place recorded at 30 Hz: home -> pregrasp -> grasp, close, lift,
-    transport, lower, open, retract, home; the right arm idle. (T, 14) like the export."""
+    transport, lower, open, retract, home; the right arm idle. (T, 14) like the export.
+    ``opening``: the jaws pre-shaped to the object on the way to the pre-grasp and opened
+    only that far at the release (fully open again at home)."""
     pre, grasp, lift, transport, release = targets
     rows: list[np.ndarray] = []
     q, g = HOME, 0.035
 
     def move(to: np.ndarray, grip: float, n: int = 30) -> None:
         nonlocal q, g
-        for p in min_jerk(q, to, n / 30):
-            rows.append(np.r_[p, np.zeros(6), grip, 0.035])
+        for k, p in enumerate(min_jerk(q, to, n / 30)):
+            gk = g + (grip - g) * min(1.0, (k + 1) / 4)  # the fingers follow in a few frames
+            rows.append(np.r_[p, np.zeros(6), gk, 0.035])
         for _ in range(5):  # settle: the arm holds still between phases
             rows.append(np.r_[to, np.zeros(6), grip, 0.035])
         q, g = to, grip
@@ -46,22 +49,23 @@ def synthetic_episode(targets: list[np.ndarray]) -> np.ndarray:
             rows.append(np.r_[q + twitch, np.zeros(6), gi, 0.035])
         g = grip
 
-    move(pre, 0.035)
-    move(grasp, 0.035)
-    hold(0.02)
-    move(lift, 0.02)
-    move(transport, 0.02)
-    move(release, 0.02)
-    hold(0.035)
-    move(transport, 0.035)
+    move(pre, opening)
+    move(grasp, opening)
+    hold(0.012)
+    move(lift, 0.012)
+    move(transport, 0.012)
+    move(release, 0.012)
+    hold(opening)
+    move(transport, opening)
     move(HOME, 0.035)
     return np.asarray(rows, np.float32)
 
 
-def test_keyframes_are_found_from_the_gripper_and_the_stops() -> None:
+@pytest.mark.parametrize("opening", [0.035, 0.022], ids=["fully open", "pre-shaped"])
+def test_keyframes_are_found_from_the_gripper_and_the_stops(opening: float) -> None:
     rng = np.random.default_rng(0)
     targets = [rng.uniform(-1, 1, 6) for _ in range(5)]
-    tasks = episode_tasks(synthetic_episode(targets))
+    tasks = episode_tasks(synthetic_episode(targets, opening))
     assert len(tasks) == 1
     arm, start, kf = tasks[0]
     assert arm == 0
