@@ -26,7 +26,7 @@ from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
 from schemas.sim import Arm, ObjectPlacement, SceneReset
 from services.motion.tasks import TaskRunner
-from services.orchestrator.planner import EASY_REACH_M
+from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_arm
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
 from z2s.taxonomy import CATEGORIES
 
@@ -67,18 +67,12 @@ def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
     return max(0.0, mid - half), min(1.0, mid + half)
 
 
+def _bases(world: SimWorld) -> dict[Arm, np.ndarray]:
+    return {a: world.T_world_base(a) for a in Arm}
+
+
 def _nearest_arm(world: SimWorld, xy: tuple[float, float]) -> Arm:
-    return min(Arm, key=lambda a: float(np.hypot(*(np.asarray(xy) - world.T_world_base(a)[:2, 3]))))
-
-
-def _reset_arm(world: SimWorld, pick: tuple[float, float], place: tuple[float, float]) -> Arm:
-    """The embedded planner's reset choice: the arm nearest to the container the object is
-    picked out of, unless the place point is beyond its easy reach."""
-    arm = _nearest_arm(world, pick)
-    base = world.T_world_base(arm)[:2, 3]
-    if math.hypot(place[0] - base[0], place[1] - base[1]) <= EASY_REACH_M:
-        return arm
-    return _nearest_arm(world, place)
+    return nearest_arm(_bases(world), xy)
 
 
 def _in_base(world: SimWorld, arm: Arm, xy: tuple[float, float]) -> tuple[float, float]:
@@ -271,7 +265,8 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
         for n, (sx, sy) in zip(names, spots, strict=True):
             goal = _table_spot(world, n, rng, goals)
             goals.append(goal)
-            tasks.append(_task(world, n, _reset_arm(world, (sx, sy), goal), goal))
+            arm = reset_arm(_bases(world), (sx, sy), goal)  # the embedded planner's choice
+            tasks.append(_task(world, n, arm, goal))
         t0 = time.perf_counter()
         results = asyncio.run(_run(world, tasks))
         for _ in range(attempts - 1):

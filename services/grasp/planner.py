@@ -18,7 +18,12 @@ from services.grasp.sampler import GraspCandidates, SamplerConfig, sample_grasps
 from z2s.robot.guards import link_collision
 from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import arm_model
-from z2s.robot.phases import MAX_APPROACH_STEP_RAD, PRE_GRASP_BACKOFF_M, straight_path
+from z2s.robot.phases import (
+    MAX_APPROACH_STEP_RAD,
+    PRE_GRASP_BACKOFF_M,
+    ready_seed,
+    straight_path,
+)
 
 __all__ = ["plan_grasp", "tcp_to_flange"]
 
@@ -33,20 +38,6 @@ HIDDEN_STEP_M = 0.005
 HIDDEN_STEPS = 16  # up to 8 cm behind the hiding surface
 CROWD_M = 0.03  # raised scene points this close outside the target's footprint crowd it
 SLIDE_M = 0.05  # how far a crowded object is slid clear before a second plan
-
-
-_READY: dict[int, np.ndarray] = {}
-
-
-def _ready_seed(ik: ArmIK, home_rad: np.ndarray) -> np.ndarray:
-    """IK seed for grasps: the arm over the middle of its workspace, gripper down."""
-    if id(ik) not in _READY:
-        T = np.eye(4)
-        T[:3, :3] = np.diag([-1.0, 1.0, -1.0])
-        T[:3, 3] = (0.30, 0.0, 0.0)
-        res = ik.solve(T, home_rad)
-        _READY[id(ik)] = res.q if res.ok else np.asarray(home_rad)
-    return _READY[id(ik)]
 
 
 def _within_reach(T_base_tcp: np.ndarray) -> bool:
@@ -172,7 +163,7 @@ def _approach(
     """The pre-grasp solution and the straight approach's waypoints the motion will run, or
     None: unreachable, a branch flip on the way down, or a link in the mount or the table."""
     pre = _pre_grasp(T_base_tcp)
-    r_pre = ik.solve(pre, _ready_seed(ik, home_rad), restarts=3, max_iter=60)
+    r_pre = ik.solve(pre, ready_seed(ik, home_rad), restarts=3, max_iter=60)
     if not r_pre.ok:
         return None
     path = straight_path(ik, pre, T_base_tcp, r_pre.q, IKMode.pose)

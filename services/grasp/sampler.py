@@ -105,10 +105,7 @@ def _middle_frames(solid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The grasps a person tries first: straight down onto the top of the object's middle,
     jaws across its long axis (and turned 20 deg either way), at the middle and 1.5 cm to
     either side along the axis. Random surface samples rarely land there exactly."""
-    xy = solid[:, :2] - solid[:, :2].mean(axis=0)
-    _, vecs = np.linalg.eigh(xy.T @ xy)
-    minor, major = vecs[:, 0], vecs[:, 1]
-    centre = solid[:, :2].mean(axis=0)
+    centre, minor, major = _horizontal_axes(solid)
     rots, anchors = [], []
     for shift in (0.0, -0.015, 0.015):
         c = centre + major * shift
@@ -123,13 +120,20 @@ def _middle_frames(solid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(rots), np.asarray(anchors)
 
 
+def _horizontal_axes(points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Centre, minor and major horizontal principal axes of the points (xy)."""
+    centre = points[:, :2].mean(axis=0)
+    xy = points[:, :2] - centre
+    _, vecs = np.linalg.eigh(xy.T @ xy)
+    return centre, vecs[:, 0], vecs[:, 1]
+
+
 def _narrowest(points: np.ndarray) -> float:
     """Extent of the points along their minor horizontal principal axis (m)."""
-    xy = points[:, :2] - points[:, :2].mean(axis=0)
-    if len(xy) < 3:
+    if len(points) < 3:
         return 0.0
-    _, vecs = np.linalg.eigh(xy.T @ xy)
-    along = xy @ vecs[:, 0]
+    centre, minor, _ = _horizontal_axes(points)
+    along = (points[:, :2] - centre) @ minor
     return float(along.max() - along.min())
 
 

@@ -111,15 +111,7 @@ class TaskRunner:
         self, task: PickPlaceTask, fresh: bool, real_time: bool = False
     ) -> TaskResult:
         self.check_guards([task])
-        plan = await self.grasps.plan(
-            GraspRequest(
-                text_prompt=task.text_prompt,
-                arm=task.arm,
-                depth_offset_m=task.depth_offset_m,
-                fresh=fresh,
-                place_xy_m=(task.x_place_m, task.y_place_m),
-            )
-        )
+        plan = await self._plan(task, fresh)
         slides = 0
         for _ in range(MAX_SLIDES):
             if plan.failure is None or plan.slide_by_m is None:
@@ -127,15 +119,7 @@ class TaskRunner:
             slid = await self._slide(task, plan, real_time)
             if slid is not None:
                 return slid
-            plan = await self.grasps.plan(
-                GraspRequest(
-                    text_prompt=task.text_prompt,
-                    arm=task.arm,
-                    depth_offset_m=task.depth_offset_m,
-                    fresh=True,
-                    place_xy_m=(task.x_place_m, task.y_place_m),
-                )
-            )
+            plan = await self._plan(task, fresh=True)
             slides += 1
         if slides and plan.failure is not None:
             plan.reason += f" (after sliding it clear {slides}x)"
@@ -183,15 +167,7 @@ class TaskRunner:
             res = await self._move(task.arm, phase, real_time)
             sim_t = res.sim_time_s
             if res.fault is not None:  # the scene was restored to this phase's start
-                await self._recover(task.arm, real_time)
-                return TaskResult(
-                    task=task,
-                    status=TaskStatus.fault,
-                    failed_phase=phase.name,
-                    reason=f"cell fault ({res.fault.kind.value}): {res.fault.detail}",
-                    grasp=plan,
-                    sim_time_s=sim_t,
-                )
+                return await self._faulted(task, phase, res, plan, real_time)
             problem = self._check(phase, res)
             if problem:
                 await self._recover(task.arm, real_time)
@@ -204,6 +180,37 @@ class TaskRunner:
                     sim_time_s=sim_t,
                 )
         return TaskResult(task=task, status=TaskStatus.completed, grasp=plan, sim_time_s=sim_t)
+
+    async def _plan(self, task: PickPlaceTask, fresh: bool) -> GraspPlan:
+        return await self.grasps.plan(
+            GraspRequest(
+                text_prompt=task.text_prompt,
+                arm=task.arm,
+                depth_offset_m=task.depth_offset_m,
+                fresh=fresh,
+                place_xy_m=(task.x_place_m, task.y_place_m),
+            )
+        )
+
+    async def _faulted(
+        self,
+        task: PickPlaceTask,
+        phase: Phase,
+        res: ExecutionResult,
+        plan: GraspPlan,
+        real_time: bool,
+    ) -> TaskResult:
+        """A cell fault in ``phase`` (the sim restored the scene): free the arm, report it."""
+        assert res.fault is not None
+        await self._recover(task.arm, real_time)
+        return TaskResult(
+            task=task,
+            status=TaskStatus.fault,
+            failed_phase=phase.name,
+            reason=f"cell fault ({res.fault.kind.value}): {res.fault.detail}",
+            grasp=plan,
+            sim_time_s=res.sim_time_s,
+        )
 
     def _check(self, phase: Phase, res: ExecutionResult) -> str | None:
         err = float(np.max(np.abs(np.asarray(res.final_rad) - phase.q)))
@@ -256,15 +263,7 @@ class TaskRunner:
         for phase in phases:
             res = await self._move(task.arm, phase, real_time)
             if res.fault is not None:
-                await self._recover(task.arm, real_time)
-                return TaskResult(
-                    task=task,
-                    status=TaskStatus.fault,
-                    failed_phase=phase.name,
-                    reason=f"cell fault ({res.fault.kind.value}): {res.fault.detail}",
-                    grasp=plan,
-                    sim_time_s=res.sim_time_s,
-                )
+                return await self._faulted(task, phase, res, plan, real_time)
         return None
 
     async def _recover(self, arm: Arm, real_time: bool) -> None:

@@ -8,6 +8,7 @@ through language. The plan is a YAML file the operator can read and edit before 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,7 +21,15 @@ from schemas.run import Plan
 from schemas.sim import Arm
 from z2s.taxonomy import sorting_basket
 
-__all__ = ["Observation", "embedded_plan", "load_plan", "save_plan"]
+__all__ = [
+    "EASY_REACH_M",
+    "Observation",
+    "embedded_plan",
+    "load_plan",
+    "nearest_arm",
+    "reset_arm",
+    "save_plan",
+]
 
 STAGING_XY_BASE_M = (0.25, 0.0)  # where an object with no known origin is put back
 EASY_REACH_M = 0.50  # a place point this close to an arm's base (horizontally) is easy for it
@@ -40,24 +49,29 @@ def _in_base(obs: Observation, arm: Arm, xy: tuple[float, float]) -> tuple[float
     return float(p[0]), float(p[1])
 
 
-def _nearest_arm(obs: Observation, xy: tuple[float, float] | None) -> Arm:
-    if xy is None:
-        return Arm.left
-    return min(Arm, key=lambda a: float(np.hypot(*(np.asarray(xy) - obs.T_world_base[a][:2, 3]))))
+def nearest_arm(T_world_base: Mapping[Arm, np.ndarray], xy: tuple[float, float]) -> Arm:
+    """The arm whose base is nearest (horizontally) to the world point ``xy``."""
+    return min(Arm, key=lambda a: float(np.hypot(*(np.asarray(xy) - T_world_base[a][:2, 3]))))
 
 
-def _reset_arm(
-    obs: Observation, pick_xy: tuple[float, float], place_xy: tuple[float, float] | None
+def reset_arm(
+    T_world_base: Mapping[Arm, np.ndarray],
+    pick_xy: tuple[float, float],
+    place_xy: tuple[float, float] | None,
 ) -> Arm:
     """The reset picks out of a container, the harder half: the arm nearest to it, unless the
     place point lies beyond that arm's easy reach."""
-    arm = _nearest_arm(obs, pick_xy)
+    arm = nearest_arm(T_world_base, pick_xy)
     if place_xy is None:
         return arm
-    base = obs.T_world_base[arm][:2, 3]
+    base = T_world_base[arm][:2, 3]
     if float(np.hypot(place_xy[0] - base[0], place_xy[1] - base[1])) <= EASY_REACH_M:
         return arm
-    return _nearest_arm(obs, place_xy)
+    return nearest_arm(T_world_base, place_xy)
+
+
+def _nearest_arm(obs: Observation, xy: tuple[float, float] | None) -> Arm:
+    return Arm.left if xy is None else nearest_arm(obs.T_world_base, xy)
 
 
 def embedded_plan(instruction: str, obs: Observation) -> Plan:
@@ -79,7 +93,7 @@ def embedded_plan(instruction: str, obs: Observation) -> Plan:
         collection.append(
             PickPlaceTask(text_prompt=obj, object=obj, arm=arm, x_place_m=px, y_place_m=py)
         )
-        back_arm = _reset_arm(obs, obs.containers[target], xy)
+        back_arm = reset_arm(obs.T_world_base, obs.containers[target], xy)
         bx, by = _in_base(obs, back_arm, xy) if xy else STAGING_XY_BASE_M
         reset.append(
             PickPlaceTask(text_prompt=obj, object=obj, arm=back_arm, x_place_m=bx, y_place_m=by)

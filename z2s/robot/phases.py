@@ -33,6 +33,7 @@ __all__ = [
     "path_trajectory",
     "plan_phase_chain",
     "plan_slide",
+    "ready_seed",
     "straight_path",
 ]
 
@@ -115,11 +116,10 @@ class IKCache:
             self.hits += 1
             self._cache.move_to_end(key)
             return self._cache[key]
-        tol = CARRY_POS_TOL_M if mode is IKMode.position_first else 1e-3  # carry: mm are fine
-        # the seed's own branch first: a restart may land on a flipped wrist far from the seed
-        res = self.ik.solve(T, seed, mode=mode, pos_tol_m=tol, restarts=0)
-        if not res.ok:
-            res = self.ik.solve(T, seed, mode=mode, pos_tol_m=tol)
+        if mode is IKMode.position_first:  # the carry: a few mm off is harmless
+            res = self.ik.solve(T, seed, mode=mode, pos_tol_m=CARRY_POS_TOL_M)
+        else:
+            res = self.ik.solve(T, seed, mode=mode)
         self._cache[key] = res
         if len(self._cache) > self.size:
             self._cache.popitem(last=False)
@@ -139,6 +139,21 @@ def min_jerk(
 def phase_duration(q0: np.ndarray, q1: np.ndarray) -> float:
     # a min-jerk profile peaks at 1.875x its mean speed
     return max(MIN_PHASE_S, 1.875 * float(np.max(np.abs(q1 - q0))) / MAX_JOINT_SPEED_RAD_S)
+
+
+_READY: dict[int, np.ndarray] = {}
+
+
+def ready_seed(ik: ArmIK, home_rad: np.ndarray) -> np.ndarray:
+    """IK seed for poses near the table: the arm over the middle of its workspace, gripper
+    down (solved once per solver)."""
+    if id(ik) not in _READY:
+        T = np.eye(4)
+        T[:3, :3] = np.diag([-1.0, 1.0, -1.0])
+        T[:3, 3] = (0.30, 0.0, 0.0)
+        res = ik.solve(T, home_rad)
+        _READY[id(ik)] = res.q if res.ok else np.asarray(home_rad)
+    return _READY[id(ik)]
 
 
 def path_trajectory(q0: np.ndarray, path: np.ndarray, rate_hz: float = RATE_HZ) -> np.ndarray:
@@ -330,7 +345,7 @@ def plan_slide(
         hover = _translated(T, dz=SLIDE_HOVER_M + SLIDE_PRESS_M)
         drag = _translated(T, xy=(top_m[0] + by_m[0], top_m[1] + by_m[1]))
         up = _translated(drag, dz=SLIDE_HOVER_M + SLIDE_PRESS_M)
-        res = cache.solve(hover, _SLIDE_SEED, IKMode.pose)
+        res = cache.solve(hover, ready_seed(cache.ik, home), IKMode.pose)
         if not res.ok:
             why = f"pose above the object unreachable ({res.describe()})"
             continue
@@ -347,7 +362,3 @@ def plan_slide(
             phases.append(Phase(PhaseName.home, home, GRIPPER_MAX_M))
             return phases
     raise PhaseChainError(PhaseName.slide, why)
-
-
-# IK seed for the slide: the arm over the middle of its workspace, gripper down
-_SLIDE_SEED = np.array([0.0, 1.85, -0.98, 0.0, 0.7, 0.0])
