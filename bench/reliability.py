@@ -26,7 +26,7 @@ from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
 from schemas.sim import Arm, ObjectPlacement, SceneReset
 from services.motion.tasks import TaskRunner
-from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_arm
+from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_legs
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
 from z2s.taxonomy import CATEGORIES
 
@@ -261,12 +261,14 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
             placements.append(ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw))
         world.place_objects(placements)
         goals: list[tuple[float, float]] = []
+        for n in names:
+            goals.append(_table_spot(world, n, rng, goals))
+        centres = {c: _centre(world, c) for c in world.containers}
         tasks = []
-        for n, (sx, sy) in zip(names, spots, strict=True):
-            goal = _table_spot(world, n, rng, goals)
-            goals.append(goal)
-            arm = reset_arm(_bases(world), (sx, sy), goal)  # the embedded planner's choice
-            tasks.append(_task(world, n, arm, goal))
+        for n, (sx, sy), goal in zip(names, spots, goals, strict=True):
+            # the embedded planner's legs: one arm, or a hand-over between the two
+            for arm, to in reset_legs(_bases(world), (sx, sy), goal, centres, goals):
+                tasks.append(_task(world, n, arm, to or goal))
         t0 = time.perf_counter()
         results = asyncio.run(_run(world, tasks))
         for _ in range(attempts - 1):

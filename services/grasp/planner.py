@@ -10,11 +10,13 @@ import numpy as np
 from scipy import ndimage
 
 from schemas.manipulation import GraspFailure, GraspPlan, PerceptionMeta
+from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm
 from services.bus.codec import Frame
 from services.grasp.filters import approach_rerank, canonicalize_camera_up, mask_projection, nms
 from services.grasp.gripper import gripper_geometry
 from services.grasp.sampler import GraspCandidates, SamplerConfig, sample_grasps
+from z2s.robot.camera import project
 from z2s.robot.guards import link_collision
 from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import arm_model
@@ -36,6 +38,8 @@ HIDDEN_RING_PX = 12  # how far around the target's mask a raised surface counts 
 HIDDEN_MARGIN_M = 0.04  # hidden space is kept this far around the target's seen extent
 HIDDEN_STEP_M = 0.005
 HIDDEN_STEPS = 16  # up to 8 cm behind the hiding surface
+SHADOW_CELL_M = 0.005  # height-map cell of the space the target hides
+SHADOW_REACH_M = 0.04  # a raised surface may run on this far into space nobody sees
 CROWD_M = 0.03  # raised scene points this close outside the target's footprint crowd it
 SLIDE_M = 0.05  # how far a crowded object is slid clear before a second plan
 
@@ -148,6 +152,54 @@ def _hidden_behind(
     return np.asarray(behind[keep], dtype=np.float32)
 
 
+def _target_shadow(
+    points: np.ndarray,
+    on_target: np.ndarray,
+    mask: np.ndarray,
+    intr: CameraIntrinsics,
+    T_world_cam: np.ndarray,
+) -> np.ndarray:
+    """Points where a raised surface may run on unseen behind the target. A tall object hides
+    the scene behind it from the camera (its shadow: cells whose line of sight ends on the
+    target); where the shadow borders a raised surface (a container wall the object stands
+    against, a neighbour), that surface may continue through it, so the shadow is filled at
+    the surface's height up to ``SHADOW_REACH_M`` from where it was seen, and no jaw goes
+    down there. A shadow bounded by the floor alone stays free."""
+    target = points[on_target]
+    if len(target) < 10:
+        return np.zeros((0, 3), dtype=np.float32)
+    bottom = float(target[:, 2].min())
+    lo = target[:, :2].min(axis=0) - HIDDEN_MARGIN_M
+    hi = target[:, :2].max(axis=0) + HIDDEN_MARGIN_M
+    shape = tuple(np.ceil((hi - lo) / SHADOW_CELL_M).astype(int) + 1)
+    inside = np.all((points[:, :2] >= lo) & (points[:, :2] <= hi), axis=1)
+    ij = np.floor((points[inside, :2] - lo) / SHADOW_CELL_M).astype(int)
+    seen = np.zeros(shape, dtype=bool)
+    seen[ij[:, 0], ij[:, 1]] = True
+    other = ~on_target[inside]
+    height = np.full(shape, -np.inf)
+    np.maximum.at(height, (ij[other, 0], ij[other, 1]), points[inside][other, 2])
+    height[height <= bottom + 0.01] = -np.inf  # only raised surfaces spread
+    # the target's shadow: unseen cells whose floor the camera would see through the target
+    cells = np.indices(shape).reshape(2, -1).T
+    centres = lo + (cells + 0.5) * SHADOW_CELL_M
+    uv = project(np.column_stack([centres, np.full(len(centres), bottom)]), intr, T_world_cam)
+    h, w = mask.shape
+    ok = np.isfinite(uv).all(axis=1)
+    ui = np.clip(np.nan_to_num(uv[:, 0]).round().astype(int), 0, w - 1)
+    vi = np.clip(np.nan_to_num(uv[:, 1]).round().astype(int), 0, h - 1)
+    shadow = (ok & mask[vi, ui]).reshape(shape) & ~seen
+    fill = height.copy()
+    for _ in range(int(SHADOW_REACH_M / SHADOW_CELL_M)):  # grows through the shadow only
+        grown = ndimage.grey_dilation(fill, size=(3, 3))
+        fill = np.where(shadow, np.maximum(fill, grown), fill)
+    gi, gj = np.nonzero(shadow & np.isfinite(fill))
+    if len(gi) == 0:
+        return np.zeros((0, 3), dtype=np.float32)
+    xy = lo + (np.stack([gi, gj], axis=1) + 0.5) * SHADOW_CELL_M
+    return np.column_stack([xy, fill[gi, gj]]).astype(np.float32)
+
+
 _FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 deg about the approach (TCP z)
 
 
@@ -221,8 +273,11 @@ def plan_grasp(
             target,
             T_world_cam[:3, 3],
             cfg,
-            hidden_points=_hidden_behind(
-                points, on_target, frame.arrays["pixel"], mask, T_world_cam
+            hidden_points=np.concatenate(
+                [
+                    _hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam),
+                    _target_shadow(points, on_target, mask, meta.intrinsics, T_world_cam),
+                ]
             ),
         )
     )

@@ -36,9 +36,11 @@ def scattered(
     containers: dict[str, tuple[float, float]],
     radius_m: float,
     seed: int,
+    avoid: tuple[tuple[float, float], ...] = (),
 ) -> dict[str, tuple[float, float]]:
     """Each object's target, uniform in the disc of ``radius_m`` around where it started
-    (world x, y); an object with no free spot after a few tries keeps its start."""
+    (world x, y), clear of the containers, of the other targets and of ``avoid`` (a reset's
+    hand-over spots); an object with no free spot after a few tries keeps its start."""
     rng = np.random.default_rng(seed)
     out: dict[str, tuple[float, float]] = {}
     for name, (x0, y0) in start.items():
@@ -48,12 +50,22 @@ def scattered(
             x, y = x0 + r * math.cos(a), y0 + r * math.sin(a)
             clear = all(
                 math.hypot(x - cx, y - cy) > CONTAINER_KEEP_OUT_M for cx, cy in containers.values()
-            ) and all(math.hypot(x - ox, y - oy) > OBJECT_SPACING_M for ox, oy in out.values())
+            ) and all(
+                math.hypot(x - ox, y - oy) > OBJECT_SPACING_M for ox, oy in (*out.values(), *avoid)
+            )
             if clear:
                 target = (x, y)
                 break
         out[name] = target
     return out
+
+
+def _world(plan: Plan, t: PickPlaceTask) -> tuple[float, float] | None:
+    base = plan.arm_bases.get(t.arm.value)
+    if base is None:
+        return None
+    p = np.asarray(base) @ np.array([t.x_place_m, t.y_place_m, 0.0, 1.0])
+    return float(p[0]), float(p[1])
 
 
 def scatter_reset(
@@ -64,13 +76,19 @@ def scatter_reset(
     start = plan.reset_criterion.original_xy_m
     if plan.reset_scatter_m <= 0 or mode is ResetMode.exact_positions or not start:
         return tasks
-    targets = scattered(start, plan.container_xy_m, plan.reset_scatter_m, seed)
+    last = {t.object or t.text_prompt: i for i, t in enumerate(tasks)}  # an object's final leg
+    spots = tuple(
+        _world(plan, t) for i, t in enumerate(tasks) if last[t.object or t.text_prompt] != i
+    )
+    targets = scattered(
+        start, plan.container_xy_m, plan.reset_scatter_m, seed, tuple(s for s in spots if s)
+    )
     out = []
-    for t in tasks:
+    for i, t in enumerate(tasks):
         obj = t.object or t.text_prompt
         base = plan.arm_bases.get(t.arm.value)
-        if obj not in targets or base is None:
-            out.append(t)
+        if obj not in targets or base is None or last[obj] != i:
+            out.append(t)  # a hand-over leg keeps its spot
             continue
         x, y = targets[obj]
         p = np.linalg.inv(np.asarray(base)) @ np.array([x, y, 0.0, 1.0])

@@ -8,7 +8,7 @@ through language. The plan is a YAML file the operator can read and edit before 
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,20 +19,25 @@ from schemas.criteria import CollectionCriterion, Containment, ResetCriterion, R
 from schemas.manipulation import PickPlaceTask
 from schemas.run import Plan
 from schemas.sim import Arm
+from services.orchestrator.layout import CONTAINER_KEEP_OUT_M, OBJECT_SPACING_M
 from z2s.taxonomy import sorting_basket
 
 __all__ = [
     "EASY_REACH_M",
     "Observation",
     "embedded_plan",
+    "handover_spot",
     "load_plan",
     "nearest_arm",
     "reset_arm",
+    "reset_legs",
     "save_plan",
 ]
 
 STAGING_XY_BASE_M = (0.25, 0.0)  # where an object with no known origin is put back
 EASY_REACH_M = 0.50  # a place point this close to an arm's base (horizontally) is easy for it
+# a hand-over spot is sought on the line equidistant from both arms, this far in front of them
+HANDOVER_AHEAD_M = (0.14, 0.40)
 
 
 @dataclass
@@ -70,6 +75,67 @@ def reset_arm(
     return nearest_arm(T_world_base, place_xy)
 
 
+def _easy(T_world_base: Mapping[Arm, np.ndarray], arm: Arm, xy: tuple[float, float]) -> bool:
+    base = T_world_base[arm][:2, 3]
+    return float(np.hypot(xy[0] - base[0], xy[1] - base[1])) <= EASY_REACH_M
+
+
+def handover_spot(
+    T_world_base: Mapping[Arm, np.ndarray],
+    containers: Mapping[str, tuple[float, float]],
+    avoid: Sequence[tuple[float, float]] = (),
+) -> tuple[float, float] | None:
+    """A table spot (world x, y) both arms reach easily, as far as possible from the
+    containers and from ``avoid`` (where other objects lie or are going); None if there is
+    no clear one."""
+    bases = np.stack([np.asarray(T_world_base[a], dtype=float) for a in Arm])
+    mid = bases[:, :2, 3].mean(axis=0)
+    ahead = bases[:, :2, 0].sum(axis=0)
+    ahead /= max(float(np.linalg.norm(ahead)), 1e-9)
+    best: tuple[float, tuple[float, float]] | None = None
+    for d in np.arange(HANDOVER_AHEAD_M[0], HANDOVER_AHEAD_M[1] + 1e-9, 0.02):
+        x, y = float(mid[0] + d * ahead[0]), float(mid[1] + d * ahead[1])
+        if not all(_easy(T_world_base, a, (x, y)) for a in Arm):
+            continue
+        clear = min(
+            [
+                float(np.hypot(x - cx, y - cy)) - CONTAINER_KEEP_OUT_M
+                for cx, cy in containers.values()
+            ]
+            + [float(np.hypot(x - ox, y - oy)) - OBJECT_SPACING_M for ox, oy in avoid],
+            default=1.0,
+        )
+        if clear > 0 and (best is None or clear > best[0]):
+            best = (clear, (x, y))
+    return None if best is None else best[1]
+
+
+def reset_legs(
+    T_world_base: Mapping[Arm, np.ndarray],
+    pick_xy: tuple[float, float],
+    place_xy: tuple[float, float] | None,
+    containers: Mapping[str, tuple[float, float]],
+    avoid: Sequence[tuple[float, float]] = (),
+) -> list[tuple[Arm, tuple[float, float] | None]]:
+    """How the reset carries one object from ``pick_xy`` (in a container) to ``place_xy``:
+    ``(arm, world place point)`` per leg. One leg when one arm reaches both ends easily
+    (:func:`reset_arm`'s choice); otherwise a hand-over: the arm nearest the container puts
+    it down on a spot both arms reach, the arm nearest the place point takes it on from
+    there. No such spot: one leg, the best single arm's try."""
+    arm = reset_arm(T_world_base, pick_xy, place_xy)
+    if place_xy is None or (
+        _easy(T_world_base, arm, pick_xy) and _easy(T_world_base, arm, place_xy)
+    ):
+        return [(arm, place_xy)]
+    spot = handover_spot(T_world_base, containers, [*avoid, place_xy])
+    if spot is None:
+        return [(arm, place_xy)]
+    return [
+        (nearest_arm(T_world_base, pick_xy), spot),
+        (nearest_arm(T_world_base, place_xy), place_xy),
+    ]
+
+
 def _nearest_arm(obs: Observation, xy: tuple[float, float] | None) -> Arm:
     return Arm.left if xy is None else nearest_arm(obs.T_world_base, xy)
 
@@ -93,11 +159,14 @@ def embedded_plan(instruction: str, obs: Observation) -> Plan:
         collection.append(
             PickPlaceTask(text_prompt=obj, object=obj, arm=arm, x_place_m=px, y_place_m=py)
         )
-        back_arm = reset_arm(obs.T_world_base, obs.containers[target], xy)
-        bx, by = _in_base(obs, back_arm, xy) if xy else STAGING_XY_BASE_M
-        reset.append(
-            PickPlaceTask(text_prompt=obj, object=obj, arm=back_arm, x_place_m=bx, y_place_m=by)
-        )
+        others = [p for o, p in obs.positions.items() if o != obj]
+        for back_arm, to in reset_legs(
+            obs.T_world_base, obs.containers[target], xy, obs.containers, others
+        ):
+            bx, by = _in_base(obs, back_arm, to) if to else STAGING_XY_BASE_M
+            reset.append(
+                PickPlaceTask(text_prompt=obj, object=obj, arm=back_arm, x_place_m=bx, y_place_m=by)
+            )
     return Plan(
         instruction=instruction,
         scene=obs.scene,

@@ -74,11 +74,11 @@ def test_reset_never_throws_an_object_off_the_table(scene: str) -> None:
         assert r.faults == 0, r.reason
 
 
-@pytest.mark.parametrize("scene", ["basket", "bluebox"])
+@pytest.mark.parametrize("scene", ["basket", "bluebox", "sorting"])
 def test_reset_takes_every_object_out_of_the_container(scene: str) -> None:
-    # two seeded resets per scene, with the loop's retry budget (N = 3) for what stays inside
-    # (not the sorting scene yet: an object in one basket whose place point lies on the far
-    # side of the table is out of easy reach of both arms; that needs a hand-over)
+    # two seeded resets per scene, with the loop's retry budget (N = 3) for what stays inside;
+    # in the sorting scene an object in one basket whose place point lies on the far side of
+    # the table is handed over between the arms
     results = [reset_trial(scene, seed, attempts=3) for seed in range(2)]
     assert all(r.ok for r in results), [r.reason for r in results if not r.ok]
 
@@ -178,3 +178,24 @@ def test_the_approach_and_the_lift_move_the_gripper_along_a_straight_line() -> N
             off = (p - start) - np.dot(p - start, line) / np.dot(line, line) * line
             assert float(np.linalg.norm(off)) < 0.003, (name, off)
         assert np.linalg.norm(ik.fk(path[-1])[:3, 3] - end) < 0.003
+
+
+def test_a_pepper_standing_in_a_basket_corner_is_picked_without_a_jaw_over_the_wall() -> None:
+    """The pepper (8 cm tall) hides the wall behind it from the head camera; a jaw sent into
+    that unseen space would come down on the wall's top edge and stall the approach."""
+    world = SimWorld(SceneReset(scene="sorting", objects=["pepper"], seed=0))
+    c = world.containers["vegetable_basket"]
+    x, y = c.x[1] - 0.027, c.y[0] + 0.037  # 2 mm off the far wall, 12 mm off the side one
+    world.place_objects([ObjectPlacement(name="pepper", x_m=x, y_m=y, yaw_rad=0.0)])
+    assert world.object_state("pepper").container == "vegetable_basket"
+    goal = np.linalg.inv(world.T_world_base(Arm.right)) @ np.array([0.25, -0.34, 0.0, 1.0])
+    task = PickPlaceTask(
+        text_prompt="pepper", object="pepper", arm=Arm.right, x_place_m=goal[0], y_place_m=goal[1]
+    )
+    runner = TaskRunner(WorldGrasps(world), WorldExecutor(world), np.array(HOME_RAD))
+    res = asyncio.run(runner.run(TaskBatch(tasks=[task]))).results[0]
+    assert res.status is TaskStatus.completed, (res.failed_phase, res.reason)
+    state = world.object_state("pepper")
+    assert state.on_table, state
+    assert state.container is None, state
+    world.close()

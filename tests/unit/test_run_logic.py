@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from schemas.criteria import Containment, ResetMode
+from schemas.manipulation import PickPlaceTask
 from schemas.run import PhaseKind, RunCreate, RunPhase
 from schemas.sim import Arm
 from services.orchestrator.layout import (
@@ -17,7 +18,13 @@ from services.orchestrator.layout import (
     scatter_reset,
     scattered,
 )
-from services.orchestrator.planner import Observation, embedded_plan, load_plan, save_plan
+from services.orchestrator.planner import (
+    EASY_REACH_M,
+    Observation,
+    embedded_plan,
+    load_plan,
+    save_plan,
+)
 from z2s.journal import Journal, replay
 from z2s.summary import summarize
 
@@ -162,6 +169,39 @@ def test_resets_lay_objects_out_afresh_only_where_the_criterion_allows() -> None
         assert scatter_reset(plan, ResetMode.all_outside, tasks, seed) == moved
     spread = np.std([w["banana"][0] for w in layouts])
     assert spread > 0.01  # a fresh layout each episode, not one fixed offset
+
+
+def test_a_reset_beyond_one_arms_reach_hands_the_object_over() -> None:
+    """The banana goes to the fruit basket (left) from the far right of the table: no arm
+    reaches both the basket and that spot easily, so the left arm puts it down where both
+    reach and the right arm takes it on; a scattered layout moves only the final leg."""
+    obs = _obs()
+    obs.containers = {"fruit_basket": (0.32, 0.17), "vegetable_basket": (0.32, -0.17)}
+    obs.positions = {"banana": (0.30, -0.36), "pepper": (0.40, 0.0)}
+    plan = embedded_plan("sort the produce", obs)
+    legs = [t for t in plan.reset if t.object == "banana"]
+    assert [t.arm for t in legs] == [Arm.left, Arm.right]
+    bases = {a: np.asarray(plan.arm_bases[a.value]) for a in Arm}
+
+    def world(t: PickPlaceTask) -> np.ndarray:
+        p: np.ndarray = bases[t.arm] @ np.array([t.x_place_m, t.y_place_m, 0, 1])
+        return p[:2]
+
+    spot = world(legs[0])
+    for base in bases.values():
+        assert np.hypot(*(spot - base[:2, 3])) <= EASY_REACH_M
+    for c in obs.containers.values():
+        assert np.hypot(*(spot - c)) > CONTAINER_KEEP_OUT_M
+    assert np.hypot(*(spot - (0.40, 0.0))) > OBJECT_SPACING_M  # not where the pepper goes
+    assert world(legs[1]) == pytest.approx((0.30, -0.36))
+    # the pepper (vegetable basket, right) goes back to a spot the right arm reaches: one leg
+    assert [t.arm for t in plan.reset if t.object == "pepper"] == [Arm.right]
+    moved = scatter_reset(
+        plan.model_copy(update={"reset_scatter_m": 0.05}), ResetMode.all_outside, plan.reset, 4
+    )
+    legs_moved = [t for t in moved if t.object == "banana"]
+    assert world(legs_moved[0]) == pytest.approx(spot)
+    assert np.hypot(*(world(legs_moved[1]) - spot)) > OBJECT_SPACING_M
 
 
 def test_an_object_with_no_free_spot_keeps_where_it_started() -> None:
