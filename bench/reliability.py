@@ -43,6 +43,7 @@ CONTEXTS: dict[str, tuple[str, str | None]] = {
 }
 SCENE_CONTAINER = {"basket": "basket", "bluebox": "blue_box", "sorting": "fruit_basket"}
 NEIGHBOUR_GAP_M = 0.015  # footprint to footprint, for "next to another object"
+RESET_ATTEMPTS = 3  # a reset round and the loop's retries for what is still inside (N = 3)
 
 
 @dataclass(frozen=True, slots=True)
@@ -237,6 +238,7 @@ class CycleResult:
     faults: int
     left_table: int
     wall_s: float
+    rounds: int = 1  # reset rounds run (1: done first time)
 
 
 def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) -> CycleResult:
@@ -271,10 +273,12 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
                 tasks.append(_task(world, n, arm, to or goal))
         t0 = time.perf_counter()
         results = asyncio.run(_run(world, tasks))
+        rounds = 1
         for _ in range(attempts - 1):
             again = [t for t in tasks if world.object_state(t.text_prompt).container is not None]
             if not again:
                 break
+            rounds += 1
             results += asyncio.run(_run(world, again))
         wall = time.perf_counter() - t0
         gone = [n for n in names if _scene_problem(world, [n])]
@@ -283,7 +287,8 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
         if gone or still:
             reason = f"left the table: {gone}; still inside: {still}; {reason}"
         faults = sum(r.status is TaskStatus.fault for r in results)
-        return CycleResult(scene, seed, not (gone or still), reason, faults, len(gone), wall)
+        ok = not (gone or still)
+        return CycleResult(scene, seed, ok, reason, faults, len(gone), wall, rounds)
     finally:
         world.close()
 
@@ -319,7 +324,7 @@ def _trial_args(a: tuple[str, str, int]) -> TrialResult:
 
 
 def _reset_args(a: tuple[str, int]) -> CycleResult:
-    return reset_trial(*a)
+    return reset_trial(*a, attempts=RESET_ATTEMPTS)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -358,18 +363,27 @@ def main(argv: list[str] | None = None) -> int:
     for sc in SCENE_OBJECTS:
         reset_cell = [r for r in resets if r.scene == sc]
         k = sum(r.ok for r in reset_cell)
+        first = sum(r.ok and r.rounds == 1 for r in reset_cell)
         lo, hi = wilson(k, len(reset_cell))
         reset_rows.append(
             [
                 sc,
+                f"{first}/{len(reset_cell)}",
                 f"{k}/{len(reset_cell)}",
                 f"[{lo:.2f}, {hi:.2f}]",
                 sum(r.left_table for r in reset_cell),
             ]
         )
     print_table(
-        "Reset in software (2 objects out of the container(s) onto the table)",
-        ["scene", "successes", "Wilson 95 %", "objects off the table"],
+        "Reset in software (2 objects out of the container(s) onto the table; the loop's"
+        f" retries, up to {RESET_ATTEMPTS} rounds, for what is still inside)",
+        [
+            "scene",
+            "done in round 1",
+            f"done within {RESET_ATTEMPTS}",
+            "Wilson 95 %",
+            "objects off the table",
+        ],
         reset_rows,
     )
     walls = np.array([r.wall_s for r in table])

@@ -41,6 +41,11 @@ class SamplerConfig:
     # flat pads closing on a round object above its equator squeeze it out of the hand
     past_middle_m: float = 0.003
     near_bottom_m: float = 0.006
+    # ... unless the object stands on vertical sides seen over at least upright_side_m of
+    # height and what is seen of it below the pad tips sticks out no further than
+    # straight_side_tol_m past what lies between the pads (a standing cylinder)
+    upright_side_m: float = 0.025
+    straight_side_tol_m: float = 0.003
     # jaws that close at a slant across a long object (wider than its narrowest horizontal
     # extent by this factor, or by 1 cm) turn it in the hand and lose it
     max_width_ratio: float = 1.3
@@ -137,6 +142,16 @@ def _narrowest(points: np.ndarray) -> float:
     return float(along.max() - along.min())
 
 
+def _upright(obj: np.ndarray, normals: np.ndarray, min_height_m: float) -> bool:
+    """Whether the seen surface has vertical sides over ``min_height_m`` of height (a standing
+    cylinder or box), not only a band round the equator (a ball, a lying cylinder)."""
+    side = obj[np.abs(normals[:, 2]) < 0.25, 2]
+    if len(side) < 10:
+        return False
+    lo, hi = np.percentile(side, [10, 90])
+    return bool(hi - lo >= min_height_m)
+
+
 def _others(crop: np.ndarray, target: np.ndarray, radius: float) -> np.ndarray:
     """The scene points farther than ``radius`` from every target point."""
     if len(crop) == 0:
@@ -222,6 +237,7 @@ def sample_grasps(
         return empty
     solid = _solid(obj, cfg.voxel_m)
     narrowest = _narrowest(solid)
+    upright = _upright(obj, normals, cfg.upright_side_m)
     # the same for the scene around it: a container wall seen from above is solid to the floor
     others = _others(crop, target_points, cfg.voxel_m * 1.5)
     if hidden_points is not None and len(hidden_points):
@@ -310,13 +326,26 @@ def sample_grasps(
             inb = (s_z - d > pz0) & (s_z - d < pz1)
             cnt = np.bincount(sf[inb], minlength=m)
             ok = ~collides & (cnt >= cfg.min_points_between)
-            ok &= pz1 + d > reach
             if not ok.any():
                 continue
             ymin = np.full(m, np.inf)
             ymax = np.full(m, -np.inf)
             np.minimum.at(ymin, sf[inb], s_y[inb])
             np.maximum.at(ymax, sf[inb], s_y[inb])
+            # pads short of the middle hold only an object whose sides run straight down past
+            # their tips (a standing cylinder); one that widens below them (a lying one, a
+            # round one) is squeezed out upward
+            below = o_z - d > pz1
+            out_max = np.full(m, -np.inf)
+            out_min = np.full(m, np.inf)
+            np.maximum.at(out_max, of[below], o_y[below])
+            np.minimum.at(out_min, of[below], o_y[below])
+            seen_below = np.bincount(of[below], minlength=m)
+            straight = (seen_below >= cfg.min_points_between) & (
+                (out_max <= ymax + cfg.straight_side_tol_m)
+                & (out_min >= ymin - cfg.straight_side_tol_m)
+            )
+            ok &= (pz1 + d > reach) | (straight & upright)
             wid = ymax - ymin
             ok &= (wid < 2 * yo - 0.004) & (wid < too_wide)
             # contact normals near each jaw should be parallel to the closing axis
