@@ -316,7 +316,7 @@ def plan_phase_chain(
 
 
 SLIDE_HOVER_M = 0.06  # the closed fingertips start and end this far above the object's top
-SLIDE_PRESS_M = 0.006  # and press this far into it, so that friction drags it along
+SLIDE_PRESS_M = 0.012  # and press this far into it, so that friction drags it along
 
 
 def plan_slide(
