@@ -58,11 +58,16 @@ class EpisodeRecorder:
         self._video: cv2.VideoWriter | None = None
         self._tiles: dict[str, np.ndarray] = {}
         self.moving = False
+        self._bases: dict[str, np.ndarray] = {}
 
     def joint_state(self, js: JointState) -> None:
         self.moving = js.moving
         if not js.moving:
             return
+        if self._bases:  # on the cell's clock, with the first motion
+            for name, T in self._bases.items():
+                self.log.write_transform("/tf", "world", f"{name}_base", T, js.header.stamp_ns)
+            self._bases = {}
         self.log.write_model("/joint_states", js, js.header.stamp_ns)
         arm = [
             p for n, p in zip(js.names, js.position_rad, strict=True) if not n.endswith("_gripper")
@@ -71,10 +76,11 @@ class EpisodeRecorder:
         self.q.append(arm)
         self.gripper.append(grip)
 
-    def arm_bases(self, bases: dict[str, np.ndarray], stamp_ns: int) -> None:
-        """Where each arm's base sits in the world (``<arm>_base`` frames on ``/tf``)."""
-        for arm, T in bases.items():
-            self.log.write_transform("/tf", "world", f"{arm}_base", T, stamp_ns)
+    def arm_bases(self, bases: dict[str, np.ndarray]) -> None:
+        """Where each arm's base sits in the world (``<arm>_base`` frames on ``/tf``), written
+        with the first joint state so that every message of the file is on the cell's clock
+        (sim time in sim), not the clock of whoever announced the episode."""
+        self._bases = dict(bases)
 
     def camera_frame(self, frame: Frame[CameraFrameMeta]) -> None:
         if not self.moving:

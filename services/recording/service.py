@@ -152,14 +152,14 @@ class RecordingService:
         eid = episode_id(ev.run_id, ev.data.k, ev.data.attempt)
         folder = self.runs_dir / ev.run_id / "episodes" / eid
         self.current = EpisodeRecorder(folder, eid, self.settings.cameras)
-        await self._arm_bases(self.current, ev.header.stamp_ns)
+        await self._arm_bases(self.current)
         await self._stop_cameras()
         for cam in self.settings.cameras:
             sub = self.bus.subscribe_frames(ep.camera(cam), maxsize=8)
             self._cams.append(sub)
             self._cam_tasks.append(asyncio.ensure_future(sub.run(self._on_frame)))
 
-    async def _arm_bases(self, rec: EpisodeRecorder, stamp_ns: int) -> None:
+    async def _arm_bases(self, rec: EpisodeRecorder) -> None:
         """The arms' base frames into the episode's ``/tf`` (once: they do not move), so the
         log alone places the joint states in the cameras' world."""
         if self._bases is None:
@@ -169,7 +169,7 @@ class RecordingService:
                 log.warning("no arm base frames for the episode log: %s", exc)
                 return
             self._bases = {a.arm.value: np.asarray(a.T_world_base) for a in info.arms}
-        rec.arm_bases(self._bases, stamp_ns)
+        rec.arm_bases(self._bases)
 
     def _on_frame(self, frame: Frame[CameraFrameMeta]) -> None:
         if self.current is not None:

@@ -165,6 +165,13 @@ async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: B
             json.loads(m.data)["child_frame_id"] for _, ch, m in messages if ch.topic == "/tf"
         }
         assert {"head", "left_base", "right_base"} <= frames  # the arms in the cameras' world
+        # one clock: every message's log time and its own stamp on the cell's time base
+        logged = [m.log_time for _, _, m in messages]
+        assert max(logged) - min(logged) < 120e9, (min(logged), max(logged))
+        for _, ch, m in messages:
+            if ch.topic == "/tf":
+                ts = json.loads(m.data)["timestamp"]
+                assert ts["sec"] * 10**9 + ts["nsec"] == m.log_time
     assert read_messages(Path(run.folder) / "control.mcap")
     s = st.summary
     assert s.successful_episodes == 5
