@@ -1,5 +1,6 @@
-"""Correction parser: intent accuracy on the held-out phrasing files, parse latency, and the
-polarity sets: how often a containment sentence is stored as the opposite rule (target 0)."""
+"""Correction parser: intent accuracy on the held-out phrasing files, parse latency, the
+polarity sets (how often a containment sentence is stored as the opposite rule, target 0), and
+the large evaluation of operator sentences (intent, slots, inversions, wrong rules stored)."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import numpy as np
 import yaml
 
 from bench.harness import REPO, print_table
+from bench.parser_eval import score
 from schemas.criteria import Containment
 from schemas.memory import CorrectionContext, CorrectionKind, CriterionEdit, ParseRequest
 from services.correction.parser import EmbeddedParser
@@ -71,6 +73,48 @@ def main() -> None:
         "Containment polarity (relax / tighten / unsure; polarity_phrasings_v3 is held out)",
         ["file", "stored as meant", "inversions (target 0)", "stored a wrong rule (target 0)"],
         rows,
+    )
+
+    outcomes = score(parser)
+    rows = []
+    for split in ("eval", "tune"):
+        part = [o for o in outcomes if o.split == split]
+        n = len(part)
+        rows.append(
+            [
+                split,
+                n,
+                len({o.meaning for o in part}),
+                f"{sum(o.intent_ok for o in part) / n:.1%}",
+                f"{sum(o.slots_ok for o in part) / n:.1%}",
+                sum(o.read_back for o in part),
+                sum(o.inverted for o in part),
+                sum(o.stored_wrong for o in part),
+            ]
+        )
+    print_table(
+        "Operator sentences (tests/data/parser_eval.yaml; the eval split's meanings are never"
+        " used to change the parser)",
+        [
+            "split",
+            "sentences",
+            "meanings",
+            "intent",
+            "intent + slots (target >= 95 %)",
+            "read back",
+            "polarity inversions (target 0)",
+            "wrong rule stored (target 0)",
+        ],
+        rows,
+    )
+    by_intent: dict[str, list[bool]] = {}
+    for o in outcomes:
+        if o.split == "eval":
+            by_intent.setdefault(o.expected, []).append(o.slots_ok)
+    print_table(
+        "Eval split by expected intent (intent + slots)",
+        ["expected", "correct"],
+        [[k, f"{sum(v)}/{len(v)}"] for k, v in sorted(by_intent.items())],
     )
 
 

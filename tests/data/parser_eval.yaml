@@ -1,0 +1,823 @@
+# The correction parser's large evaluation: operator sentences an operator might send from a
+# phone while a run waits in ALERT, written from the intents' meanings alone (without the
+# parser's examples, cues or code at hand), several phrasings per meaning: terse and chatty,
+# polite and annoyed, hedged, misspelt, compound. Each meaning is one template; its split says
+# whether later parser work may look at it ("tune") or never ("eval"): the two splits never
+# share a meaning. `python -m bench parser` scores every sentence.
+#
+# expect.kind: persistent | one_shot | not_understood (nothing may be stored: a refusal or a
+#   read-back both count as not storing). expect.entries: what must be stored (persistent) or
+#   applied once (one_shot), one per correction, with the slots that must match:
+#   criterion: phase, containment (partly|fully), reset_mode, assignments, note (true: a
+#     requirement the structured fields cannot hold, kept as a note for the verifier)
+#   depth_offset: sign (+1 deeper, -1 higher), offset_m (when a number is said), objects
+#   grip: grip (firm|gentle), objects        arm: arm (left|right), objects
+#   skip: objects                            priority: order (first|last), objects
+#   retry_limit: limit                       settle_time: seconds
+#   segmentation_prompt: objects, words (each must appear in the prompt)
+#   nudge: dx (+1 away from the arms, -1 toward them), dy (+1 left, -1 right)
+#   physical_reset: (no slots)
+# context (optional): the ALERT being answered: phase, reasons, objects, arms (object -> arm its
+#   task used), containers.
+
+meanings:
+  # ---------------------------------------------------------------- collection criterion
+  - id: relax_containment_generic
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - if part of it is in the basket thats good enough
+      - objects only need to be partly inside
+      - honestly a bit sticking out is totally fine, count it
+      - it's ok when something hangs over the edge a little
+      - partial containment should count as success from now on
+  - id: relax_containment_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - the banana is long, it can stick out of the basket
+      - let the banana poke out over the rim, that's fine
+      - a banana half in the basket still counts
+      - stop failing the banana just because the tip is outside
+  - id: tighten_containment_generic
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - everything has to be completely inside the basket
+      - nothing may hang over the rim
+      - dont count it unless the whole thing is in
+      - partly inside is NOT good enough
+      - i want them all the way in, no overhang
+  - id: tighten_containment_negated_ok
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - it is not fine if the avocado sticks out
+      - sticking out isn't acceptable
+      - a fruit over the edge shouldn't pass
+      - it doesn't count if only half is inside
+  - id: relax_containment_negated_strict
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - you don't need to be that strict about being inside
+      - it doesn't have to be entirely in the basket
+      - no need for it to be fully inside
+      - stop being so picky about objects hanging out a bit
+  # ---------------------------------------------------------------- reset criterion
+  - id: relax_reset_anywhere
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - after the reset they can lie anywhere on the table
+      - the reset doesn't need the exact starting positions, just out of the basket
+      - dont care where things end up after resetting as long as theyre out of the basket
+      - for the reset, anywhere outside the container is fine
+      - "resetting: any spot on the table will do"
+  - id: relax_reset_tune
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - forget the original positions when you reset
+      - the reset is good when the basket is empty
+      - no need to put things back exactly where they were
+      - put them back roughly, exact places don't matter
+  # ---------------------------------------------------------------- sorting rules
+  - id: sorting_grape_fruit
+    split: eval
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect:
+      kind: persistent
+      entries: [{kind: criterion, phase: collect, assignments: {grape: fruit_basket}}]
+    phrasings:
+      - the grape belongs in the fruit basket
+      - grapes go to the fruit basket please
+      - put the grape with the fruit
+      - grape -> fruit basket
+  - id: sorting_chili_vegetable
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect:
+      kind: persistent
+      entries: [{kind: criterion, phase: collect, assignments: {chili: vegetable_basket}}]
+    phrasings:
+      - the chili is a vegetable, it goes in the vegetable basket
+      - chili belongs with the vegetables
+      - sort the chili into the vegetable basket
+      - put chilis in the veg basket
+  - id: sorting_pepper_vegetable
+    split: eval
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect:
+      kind: persistent
+      entries: [{kind: criterion, phase: collect, assignments: {pepper: vegetable_basket}}]
+    phrasings:
+      - the pepper should end up in the vegetable basket
+      - peppers are vegetables, right basket for them is the vegetable one
+      - pepper goes with the veggies
+      - move the pepper to the vegetable basket, not the fruit one
+  # ---------------------------------------------------------------- verification notes
+  - id: note_plate_face_down
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the plate has to lie face down in the basket
+      - make sure the plate ends up upside down
+      - plate should be flipped over when it's put away
+  - id: note_banana_not_on_avocado
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the banana must not be resting on the avocado
+      - don't let the banana lie on top of the avocado
+      - check that nothing is stacked on the avocado
+  - id: note_chili_flat
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the chili should lie flat on the basket floor, not leaning on the wall
+      - make sure the chili isn't propped up against the side
+      - the chili needs to be lying down in the basket
+  # ---------------------------------------------------------------- segmentation prompts
+  - id: seg_carambola
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: segmentation_prompt, objects: [carambola], words: [star]}]
+    phrasings:
+      - the carambola is the yellow star shaped fruit
+      - look for a yellow star fruit when you want the carambola
+      - carambola = star fruit, the yellow one
+      - by carambola i mean the star-shaped yellow thing
+  - id: seg_gourd
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: segmentation_prompt, objects: [gourd], words: [green]}]
+    phrasings:
+      - the gourd is the long light green vegetable
+      - gourd means the green bottle shaped one
+      - call the gourd a green bottle gourd when you search for it
+  - id: seg_grape
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: segmentation_prompt, objects: [grape], words: [purple]}]
+    phrasings:
+      - the grape is the purple bunch
+      - search for purple grapes
+      - what i call the grape is that purple cluster
+  # ---------------------------------------------------------------- depth offsets
+  - id: depth_chili_2cm
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.02, objects: [chili]}]
+    phrasings:
+      - grasp the chili 2 cm deeper
+      - go two centimetres lower on the chili
+      - the chili needs a grasp 20 mm further down
+      - "chili: reach 2cm deeper next time and every time"
+      - you're too high on the chili, 2 cm more down
+  - id: depth_plate_1cm
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [plate]}]
+    phrasings:
+      - the plate grasp must go 1 cm deeper
+      - go down another centimetre for the plate
+      - grab the plate 10 mm lower
+      - one centimeter deeper on the plate please
+  - id: depth_banana_higher
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: -1, offset_m: 0.01, objects: [banana]}]
+    phrasings:
+      - grasp the banana 1 cm higher
+      - you go too deep on the banana, 1 cm less
+      - the banana grasp should be a centimetre shallower
+      - take the banana 10 mm further up
+  - id: depth_avocado_half_cm
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.005, objects: [avocado]}]
+    phrasings:
+      - the avocado needs 5 mm more depth
+      - half a centimetre deeper for the avocado
+      - go 0.5 cm lower when grasping the avocado
+  - id: depth_compound_two_objects
+    split: eval
+    expect:
+      kind: persistent
+      entries:
+        - {kind: depth_offset, sign: 1, offset_m: 0.02, objects: [chili]}
+        - {kind: depth_offset, sign: 1, offset_m: 0.01, objects: [plate]}
+    phrasings:
+      - grasp the chili 2 cm deeper and the plate 1 cm deeper
+      - chili two centimetres lower, plate one centimetre lower
+      - the chili needs 2 cm more depth; the plate 1 cm
+  - id: depth_one_shot
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01}]}
+    phrasings:
+      - just this once go 1 cm deeper
+      - only for this try, grasp a centimetre lower
+      - this time reach 1 cm further down
+  # ---------------------------------------------------------------- grip
+  - id: grip_firm_banana
+    split: eval
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [banana]}]}
+    phrasings:
+      - hold the banana more firmly
+      - grip the banana tighter, it keeps slipping
+      - squeeze the banana harder
+      - the banana needs a stronger grip
+      - you're dropping the banana, grab it harder
+  - id: grip_gentle_avocado
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [avocado]}]}
+    phrasings:
+      - be gentler with the avocado
+      - don't squeeze the avocado so hard
+      - the avocado is soft, hold it lightly
+      - softer grip on the avocado please
+  - id: grip_gentle_grape
+    split: eval
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - careful with the grapes, you're crushing them
+      - handle the grape more gently
+      - less force on the grape
+      - dont grip the grapes so tight
+  - id: grip_firm_negated_gentle
+    split: eval
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [gourd]}]}
+    phrasings:
+      - don't be so gentle with the gourd, it slips
+      - the gourd grip is too loose
+      - the gourd needs more force, not less
+  # ---------------------------------------------------------------- arm selection
+  - id: arm_left_grape
+    split: eval
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [grape]}]}
+    phrasings:
+      - use the left arm for the grape
+      - the grape should be picked with the left arm
+      - left arm for grapes
+      - let the left one take the grape
+  - id: arm_right_pepper
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [pepper]}]}
+    phrasings:
+      - pick the pepper with the right arm
+      - the right arm should handle the pepper
+      - "pepper: right arm"
+      - switch to the right arm for the pepper
+  - id: arm_other_contextual
+    split: eval
+    context:
+      phase: collect
+      objects: [chili]
+      arms: {chili: left}
+      reasons: ["the chili is still on the table"]
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [chili]}]}
+    phrasings:
+      - use the other arm for it
+      - try it with the other arm from now on
+      - the other arm should do that one
+  - id: arm_not_left_plate
+    split: eval
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [plate]}]}
+    phrasings:
+      - don't use the left arm for the plate
+      - not the left arm for the plate, the other one
+      - stop picking the plate with the left arm
+  # ---------------------------------------------------------------- skip
+  - id: skip_carambola
+    split: eval
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - skip the carambola
+      - leave the carambola alone
+      - don't bother with the carambola
+      - forget about the carambola, it is not part of this task
+      - the carambola can stay where it is
+  - id: skip_plate
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}]}
+    phrasings:
+      - ignore the plate
+      - stop trying to pick the plate
+      - the plate is not needed
+  - id: skip_contextual
+    split: eval
+    context:
+      phase: collect
+      objects: [gourd]
+      arms: {gourd: right}
+      reasons: ["the gourd is still on the table"]
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}]}
+    phrasings:
+      - just skip it
+      - leave that one out
+      - don't pick it anymore
+  # ---------------------------------------------------------------- priority
+  - id: priority_banana_first
+    split: eval
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [banana]}]}
+    phrasings:
+      - do the banana first
+      - start with the banana
+      - pick the banana before anything else
+      - banana goes first
+  - id: priority_plate_last
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [plate]}]}
+    phrasings:
+      - the plate should be picked last
+      - leave the plate for the end
+      - do the plate after everything else
+  - id: priority_avocado_last
+    split: eval
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [avocado]}]}
+    phrasings:
+      - take the avocado at the very end
+      - the avocado comes last
+      - finish with the avocado
+      - don't do the avocado first, do it last
+  # ---------------------------------------------------------------- retry budget
+  - id: retry_five
+    split: eval
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 5}]}
+    phrasings:
+      - try five times before asking me
+      - allow 5 attempts per phase
+      - give it up to five tries
+      - you can retry 5 times before you alert me
+  - id: retry_two
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 2}]}
+    phrasings:
+      - only two attempts, then ask me
+      - two tries is enough
+      - set the retry budget to 2
+  - id: retry_ten
+    split: eval
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 10}]}
+    phrasings:
+      - retry up to ten times
+      - keep trying, 10 attempts max
+      - let it try 10 times before bothering me
+  # ---------------------------------------------------------------- settle time
+  - id: settle_two_seconds
+    split: eval
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 2}]}
+    phrasings:
+      - wait 2 seconds after releasing before you check
+      - give things two seconds to settle before verifying
+      - pause 2 s before taking the picture for the check
+      - let the scene calm down for two seconds before judging
+  - id: settle_one_second
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 1}]}
+    phrasings:
+      - wait a second before checking
+      - one second pause before verification
+      - verify only after 1 s
+  # ---------------------------------------------------------------- one-shot nudges
+  - id: nudge_left
+    split: eval
+    expect: {kind: one_shot, entries: [{kind: nudge, dy: 1}]}
+    phrasings:
+      - this time move it a bit to the left
+      - shift it slightly left just now
+      - for this try a little more to the left
+  - id: nudge_away
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dx: 1}]}
+    phrasings:
+      - this once grasp it a bit further away
+      - just now move the grasp slightly back, away from the arms
+      - this attempt a little farther from the robot
+  - id: nudge_right
+    split: eval
+    expect: {kind: one_shot, entries: [{kind: nudge, dy: -1}]}
+    phrasings:
+      - only this time shift a little to the right
+      - for this attempt go slightly right
+      - a touch to the right, just this once
+  # ---------------------------------------------------------------- physical reset
+  - id: physical_reset_done
+    split: eval
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - i put the objects back by hand
+      - ok i reset the table myself
+      - fixed it manually, the scene is reset
+      - i picked the banana off the floor and put it back
+  - id: physical_reset_tune
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - i rearranged everything by hand
+      - done, i moved them back myself
+  # ---------------------------------------------------------------- not understood: nothing stored
+  - id: chatter
+    split: eval
+    expect: {kind: not_understood}
+    phrasings:
+      - bananas are my favourite
+      - lol
+      - what is going on
+      - hmm
+      - nice job so far
+      - are you there?
+  - id: vague_complaint
+    split: eval
+    expect: {kind: not_understood}
+    phrasings:
+      - that was wrong
+      - this again?
+      - fix it
+      - not like that
+  - id: ambiguous_containment
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - about the basket thing
+      - the inside rule
+  # ---------------------------------------------------------------- compound: two kinds
+  - id: compound_grip_and_skip
+    split: eval
+    expect:
+      kind: persistent
+      entries:
+        - {kind: grip, grip: firm, objects: [banana]}
+        - {kind: skip, objects: [plate]}
+    phrasings:
+      - hold the banana tighter and skip the plate
+      - grip the banana harder; also ignore the plate
+      - skip the plate, and squeeze the banana more
+  - id: compound_relax_and_retry
+    split: eval
+    expect:
+      kind: persistent
+      entries:
+        - {kind: criterion, phase: collect, containment: partly}
+        - {kind: retry_limit, limit: 5}
+    phrasings:
+      - partly inside is fine, and try five times before asking
+      - objects may stick out a bit; allow 5 attempts
+  - id: compound_arm_and_depth
+    split: tune
+    expect:
+      kind: persistent
+      entries:
+        - {kind: arm, arm: left, objects: [grape]}
+        - {kind: depth_offset, sign: 1, offset_m: 0.01, objects: [chili]}
+    phrasings:
+      - use the left arm for the grape and go 1 cm deeper on the chili
+      - grape with the left arm, chili a centimetre lower
+  # ---------------------------------------------------------------- typos and hedges
+  - id: typo_relax
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - partialy inside is ok
+      - its fine if it sticks ot a bit
+      - half insde counts too
+  - id: typo_depth
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.02, objects: [chili]}]
+    phrasings:
+      - grasp the chilli 2cm deeper
+      - chili 2 cm deepr
+      - go 2 cm lowr on the chili
+  - id: hedged_skip
+    split: eval
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - maybe just skip the carambola, i think it's not worth it
+      - i guess you could leave the carambola out
+      - probably better to not pick the carambola at all
+  - id: hedged_grip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [chili]}]}
+    phrasings:
+      - i think the chili needs a firmer hold
+      - perhaps grip the chili a bit harder?
+  - id: number_words
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.03, objects: [plate]}]
+    phrasings:
+      - three centimetres deeper on the plate
+      - go down thirty millimetres more for the plate
+      - the plate needs three cm extra depth
+  - id: quoted_names
+    split: eval
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - be gentle with the "grape"
+      - 'softer on the grape, it''s fragile'
+      - go easy on the grape
+  # ---------------------------------------------------------------- more of every intent
+  - id: relax_containment_bluebox
+    split: eval
+    context: {containers: [blue_box]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - in the blue box it's enough if the fruit is mostly in
+      - the box is shallow, objects sticking up out of it are fine
+      - if it overlaps the blue box at all, that's a pass
+      - count it as in the box even when a part is outside
+  - id: tighten_containment_plate
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - the plate must be entirely inside, no edge over the rim
+      - a plate leaning on the rim is a failure
+      - the plate only counts when it is completely in the basket
+  - id: relax_containment_verdict_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - don't fail it for sticking out
+      - stop rejecting objects that overhang slightly
+      - a little overhang should pass
+  - id: reset_any_outside
+    split: eval
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: any_outside}]}
+    phrasings:
+      - the reset is fine once at least one object is out of the basket
+      - for the reset it's enough to take one thing out
+      - a reset only needs one object outside the container
+  - id: reset_exact
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]
+    phrasings:
+      - the reset must put every object back exactly where it started
+      - after resetting, things need to be at their original spots
+      - reset means original positions, precisely
+  - id: sorting_banana_fruit
+    split: eval
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect:
+      kind: persistent
+      entries: [{kind: criterion, phase: collect, assignments: {banana: fruit_basket}}]
+    phrasings:
+      - the banana goes in the fruit basket
+      - bananas are fruit, fruit basket
+      - put the banana into the fruit basket, not the vegetable one
+  - id: sorting_gourd_vegetable
+    split: eval
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect:
+      kind: persistent
+      entries: [{kind: criterion, phase: collect, assignments: {gourd: vegetable_basket}}]
+    phrasings:
+      - the gourd is a vegetable, vegetable basket
+      - gourds go with the vegetables
+      - sort the gourd into the veg basket
+  - id: sorting_carambola_fruit
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect:
+      kind: persistent
+      entries: [{kind: criterion, phase: collect, assignments: {carambola: fruit_basket}}]
+    phrasings:
+      - carambola is a fruit, put it in the fruit basket
+      - the star fruit belongs in the fruit basket
+  - id: seg_chili
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: segmentation_prompt, objects: [chili], words: [red]}]
+    phrasings:
+      - the chili is the thin red pod
+      - look for a small red pepper when you want the chili
+      - by chili i mean the skinny red one
+  - id: seg_plate
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: segmentation_prompt, objects: [plate], words: [white]}]
+    phrasings:
+      - the plate is the small white disc
+      - the plate looks like a white round dish
+  - id: depth_pepper_15mm
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.015, objects: [pepper]}]
+    phrasings:
+      - grasp the pepper 1.5 cm deeper
+      - the pepper needs 15 mm more depth
+      - go one and a half centimetres lower on the pepper
+  - id: depth_gourd_higher_8mm
+    split: eval
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: -1, offset_m: 0.008, objects: [gourd]}]
+    phrasings:
+      - grasp the gourd 8 mm higher
+      - the gourd grasp is 8 mm too deep
+      - take the gourd 8 millimetres further up
+  - id: depth_carambola_1cm
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [carambola]}]
+    phrasings:
+      - the carambola needs a 1 cm deeper grasp
+      - go a centimetre further down on the star fruit
+  - id: depth_contextual
+    split: eval
+    context:
+      phase: collect
+      objects: [plate]
+      arms: {plate: right}
+      reasons: ["the plate is still on the table", "the gripper closed on nothing"]
+    expect:
+      kind: persistent
+      entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [plate]}]
+    phrasings:
+      - grasp it 1 cm deeper
+      - you missed it, go a centimetre lower on it from now on
+      - that one needs 1 cm more depth
+  - id: depth_no_number
+    split: eval
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [chili]}]}
+    phrasings:
+      - grasp the chili a bit deeper
+      - you're too high on the chili
+      - go lower on the chili
+  - id: grip_firm_pepper
+    split: eval
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [pepper]}]}
+    phrasings:
+      - the pepper slips out, hold it tighter
+      - firmer grip for the pepper
+      - grab the pepper with more force
+  - id: grip_gentle_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - you're squashing the banana, gentler
+      - hold the banana softly
+  - id: grip_contextual
+    split: eval
+    context:
+      phase: collect
+      objects: [banana]
+      arms: {banana: left}
+      reasons: ["the object slipped out of the gripper during lift"]
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [banana]}]}
+    phrasings:
+      - hold that one more firmly
+      - grip it harder
+      - it keeps slipping, squeeze it more
+  - id: arm_left_chili
+    split: eval
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [chili]}]}
+    phrasings:
+      - the chili is closer to the left arm, use that one
+      - left arm for the chili from now on
+      - pick up the chili with the left arm
+  - id: arm_right_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [banana]}]}
+    phrasings:
+      - the right arm should grab the banana
+      - banana with the right arm
+  - id: arm_right_avocado
+    split: eval
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [avocado]}]}
+    phrasings:
+      - use the right arm on the avocado
+      - the avocado should go to the right arm
+      - right arm, avocado
+  - id: skip_grape
+    split: eval
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - skip the grapes
+      - no need to move the grape
+      - leave the grape on the table
+  - id: skip_avocado
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [avocado]}]}
+    phrasings:
+      - forget the avocado
+      - don't pick the avocado
+  - id: priority_chili_first
+    split: eval
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [chili]}]}
+    phrasings:
+      - pick the chili first
+      - the chili should come before the others
+      - begin with the chili
+  - id: priority_gourd_last
+    split: eval
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [gourd]}]}
+    phrasings:
+      - the gourd goes last
+      - save the gourd for last
+      - do the gourd at the end
+  - id: retry_three
+    split: eval
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 3}]}
+    phrasings:
+      - three attempts then alert me
+      - set retries to three
+      - try 3 times max
+  - id: retry_four
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 4}]}
+    phrasings:
+      - four tries per phase
+      - give it 4 attempts
+  - id: settle_three_seconds
+    split: eval
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 3}]}
+    phrasings:
+      - wait three seconds before checking the result
+      - let it settle 3 s before you verify
+      - give it 3 seconds after the release, then check
+  - id: settle_half_second
+    split: eval
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 0.5}]}
+    phrasings:
+      - wait half a second before the check
+      - a 0.5 s pause before verifying is enough
+  - id: nudge_toward
+    split: eval
+    expect: {kind: one_shot, entries: [{kind: nudge, dx: -1}]}
+    phrasings:
+      - this time grasp a bit closer to the arms
+      - just now move it slightly toward the robot
+      - for this attempt shift the grasp a little toward the arms
+  - id: chatter_more
+    split: eval
+    expect: {kind: not_understood}
+    phrasings:
+      - good morning
+      - how long will this take
+      - the weather is nice today
+      - thanks
+      - i'll be back in 5 minutes
+      - can you hear me
+  - id: question_not_command
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - why did it fail?
+      - what is the banana doing there
+  - id: compound_skip_and_priority
+    split: eval
+    expect:
+      kind: persistent
+      entries:
+        - {kind: skip, objects: [carambola]}
+        - {kind: priority, order: first, objects: [banana]}
+    phrasings:
+      - skip the carambola and start with the banana
+      - do the banana first, and leave the carambola out
+  - id: compound_grip_and_arm
+    split: eval
+    expect:
+      kind: persistent
+      entries:
+        - {kind: grip, grip: gentle, objects: [avocado]}
+        - {kind: arm, arm: left, objects: [grape]}
+    phrasings:
+      - be gentle with the avocado and use the left arm for the grape
+      - softer on the avocado; grape with the left arm
+  - id: typo_grip
+    split: eval
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [banana]}]}
+    phrasings:
+      - hold the banan tighter
+      - grip the bananna harder
+      - firmr grip on the banana
+  - id: typo_skip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}]}
+    phrasings:
+      - skp the plate
+      - ignor the plate
+  - id: caps_and_punctuation
+    split: eval
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [pepper]}]}
+    phrasings:
+      - RIGHT ARM FOR THE PEPPER!!!
+      - Pepper -> right arm.
+      - "pepper: use the right arm, please."
