@@ -67,10 +67,7 @@ def reset_arm(
     """The reset picks out of a container, the harder half: the arm nearest to it, unless the
     place point lies beyond that arm's easy reach."""
     arm = nearest_arm(T_world_base, pick_xy)
-    if place_xy is None:
-        return arm
-    base = T_world_base[arm][:2, 3]
-    if float(np.hypot(place_xy[0] - base[0], place_xy[1] - base[1])) <= EASY_REACH_M:
+    if place_xy is None or _easy(T_world_base, arm, place_xy):
         return arm
     return nearest_arm(T_world_base, place_xy)
 

@@ -9,6 +9,7 @@ Joint targets are sampled at 30 Hz on a minimum-jerk profile.
 
 from __future__ import annotations
 
+import weakref
 from collections import OrderedDict
 from dataclasses import dataclass
 from enum import StrEnum
@@ -141,19 +142,19 @@ def phase_duration(q0: np.ndarray, q1: np.ndarray) -> float:
     return max(MIN_PHASE_S, 1.875 * float(np.max(np.abs(q1 - q0))) / MAX_JOINT_SPEED_RAD_S)
 
 
-_READY: dict[int, np.ndarray] = {}
+_READY: weakref.WeakKeyDictionary[ArmIK, np.ndarray] = weakref.WeakKeyDictionary()
 
 
 def ready_seed(ik: ArmIK, home_rad: np.ndarray) -> np.ndarray:
     """IK seed for poses near the table: the arm over the middle of its workspace, gripper
     down (solved once per solver)."""
-    if id(ik) not in _READY:
+    if ik not in _READY:  # keyed by the solver itself: an id() may be reused by a new one
         T = np.eye(4)
         T[:3, :3] = np.diag([-1.0, 1.0, -1.0])
         T[:3, 3] = (0.30, 0.0, 0.0)
         res = ik.solve(T, home_rad)
-        _READY[id(ik)] = res.q if res.ok else np.asarray(home_rad)
-    return _READY[id(ik)]
+        _READY[ik] = res.q if res.ok else np.asarray(home_rad)
+    return _READY[ik]
 
 
 def path_trajectory(q0: np.ndarray, path: np.ndarray, rate_hz: float = RATE_HZ) -> np.ndarray:
