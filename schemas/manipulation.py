@@ -119,6 +119,8 @@ class PickPlaceTask(Wire):
     object: str | None = None  # the object category the prompt is meant to find
     grip: Literal["normal", "firm", "gentle"] = "normal"
     nudge_xy_m: tuple[float, float] = (0.0, 0.0)  # shift of the grasp, arm base frame (one-shot)
+    # fraction of the normal speed in the phases near objects and walls (z2s.robot.phases)
+    speed_scale: float = Field(default=1.0, ge=0.1, le=1.0)
 
 
 class ScheduleMode(StrEnum):

@@ -42,6 +42,7 @@ __all__ = [
     "SettleTime",
     "Situation",
     "Skip",
+    "Speed",
     "Trigger",
 ]
 
@@ -108,6 +109,15 @@ class SettleTime(Wire):
     seconds: float = Field(ge=0, le=10)
 
 
+class Speed(Wire):
+    """How fast the arm moves in the phases near objects and container walls (the straight
+    approach, lift, lower and retract), as a fraction of its normal speed."""
+
+    kind: Literal["speed"] = "speed"
+    scale: float = Field(ge=0.1, le=1.0)
+    near: str | None = None  # only tasks that pick or place at this container; None: every task
+
+
 Adjustment = Annotated[
     CriterionEdit
     | SegmentationPrompt
@@ -117,7 +127,8 @@ Adjustment = Annotated[
     | Skip
     | Priority
     | RetryLimit
-    | SettleTime,
+    | SettleTime
+    | Speed,
     Field(discriminator="kind"),
 ]
 

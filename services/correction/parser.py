@@ -38,11 +38,19 @@ from schemas.memory import (
     SegmentationPrompt,
     SettleTime,
     Skip,
+    Speed,
     Trigger,
 )
 from schemas.sim import Arm
 from schemas.workspace import GUARDS
-from services.correction.polarity import containment_polarity, mentions_containment
+from services.correction.polarity import (
+    containment_polarity,
+    depth_polarity,
+    grip_polarity,
+    mentions_containment,
+    reset_polarity,
+)
+from services.correction.spelling import Speller
 from z2s.taxonomy import ALIASES, ATTRIBUTES, OBJECT_ATTRIBUTES, sorting_basket
 
 __all__ = ["EmbeddedParser", "Encoder", "extract_length_m", "sentence_encoder"]
@@ -84,7 +92,9 @@ _LEN = re.compile(
 _COUNT = re.compile(_NUM + r"\s+(?:times|attempts|tries|retries)")
 _SECONDS = re.compile(_NUM + r"\s*(?:s|sec|secs|seconds?)\b")
 ONE_SHOT = re.compile(
-    r"\b(this time|just this once|this once|only now|for now|right now|just now)\b"
+    r"\b(this time|just this once|this once|only now|for now|right now|just now|"
+    r"this (?:attempt|try|round|pick|grasp) only|(?:on |for )?this (?:attempt|try|round)|"
+    r"next (?:attempt|try) only|only (?:this|the next) (?:attempt|try|time))\b"
 )
 GROUPS = {
     "relax_collection": "verification_prompts",
@@ -99,6 +109,7 @@ GROUPS = {
     "priority": "object_priorities",
     "retry_limit": "retry_limits",
     "settle_time": "verification_timing",
+    "speed": "motion",
 }
 
 
@@ -164,12 +175,18 @@ def _attributes(text: str) -> list[str]:
 
 
 def _arm(text: str) -> Arm | None:
+    """The arm named ("the left arm"); a negated one means the other ("not the left arm",
+    "don't use the right hand"); None when none is named or the named ones disagree."""
     t = text.lower()
-    if re.search(r"\bleft (arm|hand|one)\b", t):
-        return Arm.left
-    if re.search(r"\bright (arm|hand|one)\b", t):
-        return Arm.right
-    return None
+    said: set[Arm] = set()
+    for m in re.finditer(r"\b(left|right) (arm|hand|one)\b", t):
+        arm = Arm(m.group(1))
+        negated = re.search(
+            r"\b(not|never|don'?t|do not|no|avoid|instead of|rather than)\b(?:\s+\w+){0,3}\s*$",
+            t[: m.start()],
+        )
+        said.add((Arm.right if arm is Arm.left else Arm.left) if negated else arm)
+    return said.pop() if len(said) == 1 else None
 
 
 class EmbeddedParser:
@@ -181,6 +198,13 @@ class EmbeddedParser:
         examples: dict[str, list[str]] = yaml.safe_load(intents.read_text())
         self.labels = [intent for intent, xs in examples.items() for _ in xs]
         self.protos = self.encode([_mask(x) for xs in examples.values() for x in xs])
+        words = {w for xs in examples.values() for x in xs for w in re.findall(r"[a-z]+", x)}
+        self.speller = Speller(
+            words
+            | set(KEY_WORDS)
+            | set(OBJECT_ATTRIBUTES)
+            | {w for a in ALIASES for w in a.split()}
+        )
 
     def classify(self, utterance: str) -> tuple[str, float]:
         """Best intent and its score: max cosine similarity to the intent's examples (object
@@ -201,7 +225,13 @@ class EmbeddedParser:
         """One sentence; a compound one ("the chili 2 cm deeper, and the plate 1 cm deeper")
         gives one entry per clause, each with its own slots, when every clause is a
         persistent correction about its own object."""
-        utt = req.utterance.strip()
+        utt = self.speller.correct(req.utterance.strip())
+        if QUESTION.search(utt.lower()):
+            return Correction(
+                kind=CorrectionKind.not_understood,
+                message="That reads as a question, so nothing was changed. To change what the "
+                "robot does, say it as an instruction, e.g. 'grasp the plate 1 cm deeper'.",
+            )
         clauses = _clauses(utt)
         if len(clauses) > 1:
             parts = [self._parse_one(c, req) for c in clauses]
@@ -223,6 +253,14 @@ class EmbeddedParser:
 
     def _parse_one(self, utt: str, req: ParseRequest) -> Correction:
         intent, conf = self.classify(utt)
+        if intent == "chatter":
+            return Correction(
+                kind=CorrectionKind.not_understood,
+                confidence=conf,
+                intent=intent,
+                message="Nothing was changed: that did not read as a correction. Say what the "
+                "robot should do differently, e.g. 'grasp the plate 1 cm deeper'.",
+            )
         steered = _steer_containment(intent, conf >= self.threshold, utt)
         if steered is READ_BACK:
             return Correction(
@@ -234,7 +272,12 @@ class EmbeddedParser:
             )
         if steered is not None:
             intent, conf = steered, max(conf, self.threshold)
-        if self.threshold - READ_BACK_BAND <= conf < self.threshold:
+        cue = CUES.get(intent)
+        if (
+            self.threshold - READ_BACK_BAND <= conf < self.threshold
+            and cue is not None
+            and cue.search(utt.lower())
+        ):
             try:  # close to understood: read the best reading back instead of guessing
                 guess = _as_edits(self._build(intent, utt, req), req.memory)
             except _Refused:
@@ -301,17 +344,33 @@ class EmbeddedParser:
                     "objects must be entirely inside",
                 )
             case "relax_reset":
-                mode = ResetMode.any_outside if "at least one" in low else ResetMode.all_outside
+                way = reset_polarity(low)
+                if re.search(r"\b(at least one|any one|one of them|a single)\b", low):
+                    mode = ResetMode.any_outside
+                elif way == "exact":
+                    mode = ResetMode.exact_positions
+                elif way == "loose" or not _EXACT_WORDS.search(low):
+                    mode = ResetMode.all_outside
+                else:
+                    raise _Refused(
+                        "Nothing was changed. Should the reset put every object back exactly "
+                        "where it started, or is anywhere outside the container enough?"
+                    )
+                what = {
+                    ResetMode.exact_positions: "every object back where it started",
+                    ResetMode.all_outside: "every object out of the container, anywhere",
+                    ResetMode.any_outside: "at least one object out of the container",
+                }[mode]
                 return persistent(
                     Trigger(phase="reset"),
                     CriterionEdit(phase="reset", reset_mode=mode),
                     "reset verification",
-                    f"reset criterion is now {mode.value}",
+                    f"a reset succeeds with {what}",
                 )
             case "sorting_rule":
-                containers = [
-                    c for c in ctx.containers if c.replace("_", " ") in low
-                ] or ctx.containers
+                containers = [c for c in ctx.containers if _names_container(low, c)] or (
+                    ctx.containers
+                )
                 if "fruit" in low and "vegetable" in low:
                     assign = {o: sorting_basket(o) for o in ctx.objects or list(OBJECT_ATTRIBUTES)}
                 elif objs and containers:
@@ -325,8 +384,13 @@ class EmbeddedParser:
                     f"sorting: {assign}",
                 )
             case "segmentation_prompt":
-                m = re.search(r"\b(?:is|are) (?:the |a |an )?(.+?)[.!]?$", low) or re.search(
-                    r"\blooks? like (?:the |a |an )?(.+?)[.!]?$", low
+                m = next(
+                    (
+                        found
+                        for pattern in SEGMENT_PHRASE
+                        if (found := re.search(pattern, low.rstrip(" .!")))
+                    ),
+                    None,
                 )
                 if not objs or not m:
                     raise _Refused(
@@ -341,11 +405,14 @@ class EmbeddedParser:
                     f"segment the {objs[0]} as '{phrase}'",
                 )
             case "depth_offset":
-                d = extract_length_m(low)
-                if d is None:
-                    d = 0.01
-                if re.search(r"\b(higher|shallower|less deep|up)\b", low):
-                    d = -d
+                depth_way = depth_polarity(low)
+                if depth_way is None:
+                    raise _Refused(
+                        "Nothing was changed. Should the grasp go deeper or higher, and by "
+                        "how much? e.g. 'grasp the plate 1 cm deeper'."
+                    )
+                d = extract_length_m(low) or 0.01
+                d = d if depth_way == "deeper" else -d
                 if abs(d) > GUARDS.depth_offset_abs_max_m:
                     raise _Refused(
                         f"Refused: a depth offset of {d * 100:.1f} cm exceeds the "
@@ -359,29 +426,35 @@ class EmbeddedParser:
                     return Correction(
                         kind=CorrectionKind.one_shot,
                         one_shot=[adj],
-                        message=f"This round only: grasp {d * 100:+.1f} cm along the approach.",
+                        message=f"This round only: grasp {abs(d) * 100:.1f} cm "
+                        f"{'deeper' if d > 0 else 'higher'}.",
                     )
                 return persistent(
                     Trigger(objects=objs, attributes=attrs),
                     adj,
                     "grasp phase",
-                    f"grasp {d * 100:+.1f} cm deeper for {objs or attrs}",
+                    f"grasp {abs(d) * 100:.1f} cm {depth_way} for {objs or attrs}",
                 )
-            case "grip" if not CUES["grip"].search(low):
+            case "verification_note":
+                return self._note(utt, req)
+            case "grip" if not CUES["grip"].search(low) and grip_polarity(low) is None:
                 # no word about the grip: a requirement on the result, not a grasp setting
                 return self._note(utt, req)
             case "grip":
-                gentle = bool(
-                    re.search(r"\b(gentl\w*|softer|less|loose\w*|careful\w*|light\w*)\b", low)
-                )
+                how = grip_polarity(low)
+                if how is None:
+                    raise _Refused(
+                        "Nothing was changed. Should the grasp be firmer or gentler, and on "
+                        "which object?"
+                    )
                 attrs = [a for a in _attributes(low) if a in ("soft", "deformable")] or []
                 if not objs and not attrs:
                     attrs = ["soft"]
                 return persistent(
                     Trigger(objects=objs, attributes=attrs),
-                    Grip(grip="gentle" if gentle else "firm"),
+                    Grip(grip=how),
                     "grasp phase",
-                    f"{'gentler' if gentle else 'firmer'} grasp for {objs or attrs}",
+                    f"{'gentler' if how == 'gentle' else 'firmer'} grasp for {objs or attrs}",
                 )
             case "arm_selection":
                 arm = _arm(low) or _other_arm(low, objs, ctx)
@@ -443,6 +516,14 @@ class EmbeddedParser:
                         else None
                     )
                 )
+                if n is None and (
+                    m := re.search(
+                        r"\b(?:retr\w*|attempts?|tries|budget|limit)\b\D{0,24}?\b"
+                        r"(\d+|one|two|three|four|five|six|seven|eight|nine|ten)\b",
+                        low,
+                    )
+                ):
+                    n = _number(m.group(1))
                 if n is None:
                     raise _Refused("How many attempts per phase?")
                 if not 1 <= int(n) <= 20:
@@ -459,7 +540,7 @@ class EmbeddedParser:
                     )
                 dx = (
                     d
-                    if re.search(r"\b(forward|further|away)\b", low)
+                    if re.search(r"\b(forward|further|farther|away)\b", low)
                     else -d
                     if re.search(r"\b(back|closer|toward)\b", low)
                     else 0.0
@@ -492,6 +573,20 @@ class EmbeddedParser:
                     f"{phase} verification",
                     f"wait {secs:g} s after the motion before the {phase} check",
                 )
+            case "speed":
+                scale = _speed_scale(low)
+                if scale is None:
+                    raise _Refused("Nothing was changed. Slower or faster, and how much?")
+                near = next((c for c in ctx.containers if _names_container(low, c)), None)
+                if near is None and re.search(r"\b(basket|box|container|bin)\b", low):
+                    near = ctx.containers[0] if len(ctx.containers) == 1 else None
+                where = f"near the {near.replace('_', ' ')}" if near else "near objects"
+                return persistent(
+                    Trigger(),
+                    Speed(scale=scale, near=near),
+                    "motion",
+                    f"move at {scale:.0%} speed {where}",
+                )
             case "physical_reset":
                 return Correction(
                     kind=CorrectionKind.one_shot,
@@ -522,13 +617,91 @@ class EmbeddedParser:
         )
 
 
+# a question about what happened, not an instruction ("why did it fail?"); "how about ..."
+# and "can you ..." are requests
+QUESTION = re.compile(
+    r"^\s*(?:why|what(?! about| if)|how come|where|who|when|which)\b(?!.*\b(?:should|must)\b)"
+    r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
+)
+# words the speller corrects towards besides the intents' example words
+KEY_WORDS = [
+    "firm",
+    "firmer",
+    "firmly",
+    "gentle",
+    "gently",
+    "gentler",
+    "softly",
+    "tighter",
+    "harder",
+    "deeper",
+    "higher",
+    "shallower",
+    "lower",
+    "skip",
+    "ignore",
+    "retry",
+    "retries",
+    "attempts",
+    "settle",
+    "wait",
+    "left",
+    "right",
+    "arm",
+    "basket",
+    "partly",
+    "inside",
+    "strict",
+    "stick",
+    "overhang",
+    "segment",
+    "prompt",
+    "priority",
+    "first",
+    "last",
+    "nudge",
+    "slightly",
+    "reset",
+    "container",
+]
 REQUIREMENT = re.compile(
     r"\b(make sure|ensure|has to|have to|must|should|needs? to|end up|ends up|may not|"
-    r"must not|never|always|not rest\w*|on top of)\b"
+    r"must not|never|always|not rest\w*|on top of|check that|verify that|stack\w*|upside down|"
+    r"face (?:up|down)|lying on|resting on|standing up|upright)\b"
 )
 
 
 _CLAUSE = re.compile(r",\s*(?:and\s+)?(?:then\s+)?|;\s*|\s+and\s+(?=(?:the|for|use|grasp|go)\b)")
+
+
+_PERCENT = re.compile(r"\b(\d{1,3})\s*(?:%|percent)")
+
+
+def _speed_scale(low: str) -> float | None:
+    """The fraction of normal speed a sentence asks for near objects and walls."""
+    if m := _PERCENT.search(low):
+        return min(1.0, max(0.1, int(m.group(1)) / 100))
+    if re.search(r"\b(faster|full speed|normal speed|usual speed|speed up|quicker)\b", low):
+        return None if re.search(r"\b(slow\w*|careful\w*)\b", low) else 1.0
+    if re.search(r"\bhalf (?:the )?speed\b", low):
+        return 0.5
+    if re.search(r"\b(much|a lot|way|very|really) (slow\w*|careful\w*)|\bcrawl\b", low):
+        return 0.3
+    if re.search(r"\b(slow\w*|careful\w*|gentler moves|take it easy)\b", low):
+        return 0.5
+    return None
+
+
+_EXACT_WORDS = re.compile(r"\b(exact\w*|precise\w*|original|same (?:spot|place|position))")
+_CONTAINER_WORDS = {"vegetable": r"veg\w*", "fruit": r"fruits?"}
+
+
+def _names_container(low: str, container: str) -> bool:
+    """ "the vegetable basket", "the veg basket", "with the vegetables", "fruit box"."""
+    if container.replace("_", " ") in low:
+        return True
+    head = container.split("_")[0]
+    return bool(re.search(rf"\b{_CONTAINER_WORDS.get(head, re.escape(head) + 's?')}\b", low))
 
 
 def _clauses(utt: str) -> list[str]:
@@ -567,6 +740,16 @@ def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
     return Arm.right if used.pop() is Arm.left else Arm.left
 
 
+# where a segmentation prompt's description starts: "the gourd means the green bottle ...",
+# "call the gourd a green bottle gourd when you search for it", "the carambola is the ..."
+_DESC_END = r"(?:,| when | while | if | so | because |$)"
+SEGMENT_PHRASE = (
+    r"\bmeans? (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\bcall(?:ed)? (?:the |a |an )?\w+ (?:as )?(?:the |a |an )?(.+?)" + _DESC_END,
+    r"\b(?:refers? to|is called) (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\blooks? like (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\b(?:is|are) (?:the |a |an )?(.+?)" + _DESC_END,
+)
 READ_BACK = "read_back"
 READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not refuse
 CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
@@ -599,7 +782,10 @@ CUES = {
     ),
     "tighten_collection": re.compile(r"\b(completely|entirely|fully|not good enough)\b"),
     "relax_reset": re.compile(r"\breset\w*\b|original (spot|position)|same (spot|place)"),
-    "segmentation_prompt": re.compile(r"\b(is|are) the \w+|looks? like|\bcall the\b"),
+    "segmentation_prompt": re.compile(
+        r"\b(is|are) the \w+|looks? like|\bcall(ed)? the\b|\bmeans\b|\brefers? to\b|"
+        r"\bwhen you (search|look)"
+    ),
     "depth_offset": re.compile(r"\b(deeper|lower|further down|shallow\w*|below)\b"),
     "grip": re.compile(r"\b(firm\w*|gentl\w*|harder|squeeze|hold|grip)\b"),
     "arm_selection": re.compile(r"\b(left|right) arm\b|\barm (for|to|should)\b"),
@@ -608,8 +794,11 @@ CUES = {
         r"\b(first|last|before anything|for the end|goes last|begin with|start with)\b"
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+)\b"),
-    "nudge": re.compile(r"\b(nudge|shift|move)\b"),
+    "nudge": re.compile(
+        r"\b(nudge|shift|move|closer|nearer|(?:farther|further)(?! (?:down|up|in)))\b"
+    ),
     "physical_reset": re.compile(r"\b(by hand|manually|myself|by me)\b"),
+    "speed": re.compile(r"\b(slow\w*|faster|speed\w*|quicker|bump\w*|knock\w*)\b"),
     "settle_time": re.compile(r"\b(wait|settle\w*|pause)\b.*\b(s|sec\w*|seconds?)\b"),
 }
 
@@ -634,6 +823,8 @@ def _slot(adj: object) -> tuple[str, ...]:
         fields = ("containment", "reset_mode", "assignments", "note")
         # notes are requirements of their own: two different ones are two rules
         return (kind, adj.phase, *[f for f in fields if getattr(adj, f)], adj.note or "")
+    if isinstance(adj, Speed):  # one speed per container
+        return (kind, adj.near or "")
     return (kind,)
 
 

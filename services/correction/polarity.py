@@ -24,7 +24,15 @@ from __future__ import annotations
 import re
 from typing import Literal
 
-__all__ = ["CONTAINMENT_WORDS", "Polarity", "containment_polarity", "mentions_containment"]
+__all__ = [
+    "CONTAINMENT_WORDS",
+    "Polarity",
+    "containment_polarity",
+    "depth_polarity",
+    "grip_polarity",
+    "mentions_containment",
+    "reset_polarity",
+]
 
 Polarity = Literal["relax", "tighten"]
 
@@ -44,6 +52,11 @@ _NO_MATTER = re.compile(r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho c
 _PROHIBIT = re.compile(
     r"\b(?:may|must|should|can)(?:n't| not|nt) (?:\w+ )?(?:stick|poke|hang|be outside|overhang)"
 )
+# a permission to stick out: "it can stick out", "may hang over the rim", "is allowed to poke"
+_PERMIT = re.compile(
+    r"\b(?:can|may|could|is allowed to|are allowed to|gets? to) (?:\w+ )?"
+    r"(?:stick|poke|hang|be outside|overhang|protrude)"
+)
 _OBLIGE = re.compile(
     r"\b(must|has to|have to|needs? to|need for|required?|requires?|insist\w*|"
     r"only counts?|want every|whole object|completely|entirely|fully|all the way)\b"
@@ -56,6 +69,7 @@ _TIGHTEN_STRICT = re.compile(r"\b(stricter|more strict|tighten\w*|be strict)\b")
 CONTAINMENT_WORDS = re.compile(
     r"\b(inside|in the (?:basket|box|container)|into the (?:basket|box)|partly|partial\w*|"
     r"part of it|sticks? out|sticking out|pokes?|poking|hang\w* over|over the (?:rim|edge)|"
+    r"overhang\w*|protrud\w*|"
     r"containment|fully in|completely in|entirely in|half in|mostly in|outside|strict|picky)\b"
 )
 
@@ -82,6 +96,9 @@ def containment_polarity(text: str) -> Polarity | None:
         votes.append("relax")
     for _ in _PROHIBIT.finditer(low):
         votes.append("tighten")
+    for m in _PERMIT.finditer(low):
+        if not _negated(low, m.start()):
+            votes.append("relax")
     for m in _REJECT.finditer(low):
         votes.append("relax" if _negated(low, m.start()) else "tighten")
     for m in _ACCEPT.finditer(low):
@@ -109,3 +126,122 @@ def containment_polarity(text: str) -> Polarity | None:
     if all(v == votes[0] for v in votes):
         return votes[0]
     return None
+
+
+# ------------------------------------------------------------------ grip and depth polarity
+# A directive says which way to go and is flipped by a negation before it ("don't squeeze so
+# hard": gentler); a complaint about what the robot did says the opposite of its word ("too
+# loose": firmer, "too deep": higher); a harm the operator wants avoided points one way
+# whatever the negation ("don't crush it", "it keeps slipping").
+GripPolarity = Literal["firm", "gentle"]
+DepthPolarity = Literal["deeper", "higher"]
+
+_TOO = r"\b(?:too|so|that|very|way too|a bit too|overly)\s+"
+_GRIP_FIRM = re.compile(
+    r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|"
+    r"more (?:force|pressure|grip)|solid(?:ly)?)\b"
+)
+_GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
+_GRIP_GENTLE = re.compile(
+    r"\b(gentl\w*|soft(?:ly|er)|light(?:ly|er)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
+    r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r)?|relax\w*|ease up)\b"
+)
+_GRIP_HARM_FIRM = re.compile(
+    r"\b(slip\w*|drop\w*|fall\w* out|falls?|slid\w* out|lost (?:it|the)|loses? (?:it|the))\b"
+)
+_GRIP_HARM_GENTLE = re.compile(
+    r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
+    r"hurt\w*)\b"
+)
+_DEPTH_DEEPER = re.compile(
+    r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below)\b"
+)
+_DEPTH_HIGHER = re.compile(
+    r"\b(higher|shallower|less deep|further up|farther up|up(?:wards?)?|above|less low)\b"
+)
+_DEPTH_TOO_DEEP = re.compile(_TOO + r"(deep|low|far down)\b")
+_DEPTH_TOO_HIGH = re.compile(_TOO + r"(shallow|high|far up)\b|\bnot deep enough\b")
+_PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
+
+
+def _norm(text: str) -> str:
+    return " ".join(text.lower().replace("\u2019", "'").split())
+
+
+def grip_polarity(text: str) -> GripPolarity | None:
+    """``firm``, ``gentle``, or None when the words point both ways or nowhere."""
+    low = _norm(text)
+    votes: list[GripPolarity] = []
+    for m in _GRIP_FIRM.finditer(low):
+        if re.search(_TOO + r"$", low[: m.start()]):
+            votes.append("gentle")  # "too hard", "so tight"
+        else:
+            votes.append("gentle" if _negated(low, m.start()) else "firm")
+    for m in _GRIP_GENTLE.finditer(low):
+        if re.search(_TOO + r"$", low[: m.start()]) or m.group(0).startswith("loose"):
+            votes.append("firm")  # "too gentle", "the grip is loose"
+        else:
+            votes.append("firm" if _negated(low, m.start()) else "gentle")
+    votes += ["firm" for _ in _GRIP_HARM_FIRM.finditer(low)]
+    votes += ["gentle" for _ in _GRIP_HARM_GENTLE.finditer(low)]
+    if not votes:  # "don't squeeze it", "squeeze it": only when no adverb says how
+        for m in _GRIP_SQUEEZE.finditer(low):
+            votes.append("gentle" if _negated(low, m.start()) else "firm")
+    if not votes or any(v != votes[0] for v in votes):
+        return None
+    return votes[0]
+
+
+def depth_polarity(text: str) -> DepthPolarity | None:
+    """``deeper`` (further along the approach), ``higher``, or None when unclear."""
+    low = _PHRASAL_UP.sub(" ", _norm(text))  # "picks it up": no direction
+    votes: list[DepthPolarity] = []
+    votes += ["higher" for _ in _DEPTH_TOO_DEEP.finditer(low)]
+    votes += ["deeper" for _ in _DEPTH_TOO_HIGH.finditer(low)]
+    for m in _DEPTH_DEEPER.finditer(low):
+        votes.append("higher" if _negated(low, m.start()) else "deeper")
+    for m in _DEPTH_HIGHER.finditer(low):
+        votes.append("deeper" if _negated(low, m.start()) else "higher")
+    if not votes:
+        if re.search(r"\bless\b", low):
+            votes.append("higher")  # "1 cm less", "a bit less this time"
+        elif m2 := re.search(r"\bdeep\b", low):
+            votes.append("higher" if _negated(low, m2.start()) else "deeper")
+    if not votes or any(v != votes[0] for v in votes):
+        return None
+    return votes[0]
+
+
+# ------------------------------------------------------------------ reset criterion
+ResetPolarity = Literal["exact", "loose"]
+_EXACT = re.compile(
+    r"\b(exact\w*|precise\w*|original (?:spot|place|position|location)s?|"
+    r"same (?:spot|place|position|location)s?|where (?:it|they|each \w+|every\w*|\w+) "
+    r"(?:was|were|started|began|came from|stood)|starting (?:spot|place|position)s?)\b"
+)
+_LOOSE = re.compile(
+    r"\b(anywhere|any ?where|any (?:spot|place|position)|roughly|approximately|as long as|"
+    r"(?:does|do)(?:n't|nt| not) matter|no matter|(?:don't|dont|do not) care|whatever spot|"
+    r"wherever|not (?:needed|necessary|required|important)|good enough|close enough|"
+    r"(?:does|do)(?:n't|nt| not) (?:need|have) to|no need|needn't|need not)\b"
+)
+
+_NEED_NOT = re.compile(
+    r"\b(?:does|do)(?:n't|nt| not) (?:need|have) to|\bno need\b|\bneedn't|\bneed not\b|"
+    r"\bnot necessary\b|\b(?:forget|ignore|disregard|never mind|don't worry about)\b"
+)
+
+
+def reset_polarity(text: str) -> ResetPolarity | None:
+    """``exact`` (every object back where it started), ``loose`` (out of the container is
+    enough), or None when the words say neither or both."""
+    low = _norm(text)
+    votes: list[ResetPolarity] = ["loose" for _ in _LOOSE.finditer(low)]
+    for m in _EXACT.finditer(low):
+        after = " ".join(low[m.end() :].split()[:_WINDOW])
+        dismissed = re.search(r"matter|not (?:needed|necessary|required|important)", after)
+        waived = _NEED_NOT.search(low[: m.start()])  # "does not need to restore the exact ..."
+        votes.append("loose" if _negated(low, m.start()) or dismissed or waived else "exact")
+    if not votes or any(v != votes[0] for v in votes):
+        return None
+    return votes[0]

@@ -85,11 +85,18 @@ def _measure_support(
 
 
 def _slide_clear(
-    plan: GraspPlan, points: np.ndarray, on_target: np.ndarray, T_world_base: np.ndarray
+    plan: GraspPlan,
+    points: np.ndarray,
+    on_target: np.ndarray,
+    T_world_base: np.ndarray,
+    hidden: np.ndarray,
 ) -> None:
     """Where no grasp fits because something raised (a container wall, a neighbour) crowds
-    the target: a point on its top and a shift away from what crowds it (arm base frame)."""
-    target, rest = points[on_target], points[~on_target]
+    the target: a point on its top and a shift away from what crowds it (arm base frame).
+    ``hidden``: the space the camera cannot see beside the target (behind a wall's top);
+    it crowds the target as the sampler counts it, so the slide moves away from it too."""
+    target = points[on_target]
+    rest = np.concatenate([points[~on_target], hidden.astype(points.dtype)])
     if len(target) < 10 or len(rest) < 10:
         return
     centre = target[:, :2].mean(axis=0)
@@ -265,21 +272,16 @@ def plan_grasp(
     target = points[on_target]
     T_world_cam = np.asarray(meta.T_world_cam)
     _measure_support(plan, points, on_target, T_world_base, place_xy_m)
+    hidden = np.concatenate(
+        [
+            _hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam),
+            _target_shadow(points, on_target, mask, meta.intrinsics, T_world_cam),
+        ]
+    )
     cands = (
         candidates
         if candidates is not None
-        else sample_grasps(
-            points,
-            target,
-            T_world_cam[:3, 3],
-            cfg,
-            hidden_points=np.concatenate(
-                [
-                    _hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam),
-                    _target_shadow(points, on_target, mask, meta.intrinsics, T_world_cam),
-                ]
-            ),
-        )
+        else sample_grasps(points, target, T_world_cam[:3, 3], cfg, hidden_points=hidden)
     )
     plan.candidates = cands.sampled
     plan.after_collision = cands.collision_free
@@ -290,7 +292,7 @@ def plan_grasp(
     if len(cands) == 0:
         plan.failure = GraspFailure.all_in_collision
         plan.reason = f"all {cands.sampled} grasp frames collide with the scene"
-        _slide_clear(plan, points, on_target, T_world_base)
+        _slide_clear(plan, points, on_target, T_world_base, hidden)
         return plan
     cands = mask_projection(cands, mask, meta.intrinsics, T_world_cam)
     plan.after_mask = len(cands)
@@ -330,5 +332,5 @@ def plan_grasp(
             return plan
     plan.failure = GraspFailure.unreachable
     plan.reason = f"the {arm.value} arm cannot reach any of {len(cands)} grasps ({checked} tried)"
-    _slide_clear(plan, points, on_target, T_world_base)
+    _slide_clear(plan, points, on_target, T_world_base, hidden)
     return plan

@@ -34,6 +34,7 @@ from z2s.robot.model import GRIPPER_MAX_M
 from z2s.robot.phases import (
     PRE_GRASP_BACKOFF_M,
     RETRACT_M,
+    STRAIGHT,
     IKCache,
     Phase,
     PhaseChainError,
@@ -164,7 +165,7 @@ class TaskRunner:
             )
         sim_t = 0.0
         for phase in phases:
-            res = await self._move(task.arm, phase, real_time)
+            res = await self._move(task.arm, phase, real_time, task.speed_scale)
             sim_t = res.sim_time_s
             if res.fault is not None:  # the scene was restored to this phase's start
                 return await self._faulted(task, phase, res, plan, real_time)
@@ -223,12 +224,18 @@ class TaskRunner:
             return f"the object slipped out of the gripper during {phase.name}"
         return None
 
-    async def _move(self, arm: Arm, phase: Phase, real_time: bool) -> ExecutionResult:
+    async def _move(
+        self, arm: Arm, phase: Phase, real_time: bool, speed: float = 1.0
+    ) -> ExecutionResult:
+        """One phase; ``speed`` (a task's ``speed_scale``) slows the phases near objects and
+        walls (``STRAIGHT``), never the free moves between them."""
         q0, g0 = await self.executor.arm_state(arm)
+        speed = speed if phase.name in STRAIGHT else 1.0
         if phase.path is not None and phase.duration_s is None:
-            points = path_trajectory(q0, phase.path)
+            points = path_trajectory(q0, phase.path, speed=speed)
         else:
-            points = min_jerk(q0, phase.q, phase.duration_s or phase_duration(q0, phase.q))
+            duration = phase.duration_s or phase_duration(q0, phase.q)
+            points = min_jerk(q0, phase.q, duration / speed)
         grip = np.full(len(points), phase.gripper_m)
         if phase.gripper_m != g0 and np.allclose(q0, phase.q, atol=1e-3):
             grip = g0 + (phase.gripper_m - g0) * np.linspace(1 / len(points), 1, len(points))
@@ -261,7 +268,7 @@ class TaskRunner:
                 grasp=plan,
             )
         for phase in phases:
-            res = await self._move(task.arm, phase, real_time)
+            res = await self._move(task.arm, phase, real_time, task.speed_scale)
             if res.fault is not None:
                 return await self._faulted(task, phase, res, plan, real_time)
         return None

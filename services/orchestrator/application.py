@@ -30,6 +30,7 @@ from schemas.memory import (
     SettleTime,
     Situation,
     Skip,
+    Speed,
 )
 from schemas.run import PhaseKind, Plan
 from schemas.sim import Arm
@@ -59,6 +60,20 @@ def _near(plan: Plan, obj: str) -> list[str]:
         for c, (cx, cy) in plan.container_xy_m.items()
         if np.hypot(xy[0] - cx, xy[1] - cy) < NEAR_M
     ]
+
+
+def _task_near(plan: Plan, t: PickPlaceTask, obj: str) -> list[str]:
+    """The containers a task picks from or places at."""
+    near = _near(plan, obj)
+    if t.arm.value in plan.arm_bases:
+        base = np.asarray(plan.arm_bases[t.arm.value])
+        x, y, _, _ = base @ np.array([t.x_place_m, t.y_place_m, 0.0, 1.0])
+        near += [
+            c
+            for c, (cx, cy) in plan.container_xy_m.items()
+            if np.hypot(x - cx, y - cy) < NEAR_M and c not in near
+        ]
+    return near
 
 
 def _switch_arm(plan: Plan, t: PickPlaceTask, arm: Arm) -> PickPlaceTask:
@@ -109,6 +124,10 @@ def apply_memory(
                     skipped.add(obj)
                 case Priority():
                     rank = c.rank
+                case Speed() if c.near is None or c.near in _task_near(plan, t, obj):
+                    t = t.model_copy(update={"speed_scale": min(t.speed_scale, c.scale)})
+                case Speed():
+                    continue  # a task far from that container
             if e.id not in applied:
                 applied.append(e.id)
         for adj in one_shot:

@@ -157,16 +157,19 @@ def ready_seed(ik: ArmIK, home_rad: np.ndarray) -> np.ndarray:
     return _READY[ik]
 
 
-def path_trajectory(q0: np.ndarray, path: np.ndarray, rate_hz: float = RATE_HZ) -> np.ndarray:
+def path_trajectory(
+    q0: np.ndarray, path: np.ndarray, rate_hz: float = RATE_HZ, speed: float = 1.0
+) -> np.ndarray:
     """(N, 6) joint targets through the waypoints ``path`` from q0, on one min-jerk profile
-    over the path's length (each joint's largest step per segment), at the joint speed limit."""
+    over the path's length (each joint's largest step per segment), at ``speed`` times the
+    joint speed limit."""
     way = np.vstack([np.asarray(q0, dtype=float)[None, :], np.asarray(path, dtype=float)])
     seg = np.max(np.abs(np.diff(way, axis=0)), axis=1)
     arc = np.concatenate([[0.0], np.cumsum(seg)])
     total = float(arc[-1])
     if total < 1e-9:
         return np.asarray(way[-1:])
-    duration = max(MIN_PHASE_S, 1.875 * total / MAX_JOINT_SPEED_RAD_S)
+    duration = max(MIN_PHASE_S, 1.875 * total / MAX_JOINT_SPEED_RAD_S) / speed
     n = max(1, int(np.ceil(duration * rate_hz)))
     s = np.arange(1, n + 1) / n
     at = (10 * s**3 - 15 * s**4 + 6 * s**5) * total

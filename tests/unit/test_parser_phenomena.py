@@ -1,0 +1,222 @@
+"""What an operator types that the first parser got backwards or refused: a grip or depth
+said through a negation or a complaint ("don't squeeze it so hard", "too deep"), an exact or a
+loose reset, a negated arm, a question, a typing slip, and the speed near a container, which
+the round applies to the tasks it concerns and the motion then runs slower."""
+
+from __future__ import annotations
+
+import asyncio
+
+import numpy as np
+import pytest
+
+from bench.reliability import _centre, _nearest_arm, _run, _task
+from schemas.criteria import ResetMode
+from schemas.manipulation import TaskStatus
+from schemas.memory import (
+    ArmChoice,
+    Correction,
+    CorrectionContext,
+    CorrectionKind,
+    CriterionEdit,
+    DepthOffset,
+    Grip,
+    MemoryEntry,
+    ParseRequest,
+    RetryLimit,
+    Skip,
+    Speed,
+)
+from schemas.run import PhaseKind, Plan
+from schemas.sim import Arm, SceneReset
+from services.correction.parser import EmbeddedParser
+from services.correction.polarity import depth_polarity, grip_polarity, reset_polarity
+from services.correction.spelling import Speller, edit_distance
+from services.orchestrator.application import apply_memory
+from services.orchestrator.planner import Observation, embedded_plan
+from sim.world import SimWorld
+
+pytestmark = pytest.mark.unit
+
+CTX = CorrectionContext(
+    phase="collect",
+    objects=["banana", "avocado", "grape", "pepper", "plate"],
+    containers=["basket"],
+    reasons=["The pepper slipped out of the gripper during lift."],
+    arms={"pepper": Arm.left},
+)
+
+
+@pytest.fixture(scope="module")
+def parser() -> EmbeddedParser:
+    return EmbeddedParser()
+
+
+def parse(p: EmbeddedParser, text: str) -> Correction:
+    return p.parse(ParseRequest(utterance=text, context=CTX))
+
+
+def stored(p: EmbeddedParser, text: str) -> object:
+    c = parse(p, text)
+    assert c.kind is CorrectionKind.persistent, (text, c.message)
+    (entry,) = c.entries
+    return entry.correction
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("don't squeeze the avocado so hard", "gentle"),
+        ("hold the banana softly", "gentle"),
+        ("you are crushing the grapes", "gentle"),
+        ("the grip on the grapes is too tight", "gentle"),
+        ("squeeze the grapes more gently", "gentle"),
+        ("the grip on the pepper is too loose", "firm"),
+        ("it keeps slipping out, hold the pepper tighter", "firm"),
+        ("not so gentle with the plate", "firm"),
+    ],
+)
+def test_a_grip_said_through_a_negation_or_a_complaint_keeps_its_sense(
+    parser: EmbeddedParser, text: str, want: str
+) -> None:
+    assert grip_polarity(text) == want
+    adj = stored(parser, text)
+    assert isinstance(adj, Grip)
+    assert adj.grip == want, (text, adj)
+
+
+@pytest.mark.parametrize(
+    ("text", "sign", "metres"),
+    [
+        ("grasp the plate 5 mm less deep", -1, 0.005),
+        ("you go too deep on the banana", -1, 0.01),
+        ("the grasp on the plate is too shallow", 1, 0.01),
+        ("don't go so low on the avocado", -1, 0.01),
+        ("go lower on the grape, it only picks up the top", 1, 0.01),
+        ("reach two centimetres further down on the banana", 1, 0.02),
+    ],
+)
+def test_a_depth_keeps_its_direction(
+    parser: EmbeddedParser, text: str, sign: int, metres: float
+) -> None:
+    assert depth_polarity(text) == ("deeper" if sign > 0 else "higher")
+    adj = stored(parser, text)
+    assert isinstance(adj, DepthOffset)
+    assert adj.offset_m == pytest.approx(sign * metres), (text, adj)
+
+
+def test_a_depth_that_points_both_ways_is_asked_not_stored(parser: EmbeddedParser) -> None:
+    c = parse(parser, "the plate grasp is off, deeper or higher, I am not sure")
+    assert c.kind is CorrectionKind.not_understood
+    assert "deeper or higher" in c.message
+
+
+@pytest.mark.parametrize(
+    ("text", "mode"),
+    [
+        ("the reset must put every object back in its original spot", ResetMode.exact_positions),
+        ("after resetting the exact positions don't matter", ResetMode.all_outside),
+        ("forget the original positions when you reset", ResetMode.all_outside),
+        ("the reset does not need to restore the exact positions", ResetMode.all_outside),
+        ("a reset is fine when at least one object is out", ResetMode.any_outside),
+    ],
+)
+def test_a_reset_rule_is_exact_or_loose_as_said(
+    parser: EmbeddedParser, text: str, mode: ResetMode
+) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, CriterionEdit)
+    assert adj.reset_mode is mode, (text, adj)
+    if mode is not ResetMode.any_outside:
+        assert reset_polarity(text) == ("exact" if mode is ResetMode.exact_positions else "loose")
+
+
+def test_a_negated_arm_is_the_other_one(parser: EmbeddedParser) -> None:
+    assert stored(parser, "don't use the left arm for the pepper") == ArmChoice(arm=Arm.right)
+    assert stored(parser, "not the right hand, use the left one for the banana") == ArmChoice(
+        arm=Arm.left
+    )
+
+
+@pytest.mark.parametrize(
+    "text", ["why did it fail?", "what is the banana doing there", "is the pepper broken?"]
+)
+def test_a_question_changes_nothing(parser: EmbeddedParser, text: str) -> None:
+    c = parse(parser, text)
+    assert c.kind is CorrectionKind.not_understood
+    assert not c.entries
+    assert not c.one_shot
+    assert "question" in c.message
+
+
+def test_typing_slips_are_read_as_the_word_meant(parser: EmbeddedParser) -> None:
+    assert edit_distance("skp", "skip") == 1
+    assert edit_distance("teh", "the") == 1
+    speller = Speller(["skip", "slide", "avocado"])
+    assert speller.correct("skp the avacado") == "skip the avocado"
+    assert speller.correct("the side wall") == "the side wall"  # an English word stays
+    assert isinstance(stored(parser, "skp the plate"), Skip)
+    assert isinstance(stored(parser, "ignor the plate"), Skip)
+    assert stored(parser, "set the retry budget to 2") == RetryLimit(limit=2)
+
+
+def _plan() -> Plan:
+    T = {}
+    for arm, y in ((Arm.left, 0.3), (Arm.right, -0.3)):
+        m = np.eye(4)
+        m[:3, 3] = (0, y, 0.15)
+        T[arm] = m
+    at = {"banana": (0.3, 0.2), "plate": (0.35, -0.2)}
+    return embedded_plan("tidy", Observation("basket", list(at), at, {"basket": (0.3, 0.0)}, T))
+
+
+def test_slower_near_the_basket_is_a_rule_the_round_applies_to_the_tasks_there(
+    parser: EmbeddedParser,
+) -> None:
+    c = parse(parser, "move slower near the basket, you keep bumping it")
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.correction == Speed(scale=0.5, near="basket")
+    assert stored(parser, "go at 30 % speed near the basket") == Speed(scale=0.3, near="basket")
+    plan = _plan()
+    rule = MemoryEntry(
+        id="m-1",
+        group=entry.group,
+        trigger=entry.trigger,
+        correction=entry.correction,
+        scope=entry.scope,
+        source_utterance="move slower near the basket",
+        created="2026-12-15T00:00:00Z",
+        active=True,
+    )
+    args = (plan.collection_criterion, plan.reset_criterion)
+    collect = apply_memory(plan, PhaseKind.collect, *args, [rule])
+    assert collect.tasks
+    assert all(t.speed_scale == 0.5 for t in collect.tasks)  # every task places in the basket
+    assert rule.id in collect.applied
+    plain = apply_memory(plan, PhaseKind.collect, *args, [])
+    assert all(t.speed_scale == 1.0 for t in plain.tasks)
+    far = rule.model_copy(update={"correction": Speed(scale=0.5, near="blue_box")})
+    assert all(
+        t.speed_scale == 1.0 for t in apply_memory(plan, PhaseKind.collect, *args, [far]).tasks
+    )
+
+
+def test_a_slowed_task_takes_longer_near_the_object_and_still_succeeds() -> None:
+    """The same seeded pick and place at normal and at half speed in the simulator: the
+    slowed one runs longer in sim time and still puts the object in the basket."""
+    times = {}
+    for scale in (1.0, 0.5):
+        world = SimWorld(SceneReset(scene="basket", objects=["avocado"], seed=3))
+        try:
+            xy = world.data.body("avocado").xpos
+            arm = _nearest_arm(world, (float(xy[0]), float(xy[1])))
+            task = _task(world, "avocado", arm, _centre(world, "basket"))
+            t0 = float(world.data.time)
+            (res,) = asyncio.run(_run(world, [task.model_copy(update={"speed_scale": scale})]))
+            assert res.status is TaskStatus.completed, res.reason
+            assert world.object_state("avocado").container == "basket"
+            times[scale] = float(world.data.time) - t0
+        finally:
+            world.close()
+    assert times[0.5] > times[1.0] + 0.5, times
