@@ -118,6 +118,12 @@ chatter:
   - lunch break in ten minutes
   - the weather is nice today
   - ok
+undo:
+  - undo that
+  - take back my last correction
+  - go back to how you did it before
+  - forget the rule I just gave you
+  - cancel the last change
 physical_reset:
   - I reset the scene by hand
   - I put the objects back myself

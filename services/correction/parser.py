@@ -253,6 +253,8 @@ class EmbeddedParser:
 
     def _parse_one(self, utt: str, req: ParseRequest) -> Correction:
         intent, conf = self.classify(utt)
+        if UNDO.search(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
+            intent, conf = "undo", max(conf, self.threshold)
         if intent == "chatter":
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -467,7 +469,7 @@ class EmbeddedParser:
                         if f"near the {c.replace('_', ' ')}" in low
                     ),
                     None,
-                )
+                ) or _there(low, ctx)
                 if not objs and near is None:
                     raise _Refused("For which objects should that arm be used?")
                 if one_shot:
@@ -577,7 +579,9 @@ class EmbeddedParser:
                 scale = _speed_scale(low)
                 if scale is None:
                     raise _Refused("Nothing was changed. Slower or faster, and how much?")
-                near = next((c for c in ctx.containers if _names_container(low, c)), None)
+                near = next(
+                    (c for c in ctx.containers if _names_container(low, c)), None
+                ) or _there(low, ctx)
                 if near is None and re.search(r"\b(basket|box|container|bin)\b", low):
                     near = ctx.containers[0] if len(ctx.containers) == 1 else None
                 where = f"near the {near.replace('_', ' ')}" if near else "near objects"
@@ -586,6 +590,16 @@ class EmbeddedParser:
                     Speed(scale=scale, near=near),
                     "motion",
                     f"move at {scale:.0%} speed {where}",
+                )
+            case "undo":
+                last = _last_rule(req.memory, objs)
+                if last is None:
+                    raise _Refused("Nothing was changed: there is no stored rule to undo.")
+                return Correction(
+                    kind=CorrectionKind.persistent,
+                    edits=[EntryEdit(id=last.id, active=False)],
+                    message=f'Undone: the rule "{last.source_utterance}" is now inactive; '
+                    "the cell behaves as before it.",
                 )
             case "physical_reset":
                 return Correction(
@@ -623,6 +637,7 @@ QUESTION = re.compile(
     r"^\s*(?:why|what(?! about| if)|how come|where|who|when|which)\b(?!.*\b(?:should|must)\b)"
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
 )
+UNDO = re.compile(r"\b(undo|like before|as before|revert (?:that|it|the last))\b")
 # words the speller corrects towards besides the intents' example words
 KEY_WORDS = [
     "firm",
@@ -730,6 +745,24 @@ def _referred(low: str, ctx: CorrectionContext) -> list[str]:
     return named if len(named) == 1 else []
 
 
+def _there(low: str, ctx: CorrectionContext) -> str | None:
+    """ "there", "in there": the container the ALERT is about (named in its reasons, or the
+    scene's only one)."""
+    if not re.search(r"\bthere\b", low):
+        return None
+    text = " ".join(ctx.reasons).lower()
+    named = [c for c in ctx.containers if c.replace("_", " ") in text]
+    if len(named) == 1:
+        return named[0]
+    return ctx.containers[0] if len(ctx.containers) == 1 else None
+
+
+def _last_rule(memory: list[MemoryEntry], objs: list[str]) -> MemoryEntry | None:
+    """The most recent active rule ("undo that", "like before"); about ``objs`` when named."""
+    active = [m for m in memory if m.active and (not objs or set(objs) & set(m.trigger.objects))]
+    return max(active, key=lambda m: m.created, default=None)
+
+
 def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
     """ "the other arm": the opposite of the arm the task of the object used."""
     if not _OTHER_ARM.search(low):
@@ -798,6 +831,9 @@ CUES = {
         r"\b(nudge|shift|move|closer|nearer|(?:farther|further)(?! (?:down|up|in)))\b"
     ),
     "physical_reset": re.compile(r"\b(by hand|manually|myself|by me)\b"),
+    "undo": re.compile(
+        r"\b(undo|take (?:that |it )?back|like before|as before|revert\w*|cancel\w*|go back to)\b"
+    ),
     "speed": re.compile(r"\b(slow\w*|faster|speed\w*|quicker|bump\w*|knock\w*)\b"),
     "settle_time": re.compile(r"\b(wait|settle\w*|pause)\b.*\b(s|sec\w*|seconds?)\b"),
 }
@@ -849,7 +885,7 @@ def _as_edits(c: Correction, memory: list[MemoryEntry]) -> Correction:
     trigger and slot edits it in place ("go 1 cm deeper" after "8 mm deeper"); one that
     contradicts it replaces it: the old entry is deactivated (kept, with its utterance, for the
     audit trail) and the new one stored, so the two are never active together."""
-    keep, edits, replaced = [], [], []
+    keep, edits, replaced = [], list(c.edits), []
     for new in c.entries:
         same = next(
             (

@@ -220,3 +220,47 @@ def test_a_slowed_task_takes_longer_near_the_object_and_still_succeeds() -> None
         finally:
             world.close()
     assert times[0.5] > times[1.0] + 0.5, times
+
+
+def _rule(i: int, text: str, c: Correction) -> MemoryEntry:
+    (e,) = c.entries
+    return MemoryEntry(
+        id=f"m-{i}",
+        group=e.group,
+        trigger=e.trigger,
+        correction=e.correction,
+        scope=e.scope,
+        source_utterance=text,
+        created=f"2026-12-15T00:00:0{i}Z",
+        active=True,
+    )
+
+
+def test_undo_and_like_before_deactivate_the_latest_rule_they_refer_to(
+    parser: EmbeddedParser,
+) -> None:
+    said = ["grasp the banana 1 cm deeper", "hold the pepper more firmly"]
+    memory = [_rule(i, t, parse(parser, t)) for i, t in enumerate(said)]
+    c = parser.parse(ParseRequest(utterance="undo that", context=CTX, memory=memory))
+    assert c.kind is CorrectionKind.persistent, c.message
+    assert not c.entries
+    assert [(e.id, e.active) for e in c.edits] == [("m-1", False)]  # the latest one
+    c = parser.parse(
+        ParseRequest(utterance="grasp the banana like before", context=CTX, memory=memory)
+    )
+    assert [(e.id, e.active) for e in c.edits] == [("m-0", False)]  # the banana's
+    none = parser.parse(ParseRequest(utterance="undo that", context=CTX))
+    assert none.kind is CorrectionKind.not_understood
+    assert "no stored rule" in none.message
+
+
+def test_there_is_the_container_the_alert_is_about(parser: EmbeddedParser) -> None:
+    ctx = CTX.model_copy(
+        update={
+            "containers": ["fruit_basket", "vegetable_basket"],
+            "reasons": ["The pepper is not in the vegetable basket."],
+        }
+    )
+    c = parser.parse(ParseRequest(utterance="slow down in there", context=ctx))
+    assert c.kind is CorrectionKind.persistent, c.message
+    assert c.entries[0].correction == Speed(scale=0.5, near="vegetable_basket")
