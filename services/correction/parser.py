@@ -198,7 +198,13 @@ class EmbeddedParser:
         examples: dict[str, list[str]] = yaml.safe_load(intents.read_text())
         self.labels = [intent for intent, xs in examples.items() for _ in xs]
         self.protos = self.encode([_mask(x) for xs in examples.values() for x in xs])
-        words = {w for xs in examples.values() for x in xs for w in re.findall(r"[a-z]+", x)}
+        words = {
+            w
+            for xs in examples.values()
+            for x in xs
+            for w in re.findall(r"[a-z]+(?:'[a-z]+)?", x.lower())
+            if "'" not in w
+        }
         self.speller = Speller(
             words
             | set(KEY_WORDS)
@@ -634,7 +640,8 @@ class EmbeddedParser:
 # a question about what happened, not an instruction ("why did it fail?"); "how about ..."
 # and "can you ..." are requests
 QUESTION = re.compile(
-    r"^\s*(?:why|what(?! about| if)|how come|where|who|when|which)\b(?!.*\b(?:should|must)\b)"
+    r"^\s*(?:why|what(?! about| if)|how come|where|who(?! cares)|when|which)\b"
+    r"(?!.*\b(?:should|must)\b)"
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
 )
 UNDO = re.compile(r"\b(undo|like before|as before|revert (?:that|it|the last))\b")
@@ -788,7 +795,7 @@ READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not r
 CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
 # intents a containment sentence is often mistaken for: "... still counts as in the basket"
 # (sorting), "don't be so strict about the banana" (skip), "make sure it is not ..." (grip)
-_MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip"}
+_MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
 
 
 def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:

@@ -12,6 +12,11 @@ from functools import cache
 __all__ = ["Speller", "edit_distance"]
 
 _SUFFIXES = ("ing", "ed", "es", "s", "ly", "er", "est")
+# negations typed without their apostrophe: words, never slips of another word
+_FUSED = frozenset(
+    "dont doesnt didnt isnt arent wasnt werent cant couldnt shouldnt wouldnt wont mustnt "
+    "neednt hasnt havent thats its im ive youre theyre".split()
+)
 
 
 def edit_distance(a: str, b: str, limit: int = 2) -> int:
@@ -47,7 +52,7 @@ class Speller:
         self.english = english if english is not None else _wordpiece_vocab()
 
     def known(self, word: str) -> bool:
-        if word in self.keywords or word in self.english:
+        if word in self.keywords or word in self.english or word in _FUSED:
             return True
         return any(
             word.endswith(s) and word[: -len(s)] in self.english
@@ -63,7 +68,11 @@ class Speller:
         return near.pop() if len(near) == 1 else word
 
     def correct(self, text: str) -> str:
-        return re.sub(r"[A-Za-z]+", lambda m: self._keep_case(m.group(0)), text)
+        """Each word corrected on its own; a contraction ("needn't") is left as it is."""
+        return re.sub(r"[A-Za-z]+(?:['\u2019][A-Za-z]+)?", lambda m: self._fix(m.group(0)), text)
+
+    def _fix(self, word: str) -> str:
+        return word if not word.isalpha() else self._keep_case(word)
 
     def _keep_case(self, word: str) -> str:
         fixed = self.correct_word(word.lower())

@@ -155,6 +155,7 @@ def test_typing_slips_are_read_as_the_word_meant(parser: EmbeddedParser) -> None
     speller = Speller(["skip", "slide", "avocado"])
     assert speller.correct("skp the avacado") == "skip the avocado"
     assert speller.correct("the side wall") == "the side wall"  # an English word stays
+    assert speller.correct("it needn't be, dont worry") == "it needn't be, dont worry"
     assert isinstance(stored(parser, "skp the plate"), Skip)
     assert isinstance(stored(parser, "ignor the plate"), Skip)
     assert stored(parser, "set the retry budget to 2") == RetryLimit(limit=2)
