@@ -14,8 +14,30 @@ __all__ = ["Speller", "edit_distance"]
 _SUFFIXES = ("ing", "ed", "es", "s", "ly", "er", "est")
 # negations typed without their apostrophe: words, never slips of another word
 _FUSED = frozenset(
-    "dont doesnt didnt isnt arent wasnt werent cant couldnt shouldnt wouldnt wont mustnt "
-    "neednt hasnt havent thats its im ive youre theyre".split()
+    [
+        "dont",
+        "doesnt",
+        "didnt",
+        "isnt",
+        "arent",
+        "wasnt",
+        "werent",
+        "cant",
+        "couldnt",
+        "shouldnt",
+        "wouldnt",
+        "wont",
+        "mustnt",
+        "neednt",
+        "hasnt",
+        "havent",
+        "thats",
+        "its",
+        "im",
+        "ive",
+        "youre",
+        "theyre",
+    ]
 )
 
 

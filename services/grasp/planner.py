@@ -117,6 +117,8 @@ def _slide_clear(
     if float(np.linalg.norm(away)) < 1e-6:
         return
     away /= np.linalg.norm(away)
+    far = np.linalg.norm(rest[:, :2] - centre, axis=1) < radius + SLIDE_M + CROWD_M
+    away = _roomiest(target, rest[far & (rest[:, 2] > bottom + 0.01)], away)
     # press where the top is highest near the centre, so the pads bear on the object
     near = target[np.linalg.norm(target[:, :2] - centre, axis=1) < 0.4 * radius + 0.005]
     z_top = float(np.percentile(near[:, 2], 90)) if len(near) >= 5 else top
@@ -125,6 +127,36 @@ def _slide_clear(
     v = T_base_world[:3, :3] @ np.array([away[0], away[1], 0.0]) * SLIDE_M
     plan.slide_from_m = (float(p[0]), float(p[1]), float(p[2]))
     plan.slide_by_m = (float(v[0]), float(v[1]))
+
+
+SLIDE_DIRECTIONS = 16
+
+
+def _roomiest(target: np.ndarray, walls: np.ndarray, away: np.ndarray) -> np.ndarray:
+    """The slide direction (unit, xy) within 90 deg of ``away`` that leaves the target's
+    footprint, moved by ``SLIDE_M``, farthest from every raised point ``walls`` (seen walls
+    and neighbours, and the space they hide), without dragging it into one on the way."""
+    foot = target[::4, :2]
+    if len(walls) == 0:
+        return away
+    walls = walls[:: max(1, len(walls) // 4000), :2]
+
+    def gap(shift: np.ndarray) -> float:
+        moved = foot[::2] + shift
+        return float(np.min(np.linalg.norm(walls[:, None, :] - moved[None, :, :], axis=2)))
+
+    start = gap(np.zeros(2))
+    best, best_room = away, -np.inf
+    for a in np.linspace(0.0, 2 * np.pi, SLIDE_DIRECTIONS, endpoint=False):
+        d = np.array([np.cos(a), np.sin(a)])
+        if float(d @ away) <= 0.0:
+            continue
+        if min(gap(d * SLIDE_M * s) for s in (0.25, 0.5, 0.75)) < 0.5 * start:
+            continue  # a wall in the way
+        room = gap(d * SLIDE_M)
+        if room > best_room:
+            best, best_room = d, room
+    return best
 
 
 def _hidden_behind(
@@ -272,16 +304,16 @@ def plan_grasp(
     target = points[on_target]
     T_world_cam = np.asarray(meta.T_world_cam)
     _measure_support(plan, points, on_target, T_world_base, place_xy_m)
-    hidden = np.concatenate(
-        [
-            _hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam),
-            _target_shadow(points, on_target, mask, meta.intrinsics, T_world_cam),
-        ]
-    )
+    # the space a wall or a neighbour hides beside the target (it crowds the target for the
+    # slide too), and where a surface may run on through the target's own shadow
+    hidden = _hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam)
+    shadow = _target_shadow(points, on_target, mask, meta.intrinsics, T_world_cam)
     cands = (
         candidates
         if candidates is not None
-        else sample_grasps(points, target, T_world_cam[:3, 3], cfg, hidden_points=hidden)
+        else sample_grasps(
+            points, target, T_world_cam[:3, 3], cfg, hidden_points=np.concatenate([hidden, shadow])
+        )
     )
     plan.candidates = cands.sampled
     plan.after_collision = cands.collision_free

@@ -2,9 +2,11 @@
 
     python -m services.recording.report var/runs/<run> [...] --out report.html
 
-Summary table per run (from the journal), a per-episode table (labels, rating, Appendix C.2
-statistics), and the per-episode distributions of Smoothness, Aesthetics, Brightness and RMS
-jerk as violin + box plots (the report's Figure 7). plotly.js is inlined: no network needed.
+Summary table per run (from the journal), what each Corrective Memory rule did (fired, success
+before and with it, the ALERT it answered and whether it came back), a per-episode table
+(labels, rating, Appendix C.2 statistics), and the per-episode distributions of Smoothness,
+Aesthetics, Brightness and RMS jerk as violin + box plots (the report's Figure 7). plotly.js
+is inlined: no network needed.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from schemas.run import EpisodeResult
 from services.recording.episode import load_stats
 from services.recording.quality import aggregate
 from z2s.journal import Journal, replay
+from z2s.rule_metrics import rule_metrics
 from z2s.summary import summarize
 
 __all__ = ["render_report"]
@@ -51,12 +54,31 @@ def _table(header: list[str], rows: Sequence[Sequence[object]]) -> str:
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
+def _share(pair: tuple[int, int]) -> str:
+    return f"{pair[0]}/{pair[1]}" if pair[1] else "-"
+
+
 def render_report(runs: list[Path]) -> str:
-    run_rows, ep_rows = [], []
+    run_rows, ep_rows, rule_rows = [], [], []
     values: dict[str, list[float]] = {m: [] for m, _ in METRICS}
     for run in sorted(runs):
-        rec = replay(Journal(run / "journal.jsonl").entries(), run)
+        entries = Journal(run / "journal.jsonl").entries()
+        rec = replay(entries, run)
         s = summarize(rec)
+        for m in rule_metrics(entries):
+            rule_rows.append(
+                [
+                    rec.run_id,
+                    m.rule_id,
+                    "+".join(m.phases),
+                    m.fired,
+                    _share(m.before),
+                    _share(m.with_rule),
+                    "; ".join(m.answered) or "-",
+                    m.recurred,
+                    m.avoided,
+                ]
+            )
         run_rows.append(
             [
                 rec.run_id,
@@ -129,6 +151,21 @@ def render_report(runs: list[Path]) -> str:
                 "TpHM",
             ],
             run_rows,
+        )
+        + "<h2>Corrective Memory rules</h2>"
+        + _table(
+            [
+                "run",
+                "rule",
+                "phase",
+                "fired (attempts)",
+                "passed before it",
+                "passed with it",
+                "the ALERT it answered",
+                "that ALERT again",
+                "ALERTs avoided",
+            ],
+            rule_rows,
         )
         + "<h2>Dataset statistics (episode mean ± sample std)</h2>"
         + _table(["metric", "mean", "std", "episodes"], agg_rows)

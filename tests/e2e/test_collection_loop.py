@@ -29,6 +29,7 @@ from services.recording.mcap_log import read_messages
 from tests.cluster import Cluster, cluster
 from tests.conftest import child_env
 from z2s.journal import Journal, replay
+from z2s.rule_metrics import rule_metrics
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(900)]
 
@@ -435,6 +436,18 @@ async def test_language_correction_is_stored_and_the_failure_alerts_only_once(
         and any("partly inside" in r for r in e.alert.reasons)
     )
     assert collect_alerts == 1  # the containment failure, once
+    # what the rule did, as the run report shows it
+    rule = next(
+        m
+        for m in rule_metrics(Journal(Path(run.folder) / "journal.jsonl").entries())
+        if any("partly inside" in r for r in m.answered)
+    )
+    assert rule.phases[0] == "collect"
+    assert rule.fired >= 3
+    assert rule.with_rule[0] >= 3  # the three counted episodes passed with it
+    assert rule.before[0] == 0  # nothing passed before it: the failure was systematic
+    assert rule.recurred == 0
+    assert rule.avoided >= 2
     later = [e for e in rec.episodes if e.counted]
     assert len(later) == 3
     assert all(e.rules_applied for e in later)

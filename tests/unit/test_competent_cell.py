@@ -25,6 +25,7 @@ from schemas.manipulation import (
 )
 from schemas.run import RunCreate
 from schemas.sim import Arm, JointTrajectory, ObjectPlacement, SceneReset, SimFaultKind
+from services.grasp.planner import SLIDE_M, _roomiest
 from services.motion.tasks import TaskRunner
 from services.verification.judge import judge
 from sim.world import HOME_RAD, SimWorld
@@ -128,7 +129,7 @@ class _CountingGrasps(WorldGrasps):
         return plan
 
 
-@pytest.mark.parametrize("wall", ["far", "side"])
+@pytest.mark.parametrize("wall", ["far", "side", "near"])
 def test_a_chili_lying_along_a_basket_wall_is_slid_clear_and_picked(wall: str) -> None:
     """No open jaw fits between the wall and the chili: the arm drags it clear, looks again,
     and picks it out onto the table in one task."""
@@ -138,6 +139,8 @@ def test_a_chili_lying_along_a_basket_wall_is_slid_clear_and_picked(wall: str) -
     x, y, yaw = {
         "far": (c.x[1] - gap, (c.y[0] + c.y[1]) / 2, np.pi / 2),
         "side": ((c.x[0] + c.x[1]) / 2, c.y[0] + gap, 0.0),
+        # the near wall hides a band of the floor from the head camera, where a jaw must go
+        "near": (c.x[0] + gap + 0.01, (c.y[0] + c.y[1]) / 2, np.pi / 2),
     }[wall]
     world.place_objects([ObjectPlacement(name="chili", x_m=x, y_m=y, yaw_rad=yaw)])
     assert world.object_state("chili").container == "fruit_basket"
@@ -199,3 +202,22 @@ def test_a_pepper_standing_in_a_basket_corner_is_picked_without_a_jaw_over_the_w
     assert state.on_table, state
     assert state.container is None, state
     world.close()
+
+
+def test_a_slide_goes_where_there_is_room_not_into_the_next_wall() -> None:
+    """An object 5 mm from one wall with another wall 7.5 cm across: pushing straight away
+    would end 5 mm from the other wall; the slide goes diagonally, into the open."""
+    a = np.linspace(0, 2 * np.pi, 60)
+    target = np.column_stack([0.02 * np.cos(a), 0.025 + 0.02 * np.sin(a), np.full(60, 0.03)])
+    xs = np.linspace(-0.1, 0.1, 200)
+    walls = np.concatenate(
+        [
+            np.column_stack([xs, np.zeros(200), np.full(200, 0.06)]),
+            np.column_stack([xs, np.full(200, 0.1), np.full(200, 0.06)]),
+        ]
+    )
+    d = _roomiest(target, walls, np.array([0.0, 1.0]))
+    moved = target[:, :2] + d * SLIDE_M
+    room = np.min(np.linalg.norm(walls[:, None, :2] - moved[None, :, :], axis=2))
+    assert room > 0.015, (d, room)
+    assert abs(d[0]) > 0.3  # not straight across
