@@ -34,6 +34,7 @@ from schemas.run import (
     EpisodeList,
     Feedback,
     PlanConfirm,
+    RuleList,
     RunAbort,
     RunControl,
     RunCreate,
@@ -180,6 +181,7 @@ RUN_ABORT = Endpoint("orchestrator", "abort", RunAbort, RunPublic)
 RUN_PAUSE = Endpoint("orchestrator", "pause", RunControl, RunPublic)
 RUN_RESUME = Endpoint("orchestrator", "resume", RunControl, RunPublic)
 RUN_EPISODES = Endpoint("orchestrator", "episodes", RunQuery, EpisodeList)
+RUN_RULES = Endpoint("orchestrator", "rules", RunQuery, RuleList)
 RUN_EVENTS = Topic("orchestrator", "events", RunEvent)
 
 ENDPOINTS: tuple[Endpoint[Any, Any] | FrameEndpoint[Any, Any], ...] = (
@@ -210,6 +212,7 @@ ENDPOINTS: tuple[Endpoint[Any, Any] | FrameEndpoint[Any, Any], ...] = (
     RUN_PAUSE,
     RUN_RESUME,
     RUN_EPISODES,
+    RUN_RULES,
 )
 TOPICS: tuple[Topic[Any] | FrameTopic[Any], ...] = (
     JOINT_STATES,

@@ -33,6 +33,8 @@ __all__ = [
     "PlanConfirm",
     "Rating",
     "Relabel",
+    "RuleList",
+    "RuleStats",
     "RunAbort",
     "RunControl",
     "RunCreate",
@@ -260,6 +262,24 @@ class RunReport(Wire):
 class EpisodeList(Wire):
     run_id: str
     episodes: list[EpisodeResult]
+
+
+class RuleStats(Wire):
+    """What one Corrective Memory rule did in a run (z2s.rule_metrics)."""
+
+    rule_id: str
+    fired: int = 0  # attempts whose round applied it
+    phases: list[str] = Field(default_factory=list)
+    before: tuple[int, int] = (0, 0)  # (passed, judged) attempts of its phase before it applied
+    with_rule: tuple[int, int] = (0, 0)  # (passed, judged) attempts that applied it
+    answered: list[str] = Field(default_factory=list)  # the reasons of the ALERT it answered
+    recurred: int = 0  # later ALERTs of that phase with the same reasons
+    avoided: int = 0  # later episodes / resets that applied it and raised no ALERT
+
+
+class RuleList(Wire):
+    run_id: str
+    rules: list[RuleStats]
 
 
 class EventData(Wire):

@@ -15,30 +15,14 @@ back. Read by the run report and the gateway's run page.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 
 from schemas.journal import Alert, AttemptStarted, JournalEntry, VerdictRecorded
+from schemas.run import RuleStats
 
-__all__ = ["RuleMetrics", "rule_metrics"]
-
-
-@dataclass(slots=True)
-class RuleMetrics:
-    rule_id: str
-    fired: int = 0
-    phases: list[str] = field(default_factory=list)
-    before: tuple[int, int] = (0, 0)  # (passed, judged)
-    with_rule: tuple[int, int] = (0, 0)
-    answered: list[str] = field(default_factory=list)
-    recurred: int = 0
-    avoided: int = 0
-
-    @staticmethod
-    def rate(pair: tuple[int, int]) -> float | None:
-        return pair[0] / pair[1] if pair[1] else None
+__all__ = ["rule_metrics"]
 
 
-def rule_metrics(entries: Sequence[JournalEntry]) -> list[RuleMetrics]:
+def rule_metrics(entries: Sequence[JournalEntry]) -> list[RuleStats]:
     """One row per rule that applied at least once, in the order they first applied."""
     # the rules each (phase, k, attempt) applied, and the verdicts and alerts in order
     applied_at: dict[tuple[str, int, int], list[str]] = {}
@@ -48,12 +32,17 @@ def rule_metrics(entries: Sequence[JournalEntry]) -> list[RuleMetrics]:
             applied_at[(e.phase.value, e.k, e.attempt)] = list(e.applied)
             for r in e.applied:
                 first.setdefault(r, i)
-    out = {r: RuleMetrics(r) for r in sorted(first, key=lambda r: first[r])}
+    out = {r: RuleStats(rule_id=r) for r in sorted(first, key=lambda r: first[r])}
     alerted = {(e.phase.value, e.k) for e in entries if isinstance(e, Alert)}
     for r, m in out.items():
         judged_before = passed_before = judged_with = passed_with = 0
         instances: set[tuple[str, int]] = set()
         last_alert: list[str] = []
+        for key, rules in applied_at.items():
+            if r in rules:
+                m.fired += 1
+                if key[0] not in m.phases:
+                    m.phases.append(key[0])
         for i, e in enumerate(entries):
             if isinstance(e, Alert) and i < first[r]:
                 last_alert = [e.phase.value, *e.alert.reasons]
@@ -62,9 +51,6 @@ def rule_metrics(entries: Sequence[JournalEntry]) -> list[RuleMetrics]:
             key = (e.phase.value, e.k, e.attempt)
             rules = applied_at.get(key, [])
             if r in rules:
-                if e.phase.value not in m.phases:
-                    m.phases.append(e.phase.value)
-                m.fired += 1
                 judged_with += 1
                 passed_with += e.verdict.passed
                 instances.add((e.phase.value, e.k))

@@ -29,6 +29,7 @@ from schemas.run import (
     Feedback,
     Plan,
     PlanConfirm,
+    RuleList,
     RunAbort,
     RunCreate,
     RunList,
@@ -239,6 +240,12 @@ def create_app(
     async def episodes(run_id: RUN_ID) -> EpisodeList:
         """Every collection attempt with its execution and outcome labels and its rating."""
         return await cluster.episodes(run_id)
+
+    @app.get("/runs/{run_id}/rules", response_model=RuleList, dependencies=auth, responses=ON_RUN)
+    async def rules(run_id: RUN_ID) -> RuleList:
+        """What each Corrective Memory rule did in the run: how often it fired, the phase's
+        success before and with it, the ALERT it answered and whether that came back."""
+        return await cluster.rules(run_id)
 
     @app.get(
         "/runs/{run_id}/alert.jpg",

@@ -20,6 +20,7 @@ from schemas.run import (
     EpisodeList,
     Feedback,
     PlanConfirm,
+    RuleList,
     RunAbort,
     RunControl,
     RunCreate,
@@ -94,6 +95,9 @@ class ClusterClient:
 
     async def episodes(self, run_id: str) -> EpisodeList:
         return await self._call(ep.RUN_EPISODES, RunQuery(run_id=run_id))
+
+    async def rules(self, run_id: str) -> RuleList:
+        return await self._call(ep.RUN_RULES, RunQuery(run_id=run_id))
 
     async def report(self, run_id: str | None) -> RunReport:
         return await self._call(ep.REPORT, RunQuery(run_id=run_id))

@@ -61,6 +61,7 @@ from schemas.run import (
     PhaseKind,
     Plan,
     PlanConfirm,
+    RuleList,
     RunAbort,
     RunControl,
     RunCreate,
@@ -101,6 +102,7 @@ from services.orchestrator.machine import (
 from services.orchestrator.planner import Observation, embedded_plan, save_plan
 from z2s.imaging import encode_jpeg, to_b64
 from z2s.journal import Journal, RunRecord, apply, replay
+from z2s.rule_metrics import rule_metrics
 from z2s.summary import summarize
 
 __all__ = ["OrchestratorService"]
@@ -169,6 +171,7 @@ class OrchestratorService:
         self.bus.serve(ep.RUN_PAUSE, self.pause)
         self.bus.serve(ep.RUN_RESUME, self.resume)
         self.bus.serve(ep.RUN_EPISODES, self.episodes)
+        self.bus.serve(ep.RUN_RULES, self.rules)
         self.watcher = self.bus.watch_alive()
 
     async def run(self) -> None:
@@ -346,6 +349,12 @@ class OrchestratorService:
         run.unpaused.set()
         self._emit(run.rec, "state", "resumed")
         return self.public(run.rec)
+
+    async def rules(self, req: RunQuery) -> RuleList:
+        """What each Corrective Memory rule did in the run, from its journal."""
+        rec = self._find(req.run_id)
+        entries = await asyncio.to_thread(Journal(rec.folder / "journal.jsonl").entries)
+        return RuleList(run_id=rec.run_id, rules=rule_metrics(entries))
 
     async def episodes(self, req: RunQuery) -> EpisodeList:
         """The run's episodes: the journal's labels, overlaid with the recorder's result.json

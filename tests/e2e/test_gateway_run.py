@@ -278,6 +278,12 @@ async def test_alert_reaches_streams_and_notifiers_and_a_webhook_reply_applies_o
         assert phone.photos_pending == 1
         run = (await api.get(f"/runs/{run_id}")).json()
         assert run["summary"]["language_interventions"] == 1
+        # what the stored rule did so far: it fired on the new attempt, for the ALERT it answered
+        (rule,) = (await api.get(f"/runs/{run_id}/rules")).json()["rules"]
+        assert rule["rule_id"] == stored[0]["id"]
+        assert rule["fired"] >= 1
+        assert rule["answered"] == alert["data"]["alert"]["reasons"]
+        assert rule["before"][0] == 0  # nothing passed before it
     finally:
         phone.release()
         events.close()
