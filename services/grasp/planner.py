@@ -94,9 +94,8 @@ def _slide_clear(
     """Where no grasp fits because something raised (a container wall, a neighbour) crowds
     the target: a point on its top and a shift away from what crowds it (arm base frame).
     ``hidden``: the space the camera cannot see beside the target (behind a wall's top);
-    it crowds the target as the sampler counts it, so the slide moves away from it too."""
-    target = points[on_target]
-    rest = np.concatenate([points[~on_target], hidden.astype(points.dtype)])
+    it crowds the target as the sampler counts it, so the slide does not end next to it."""
+    target, rest = points[on_target], points[~on_target]
     if len(target) < 10 or len(rest) < 10:
         return
     centre = target[:, :2].mean(axis=0)
@@ -117,8 +116,9 @@ def _slide_clear(
     if float(np.linalg.norm(away)) < 1e-6:
         return
     away /= np.linalg.norm(away)
-    far = np.linalg.norm(rest[:, :2] - centre, axis=1) < radius + SLIDE_M + CROWD_M
-    away = _roomiest(target, rest[far & (rest[:, 2] > bottom + 0.01)], away)
+    walls = np.concatenate([rest, hidden.astype(rest.dtype)])
+    far = np.linalg.norm(walls[:, :2] - centre, axis=1) < radius + SLIDE_M + CROWD_M
+    away = _roomiest(target, walls[far & (walls[:, 2] > bottom + 0.01)], away)
     # press where the top is highest near the centre, so the pads bear on the object
     near = target[np.linalg.norm(target[:, :2] - centre, axis=1) < 0.4 * radius + 0.005]
     z_top = float(np.percentile(near[:, 2], 90)) if len(near) >= 5 else top
@@ -130,12 +130,15 @@ def _slide_clear(
 
 
 SLIDE_DIRECTIONS = 16
+# straight away from what crowds it is kept unless another direction ends this much roomier
+SLIDE_ROOM_GAIN_M = 0.005
 
 
 def _roomiest(target: np.ndarray, walls: np.ndarray, away: np.ndarray) -> np.ndarray:
-    """The slide direction (unit, xy) within 90 deg of ``away`` that leaves the target's
-    footprint, moved by ``SLIDE_M``, farthest from every raised point ``walls`` (seen walls
-    and neighbours, and the space they hide), without dragging it into one on the way."""
+    """The slide direction (unit, xy): ``away`` from what crowds it, unless a direction within
+    90 deg of it leaves the target's footprint, moved by ``SLIDE_M``, clearly farther from every
+    raised point ``walls`` (seen walls and neighbours, and the space they hide) or ``away``
+    drags it into one on the way."""
     foot = target[::4, :2]
     if len(walls) == 0:
         return away
@@ -146,16 +149,17 @@ def _roomiest(target: np.ndarray, walls: np.ndarray, away: np.ndarray) -> np.nda
         return float(np.min(np.linalg.norm(walls[:, None, :] - moved[None, :, :], axis=2)))
 
     start = gap(np.zeros(2))
-    best, best_room = away, -np.inf
+
+    def room(d: np.ndarray) -> float:
+        if min(gap(d * SLIDE_M * s) for s in (0.25, 0.5, 0.75)) < 0.5 * start:
+            return -np.inf  # a wall in the way
+        return gap(d * SLIDE_M)
+
+    best, best_room = away, room(away)
     for a in np.linspace(0.0, 2 * np.pi, SLIDE_DIRECTIONS, endpoint=False):
         d = np.array([np.cos(a), np.sin(a)])
-        if float(d @ away) <= 0.0:
-            continue
-        if min(gap(d * SLIDE_M * s) for s in (0.25, 0.5, 0.75)) < 0.5 * start:
-            continue  # a wall in the way
-        room = gap(d * SLIDE_M)
-        if room > best_room:
-            best, best_room = d, room
+        if float(d @ away) > 0.0 and (r := room(d)) > best_room + SLIDE_ROOM_GAIN_M:
+            best, best_room = d, r
     return best
 
 
