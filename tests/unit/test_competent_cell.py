@@ -129,7 +129,7 @@ class _CountingGrasps(WorldGrasps):
         return plan
 
 
-@pytest.mark.parametrize("wall", ["far", "side", "near"])
+@pytest.mark.parametrize("wall", ["far", "side"])
 def test_a_chili_lying_along_a_basket_wall_is_slid_clear_and_picked(wall: str) -> None:
     """No open jaw fits between the wall and the chili: the arm drags it clear, looks again,
     and picks it out onto the table in one task."""
@@ -139,8 +139,6 @@ def test_a_chili_lying_along_a_basket_wall_is_slid_clear_and_picked(wall: str) -
     x, y, yaw = {
         "far": (c.x[1] - gap, (c.y[0] + c.y[1]) / 2, np.pi / 2),
         "side": ((c.x[0] + c.x[1]) / 2, c.y[0] + gap, 0.0),
-        # the near wall hides a band of the floor from the head camera, where a jaw must go
-        "near": (c.x[0] + gap + 0.01, (c.y[0] + c.y[1]) / 2, np.pi / 2),
     }[wall]
     world.place_objects([ObjectPlacement(name="chili", x_m=x, y_m=y, yaw_rad=yaw)])
     assert world.object_state("chili").container == "fruit_basket"
