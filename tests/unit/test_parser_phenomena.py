@@ -161,6 +161,20 @@ def test_typing_slips_are_read_as_the_word_meant(parser: EmbeddedParser) -> None
     assert stored(parser, "set the retry budget to 2") == RetryLimit(limit=2)
 
 
+def _rule(i: int, text: str, c: Correction) -> MemoryEntry:
+    (e,) = c.entries
+    return MemoryEntry(
+        id=f"m-{i}",
+        group=e.group,
+        trigger=e.trigger,
+        correction=e.correction,
+        scope=e.scope,
+        source_utterance=text,
+        created=f"2026-12-15T00:00:0{i}Z",
+        active=True,
+    )
+
+
 def _plan() -> Plan:
     T = {}
     for arm, y in ((Arm.left, 0.3), (Arm.right, -0.3)):
@@ -176,20 +190,10 @@ def test_slower_near_the_basket_is_a_rule_the_round_applies_to_the_tasks_there(
 ) -> None:
     c = parse(parser, "move slower near the basket, you keep bumping it")
     assert c.kind is CorrectionKind.persistent, c.message
-    (entry,) = c.entries
-    assert entry.correction == Speed(scale=0.5, near="basket")
+    assert c.entries[0].correction == Speed(scale=0.5, near="basket")
     assert stored(parser, "go at 30 % speed near the basket") == Speed(scale=0.3, near="basket")
     plan = _plan()
-    rule = MemoryEntry(
-        id="m-1",
-        group=entry.group,
-        trigger=entry.trigger,
-        correction=entry.correction,
-        scope=entry.scope,
-        source_utterance="move slower near the basket",
-        created="2026-12-15T00:00:00Z",
-        active=True,
-    )
+    rule = _rule(1, "move slower near the basket, you keep bumping it", c)
     args = (plan.collection_criterion, plan.reset_criterion)
     collect = apply_memory(plan, PhaseKind.collect, *args, [rule])
     assert collect.tasks
@@ -221,20 +225,6 @@ def test_a_slowed_task_takes_longer_near_the_object_and_still_succeeds() -> None
         finally:
             world.close()
     assert times[0.5] > times[1.0] + 0.5, times
-
-
-def _rule(i: int, text: str, c: Correction) -> MemoryEntry:
-    (e,) = c.entries
-    return MemoryEntry(
-        id=f"m-{i}",
-        group=e.group,
-        trigger=e.trigger,
-        correction=e.correction,
-        scope=e.scope,
-        source_utterance=text,
-        created=f"2026-12-15T00:00:0{i}Z",
-        active=True,
-    )
 
 
 def test_undo_and_like_before_deactivate_the_latest_rule_they_refer_to(
