@@ -290,18 +290,10 @@ class EmbeddedParser:
                 guess = _as_edits(self._build(intent, utt, req), req.memory)
             except _Refused:
                 guess = None
+            except _Guessed as g:
+                guess = _as_edits(g.correction, req.memory)
             if guess is not None and guess.kind is not CorrectionKind.not_understood:
-                rule = re.sub(r"^(Stored|This round only|Noted): ", "", guess.message)
-                rule = re.sub(r" \(applies from the next round on\)\.?$|\.$", "", rule)
-                return guess.model_copy(
-                    update={
-                        "kind": CorrectionKind.read_back,
-                        "confidence": conf,
-                        "intent": intent,
-                        "message": f"Did you mean: {rule}? Answer yes, no, or rephrase "
-                        "(nothing was changed yet).",
-                    }
-                )
+                return _read_back(guess, conf, intent)
         if conf < self.threshold:
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -311,6 +303,8 @@ class EmbeddedParser:
             )
         try:
             out = self._build(intent, utt, req)
+        except _Guessed as g:  # the object came from the ALERT, not the sentence: ask
+            return _read_back(_as_edits(g.correction, req.memory), conf, intent)
         except _Refused as exc:
             return Correction(
                 kind=CorrectionKind.not_understood, confidence=conf, intent=intent, message=str(exc)
@@ -325,6 +319,8 @@ class EmbeddedParser:
         low = utt.lower()
         ctx = req.context
         objs = _objects(utt, ctx.objects) or _referred(low, ctx)
+        # the one object the ALERT is about: what a sentence naming none may mean (asked back)
+        alert = _in_reasons(ctx)[:1] if len(_in_reasons(ctx)) == 1 else []
         one_shot = bool(ONE_SHOT.search(low))
         group = GROUPS.get(intent, "")
 
@@ -456,14 +452,18 @@ class EmbeddedParser:
                         "which object?"
                     )
                 attrs = [a for a in _attributes(low) if a in ("soft", "deformable")] or []
+                guessed = not objs and not attrs  # the ALERT's object, or soft objects
                 if not objs and not attrs:
-                    attrs = ["soft"]
-                return persistent(
+                    objs, attrs = (alert, []) if alert else ([], ["soft"])
+                out = persistent(
                     Trigger(objects=objs, attributes=attrs),
                     Grip(grip=how),
                     "grasp phase",
                     f"{'gentler' if how == 'gentle' else 'firmer'} grasp for {objs or attrs}",
                 )
+                if guessed:
+                    raise _Guessed(out)
+                return out
             case "arm_selection":
                 arm = _arm(low) or _other_arm(low, objs, ctx)
                 if arm is None:
@@ -476,6 +476,9 @@ class EmbeddedParser:
                     ),
                     None,
                 ) or _there(low, ctx)
+                guessed = not objs and near is None and bool(alert)
+                if guessed:
+                    objs = alert
                 if not objs and near is None:
                     raise _Refused("For which objects should that arm be used?")
                 if one_shot:
@@ -484,31 +487,40 @@ class EmbeddedParser:
                         one_shot=[ArmChoice(arm=arm)],
                         message=f"This round only: the {arm.value} arm.",
                     )
-                return persistent(
+                out = persistent(
                     Trigger(objects=objs, near=near),
                     ArmChoice(arm=arm),
                     "arm selection",
                     f"the {arm.value} arm for {objs or 'objects near the ' + str(near)}",
                 )
+                if guessed:
+                    raise _Guessed(out)
+                return out
             case "skip_object":
-                if not objs:
+                if not objs and not alert:
                     raise _Refused("Which object should I skip?")
-                return persistent(
-                    Trigger(objects=objs),
+                out = persistent(
+                    Trigger(objects=objs or alert),
                     Skip(),
                     "collection and reset",
-                    f"skip the {', '.join(objs)}",
+                    f"skip the {', '.join(objs or alert)}",
                 )
-            case "priority":
                 if not objs:
+                    raise _Guessed(out)
+                return out
+            case "priority":
+                if not objs and not alert:
                     raise _Refused("Which object, and first or last?")
                 rank = 99 if re.search(r"\b(last|end|after)\b", low) else 0
-                return persistent(
-                    Trigger(objects=objs),
+                out = persistent(
+                    Trigger(objects=objs or alert),
                     Priority(rank=rank),
                     "task order",
-                    f"the {', '.join(objs)} {'last' if rank else 'first'}",
+                    f"the {', '.join(objs or alert)} {'last' if rank else 'first'}",
                 )
+                if not objs:
+                    raise _Guessed(out)
+                return out
             case "retry_limit":
                 m = _COUNT.search(low)
                 n = (
@@ -857,6 +869,29 @@ def _mask(text: str) -> str:
 
 class _Refused(Exception):
     pass
+
+
+class _Guessed(Exception):
+    """A reading whose object the sentence did not name: the ALERT's, to be asked back."""
+
+    def __init__(self, correction: Correction) -> None:
+        super().__init__(correction.message)
+        self.correction = correction
+
+
+def _read_back(guess: Correction, conf: float, intent: str) -> Correction:
+    """The reading, asked back in plain words; nothing is stored until the operator says yes."""
+    rule = re.sub(r"^(Stored|This round only|Noted): ", "", guess.message)
+    rule = re.sub(r" \(applies from the next round on\)\.?$|\.$", "", rule)
+    return guess.model_copy(
+        update={
+            "kind": CorrectionKind.read_back,
+            "confidence": conf,
+            "intent": intent,
+            "message": f"Did you mean: {rule}? Answer yes, no, or rephrase "
+            "(nothing was changed yet).",
+        }
+    )
 
 
 def _slot(adj: object) -> tuple[str, ...]:

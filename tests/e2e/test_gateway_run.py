@@ -341,6 +341,41 @@ async def test_telegram_reply_is_applied_once_and_confirmed_in_the_chat(
     await end_and_forget(api, run_id)
 
 
+UNSURE = "use the left arm"  # names no object: the ALERT's pepper is a guess, asked back
+
+
+async def test_an_unsure_reading_is_asked_back_on_the_phone_and_stored_only_after_yes(
+    api: httpx.AsyncClient,
+) -> None:
+    """The webhook and Telegram get the same read-back; "no" changes nothing, "yes" stores
+    the reading that was read back (the page is checked in the browser test below)."""
+    run_id = await start_alerting_run(api)
+    raw, hdr = signed({"delivery_id": "rb-1", "sender": "ops-phone", "text": UNSURE})
+    r = await api.post("/webhooks/generic", content=raw, headers=hdr)
+    assert r.status_code == 200, r.text
+    assert r.json()["reply"].startswith("Did you mean: the left arm for ['pepper']?")
+    assert await memory(api) == []
+    raw, hdr = signed({"delivery_id": "rb-2", "sender": "ops-phone", "text": "no"})
+    r = await api.post("/webhooks/generic", content=raw, headers=hdr)
+    assert "nothing was changed" in r.json()["reply"]
+    assert (await api.get(f"/runs/{run_id}")).json()["state"] == "AWAIT_FEEDBACK"
+    assert await memory(api) == []
+
+    header = {"X-Telegram-Bot-Api-Secret-Token": TG_SECRET}
+    r = await api.post("/webhooks/telegram", json=tg_update(200, UNSURE), headers=header)
+    assert r.json()["reply"].startswith("Did you mean: the left arm for ['pepper']?")
+    assert await memory(api) == []
+    r = await api.post("/webhooks/telegram", json=tg_update(201, "yes"), headers=header)
+    assert r.json()["reply"].startswith("Understood"), r.json()
+    (entry,) = await memory(api)
+    assert entry["correction"] == {"kind": "arm", "arm": "left"}
+    assert entry["trigger"]["objects"] == ["pepper"]
+    assert entry["source_utterance"] == UNSURE  # the sentence, not the "yes"
+    run = (await api.get(f"/runs/{run_id}")).json()
+    assert run["summary"]["language_interventions"] == 4  # each message is charged
+    await end_and_forget(api, run_id)
+
+
 @pytest.fixture(scope="module")
 def browser() -> Iterator[Any]:
     from selenium import webdriver
@@ -391,12 +426,25 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
         )
         browser.save_screenshot(str(tmp_path / "alert.png"))
         assert browser.find_element(By.ID, "state").text == "AWAIT_FEEDBACK"
+        reply_js = "return document.getElementById('reply-result').textContent.trim();"
+
+        def send(sentence: str) -> str:
+            before = browser.execute_script(reply_js)
+            box = browser.find_element(By.ID, "reply")
+            box.clear()
+            box.send_keys(sentence)
+            browser.find_element(By.ID, "send").click()
+            wait.until(lambda d: d.execute_script(reply_js) not in ("", before))
+            return str(browser.execute_script(reply_js))
+
+        asked = send(UNSURE)  # the same read-back as on the phone, then declined
+        declined = send("no")
+        browser.find_element(By.ID, "reply").clear()
         browser.find_element(By.ID, "reply").send_keys(INSIDE)
         browser.find_element(By.ID, "send").click()
         # read the text itself: a run that resumes and finishes at once hides the ALERT panel
         # (and with it the reply's result) before a visible-text check would see it
-        reply_js = "return document.getElementById('reply-result').textContent.trim();"
-        wait.until(lambda d: d.execute_script(reply_js) != "")
+        wait.until(lambda d: d.execute_script(reply_js) not in ("", declined))
         result: str = browser.execute_script(reply_js)
         # the run resumed: its next collection attempt shows up in the page's episode list
         # (whatever its outcome; a failed one raises an ALERT of its own, retry limit 1)
@@ -409,6 +457,8 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
             log = browser.find_element(By.ID, "log").text[:500]
             raise AssertionError(f"no new attempt; reply {result!r}, state {state}: {log}") from exc
         browser.save_screenshot(str(tmp_path / "resumed.png"))
+        assert asked.startswith("Did you mean: the left arm for ['pepper']?"), asked
+        assert "nothing was changed" in declined, declined
         return f"{shown}\n{result}"
 
     text = await asyncio.to_thread(in_browser)
@@ -416,6 +466,6 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
     assert "Understood" in text
     run = (await api.get(f"/runs/{run_id}")).json()
     assert run["summary"]["attempted_episodes"] >= 2
-    assert run["summary"]["language_interventions"] == 1
+    assert run["summary"]["language_interventions"] == 3  # the unsure one, "no", the answer
     assert [e["source_utterance"] for e in await memory(api)] == [INSIDE]
     await end_and_forget(api, run_id)

@@ -255,3 +255,25 @@ def test_there_is_the_container_the_alert_is_about(parser: EmbeddedParser) -> No
     c = parser.parse(ParseRequest(utterance="slow down in there", context=ctx))
     assert c.kind is CorrectionKind.persistent, c.message
     assert c.entries[0].correction == Speed(scale=0.5, near="vegetable_basket")
+
+
+@pytest.mark.parametrize(
+    ("text", "rule"),
+    [
+        ("use the left arm", "the left arm for ['pepper']"),
+        ("be firmer", "firmer grasp for ['pepper']"),
+        ("skip", "skip the pepper"),
+    ],
+)
+def test_an_object_taken_from_the_alert_is_asked_back_not_stored(
+    parser: EmbeddedParser, text: str, rule: str
+) -> None:
+    """The sentence names no object; the ALERT is about the pepper alone: the reading is asked
+    back ("Did you mean: ... for the pepper?") and nothing is stored until a yes."""
+    c = parse(parser, text)
+    assert c.kind is CorrectionKind.read_back, c.message
+    assert c.message.startswith(f"Did you mean: {rule}?")
+    assert c.entries[0].trigger.objects == ["pepper"]  # what a yes would store
+    two = CTX.model_copy(update={"reasons": ["The pepper and the plate are still outside."]})
+    c = parser.parse(ParseRequest(utterance=text, context=two))
+    assert c.kind is not CorrectionKind.persistent  # no single object to guess: asked or refused
