@@ -37,7 +37,7 @@ processes:
     module: services.orchestrator
     serves: [orchestrator/start, orchestrator/confirm, orchestrator/feedback, orchestrator/status,
              orchestrator/list, orchestrator/abort, orchestrator/pause, orchestrator/resume,
-             orchestrator/episodes]
+             orchestrator/episodes, orchestrator/rules]
     uses: [sim/scene_info, sim/settle, sim/ground_truth, sim/reset, sim/place, perception/perceive,
            motion/run_tasks, policy/run_tasks, verification/verify, correction/parse, memory/list,
            memory/change]
@@ -59,7 +59,8 @@ processes:
     module: services.gateway
     uses: [orchestrator/start, orchestrator/confirm, orchestrator/feedback, orchestrator/status,
            orchestrator/list, orchestrator/abort, orchestrator/pause, orchestrator/resume,
-           orchestrator/episodes, recording/report, memory/list, memory/change]
+           orchestrator/episodes, orchestrator/rules, recording/report, memory/list,
+           memory/change]
     subscribes: [orchestrator/events, sim/camera/head]
   policy:
     module: services.policy

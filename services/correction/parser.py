@@ -236,7 +236,8 @@ class EmbeddedParser:
             return Correction(
                 kind=CorrectionKind.not_understood,
                 message="That reads as a question, so nothing was changed. To change what the "
-                "robot does, say it as an instruction, e.g. 'grasp the plate 1 cm deeper'.",
+                "robot does, please rephrase it as an instruction, e.g. 'grasp the plate 1 cm "
+                "deeper'.",
             )
         clauses = _clauses(utt)
         if len(clauses) > 1:
@@ -266,8 +267,8 @@ class EmbeddedParser:
                 kind=CorrectionKind.not_understood,
                 confidence=conf,
                 intent=intent,
-                message="Nothing was changed: that did not read as a correction. Say what the "
-                "robot should do differently, e.g. 'grasp the plate 1 cm deeper'.",
+                message="Nothing was changed: that did not read as a correction. Please rephrase "
+                "it as what the robot should do differently, e.g. 'grasp the plate 1 cm deeper'.",
             )
         steered = _steer_containment(intent, conf >= self.threshold, utt)
         if steered is READ_BACK:
@@ -652,7 +653,7 @@ class EmbeddedParser:
 # a question about what happened, not an instruction ("why did it fail?"); "how about ..."
 # and "can you ..." are requests
 QUESTION = re.compile(
-    r"^\s*(?:why|what(?! about| if)|how come|where|who(?! cares)|when|which)\b"
+    r"^\s*(?:why|what(?! about| if| a | an )|how come|where|who(?! cares)|when|which)\b"
     r"(?!.*\b(?:should|must)\b)"
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
 )
