@@ -321,7 +321,8 @@ class EmbeddedParser:
         ctx = req.context
         objs = _objects(utt, ctx.objects) or _referred(low, ctx)
         # the one object the ALERT is about: what a sentence naming none may mean (asked back)
-        alert = _in_reasons(ctx)[:1] if len(_in_reasons(ctx)) == 1 else []
+        named = _in_reasons(ctx)
+        alert = named if len(named) == 1 else []
         one_shot = bool(ONE_SHOT.search(low))
         group = GROUPS.get(intent, "")
 
