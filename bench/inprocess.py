@@ -14,6 +14,7 @@ from schemas.sim import Arm, ExecutionResult, JointTrajectory
 from services.grasp.planner import plan_grasp
 from services.perception.pipeline import perception_frame
 from services.perception.segmentation import VocabularySegmenter
+from sim.config import SimSettings
 from sim.world import HOME_RAD, SimWorld
 from z2s.robot.ik import ArmIK
 
@@ -59,29 +60,36 @@ class WorldGrasps:
         self.world = world
         self.min_score = min_score
         self.ik = ArmIK()
-        self._frame: dict[str, np.ndarray] | None = None
+        self._frames: dict[str, dict[str, np.ndarray]] = {}
+        self.wrist_px = SimSettings().wrist_width_px, SimSettings().wrist_height_px
 
     async def plan(self, req: GraspRequest) -> GraspPlan:
         w = self.world
-        if req.fresh or self._frame is None:
-            self._frame = w.render("head", depth=True, segmentation=True)
-        f = self._frame
+        cam = req.camera
+        width, height = (w.width, w.height) if cam == "head" else self.wrist_px
+        if req.fresh or cam not in self._frames:
+            self._frames[cam] = w.render(
+                cam, depth=True, segmentation=True, width=width, height=height
+            )
+            self._frames[cam]["T_world_cam"] = w.T_world_cam(cam)  # where it was taken from
+        f = self._frames[cam]
         seg = VocabularySegmenter()
         seg.update(
             f["segmentation"], {v: k for k, v in w.seg_id.items() if k in w.objects}, w.vocabulary()
         )
-        fx, fy, cx, cy = w.camera_intrinsics("head", w.width, w.height)
+        fx, fy, cx, cy = w.camera_intrinsics(cam, width, height)
         intr = CameraIntrinsics(
-            width_px=w.width, height_px=w.height, fx_px=fx, fy_px=fy, cx_px=cx, cy_px=cy
+            width_px=width, height_px=height, fx_px=fx, fy_px=fy, cx_px=cx, cy_px=cy
         )
         frame = perception_frame(
             req.text_prompt,
             f["rgb"],
             f["depth_m"],
             intr,
-            w.T_world_cam("head"),
+            f["T_world_cam"],
             await seg.segment(f["rgb"], req.text_prompt),
             self.min_score,
+            camera=cam,
         )
         return plan_grasp(
             frame,

@@ -18,7 +18,7 @@ processes:
     module: services.perception
     serves: [perception/perceive]
     uses: [sim/segment]
-    subscribes: [sim/camera/head]
+    subscribes: [sim/camera/head, sim/camera/left_wrist, sim/camera/right_wrist]
   grasp:
     module: services.grasp
     serves: [grasp/plan]

@@ -44,7 +44,7 @@ from schemas.run import (
     RunQuery,
     RunReport,
 )
-from schemas.sensors import CameraFrameMeta, JointState
+from schemas.sensors import CAMERAS, CameraFrameMeta, JointState
 from schemas.sim import (
     ExecutionResult,
     GroundTruth,
@@ -140,12 +140,11 @@ class FrameTopic(_Channel, Generic[M]):
 
 
 # --- the cell driver (sim, or hardware serving the same contract) ---------------------------
-CAMERAS = ("head", "left_wrist", "right_wrist")
 JOINT_STATES = Topic("sim", "joint_states", JointState)
 
 
 def camera(name: str) -> FrameTopic[CameraFrameMeta]:
-    """The frames of camera ``name`` (``head`` is RGB-D with aligned depth, wrists RGB)."""
+    """The frames of camera ``name`` (RGB-D: colour with aligned depth)."""
     return FrameTopic("sim", f"camera/{topics.validate_chunk(name, 'camera')}", CameraFrameMeta)
 
 

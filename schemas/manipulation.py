@@ -13,7 +13,7 @@ from typing import Literal
 from pydantic import Field
 
 from schemas.base import Wire
-from schemas.sensors import CameraIntrinsics
+from schemas.sensors import CameraIntrinsics, CameraName
 from schemas.sim import Arm
 
 __all__ = [
@@ -34,8 +34,10 @@ __all__ = [
 
 class PerceiveRequest(Wire):
     text_prompt: str = Field(min_length=1)
-    fresh: bool = True  # capture a new head frame; False reuses the last capture (lazy mode)
+    fresh: bool = True  # capture a new frame; False reuses the camera's last capture (lazy mode)
     timeout_s: float = Field(default=5.0, gt=0, le=60)
+    # the RGB-D camera to look with: the head, or a wrist held over the object (a closer look)
+    camera: CameraName = "head"
 
 
 class Detection(Wire):
@@ -59,6 +61,7 @@ class PerceptionMeta(Wire):
     T_world_cam: list[list[float]]
     capture_stamp_ns: int
     capture_seq: int
+    camera: CameraName = "head"
 
 
 class GraspRequest(Wire):
@@ -68,6 +71,7 @@ class GraspRequest(Wire):
     fresh: bool = True
     # where the object will be put down (arm base frame): the plan reports the surface there
     place_xy_m: tuple[float, float] | None = None
+    camera: CameraName = "head"  # which view to plan on
 
 
 class GraspFailure(StrEnum):
@@ -108,6 +112,10 @@ class GraspPlan(Wire):
     # base frame, m) and a horizontal shift (m) that slides it clear, for the motion to try once
     slide_from_m: tuple[float, float, float] | None = None
     slide_by_m: tuple[float, float] | None = None
+    # the centre of what the camera saw of the object (arm base frame, m): where a closer look
+    # with the wrist camera aims when the view was too partial to plan on
+    seen_at_m: tuple[float, float, float] | None = None
+    camera: CameraName = "head"  # the view the plan was made on
 
 
 class PickPlaceTask(Wire):

@@ -9,11 +9,17 @@ row-major. Camera frames use the OpenCV convention (x right, y down, z forward).
 
 from __future__ import annotations
 
+from typing import Literal, get_args
+
 from pydantic import Field
 
 from schemas.base import Message, Wire
 
-__all__ = ["CameraFrameMeta", "CameraIntrinsics", "JointState"]
+__all__ = ["CAMERAS", "CameraFrameMeta", "CameraIntrinsics", "CameraName", "JointState"]
+
+# the cell's cameras: the head, and one on each arm's wrist (named after its arm); all RGB-D
+CameraName = Literal["head", "left_wrist", "right_wrist"]
+CAMERAS: tuple[str, ...] = get_args(CameraName)
 
 
 class JointState(Message):

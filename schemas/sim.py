@@ -213,8 +213,8 @@ class ExecutionResult(Wire):
 
 
 class SegmentationRequest(Wire):
-    """The renderer's object-id image of the head camera for the scene as it is now (sim only:
-    the embedded segmentation backend stands on it)."""
+    """The renderer's object-id image of a camera for the scene as it is now (sim only: the
+    embedded segmentation backend stands on it)."""
 
     camera: str = "head"
 

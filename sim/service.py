@@ -103,12 +103,8 @@ class SimService:
         for cam, pub in self.cam_pubs.items():
             if cam in w.knobs.silent_cameras or not pub.has_subscribers:
                 continue
-            if cam == "head":
-                arrays = w.render(cam, depth=True)
-                width, height = w.width, w.height
-            else:
-                width, height = self.settings.wrist_width_px, self.settings.wrist_height_px
-                arrays = w.render(cam, width=width, height=height)
+            width, height = self._size(cam)
+            arrays = w.render(cam, depth=True, width=width, height=height)
             fx, fy, cx, cy = w.camera_intrinsics(cam, width, height)
             meta = CameraFrameMeta(
                 header=pub.header(stamp_ns=self._sim_ns()),
@@ -257,14 +253,22 @@ class SimService:
     async def ground_truth(self, _req: GroundTruthRequest) -> GroundTruth:
         return self.world.ground_truth()
 
+    def _size(self, camera: str) -> tuple[int, int]:
+        if camera == "head":
+            return self.world.width, self.world.height
+        return self.settings.wrist_width_px, self.settings.wrist_height_px
+
     async def segment(self, req: SegmentationRequest) -> Frame[SegmentationMeta]:
         w = self.world
-        if req.camera != "head":
-            raise Rejected("segmentation is rendered for the head camera only")
+        if req.camera not in CAMERAS:
+            raise Rejected(f"no camera {req.camera!r}: the cell has {', '.join(CAMERAS)}")
+        width, height = self._size(req.camera)
         async with self._lock:
-            seg = w.render("head", segmentation=True)["segmentation"]
+            seg = w.render(req.camera, segmentation=True, width=width, height=height)[
+                "segmentation"
+            ]
         meta = SegmentationMeta(
-            camera="head",
+            camera=req.camera,
             sim_time_s=w.time_s,
             labels={v: k for k, v in w.seg_id.items() if k in w.objects},
             vocabulary=w.vocabulary(),

@@ -6,6 +6,8 @@ Pure logic (no bus): the grasp service and the in-process benchmark both call
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 from scipy import ndimage
 
@@ -42,6 +44,15 @@ SHADOW_CELL_M = 0.005  # height-map cell of the space the target hides
 SHADOW_REACH_M = 0.04  # a raised surface may run on this far into space nobody sees
 CROWD_M = 0.03  # raised scene points this close outside the target's footprint crowd it
 SLIDE_M = 0.05  # how far a crowded object is slid clear before a second plan
+LEAN_PITCHES_DEG = (
+    0.0,
+    12.0,
+    -12.0,
+    20.0,
+    -20.0,
+    30.0,
+    -30.0,
+)  # where nothing is reachable held straight
 
 
 def _within_reach(T_base_tcp: np.ndarray) -> bool:
@@ -297,6 +308,7 @@ def plan_grasp(
         detection=meta.detection,
         depth_offset_m=depth_offset_m,
         capture_seq=meta.capture_seq,
+        camera=meta.camera,
     )
     if meta.detection is None:
         plan.failure = GraspFailure.no_mask
@@ -307,17 +319,19 @@ def plan_grasp(
     on_target = mask.reshape(-1)[frame.arrays["pixel"]]
     target = points[on_target]
     T_world_cam = np.asarray(meta.T_world_cam)
+    if len(target):
+        seen = np.linalg.inv(T_world_base) @ np.append(np.median(target, axis=0), 1.0)
+        plan.seen_at_m = (float(seen[0]), float(seen[1]), float(seen[2]))
     _measure_support(plan, points, on_target, T_world_base, place_xy_m)
     # the space a wall or a neighbour hides beside the target (it crowds the target for the
     # slide too), and where a surface may run on through the target's own shadow
     hidden = _hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam)
     shadow = _target_shadow(points, on_target, mask, meta.intrinsics, T_world_cam)
+    hidden_all = np.concatenate([hidden, shadow])
     cands = (
         candidates
         if candidates is not None
-        else sample_grasps(
-            points, target, T_world_cam[:3, 3], cfg, hidden_points=np.concatenate([hidden, shadow])
-        )
+        else sample_grasps(points, target, T_world_cam[:3, 3], cfg, hidden_points=hidden_all)
     )
     plan.candidates = cands.sampled
     plan.after_collision = cands.collision_free
@@ -336,6 +350,35 @@ def plan_grasp(
         plan.failure = GraspFailure.no_candidates
         plan.reason = "no collision-free grasp centre projects into the object's mask"
         return plan
+    tried = _choose(plan, cands, T_world_base, ik, home_rad, depth_offset_m)
+    if plan.failure is None:
+        return plan
+    if candidates is None:
+        # none reachable held straight: the same grasps with the hand leaning out over it
+        leaning = replace(cfg or SamplerConfig(), pitches_deg=LEAN_PITCHES_DEG)
+        more = sample_grasps(points, target, T_world_cam[:3, 3], leaning, hidden_points=hidden_all)
+        if len(more):
+            more = mask_projection(more, mask, meta.intrinsics, T_world_cam)
+        if len(more):
+            tried += _choose(plan, more, T_world_base, ik, home_rad, depth_offset_m)
+            if plan.failure is None:
+                return plan
+    plan.failure = GraspFailure.unreachable
+    plan.reason = f"the {arm.value} arm cannot reach any of {len(cands)} grasps ({tried} tried)"
+    _slide_clear(plan, points, on_target, T_world_base, hidden)
+    return plan
+
+
+def _choose(
+    plan: GraspPlan,
+    cands: GraspCandidates,
+    T_world_base: np.ndarray,
+    ik: ArmIK,
+    home_rad: np.ndarray,
+    depth_offset_m: float,
+) -> int:
+    """The best-ranked reachable candidate into ``plan`` (``failure`` cleared); how many were
+    tried with IK."""
     cands = nms(cands)
     cands = canonicalize_camera_up(cands, T_world_base)
     cands = approach_rerank(cands, T_world_base)
@@ -358,6 +401,7 @@ def plan_grasp(
             if q is None:
                 continue
             q_pre, _ = q
+            plan.failure, plan.reason = None, ""
             plan.q_pre_grasp_rad = [float(v) for v in q_pre]
             plan.T_base_tcp = T_base_tcp.tolist()
             plan.T_base_flange = tcp_to_flange(T_base_tcp).tolist()
@@ -365,8 +409,6 @@ def plan_grasp(
             plan.opening_m = float(cands.openings[i]) if cands.openings is not None else None
             plan.grasp_depth_m = float(cands.depths[i])
             plan.score = float(cands.scores[i])
-            return plan
+            return checked
     plan.failure = GraspFailure.unreachable
-    plan.reason = f"the {arm.value} arm cannot reach any of {len(cands)} grasps ({checked} tried)"
-    _slide_clear(plan, points, on_target, T_world_base, hidden)
-    return plan
+    return checked

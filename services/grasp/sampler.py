@@ -26,6 +26,9 @@ class SamplerConfig:
     samples: int = 48  # surface points sampled on the target
     rolls: int = 6  # closing-axis angles per approach over [0, pi)
     approach_blend: tuple[float, ...] = (0.0, 0.6, 1.0)  # 0: -normal, 1: straight down
+    # each frame also pitched this far (deg) about its closing axis, the jaws level: a hand
+    # leaning out over an object reaches farther than one held straight down
+    pitches_deg: tuple[float, ...] = (0.0,)
     # push-in beyond the sampled surface point along approach; negative: stop short of it
     depths_m: tuple[float, ...] = tuple(round(-0.012 + 0.002 * i, 3) for i in range(23))
     voxel_m: float = 0.004  # target points
@@ -189,6 +192,17 @@ def _frames(normals: np.ndarray, cfg: SamplerConfig) -> np.ndarray:
     return R.reshape(-1, 3, 3)
 
 
+def _pitched(
+    R: np.ndarray, anchor: np.ndarray, pitches_deg: tuple[float, ...]
+) -> tuple[np.ndarray, np.ndarray]:
+    """Every frame turned by each pitch about its own closing axis (hand y), about the anchor."""
+    out = []
+    for p in np.radians(pitches_deg):
+        c, s = np.cos(p), np.sin(p)
+        out.append(R @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]))
+    return np.concatenate(out), np.tile(anchor, (len(pitches_deg), 1))
+
+
 def _enclosure(obj: np.ndarray, pos: np.ndarray, R: np.ndarray, g: GripperGeometry) -> np.ndarray:
     """0..1 per candidate: how far the TCP reaches past the object's first surface along the
     approach, relative to half the object's seen extent there. Jaws that squeeze only the top
@@ -254,6 +268,8 @@ def sample_grasps(
     R, anchor = R[valid], anchor[valid]
     R_mid, a_mid = _middle_frames(solid)
     R, anchor = np.concatenate([R, R_mid]), np.concatenate([anchor, a_mid])
+    if cfg.pitches_deg != (0.0,):
+        R, anchor = _pitched(R, anchor, cfg.pitches_deg)
     n = len(R)
     depths = np.asarray(cfg.depths_m)
     best_depth = np.full(n, -1)

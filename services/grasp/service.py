@@ -57,6 +57,7 @@ class GraspService:
                 PerceiveRequest(
                     text_prompt=req.text_prompt,
                     fresh=req.fresh,
+                    camera=req.camera,
                     timeout_s=self.settings.perception_timeout_s * 0.8,
                 ),
                 timeout_s=self.settings.perception_timeout_s,

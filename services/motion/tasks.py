@@ -5,6 +5,8 @@ Workspace guards check every task before any motion; then both arms go home once
 task a grasp is planned (a fresh capture in ``diligent`` mode, the first capture reused in
 ``lazy`` mode), the phase chain is solved and executed with a reach check after every phase.
 A failed task reports the phase that failed and why, and the arm backs off and goes home.
+Where no grasp fits, the object is first slid clear of what crowds it; where the head camera
+saw too little of it (a wall or a neighbour hides part), the arm's wrist camera looks closer.
 
 Pure logic over two protocols, so the same runner drives the bus services and the in-process
 benchmark.
@@ -18,6 +20,7 @@ from typing import Protocol
 import numpy as np
 
 from schemas.manipulation import (
+    GraspFailure,
     GraspPlan,
     GraspRequest,
     PickPlaceTask,
@@ -27,6 +30,7 @@ from schemas.manipulation import (
     TaskResult,
     TaskStatus,
 )
+from schemas.sensors import CameraName
 from schemas.sim import Arm, ExecutionResult, JointTrajectory
 from schemas.workspace import GUARDS, WorkspaceGuards
 from z2s.robot.ik import ArmIK, IKMode
@@ -38,9 +42,11 @@ from z2s.robot.phases import (
     IKCache,
     Phase,
     PhaseChainError,
+    PhaseName,
     min_jerk,
     path_trajectory,
     phase_duration,
+    plan_look,
     plan_phase_chain,
     plan_slide,
 )
@@ -54,6 +60,10 @@ LOADED_PHASES = {"lift", "transport", "lower"}
 GENTLE_SQUEEZE_M = 0.003  # a gentle grip closes each finger only this far past the contact
 PLACE_CLEARANCE_M = 0.012  # released this far above the surface it is put down on
 MAX_SLIDES = 2  # a crowded object is slid clear at most this often before the task fails
+# a plan that found no grasp on the object it saw (a view too partial to plan on, or only
+# grasps the arm cannot reach): the wrist camera takes a closer look, once
+LOOK_CLOSER = (GraspFailure.all_in_collision, GraspFailure.no_candidates, GraspFailure.unreachable)
+WRIST_CAMERA: dict[Arm, CameraName] = {Arm.left: "left_wrist", Arm.right: "right_wrist"}
 
 
 class GuardViolation(Exception):
@@ -113,17 +123,27 @@ class TaskRunner:
     ) -> TaskResult:
         self.check_guards([task])
         plan = await self._plan(task, fresh)
-        slides = 0
+        slides, unslid = 0, ""
         for _ in range(MAX_SLIDES):
             if plan.failure is None or plan.slide_by_m is None:
                 break
-            slid = await self._slide(task, plan, real_time)
+            try:
+                slid = await self._slide(task, plan, real_time)
+            except PhaseChainError as exc:
+                unslid = f"; cannot slide it clear: {exc}"
+                break
             if slid is not None:
                 return slid
             plan = await self._plan(task, fresh=True)
             slides += 1
         if slides and plan.failure is not None:
             plan.reason += f" (after sliding it clear {slides}x)"
+        plan.reason += unslid if plan.failure is not None else ""
+        if plan.failure in LOOK_CLOSER and plan.seen_at_m is not None:
+            looked = await self._look(task, plan, real_time)
+            if isinstance(looked, TaskResult):
+                return looked
+            plan = looked
         if plan.failure is not None or plan.T_base_tcp is None:
             return TaskResult(
                 task=task,
@@ -182,7 +202,9 @@ class TaskRunner:
                 )
         return TaskResult(task=task, status=TaskStatus.completed, grasp=plan, sim_time_s=sim_t)
 
-    async def _plan(self, task: PickPlaceTask, fresh: bool) -> GraspPlan:
+    async def _plan(
+        self, task: PickPlaceTask, fresh: bool, camera: CameraName = "head"
+    ) -> GraspPlan:
         return await self.grasps.plan(
             GraspRequest(
                 text_prompt=task.text_prompt,
@@ -190,6 +212,7 @@ class TaskRunner:
                 depth_offset_m=task.depth_offset_m,
                 fresh=fresh,
                 place_xy_m=(task.x_place_m, task.y_place_m),
+                camera=camera,
             )
         )
 
@@ -257,21 +280,35 @@ class TaskRunner:
         a result only when the slide itself could not be done."""
         assert plan.slide_from_m is not None
         assert plan.slide_by_m is not None
-        try:
-            phases = plan_slide(self.ik[task.arm], plan.slide_from_m, plan.slide_by_m, self.home)
-        except PhaseChainError as exc:
-            return TaskResult(
-                task=task,
-                status=TaskStatus.failed,
-                failed_phase="grasp_planning",
-                reason=f"{plan.failure}: {plan.reason}; cannot slide it clear: {exc}",
-                grasp=plan,
-            )
+        phases = plan_slide(self.ik[task.arm], plan.slide_from_m, plan.slide_by_m, self.home)
         for phase in phases:
             res = await self._move(task.arm, phase, real_time, task.speed_scale)
             if res.fault is not None:
                 return await self._faulted(task, phase, res, plan, real_time)
         return None
+
+    async def _look(
+        self, task: PickPlaceTask, plan: GraspPlan, real_time: bool
+    ) -> GraspPlan | TaskResult:
+        """The head camera saw too little of the object to plan on (a wall or a neighbour hides
+        part of it): hold the arm's wrist camera over what it saw, plan on that view, go home.
+        The plan made on the closer look, or ``plan`` when no vantage point is reachable; a
+        result only for a cell fault on the way."""
+        assert plan.seen_at_m is not None
+        try:
+            phases = plan_look(self.ik[task.arm], plan.seen_at_m, self.home)
+        except PhaseChainError as exc:
+            plan.reason += f"; no closer look: {exc}"
+            return plan
+        for phase in phases:
+            res = await self._move(task.arm, phase, real_time)
+            if res.fault is not None:
+                return await self._faulted(task, phase, res, plan, real_time)
+        near = await self._plan(task, fresh=True, camera=WRIST_CAMERA[task.arm])
+        await self._move(task.arm, Phase(PhaseName.home, self.home, GRIPPER_MAX_M), real_time)
+        if near.failure is not None:
+            near.reason += f" (on a closer look with the wrist camera; the head's: {plan.reason})"
+        return near
 
     async def _recover(self, arm: Arm, real_time: bool) -> None:
         """Open, back off straight up, go home: the arm is free for the next task."""

@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from schemas.manipulation import Detection, PerceptionMeta
-from schemas.sensors import CameraIntrinsics
+from schemas.sensors import CameraIntrinsics, CameraName
 from services.bus.codec import Frame
 from services.perception.segmentation import Segment
 from z2s.robot.camera import backproject
+from z2s.robot.model import WRIST_SELF_DEPTH_M
 
 __all__ = ["perception_frame"]
 
@@ -23,9 +24,12 @@ def perception_frame(
     min_score: float,
     stamp_ns: int = 0,
     seq: int = 0,
+    camera: CameraName = "head",
 ) -> Frame[PerceptionMeta]:
     kept = [s for s in segments if s.score >= min_score]
-    cloud = backproject(rgb, depth_m, intrinsics, T_world_cam)
+    # a wrist camera sees its own open jaws: nothing that near is scene
+    near = WRIST_SELF_DEPTH_M if camera != "head" else 0.0
+    cloud = backproject(rgb, depth_m, intrinsics, T_world_cam, near)
     mask = kept[0].mask if kept else np.zeros(depth_m.shape, dtype=bool)
     detection = None
     if kept:
@@ -40,6 +44,7 @@ def perception_frame(
         T_world_cam=np.asarray(T_world_cam).tolist(),
         capture_stamp_ns=stamp_ns,
         capture_seq=seq,
+        camera=camera,
     )
     arrays = {
         "points_m": cloud.points_m,

@@ -1,10 +1,11 @@
-"""The perception service: captures head RGB-D frames and answers ``perceive``.
+"""The perception service: captures RGB-D frames and answers ``perceive``.
 
 ``perception/rpc/perceive`` (PerceiveRequest) replies with a binary frame: the full scene cloud
 in the world frame, per-point colors and pixel indices, and the best detection's mask. A fresh
-request subscribes to the head camera on demand (so the camera renders only while someone
-looks) and takes a frame produced after the request; a camera that stays silent produces an
-error naming the camera, never a stale frame.
+request subscribes to the requested camera (the head by default, a wrist for a closer look) on
+demand, so a camera renders only while someone looks, and takes a frame produced after the
+request; a camera that stays silent produces an error naming the camera, never a stale frame.
+Each camera keeps its own last capture (lazy mode reuses the head's after a wrist look).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import numpy as np
 
 from schemas import endpoints as ep
 from schemas.manipulation import PerceiveRequest, PerceptionMeta
-from schemas.sensors import CameraFrameMeta
+from schemas.sensors import CAMERAS, CameraFrameMeta, CameraName
 from schemas.sim import SegmentationRequest
 from services.bus import Bus, Frame, Rejected, RpcError
 from services.perception.config import PerceptionSettings
@@ -37,17 +38,15 @@ class PerceptionService:
     def __init__(self, bus: Bus, settings: PerceptionSettings) -> None:
         self.bus = bus
         self.settings = settings
-        self.embedded = VocabularySegmenter()
-        self.segmenter: Segmenter
-        match settings.backend:
-            case "embedded":
-                self.segmenter = self.embedded
-            case "http":
-                assert settings.http_url is not None
-                self.segmenter = HttpSegmenter(
-                    settings.http_url, settings.http_timeout_s, settings.http_api_key
-                )
-        self._captured: Frame[CameraFrameMeta] | None = None
+        # the embedded backend reads the sim's object ids, rendered per camera
+        self.embedded = {cam: VocabularySegmenter() for cam in CAMERAS}
+        self.http: Segmenter | None = None
+        if settings.backend == "http":
+            assert settings.http_url is not None
+            self.http = HttpSegmenter(
+                settings.http_url, settings.http_timeout_s, settings.http_api_key
+            )
+        self._captured: dict[str, Frame[CameraFrameMeta]] = {}
 
     async def setup(self) -> None:
         self.bus.serve(ep.PERCEIVE, self.perceive)
@@ -55,22 +54,26 @@ class PerceptionService:
     async def run(self) -> None:
         await asyncio.Event().wait()
 
-    async def _fresh_frame(self, timeout_s: float) -> Frame[CameraFrameMeta]:
+    async def _fresh_frame(self, camera: str, timeout_s: float) -> Frame[CameraFrameMeta]:
         try:
-            return await self.bus.capture(ep.camera("head"), timeout_s)
+            return await self.bus.capture(ep.camera(camera), timeout_s)
         except TimeoutError:
-            raise Rejected(f"camera 'head' published no frame for {timeout_s:.1f} s") from None
+            raise Rejected(f"camera {camera!r} published no frame for {timeout_s:.1f} s") from None
 
     async def perceive(self, req: PerceiveRequest) -> Frame[PerceptionMeta]:
-        if req.fresh or self._captured is None:
-            frame = await self._fresh_frame(req.timeout_s)
-            self._captured = frame
-            if self.segmenter is self.embedded:
-                await self._refresh_embedded()
-        frame = self._captured
+        cam = req.camera
+        if req.fresh or cam not in self._captured:
+            frame = await self._fresh_frame(cam, req.timeout_s)
+            if "depth_m" not in frame.arrays:
+                raise Rejected(f"camera {cam!r} sends no depth image: it cannot be planned on")
+            self._captured[cam] = frame
+            if self.http is None:
+                await self._refresh_embedded(cam)
+        frame = self._captured[cam]
         rgb, depth = frame.arrays["rgb"], frame.arrays["depth_m"]
+        segmenter = self.http if self.http is not None else self.embedded[cam]
         try:
-            segments = await self.segmenter.segment(rgb, req.text_prompt)
+            segments = await segmenter.segment(rgb, req.text_prompt)
         except SegmentationError as exc:
             raise Rejected(str(exc)) from exc
         meta = frame.meta
@@ -84,11 +87,14 @@ class PerceptionService:
             self.settings.min_score,
             meta.header.stamp_ns,
             meta.header.seq,
+            cam,
         )
 
-    async def _refresh_embedded(self) -> None:
+    async def _refresh_embedded(self, camera: CameraName) -> None:
         try:
-            seg = await self.bus.call_frame(ep.SIM_SEGMENT, SegmentationRequest())
+            seg = await self.bus.call_frame(ep.SIM_SEGMENT, SegmentationRequest(camera=camera))
         except RpcError as exc:
             raise Rejected(f"embedded segmentation needs the sim's object ids: {exc}") from exc
-        self.embedded.update(seg.arrays["segmentation"], seg.meta.labels, seg.meta.vocabulary)
+        self.embedded[camera].update(
+            seg.arrays["segmentation"], seg.meta.labels, seg.meta.vocabulary
+        )

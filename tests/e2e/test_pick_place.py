@@ -14,6 +14,8 @@ from schemas.rpc import RpcErrorKind
 from schemas.sim import (
     Arm,
     GroundTruthRequest,
+    ObjectPlacement,
+    PlaceRequest,
     SceneInfoRequest,
     SceneReset,
     SceneState,
@@ -157,3 +159,27 @@ async def test_depth_bias_makes_low_objects_fail_more_often(bus: Bus) -> None:
                 ok += r.status is TaskStatus.completed and await container_of(bus, obj) == "basket"
         successes[bias] = ok
     assert successes[12.0] < successes[0.0], successes
+
+
+async def test_a_plate_hidden_behind_a_pepper_is_picked_after_a_wrist_camera_look(
+    bus: Bus,
+) -> None:
+    """The head camera sees a strip of the plate past the pepper: no grasp fits it; the right
+    arm holds its wrist camera over the plate (that camera's frames, the sim's object ids
+    for it, perception and grasp planning over the bus) and puts the plate in the basket."""
+    await reset(bus, ["plate", "pepper"], 0)
+    await bus.call(
+        ep.SIM_PLACE,
+        PlaceRequest(
+            placements=[
+                ObjectPlacement(name="plate", x_m=0.359, y_m=-0.383),
+                ObjectPlacement(name="pepper", x_m=0.308, y_m=-0.349, yaw_rad=0.3),
+            ]
+        ),
+    )
+    r = (await run(bus, [await basket_task(bus, "plate")])).results[0]
+    assert r.status is TaskStatus.completed, f"{r.failed_phase}: {r.reason}"
+    assert r.grasp is not None
+    assert r.grasp.camera == "right_wrist"
+    assert await container_of(bus, "plate") == "basket"
+    assert await container_of(bus, "pepper") is None

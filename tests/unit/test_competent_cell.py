@@ -24,14 +24,17 @@ from schemas.manipulation import (
     TaskStatus,
 )
 from schemas.run import RunCreate
+from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, JointTrajectory, ObjectPlacement, SceneReset, SimFaultKind
 from services.grasp.planner import SLIDE_M, _roomiest
 from services.motion.tasks import TaskRunner
 from services.verification.judge import judge
 from sim.world import HOME_RAD, SimWorld
 from z2s.journal import FREE_CELL_FAULTS, Journal, replay
+from z2s.robot.camera import backproject, project
 from z2s.robot.ik import ArmIK
-from z2s.robot.phases import IKCache, PhaseName, plan_phase_chain
+from z2s.robot.model import WRIST_SELF_DEPTH_M
+from z2s.robot.phases import IKCache, PhaseName, plan_look, plan_phase_chain
 
 pytestmark = pytest.mark.unit
 
@@ -219,3 +222,97 @@ def test_a_slide_goes_where_there_is_room_not_into_the_next_wall() -> None:
     room = np.min(np.linalg.norm(walls[:, None, :2] - moved[None, :, :], axis=2))
     assert room > 0.015, (d, room)
     assert abs(d[0]) > 0.3  # not straight across
+
+
+def _hidden_plate(world: SimWorld, where: str) -> Arm:
+    """The plate on the table where the head camera cannot see around it: just behind the
+    basket's far corner next to a carambola, behind a standing pepper, or behind the middle
+    of the basket's far wall (a strip of it seen)."""
+    plate, other = {
+        "basket": ((0.476, 0.106), ("carambola", 0.41, 0.16)),
+        "pepper": ((0.359, -0.383), ("pepper", 0.308, -0.349)),
+        "wall": ((0.455, 0.02), ("carambola", 0.3, 0.3)),
+    }[where]
+    world.place_objects(
+        [
+            ObjectPlacement(name="plate", x_m=plate[0], y_m=plate[1], yaw_rad=0.0),
+            ObjectPlacement(name=other[0], x_m=other[1], y_m=other[2], yaw_rad=0.3),
+        ]
+    )
+    return Arm.left if plate[1] > 0 else Arm.right
+
+
+class _CameraGrasps(WorldGrasps):
+    def __init__(self, world: SimWorld) -> None:
+        super().__init__(world)
+        self.plans: list[GraspPlan] = []
+
+    async def plan(self, req: GraspRequest) -> GraspPlan:
+        self.plans.append(await super().plan(req))
+        return self.plans[-1]
+
+
+@pytest.mark.parametrize("where", ["basket", "pepper"])
+def test_a_plate_the_head_camera_sees_only_in_part_is_picked_after_a_closer_look(
+    where: str,
+) -> None:
+    """No grasp fits what the head camera sees of it: the arm holds its wrist camera over the
+    plate, plans on that view and puts the plate in the basket, in one task."""
+    other = "pepper" if where == "pepper" else "carambola"
+    world = SimWorld(SceneReset(scene="basket", objects=["plate", other], seed=0))
+    arm = _hidden_plate(world, where)
+    grasps = _CameraGrasps(world)
+    goal = np.linalg.inv(world.T_world_base(arm)) @ np.array([0.30, 0.0, 0.0, 1.0])
+    task = PickPlaceTask(
+        text_prompt="plate", object="plate", arm=arm, x_place_m=goal[0], y_place_m=goal[1]
+    )
+    runner = TaskRunner(grasps, WorldExecutor(world), np.array(HOME_RAD))
+    res = asyncio.run(runner.run(TaskBatch(tasks=[task]))).results[0]
+    assert res.status is TaskStatus.completed, res.reason
+    first, last = grasps.plans[0], grasps.plans[-1]
+    assert first.camera == "head", first
+    assert first.failure is not None, first
+    assert last.camera == f"{arm.value}_wrist", last
+    assert last.failure is None, last
+    assert world.object_state("plate").container == "basket"
+    assert world.object_state(other).container is None  # the neighbour stayed where it was
+    world.close()
+
+
+def test_the_wrist_camera_over_an_object_sees_all_of_it_and_none_of_its_own_jaws() -> None:
+    world = SimWorld(SceneReset(scene="basket", objects=["plate", "carambola"], seed=0))
+    arm = _hidden_plate(world, "wall")
+    T_base = world.T_world_base(arm)
+    at = np.linalg.inv(T_base) @ np.append(world.data.body("plate").xpos, 1.0)
+    runner = TaskRunner(WorldGrasps(world), WorldExecutor(world), np.array(HOME_RAD))
+    for phase in plan_look(IKCache(ArmIK()), tuple(at[:3]), np.array(HOME_RAD)):
+        asyncio.run(runner._move(arm, phase, False))
+    plate_id = world.seg_id["plate"]
+    seen = {}
+    for cam, size in (("head", (world.width, world.height)), (f"{arm.value}_wrist", (320, 240))):
+        out = world.render(cam, depth=True, segmentation=True, width=size[0], height=size[1])
+        fx, fy, cx, cy = world.camera_intrinsics(cam, *size)
+        intr = CameraIntrinsics(
+            width_px=size[0], height_px=size[1], fx_px=fx, fy_px=fy, cx_px=cx, cy_px=cy
+        )
+        mask = out["segmentation"] == plate_id
+        cloud = backproject(
+            out["rgb"], out["depth_m"], intr, world.T_world_cam(cam), WRIST_SELF_DEPTH_M
+        )
+        on = mask.reshape(-1)[cloud.pixel]
+        # the share of the plate's top (5 mm cells of its 50 mm disc) the view has points on
+        rel = cloud.points_m[on, :2] - world.data.body("plate").xpos[:2]
+        cells = {tuple(c) for c in np.floor(rel / 0.005).astype(int)}
+        disc = [
+            (i, j) for i in range(-5, 5) for j in range(-5, 5) if np.hypot(i + 0.5, j + 0.5) < 4
+        ]
+        seen[cam] = sum(c in cells for c in disc) / len(disc)
+        if cam != "head":
+            uv = project(world.data.body("plate").xpos[None], intr, world.T_world_cam(cam))[0]
+            assert abs(uv[0] - cx) < 0.25 * size[0], uv
+            assert abs(uv[1] - cy) < 0.3 * size[1], uv
+            cam_xyz = world.T_world_cam(cam)[:3, 3]
+            assert np.min(np.linalg.norm(cloud.points_m - cam_xyz, axis=1)) > WRIST_SELF_DEPTH_M
+    assert seen["head"] < 0.5, seen  # the basket hides most of it from the head
+    assert seen[f"{arm.value}_wrist"] > 0.9, seen
+    world.close()

@@ -26,9 +26,16 @@ class SceneCloud:
 
 
 def backproject(
-    rgb: np.ndarray, depth_m: np.ndarray, intr: CameraIntrinsics, T_world_cam: np.ndarray
+    rgb: np.ndarray,
+    depth_m: np.ndarray,
+    intr: CameraIntrinsics,
+    T_world_cam: np.ndarray,
+    min_depth_m: float = 0.0,
 ) -> SceneCloud:
+    """``min_depth_m``: nearer pixels are dropped (what a wrist camera sees of its own jaws)."""
     h, w = depth_m.shape
+    if min_depth_m > 0:
+        depth_m = np.where(depth_m >= min_depth_m, depth_m, 0.0)
     rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(
         o3d.geometry.Image(np.ascontiguousarray(rgb)),  # type: ignore[call-overload]
         o3d.geometry.Image(np.ascontiguousarray(depth_m, dtype=np.float32)),  # type: ignore[call-overload]

@@ -24,6 +24,8 @@ __all__ = [
     "GRIPPER_MAX_M",
     "RATE_HZ",
     "TCP_OFFSET_M",
+    "T_TCP_WRIST_CAM",
+    "WRIST_SELF_DEPTH_M",
     "arm_model",
     "joint_limits",
 ]
@@ -63,3 +65,42 @@ def joint_limits() -> np.ndarray:
     """(6, 2) lower/upper limits of the arm joints, from the arm file."""
     m = arm_model()
     return np.array([m.jnt_range[m.joint(j).id] for j in ARM_JOINTS])
+
+
+def _T_tcp_wrist_cam() -> np.ndarray:
+    m = arm_model()
+    cam, tcp = m.camera("wrist"), m.site("tcp")
+    assert m.cam_bodyid[cam.id] == m.site_bodyid[tcp.id], "wrist camera and TCP share link6"
+    R = np.zeros(9)
+    mujoco.mju_quat2Mat(R, cam.quat)
+    T_body_cam = np.eye(4)
+    T_body_cam[:3, :3] = R.reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])  # MuJoCo -> OpenCV
+    T_body_cam[:3, 3] = cam.pos
+    mujoco.mju_quat2Mat(R, tcp.quat)
+    T_body_tcp = np.eye(4)
+    T_body_tcp[:3, :3] = R.reshape(3, 3)
+    T_body_tcp[:3, 3] = tcp.pos
+    return np.linalg.inv(T_body_tcp) @ T_body_cam
+
+
+def _wrist_self_depth() -> float:
+    """The farthest depth at which the wrist camera can see its own jaws (fully open)."""
+    m = arm_model()
+    T = np.linalg.inv(_T_tcp_wrist_cam())  # TCP frame -> camera frame
+    pad = m.geom("pad_left")
+    half = np.asarray(pad.size)
+    centre = np.asarray(m.body("finger_left").pos) + np.asarray(pad.pos)
+    corners = []
+    for side in (1.0, -1.0):  # the two jaws mirror about the approach axis
+        for dx in (-1, 1):
+            for dy in (-1, 1):
+                for dz in (-1, 1):
+                    c = centre + half * (dx, dy, dz) + (0.0, _gripper_max(), 0.0)
+                    corners.append((c[0], side * c[1], c[2] - _tcp_offset(), 1.0))
+    depth = (np.asarray(corners) @ T.T)[:, 2]
+    return float(depth.max())
+
+
+# the wrist camera in the TCP frame (OpenCV convention: z along the optical axis)
+T_TCP_WRIST_CAM = _T_tcp_wrist_cam()
+WRIST_SELF_DEPTH_M = _wrist_self_depth() + 0.01  # nearer than this, a wrist sees its own jaws

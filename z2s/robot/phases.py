@@ -16,8 +16,9 @@ from enum import StrEnum
 
 import numpy as np
 
+from z2s.robot.guards import link_collision
 from z2s.robot.ik import ArmIK, IKMode, IKResult
-from z2s.robot.model import FINGERTIP_M, GRIPPER_MAX_M, RATE_HZ
+from z2s.robot.model import FINGERTIP_M, GRIPPER_MAX_M, RATE_HZ, T_TCP_WRIST_CAM
 
 __all__ = [
     "CHAIN",
@@ -32,6 +33,7 @@ __all__ = [
     "PhaseName",
     "min_jerk",
     "path_trajectory",
+    "plan_look",
     "plan_phase_chain",
     "plan_slide",
     "ready_seed",
@@ -70,6 +72,7 @@ class PhaseName(StrEnum):
     retract = "retract"
     recover = "recover"  # lift clear after a failure, then home
     slide = "slide"  # press on a crowded object's top and drag it clear, then re-plan
+    look = "look"  # the wrist camera over an object the head camera saw only in part
 
 
 # home -> pre-grasp -> approach -> close -> lift -> transport -> lower -> release -> retract -> home
@@ -366,3 +369,48 @@ def plan_slide(
             phases.append(Phase(PhaseName.home, home, GRIPPER_MAX_M))
             return phases
     raise PhaseChainError(PhaseName.slide, why)
+
+
+# the wrist camera's vantage points over an object, tried in order: height above it and how far
+# back toward the arm's base (m); from 20-30 cm its view spans about 30 cm of table
+LOOK_VANTAGES_M = ((0.26, 0.08), (0.26, 0.0), (0.32, 0.12), (0.22, 0.04), (0.32, 0.0))
+LOOK_ROLLS_DEG = (0.0, 180.0, 90.0, -90.0, 45.0, -45.0, 135.0, -135.0)
+
+
+def look_pose(at_m: np.ndarray, height_m: float, back_m: float, roll_rad: float) -> np.ndarray:
+    """T_base_tcp that puts the wrist camera ``height_m`` above ``at_m`` (arm base frame) and
+    ``back_m`` toward the base, its optical axis on ``at_m``, turned ``roll_rad`` about it."""
+    at = np.asarray(at_m, dtype=float)
+    u = np.array([at[0], at[1], 0.0])
+    u = u / np.linalg.norm(u) if np.linalg.norm(u) > 1e-6 else np.array([1.0, 0.0, 0.0])
+    cam = at - back_m * u + np.array([0.0, 0.0, height_m])
+    z = (at - cam) / np.linalg.norm(at - cam)
+    x0 = np.cross(z, [0.0, 0.0, 1.0])
+    x0 = x0 / np.linalg.norm(x0) if np.linalg.norm(x0) > 1e-6 else np.cross(z, u)
+    y0 = np.cross(z, x0)
+    x = np.cos(roll_rad) * x0 + np.sin(roll_rad) * y0
+    T = np.eye(4)
+    T[:3, :3] = np.stack([x, np.cross(z, x), z], axis=1)
+    T[:3, 3] = cam
+    return np.asarray(T @ np.linalg.inv(T_TCP_WRIST_CAM))
+
+
+def plan_look(
+    cache: IKCache, at_m: tuple[float, float, float], home_rad: np.ndarray
+) -> list[Phase]:
+    """Joint targets that hold the wrist camera over ``at_m`` (arm base frame), jaws open so
+    it looks between them: one free move from home (the motion settles before a capture).
+    Raises :class:`PhaseChainError` (phase ``look``) where no vantage point is reachable
+    clear of the arm's mount and the table."""
+    home = np.asarray(home_rad, dtype=float)
+    for height, back in LOOK_VANTAGES_M:
+        for roll in np.radians(LOOK_ROLLS_DEG):
+            T = look_pose(np.asarray(at_m), height, back, float(roll))
+            res = cache.solve(T, ready_seed(cache.ik, home), IKMode.pose)
+            if not res.ok:
+                continue
+            sweep = np.linspace(home, res.q, 8)
+            if any(link_collision(q) for q in sweep):
+                continue
+            return [Phase(PhaseName.look, res.q, GRIPPER_MAX_M, settle_s=0.3)]
+    raise PhaseChainError(PhaseName.look, "no reachable vantage point over the object")

@@ -15,6 +15,8 @@
   j5 +-1.22, j6 +-2.094. Gripper: two prismatic fingers, 0-35 mm each (70 mm stroke), driven
   as one by an equality constraint. Tool centre point (site "tcp") 0.135 m ahead of the flange
   along link6's z axis; the jaws close along link6's y axis. Convention: URDF (not DH).
+  Wrist camera (RGB-D): on the palm's side, 45 mm off the approach axis, looking 20 deg inward
+  along the approach, so the open jaws frame its view left and right of the image centre.
 -->
 <mujoco model="piper_arm">
   <compiler angle="radian" autolimits="true"/>
@@ -62,7 +64,7 @@
                   <geom name="palm" type="box" size="0.022 0.05 0.035" pos="0 0 0.055" mass="0.35"
                         rgba="0.25 0.25 0.28 1"/>
                   <site name="tcp" pos="0 0 0.135" size="0.005" rgba="1 0 0 1" group="4"/>
-                  <camera name="wrist" pos="0.045 0 0.07" xyaxes="0 1 0 -0.94 0 0.34" fovy="70"/>
+                  <camera name="wrist" pos="0.045 0 0.07" xyaxes="0 1 0 0.94 0 0.34" fovy="70"/>
                   <body name="finger_left" pos="0 0.006 0.125" gravcomp="1">
                     <joint name="finger_left" class="finger"/>
                     <geom name="pad_left" class="pad" size="0.011 0.006 0.026" mass="0.03"/>
