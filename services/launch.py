@@ -3,12 +3,16 @@
     python -m services.launch --demo        # router + every service + a demo collection run
     python -m services.launch               # the cluster only; start runs with the REST API
 
-The processes are those of ``deploy/cell.yaml``, run by honcho's process manager; their logs go
-to ``<data dir>/logs/cluster.log`` so the terminal shows only the run's progress. The launcher
-waits until every service is alive on the bus and the gateway answers, then (``--demo``)
-starts a run through the gateway and prints its phases, verdicts, episodes and alerts, with
-where to answer an alert. Ctrl-C (SIGINT) or SIGTERM stops every process; the exit code is 0
-when all of them stopped cleanly.
+The processes are those of ``deploy/cell.yaml``, run under supervisord
+(:mod:`services.supervision`): one that exits is restarted, one that hangs (it left the bus
+while its process still runs) is restarted by the watchdog, and one that keeps failing is left
+stopped after its restart budget. Each process logs to ``<data dir>/logs/<name>.log`` and the
+launcher's record of starts, restarts and exit codes goes to ``<data dir>/logs/cluster.log``, so
+the terminal shows only the run's progress. The launcher waits until every service is alive on
+the bus and the gateway answers, then (``--demo``) starts a run through the gateway and prints
+its phases, verdicts, episodes and alerts, with where to answer an alert. Ctrl-C (SIGINT) or
+SIGTERM stops every process, at any moment of a run; the exit code is 0 when all of them
+stopped cleanly.
 """
 
 from __future__ import annotations
@@ -17,26 +21,25 @@ import argparse
 import asyncio
 import json
 import os
+import signal
 import sys
 import threading
 import time
 from pathlib import Path
+from types import FrameType
 from typing import Any, TextIO
 
 import httpx
-from honcho.manager import Manager
-from honcho.printer import Printer
 
 from schemas.run import RunCreate
 from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings, load_settings
 from services.bus.config import REPO_ROOT
-from services.gateway.config import GatewaySettings
+from services.gateway.config import DEV_TOKEN, GatewaySettings
+from services.supervision import Supervisor, Watchdog
 from z2s.cell import CELL_FILE, load_cell
 
 __all__ = ["cell_services", "main"]
-
-DEFAULT_TOKEN = "z2s-dev-token"
 
 
 def cell_services(cell_file: Path = CELL_FILE) -> list[str]:
@@ -51,10 +54,17 @@ def _say(line: str) -> None:
 class Follower:
     """Waits for the cluster, then (optionally) starts the demo run and prints its progress."""
 
-    def __init__(self, services: list[str], demo: RunCreate | None, gateway: GatewaySettings):
+    def __init__(
+        self,
+        services: list[str],
+        demo: RunCreate | None,
+        gateway: GatewaySettings,
+        watchdog: Watchdog | None = None,
+    ):
         self.services = services
         self.demo = demo
         self.gateway = gateway
+        self.watchdog = watchdog
         host = "127.0.0.1" if gateway.host in ("0.0.0.0", "::") else gateway.host
         self.base = f"http://{host}:{gateway.port}"
         self.headers = {"Authorization": f"Bearer {gateway.token_values()[0]}"}
@@ -68,11 +78,28 @@ class Follower:
 
     async def _main(self) -> None:
         settings = load_settings(BusSettings)
+        dog = self.watchdog
         async with Bus(settings, "launcher", declare_alive=False) as bus:
-            absent = await bus.watch_alive().wait_for(set(self.services), 180)
+            watcher = bus.watch_alive(
+                on_join=dog.joined if dog else None, on_leave=dog.left if dog else None
+            )
+            absent = await watcher.wait_for(set(self.services), 180)
             if absent:
                 _say(f"still not alive after 180 s: {sorted(absent)} (see the cluster log)")
-                return
+            watching = None
+            if dog is not None:
+                ours = set(self.services)
+                watching = asyncio.create_task(dog.run(lambda: watcher.alive & ours))
+            try:
+                if not absent:
+                    await self._start_and_follow()
+                if watching is not None:
+                    await watching  # until the launcher stops
+            finally:
+                if watching is not None:
+                    watching.cancel()
+
+    async def _start_and_follow(self) -> None:
         async with httpx.AsyncClient(base_url=self.base, headers=self.headers, timeout=30) as web:
             for _ in range(600):
                 try:
@@ -84,8 +111,8 @@ class Follower:
             self.ready.set()
             _say(f"all {len(self.services)} services are alive")
             _say(f"operator page: {self.base}/   API docs: {self.base}/docs")
-            if self.gateway.token_values()[0] == DEFAULT_TOKEN:
-                _say(f"sign in with the development token {DEFAULT_TOKEN!r} (Z2S_GATEWAY_TOKENS)")
+            if self.gateway.token_values()[0] == DEV_TOKEN:
+                _say(f"sign in with the development token {DEV_TOKEN!r} (Z2S_GATEWAY_TOKENS)")
             if self.demo is None:
                 _say("cluster up; start a run with POST /runs (README); Ctrl-C stops everything")
                 return
@@ -164,18 +191,39 @@ def main(argv: list[str] | None = None) -> int:
     env["PATH"] = bin_dir + os.pathsep + env.get("PATH", "")
 
     out: TextIO = log_path.open("a", buffering=1, encoding="utf-8")
-    manager = Manager(Printer(out, colour=False))
-    for name in cell.processes:
-        # exec: the service itself (not a shell around it) gets the signal and reports its code
-        manager.add_process(name, f"exec {cell.command(name)}", env=env, cwd=str(REPO_ROOT))
-    _say(f"starting {len(cell.processes)} processes from {args.cell}; log: {log_path}")
-    follower = Follower(services, demo, gateway)
-    threading.Thread(target=follower.run, name="follower", daemon=True).start()
+
+    def note(line: str, loud: bool = False) -> None:
+        out.write(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {line}\n")
+        if loud:
+            _say(line)
+
+    stop = threading.Event()
+
+    def on_signal(signum: int, frame: FrameType | None) -> None:
+        stop.set()
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    sup = Supervisor(cell, gateway.data_dir / "run", log_path.parent, env)
+    _say(f"starting {len(cell.processes)} processes from {args.cell}; logs: {log_path.parent}")
     t0 = time.monotonic()
-    manager.loop()  # until Ctrl-C / SIGTERM, or until a process exits
-    codes = {n: p.get("returncode") for n, p in manager._processes.items()}
-    bad = {n: c for n, c in codes.items() if c not in (0, None)}
+    sup.start(REPO_ROOT)
+    note(f"supervisord started: {', '.join(cell.processes)} ({sup.conf})")
+    watchdog = Watchdog(sup, lambda line: note(line, loud=True))
+    follower = Follower(services, demo, gateway, watchdog)
+    threading.Thread(target=follower.run, name="follower", daemon=True).start()
+    while not stop.wait(0.5):  # until Ctrl-C / SIGTERM
+        if not sup.alive:
+            note("supervisord exited by itself", loud=True)
+            break
+    watchdog.stopping = True
+    _say("stopping every process ...")
+    codes = sup.stop_all()
+    for name in cell.processes:
+        note(f"{name} stopped (rc={codes.get(name)})")
+    sup.shutdown()
     out.close()
+    bad = {n: codes.get(n) for n in cell.processes if codes.get(n) != 0}
     if bad:
         _say(f"stopped after {time.monotonic() - t0:.0f} s; unclean exits: {bad} (see {log_path})")
         return 1

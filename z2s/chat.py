@@ -52,9 +52,13 @@ class ChatClient:
         if resp.status_code != 200:
             raise ChatError(f"HTTP {resp.status_code} from {self.url}")
         try:
-            return str(resp.json()["choices"][0]["message"]["content"])
+            content = resp.json()["choices"][0]["message"]["content"]
         except (ValueError, KeyError, IndexError, TypeError) as exc:
             raise ChatError("the reply is not a chat completion") from exc
+        if not isinstance(content, str) or not content.strip():
+            # a null content (a refusal, a tool call, a length stop) is no reply at all
+            raise ChatError("the chat completion carries no text")
+        return content
 
     async def aclose(self) -> None:
         await self._client.aclose()

@@ -94,7 +94,8 @@ def load_settings(settings_type: type[S], **overrides: Any) -> S:
         lines = [f"invalid configuration for {settings_type.__name__}:"]
         for err in exc.errors():
             field = ".".join(str(p) for p in err["loc"])
-            lines.append(f"  {prefix}{field.upper()}: {err['msg']}")
+            # a check across fields (no location) says in its message which ones
+            lines.append(f"  {prefix}{field.upper()}: {err['msg']}" if field else f"  {err['msg']}")
         print("\n".join(lines), file=sys.stderr)
         raise SystemExit(2) from None
     except SettingsError as exc:

@@ -10,6 +10,7 @@ names it), 422 a body that does not validate (the field named), 503 a service no
 import asyncio
 import hmac
 import json
+import logging
 import time
 from collections.abc import AsyncIterator, Awaitable, Callable
 from importlib import resources
@@ -49,6 +50,8 @@ from services.gateway.phone import (
 from services.gateway.signing import verify
 
 __all__ = ["create_app"]
+
+log = logging.getLogger("z2s.gateway")
 
 RUN_ID = Annotated[str, Path(pattern=r"^[A-Za-z0-9_.-]{1,100}$", description="a run id")]
 ENTRY_ID = Annotated[str, Path(pattern=r"^[A-Za-z0-9_.-]{1,100}$", description="a memory id")]
@@ -353,7 +356,7 @@ def create_app(
         "/webhooks/telegram",
         response_model=OperatorReply,
         tags=["phone"],
-        responses=_responses(400, 401, 403, 422, 503),
+        responses=_responses(401, 503),
         openapi_extra=_raw_body(TelegramUpdate),
     )
     async def telegram(
@@ -367,15 +370,23 @@ def create_app(
         ):
             raise HTTPException(401, detail="missing or wrong X-Telegram-Bot-Api-Secret-Token")
         raw = await request.body()
+        # past the secret, the sender is Telegram: any answer but 200 makes it deliver the
+        # same update again and again, so what is not for the cell is answered "ignored"
         try:
             update = TelegramUpdate.model_validate_json(raw)
         except ValidationError as exc:
-            raise HTTPException(422, detail=_errors(exc)) from exc
+            log.warning("telegram update not understood, ignored: %s", _errors(exc))
+            return OperatorReply(status="ignored", reply="not an update the cell reads")
         msg = update.message or update.edited_message
         if msg is None or not msg.text:
             return OperatorReply(status="ignored", reply="not a text message")
         if msg.chat.id not in settings.telegram_allowed_chats:
-            raise HTTPException(403, detail=f"chat {msg.chat.id} is not an allowed operator")
+            log.warning(
+                "telegram message from chat %d (not an allowed operator) ignored", msg.chat.id
+            )
+            return OperatorReply(
+                status="ignored", reply=f"chat {msg.chat.id} is not an allowed operator"
+            )
         out = await operator.deliver(deliveries, f"telegram:{update.update_id}", msg.text)
         if out.status == "applied":
             _reply_to_chat(msg.chat.id, out.reply, out.run.run_id if out.run else "")

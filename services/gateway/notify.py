@@ -1,10 +1,14 @@
 """Outbound notifications: Telegram Bot API, an ntfy-style push, and a signed generic webhook.
 
 Each configured channel gets a :class:`Outbox`: a bounded queue drained by its own task, with
-retries and exponential backoff. ``post()`` never waits on the network, so a channel that is
-down or slow never delays the run (the orchestrator does not even know notifications exist:
-the gateway derives them from ``orchestrator/events``). When a queue is full the oldest
-notification is dropped and counted.
+retries and exponential backoff (with jitter, so many cells coming back at once do not retry in
+step). A refusal that retrying cannot change (a 4xx other than 408 and 429: a wrong token, a
+chat that blocked the bot) is not retried; a 429 waits what the provider asked for (Telegram's
+``parameters.retry_after``, or ``Retry-After``). A Telegram notification for several chats is
+never sent twice to a chat that already got it. ``post()`` never waits on the network, so a
+channel that is down or slow never delays the run (the orchestrator does not even know
+notifications exist: the gateway derives them from ``orchestrator/events``). When a queue is
+full the oldest notification is dropped and counted.
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ import base64
 import contextlib
 import json
 import logging
+import random
 import time
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -24,6 +29,7 @@ from services.gateway.config import GatewaySettings
 from services.gateway.signing import sign
 
 __all__ = [
+    "DeliveryError",
     "GenericWebhookNotifier",
     "Notification",
     "Notifier",
@@ -46,6 +52,7 @@ class Notification:
     image_jpeg: bytes | None = None
     link: str | None = None
     chat_id: int | None = None  # a reply to one Telegram chat; None: every configured chat
+    served: set[str] = field(default_factory=set)  # "<channel>:<chat>" already delivered to
 
     def body(self) -> str:
         lines = [self.text, *(f"- {r}" for r in self.reasons)]
@@ -62,9 +69,44 @@ class Notifier(Protocol):
         ...
 
 
+MAX_RETRY_AFTER_S = 600.0  # a provider asking for a longer pause is waited this long at most
+
+
+class DeliveryError(RuntimeError):
+    """One failed send. ``permanent``: sending it again cannot succeed; ``retry_after_s``: the
+    provider said how long to wait before the next try."""
+
+    def __init__(
+        self, message: str, *, permanent: bool = False, retry_after_s: float | None = None
+    ) -> None:
+        super().__init__(message)
+        self.permanent = permanent
+        self.retry_after_s = retry_after_s
+
+
+def _retry_after(resp: httpx.Response) -> float | None:
+    try:  # Telegram: {"ok": false, "error_code": 429, "parameters": {"retry_after": 5}}
+        after = resp.json().get("parameters", {}).get("retry_after")
+        if isinstance(after, int | float) and after >= 0:
+            return float(after)
+    except (ValueError, AttributeError):
+        pass
+    header = resp.headers.get("Retry-After", "")
+    try:
+        return max(0.0, float(header)) if header else None
+    except ValueError:
+        return None  # an HTTP date: fall back to the backoff
+
+
 def _check(resp: httpx.Response) -> None:
-    if resp.status_code >= 300:
-        raise RuntimeError(f"HTTP {resp.status_code}: {resp.text[:200]}")
+    code = resp.status_code
+    if code < 300:
+        return
+    raise DeliveryError(
+        f"HTTP {code}: {resp.text[:200]}",
+        permanent=400 <= code < 500 and code not in (408, 429),
+        retry_after_s=_retry_after(resp) if code in (429, 503) else None,
+    )
 
 
 class TelegramNotifier:
@@ -80,6 +122,8 @@ class TelegramNotifier:
         chats = [n.chat_id] if n.chat_id is not None else self.chats
         text = f"{n.title}\n{n.body()}" if n.title else n.body()
         for chat in chats:
+            if f"{self.name}:{chat}" in n.served:
+                continue  # a retry: this chat has it already
             if n.image_jpeg:
                 resp = await client.post(
                     f"{self.base}/sendPhoto",
@@ -92,7 +136,8 @@ class TelegramNotifier:
                 )
             _check(resp)
             if not resp.json().get("ok", False):
-                raise RuntimeError(f"telegram refused: {resp.text[:200]}")
+                raise DeliveryError(f"telegram refused: {resp.text[:200]}", permanent=True)
+            n.served.add(f"{self.name}:{chat}")
 
 
 def _header(value: str) -> str:
@@ -213,18 +258,26 @@ class Outbox:
             try:
                 await self.notifier.deliver(client, n)
             except (httpx.HTTPError, RuntimeError, ValueError) as exc:
+                permanent = isinstance(exc, DeliveryError) and exc.permanent
                 log.warning(
-                    "%s: %s notification for %s failed (attempt %d/%d): %s",
+                    "%s: %s notification for %s failed (attempt %d/%d%s): %s",
                     self.notifier.name,
                     n.kind,
                     n.run_id,
                     attempt,
                     self.attempts,
+                    ", not retried: the provider refused it" if permanent else "",
                     exc,
                 )
+                if permanent:
+                    break
                 if attempt < self.attempts:
-                    await asyncio.sleep(delay)
-                    delay *= 2
+                    after = exc.retry_after_s if isinstance(exc, DeliveryError) else None
+                    if after is not None:
+                        await asyncio.sleep(min(after, MAX_RETRY_AFTER_S))
+                    else:
+                        await asyncio.sleep(delay * random.uniform(0.75, 1.25))
+                        delay *= 2
                 continue
             self.sent += 1
             return

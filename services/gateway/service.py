@@ -30,6 +30,8 @@ __all__ = ["GatewayService"]
 
 log = logging.getLogger("z2s.gateway")
 
+STOP_GRACE_S = 2  # s
+
 
 class _Server(uvicorn.Server):
     """uvicorn without its own signal handlers: the service lifecycle owns SIGINT/SIGTERM."""
@@ -75,7 +77,15 @@ class GatewayService:
         self.sock.bind((s.host, s.port))
         self.port = self.sock.getsockname()[1]
         self.server = _Server(
-            uvicorn.Config(self.app, log_level="warning", access_log=False, lifespan="off")
+            uvicorn.Config(
+                self.app,
+                log_level="warning",
+                access_log=False,
+                lifespan="off",
+                # open event streams never end by themselves: on shutdown they are cut after
+                # this grace, well inside the process manager's
+                timeout_graceful_shutdown=STOP_GRACE_S,
+            )
         )
         log.info(
             "gateway on http://%s:%d (operator page: /, API docs: /docs); notifiers: %s",

@@ -246,14 +246,22 @@ async def test_alert_reaches_streams_and_notifiers_and_a_webhook_reply_applies_o
         for body, headers_, status in refusals:
             r = await api.post("/webhooks/generic", content=body, headers=headers_)
             assert r.status_code == status, (status, r.text)
-        tg = [
-            (tg_update(1, INSIDE), {"X-Telegram-Bot-Api-Secret-Token": "nope"}, 401),
-            (tg_update(2, INSIDE, chat=999), {"X-Telegram-Bot-Api-Secret-Token": TG_SECRET}, 403),
-            ({"update_id": "x"}, {"X-Telegram-Bot-Api-Secret-Token": TG_SECRET}, 422),
-        ]
-        for update, headers_, status in tg:
-            r = await api.post("/webhooks/telegram", json=update, headers=headers_)
-            assert r.status_code == status, (status, r.text)
+        r = await api.post(
+            "/webhooks/telegram",
+            json=tg_update(1, INSIDE),
+            headers={"X-Telegram-Bot-Api-Secret-Token": "nope"},
+        )
+        assert r.status_code == 401, r.text
+        # with the right secret the sender is Telegram, which redelivers anything but a 200
+        # forever: a stranger's chat and an update of another shape are answered "ignored"
+        for update in (tg_update(2, INSIDE, chat=999), {"update_id": "x"}):
+            r = await api.post(
+                "/webhooks/telegram",
+                json=update,
+                headers={"X-Telegram-Bot-Api-Secret-Token": TG_SECRET},
+            )
+            assert r.status_code == 200, r.text
+            assert r.json()["status"] == "ignored", r.text
         run = (await api.get(f"/runs/{run_id}")).json()
         assert run["state"] == "AWAIT_FEEDBACK"
         assert run["summary"]["language_interventions"] == 0

@@ -122,3 +122,107 @@ async def test_a_notifier_that_is_down_never_blocks_post_and_gives_up() -> None:
         await asyncio.sleep(0.05)
     await box.close()
     assert (box.sent, box.failed) == (0, 2)
+
+
+async def _until(box: Outbox, done: int, timeout_s: float = 10.0) -> None:
+    for _ in range(int(timeout_s / 0.05)):
+        if box.sent + box.failed >= done:
+            return
+        await asyncio.sleep(0.05)
+
+
+async def test_a_refusal_retrying_cannot_change_is_not_retried() -> None:
+    """A 403 (the bot was blocked, a wrong token): one try, counted failed, no hammering."""
+    calls: list[float] = []
+    app = FastAPI()
+
+    @app.post("/tg/{bot}/sendMessage")
+    async def send(bot: str) -> JSONResponse:
+        calls.append(time.monotonic())
+        body = {"ok": False, "error_code": 403, "description": "bot was blocked by the user"}
+        return JSONResponse(body, status_code=403)
+
+    with serve_app(app) as port:
+        box = Outbox(
+            TelegramNotifier(f"http://127.0.0.1:{port}/tg", "1:x", [5]),
+            attempts=5,
+            backoff_s=0.05,
+            timeout_s=5,
+            maxsize=8,
+        )
+        box.start()
+        box.post(Notification("alert", "r1", "ALERT", "reset failed"))
+        await _until(box, 1)
+        await asyncio.sleep(0.3)  # time for retries, had there been any
+        await box.close()
+    assert (box.sent, box.failed) == (0, 1)
+    assert len(calls) == 1
+
+
+async def test_a_rate_limited_chat_is_retried_when_telegram_says_and_no_chat_gets_it_twice() -> (
+    None
+):
+    """Two chats; Telegram answers 429 retry_after=1 for the second once: the retry waits the
+    second it was told (not the 50 ms backoff) and goes to that chat alone."""
+    got: list[tuple[int, float]] = []
+    limited = {7: 1}
+    app = FastAPI()
+
+    @app.post("/tg/{bot}/sendMessage")
+    async def send(bot: str, request: Request) -> JSONResponse:
+        chat = int(json.loads(await request.body())["chat_id"])
+        if limited.get(chat, 0):
+            limited[chat] -= 1
+            body = {"ok": False, "error_code": 429, "parameters": {"retry_after": 1}}
+            return JSONResponse(body, status_code=429)
+        got.append((chat, time.monotonic()))
+        return JSONResponse({"ok": True, "result": {"message_id": len(got)}})
+
+    with serve_app(app) as port:
+        box = Outbox(
+            TelegramNotifier(f"http://127.0.0.1:{port}/tg", "1:x", [5, 7]),
+            attempts=3,
+            backoff_s=0.05,
+            timeout_s=5,
+            maxsize=8,
+        )
+        box.start()
+        t0 = time.monotonic()
+        box.post(Notification("alert", "r1", "ALERT", "collect failed"))
+        await _until(box, 1)
+        await box.close()
+    assert (box.sent, box.failed) == (1, 0)
+    assert [c for c, _ in got] == [5, 7]
+    assert got[1][1] - t0 >= 0.95  # it waited what Telegram asked
+
+
+def test_a_gateway_reachable_from_the_network_refuses_the_published_token_and_no_token() -> None:
+    from pydantic import SecretStr, ValidationError
+
+    from services.gateway.config import DEV_TOKEN, GatewaySettings
+
+    assert GatewaySettings(host="127.0.0.1").token_values() == [DEV_TOKEN]  # a laptop: fine
+    for host in ("0.0.0.0", "192.168.1.20", "cell.lab.example"):
+        with pytest.raises(ValidationError, match="published"):
+            GatewaySettings(host=host)
+        with pytest.raises(ValidationError, match="none is set"):
+            GatewaySettings(host=host, tokens=[])
+        own = GatewaySettings(host=host, tokens=[SecretStr("a-long-secret-of-this-cell")])
+        assert own.token_values() == ["a-long-secret-of-this-cell"]
+
+
+async def test_a_chat_completion_with_null_content_is_no_reply() -> None:
+    from z2s.chat import ChatClient, ChatError
+
+    app = FastAPI()
+
+    @app.post("/v1/chat/completions")
+    async def complete() -> JSONResponse:
+        message = {"role": "assistant", "content": None, "refusal": "I can't help with that"}
+        return JSONResponse({"choices": [{"index": 0, "message": message}]})
+
+    with serve_app(app) as port:
+        client = ChatClient(f"http://127.0.0.1:{port}/v1", "m")
+        with pytest.raises(ChatError, match="no text"):
+            await client.complete([{"role": "user", "content": "hi"}])
+        await client.aclose()
