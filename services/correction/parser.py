@@ -231,7 +231,7 @@ class EmbeddedParser:
         """One sentence; a compound one ("the chili 2 cm deeper, and the plate 1 cm deeper")
         gives one entry per clause, each with its own slots, when every clause is a
         persistent correction about its own object."""
-        utt = self.speller.correct(req.utterance.strip())
+        utt = _self_corrected(self.speller.correct(req.utterance.strip()), req.context.objects)
         if QUESTION.search(utt.lower()):
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -738,6 +738,30 @@ def _names_container(low: str, container: str) -> bool:
         return True
     head = container.split("_")[0]
     return bool(re.search(rf"\b{_CONTAINER_WORDS.get(head, re.escape(head) + 's?')}\b", low))
+
+
+# an operator taking back what they just typed: "2 cm deeper, no wait, higher"
+_TAKE_BACK = re.compile(
+    r"(?:^|[\s,;.!-])(?:no+,?\s*wait|wait,?\s*no|no,?\s*sorry|sorry,?\s*no|i mean|i meant|"
+    r"scratch that|make that|or rather|no,?\s*actually|actually,?\s*no|correction:|"
+    r"no\s*(?=,))[\s,:;.!-]*",
+    re.IGNORECASE,
+)
+
+
+def _self_corrected(utt: str, known: list[str]) -> str:
+    """What is left after the last take-back; the objects the taken-back part named carry over
+    when the rest names none ("the chili deeper, no wait, higher" -> "higher for the chili")."""
+    parts = _TAKE_BACK.split(utt)
+    if len(parts) < 2 or not parts[0].strip(" ,.;") or not parts[-1].strip(" ,.;"):
+        return utt
+    head, tail = " ".join(parts[:-1]), parts[-1].strip(" ,.;")
+    amount = _LEN.fullmatch(tail.lower())
+    if amount and _LEN.search(head.lower()):  # "1 cm deeper, make that 2 cm": the amount only
+        return _LEN.sub(tail, head.lower(), count=1).strip(" ,.;")
+    if not _objects(tail, known) and (objs := _objects(head, known)):
+        tail += " for the " + " and the ".join(objs)
+    return tail
 
 
 def _clauses(utt: str) -> list[str]:

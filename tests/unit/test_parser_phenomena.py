@@ -277,3 +277,27 @@ def test_an_object_taken_from_the_alert_is_asked_back_not_stored(
     two = CTX.model_copy(update={"reasons": ["The pepper and the plate are still outside."]})
     c = parser.parse(ParseRequest(utterance=text, context=two))
     assert c.kind is not CorrectionKind.persistent  # no single object to guess: asked or refused
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "want"),
+    [
+        ("grasp the pepper 2 cm deeper, no wait, 2 cm higher", DepthOffset, -0.02),
+        ("grasp the pepper deeper, no wait, higher", DepthOffset, -0.01),
+        ("grasp the pepper 1 cm deeper, make that 2 cm", DepthOffset, 0.02),
+        ("hold the pepper firmer - scratch that, gentler", Grip, "gentle"),
+        ("use the left arm for the pepper, I mean the right arm", ArmChoice, Arm.right),
+    ],
+)
+def test_what_the_operator_takes_back_mid_sentence_is_not_stored(
+    parser: EmbeddedParser, text: str, kind: type, want: object
+) -> None:
+    """Only what follows the take-back is meant; the object named before it carries over."""
+    c = parse(parser, text)
+    assert c.kind is CorrectionKind.persistent, (text, c.message)
+    (entry,) = c.entries
+    adj = entry.correction
+    assert isinstance(adj, kind), (text, adj)
+    value = getattr(adj, {DepthOffset: "offset_m", Grip: "grip", ArmChoice: "arm"}[kind])
+    assert value == (pytest.approx(want) if isinstance(want, float) else want), adj
+    assert entry.trigger.objects == ["pepper"], entry
