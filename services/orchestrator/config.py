@@ -28,6 +28,9 @@ class OrchestratorSettings(BaseSettings):
     required_cameras: list[str] = Field(default_factory=lambda: load_cell().preflight.cameras)
     # How long preflight waits for services and topics (s).
     preflight_timeout_s: float = Field(default=10.0, gt=0)
+    # How long an attempt waits for a required service that is away (crashed, restarting)
+    # before it counts as an infrastructure problem; a few such in a row raise an ALERT (s).
+    service_wait_s: float = Field(default=30.0, gt=0)
     # Sim time to let the scene settle after a phase's command (s).
     settle_s: float = Field(default=0.5, ge=0)
     # Timeout of one phase command (a batch of pick-and-place tasks), wall seconds.

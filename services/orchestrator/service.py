@@ -520,7 +520,14 @@ class OrchestratorService:
         )
         started = time.time_ns()
         t0 = time.monotonic()
-        out = await self._command(rec, [] if cmd.verify_only else rnd.tasks, rnd.settle_s)
+        # a service that crashed is being restarted: wait for it (bounded) before moving
+        needed = set(self.settings.required_services)
+        away = sorted(await self.watcher.wait_for(needed, self.settings.service_wait_s))
+        if away:
+            wait = self.settings.service_wait_s
+            out = CommandOutcome(None, f"infrastructure: service {away} away for {wait:.0f} s", 0.0)
+        else:
+            out = await self._command(rec, [] if cmd.verify_only else rnd.tasks, rnd.settle_s)
         t1 = time.monotonic()
         run.log("executed", phase=phase.value, k=k, attempt=attempt, error=out.error)
         self._emit(rec, "state", "verifying")
@@ -529,11 +536,14 @@ class OrchestratorService:
             (r for r in (out.batch.results if out.batch else []) if r.status is TaskStatus.fault),
             None,
         )
-        if fault is not None:  # the cell's physics failed, not the routine: no verdict
+        if fault is not None or out.error is not None:
+            # the cell failed (its physics, or a service the command needs), not the routine:
+            # no verdict on a scene nobody commanded to the end
+            why = f"{fault.reason} (scene restored)" if fault is not None else str(out.error)
             verdict = Verdict(
                 verdict=VerdictValue.unknown,
                 prompt=render_prompt(criterion),
-                justification=f"infrastructure: {fault.reason} (scene restored)",
+                justification=why if why.startswith("infrastructure") else f"infrastructure: {why}",
                 infrastructure_error=True,
             )
         else:
@@ -547,7 +557,7 @@ class OrchestratorService:
             phase=phase.value,
             k=k,
             attempt=attempt,
-            cell_fault=fault is not None,
+            cell_fault=verdict.infrastructure_error,  # free a few times over, not a failure
             timing={
                 "command_s": t1 - t0,
                 "verify_s": t2 - t1,

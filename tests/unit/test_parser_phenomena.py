@@ -298,6 +298,7 @@ def test_what_the_operator_takes_back_mid_sentence_is_not_stored(
     (entry,) = c.entries
     adj = entry.correction
     assert isinstance(adj, kind), (text, adj)
-    value = getattr(adj, {DepthOffset: "offset_m", Grip: "grip", ArmChoice: "arm"}[kind])
+    field: dict[type, str] = {DepthOffset: "offset_m", Grip: "grip", ArmChoice: "arm"}
+    value = getattr(adj, field[kind])
     assert value == (pytest.approx(want) if isinstance(want, float) else want), adj
     assert entry.trigger.objects == ["pepper"], entry
