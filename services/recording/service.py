@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import os
 from pathlib import Path
 
 import numpy as np
@@ -48,15 +49,24 @@ def reconcile(runs_dir: Path) -> list[str]:
             folder = journal.parent / "episodes" / episode.episode_id
             if (folder / "result.json").exists():
                 continue
-            folder.mkdir(parents=True, exist_ok=True)
-            mcap = folder / "episode.mcap"
-            if mcap.exists():
-                kept = recover(mcap, folder / "episode.recovered.mcap")
-                log.warning("recovered %d messages of %s", kept, episode.episode_id)
-            result = episode.model_copy(update={"recording_complete": False, "rating": None})
-            write_atomic(folder / "result.json", result.model_dump_json(indent=2))
+            salvage(folder, episode)
             fixed.append(episode.episode_id)
     return fixed
+
+
+def salvage(folder: Path, episode: EpisodeResult) -> None:
+    """An episode whose recorder died while it was written: its MCAP rewritten from every
+    complete chunk (the torn tail is what is lost), so it opens in any reader again, and its
+    ``result.json``, marked as an incomplete recording and left unrated."""
+    folder.mkdir(parents=True, exist_ok=True)
+    mcap = folder / "episode.mcap"
+    if mcap.exists():
+        tmp = folder / "episode.mcap.recovering"
+        kept = recover(mcap, tmp)
+        os.replace(tmp, mcap)
+        log.warning("recovered %d messages of %s", kept, episode.episode_id)
+    result = episode.model_copy(update={"recording_complete": False, "rating": None})
+    write_atomic(folder / "result.json", result.model_dump_json(indent=2))
 
 
 class RecordingService:
@@ -189,6 +199,10 @@ class RecordingService:
     async def _end(self, result: EpisodeResult) -> None:
         rec = self.current
         if rec is None or rec.episode_id != result.episode_id:
+            # its start was written by a recorder that is gone (this one was restarted)
+            folder = self.runs_dir / result.run_id / "episodes" / result.episode_id
+            if folder.exists() and not (folder / "result.json").exists():
+                await asyncio.to_thread(salvage, folder, result)
             return
         self.current = None
         await self._stop_cameras()
