@@ -5,7 +5,7 @@ from __future__ import annotations
 import asyncio
 import sys
 
-from bench import bus, manipulation, orchestrator, parser, recording, reliability
+from bench import bus, chaos, manipulation, orchestrator, parser, recording, reliability
 
 
 def main() -> int:
@@ -23,6 +23,8 @@ def main() -> int:
         recording.main()
     if not which or "orchestrator" in which:
         asyncio.run(orchestrator.main())
+    if "chaos" in which:  # minutes per process: asked for by name only
+        chaos.main([a for a in sys.argv[1:] if a.startswith("--") or a.isdigit()])
     return 0
 
 

@@ -1,0 +1,219 @@
+"""Chaos: the whole cell under the launcher's supervisor, a real run, one process SIGKILLed in
+the middle of a collection phase; did the run finish with exactly K counted episodes, none
+twice, every episode's MCAP readable, and how long until the killed process was back?
+
+``python -m bench chaos [--episodes K]`` kills each process of the cell in turn (the router
+included) and prints the table; ``tests/e2e/test_chaos.py`` runs two of them in the suite.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import xmlrpc.client
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import httpx
+from supervisor.xmlrpc import SupervisorTransport
+
+from bench.harness import REPO, child_env, print_table
+from schemas.run import RunCreate
+from schemas.sim import FailureKnobs, SceneReset
+from services.recording.mcap_log import read_messages
+from z2s.cell import load_cell
+from z2s.journal import Journal, replay
+
+__all__ = ["ChaosResult", "chaos_trial"]
+
+
+@dataclass(frozen=True, slots=True)
+class ChaosResult:
+    victim: str
+    finished: bool  # the run reached DONE
+    back_s: float | None  # SIGKILL to the new process running; None: never back
+    counted: int  # episodes counted
+    duplicated: int  # episode indices counted more than once
+    lost: int  # of K, never counted
+    unreadable: int  # episode MCAPs no reader opens
+    alerts: int
+    wall_s: float
+    note: str = ""
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _pid(sock: Path, name: str) -> int:
+    """The process's pid while supervisord says it runs, else 0."""
+    transport = SupervisorTransport(None, None, f"unix://{sock}")
+    try:
+        proxy = xmlrpc.client.ServerProxy("http://127.0.0.1", transport=transport)
+        info = proxy.supervisor.getProcessInfo(name)
+    finally:
+        transport.close()
+    assert isinstance(info, dict)
+    return int(info["pid"]) if info["statename"] == "RUNNING" else 0
+
+
+def chaos_trial(victim: str, data_dir: Path, k: int = 2, timeout_s: float = 600) -> ChaosResult:
+    """One run of ``k`` episodes with ``victim`` SIGKILLed 1.5 s into the first collection."""
+    router, gateway, token = _free_port(), _free_port(), "chaos-token"
+    env = child_env(
+        Z2S_CELL=f"chaos{victim}",
+        Z2S_ROUTER_LISTEN=f"tcp/127.0.0.1:{router}",
+        Z2S_ZENOH_CONNECT=f"tcp/127.0.0.1:{router}",
+        Z2S_DATA_DIR=str(data_dir),
+        Z2S_GATEWAY_PORT=str(gateway),
+        Z2S_GATEWAY_TOKENS=f'["{token}"]',
+        Z2S_RECORDING_LIVE_PORT="0",
+        MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"),
+    )
+    t_start = time.monotonic()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "services.launch"],
+        env=env,
+        cwd=REPO,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    lines: list[str] = []
+    reader = threading.Thread(target=lambda: lines.extend(proc.stdout or []), daemon=True)
+    reader.start()
+    sock = data_dir / "run" / "supervisor.sock"
+    back_s: float | None = None
+    run: dict[str, object] = {}
+    note = ""
+    try:
+        deadline = time.monotonic() + 240
+        while not any("cluster up" in line for line in lines):
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError("the cell did not come up:\n" + "".join(lines[-20:]))
+            time.sleep(0.2)
+        headers = {"Authorization": f"Bearer {token}"}
+        with httpx.Client(base_url=f"http://127.0.0.1:{gateway}", headers=headers) as api:
+            create = RunCreate(
+                target_episodes=k,
+                auto_confirm=True,
+                scenario=SceneReset(
+                    scene="basket", objects=["banana"], seed=2, knobs=FailureKnobs()
+                ),
+            )
+            r = api.post("/runs", json=create.model_dump(mode="json"), timeout=180)
+            r.raise_for_status()
+            run_id = r.json()["run_id"]
+            deadline = time.monotonic() + 300
+            while api.get(f"/runs/{run_id}").json()["state"] != "COLLECT":
+                if time.monotonic() > deadline:
+                    raise RuntimeError("the run never started collecting")
+                time.sleep(0.1)
+            time.sleep(1.5)  # mid-phase: the arm is moving
+            old = _pid(sock, victim)
+            os.kill(old, signal.SIGKILL)
+            t0 = time.monotonic()
+            while time.monotonic() - t0 < 60:
+                try:
+                    if _pid(sock, victim) not in (0, old):
+                        back_s = time.monotonic() - t0
+                        break
+                except OSError:
+                    pass
+                time.sleep(0.1)
+            deadline = time.monotonic() + timeout_s
+            while True:
+                try:
+                    run = api.get(f"/runs/{run_id}", timeout=10).json()
+                except httpx.HTTPError:
+                    run = {"state": "?"}  # the gateway itself may be the one restarting
+                if run.get("state") in ("DONE", "ABORTED") or time.monotonic() > deadline:
+                    break
+                if run.get("state") == "AWAIT_FEEDBACK":  # the operator puts the scene back
+                    api.post(
+                        f"/runs/{run_id}/feedback",
+                        json={"utterance": "I reset it by hand", "physical_reset": True},
+                        timeout=60,
+                    )
+                time.sleep(0.5)
+    except (RuntimeError, httpx.HTTPError, OSError) as exc:
+        note = str(exc).splitlines()[0][:120]
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=90)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        reader.join(timeout=5)
+        if proc.stdout is not None:
+            proc.stdout.close()
+    counted = duplicated = unreadable = alerts = 0
+    lost = k
+    folder = Path(str(run["folder"])) if "folder" in run else None
+    if folder is not None and (folder / "journal.jsonl").exists():
+        rec = replay(Journal(folder / "journal.jsonl").entries(), folder)
+        indices = [e.episode_index for e in rec.episodes if e.counted]
+        counted = len(indices)
+        duplicated = len(indices) - len(set(indices))
+        lost = len(set(range(k)) - set(indices))
+        alerts = rec.alerts
+        for e in rec.episodes:
+            try:
+                read_messages(folder / "episodes" / e.episode_id / "episode.mcap")
+            except Exception:  # any reader error is what is counted here
+                unreadable += 1
+    return ChaosResult(
+        victim,
+        run.get("state") == "DONE",
+        back_s,
+        counted,
+        duplicated,
+        lost,
+        unreadable,
+        alerts,
+        time.monotonic() - t_start,
+        note,
+    )
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(prog="bench chaos")
+    p.add_argument("--episodes", type=int, default=2)
+    p.add_argument("--only", default="", help="comma-separated processes (default: all)")
+    p.add_argument("--json", action="store_true")
+    args = p.parse_args(argv)
+    victims = args.only.split(",") if args.only else list(load_cell().processes)
+    results = []
+    for v in victims:
+        with tempfile.TemporaryDirectory(prefix=f"z2s-chaos-{v}-") as d:
+            results.append(chaos_trial(v, Path(d), args.episodes))
+    print_table(
+        f"chaos: one process SIGKILLed mid-collection, runs of K={args.episodes}",
+        ["process", "run done", "back after", "counted", "twice", "lost", "bad MCAPs", "alerts"],
+        [
+            [
+                r.victim,
+                "yes" if r.finished else f"no {r.note}",
+                f"{r.back_s:.1f} s" if r.back_s is not None else "never",
+                str(r.counted),
+                str(r.duplicated),
+                str(r.lost),
+                str(r.unreadable),
+                str(r.alerts),
+            ]
+            for r in results
+        ],
+    )
+    if args.json:
+        print(json.dumps([asdict(r) for r in results]))
