@@ -33,6 +33,7 @@ from schemas.manipulation import (
 from schemas.sensors import CameraName
 from schemas.sim import Arm, ExecutionResult, JointTrajectory
 from schemas.workspace import GUARDS, WorkspaceGuards
+from services.bus import RpcError
 from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import GRIPPER_MAX_M
 from z2s.robot.phases import (
@@ -304,8 +305,14 @@ class TaskRunner:
             res = await self._move(task.arm, phase, real_time)
             if res.fault is not None:
                 return await self._faulted(task, phase, res, plan, real_time)
-        near = await self._plan(task, fresh=True, camera=WRIST_CAMERA[task.arm])
+        try:
+            near = await self._plan(task, fresh=True, camera=WRIST_CAMERA[task.arm])
+        except RpcError as exc:  # a wrist camera that sends no depth, a hung one: no closer look
+            near = None
+            plan.reason += f"; no closer look: {exc}"
         await self._move(task.arm, Phase(PhaseName.home, self.home, GRIPPER_MAX_M), real_time)
+        if near is None:
+            return plan
         if near.failure is not None:
             near.reason += f" (on a closer look with the wrist camera; the head's: {plan.reason})"
         return near
