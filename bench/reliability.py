@@ -24,7 +24,7 @@ import numpy as np
 from bench.harness import print_table
 from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
-from schemas.sim import Arm, ObjectPlacement, SceneReset
+from schemas.sim import Arm, ObjectPlacement, ObjectState, SceneReset
 from services.motion.tasks import TaskRunner
 from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_legs
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
@@ -139,8 +139,21 @@ def _scene_problem(world: SimWorld, names: list[str]) -> str | None:
     return None
 
 
-async def _run(world: SimWorld, tasks: list[PickPlaceTask]) -> list[TaskResult]:
-    runner = TaskRunner(WorldGrasps(world), WorldExecutor(world), np.array(HOME_RAD))
+async def _run(
+    world: SimWorld, tasks: list[PickPlaceTask], teleop: bool = False
+) -> list[TaskResult]:
+    """The tasks on the world: the cell's own perception and grasping, or (``teleop``) the
+    teleoperation stand-in's hands (ground-truth grasps at a person's pace)."""
+    if teleop:
+        from experiments.teleop import GroundTruthGrasps, human_runner
+
+        async def look(name: str) -> ObjectState | None:
+            return world.object_state(name) if name in world.objects else None
+
+        grasps = GroundTruthGrasps(look, lambda r: world.T_world_base(r.arm), np.array(HOME_RAD))
+        runner = human_runner(grasps, WorldExecutor(world), np.array(HOME_RAD))
+    else:
+        runner = TaskRunner(WorldGrasps(world), WorldExecutor(world), np.array(HOME_RAD))
     return (await runner.run(TaskBatch(tasks=tasks))).results
 
 
@@ -154,8 +167,9 @@ def _task(world: SimWorld, name: str, arm: Arm, goal: tuple[float, float]) -> Pi
     return PickPlaceTask(text_prompt=name, object=name, arm=arm, x_place_m=px, y_place_m=py)
 
 
-def trial(category: str, context: str, seed: int) -> TrialResult:
-    """One seeded single-attempt pick-and-place of ``category`` in ``context``."""
+def trial(category: str, context: str, seed: int, teleop: bool = False) -> TrialResult:
+    """One seeded single-attempt pick-and-place of ``category`` in ``context`` (``teleop``:
+    by the teleoperation stand-in instead of the cell's own grasping)."""
     scene, start_in = CONTEXTS[context]
     rng = np.random.default_rng([seed, CATEGORIES.index(category), list(CONTEXTS).index(context)])
     world = SimWorld(SceneReset(scene=scene, objects=[category], seed=seed))
@@ -206,7 +220,7 @@ def trial(category: str, context: str, seed: int) -> TrialResult:
             goal = _centre(world, SCENE_CONTAINER[scene])
             want = SCENE_CONTAINER[scene]
         t0 = time.perf_counter()
-        results = asyncio.run(_run(world, [_task(world, category, arm, goal)]))
+        results = asyncio.run(_run(world, [_task(world, category, arm, goal)], teleop))
         wall = time.perf_counter() - t0
         fault = any(r.status is TaskStatus.fault for r in results)
         reason = _scene_problem(world, names) or _why(results)

@@ -5,8 +5,9 @@
 - ``scripted``: the plan's collection and reset routines looped once per episode with no
   verification, no retries and no language; the monitoring operator restores by hand what a
   reset leaves unusable.
-- ``teleop``: a stand-in for a person teleoperating: sets each scene up, demonstrates it,
-  and redoes a demonstration they saw fail (each try recorded and charged: the demonstration's
+- ``teleop``: a stand-in for a person teleoperating (:mod:`experiments.teleop`: grasps chosen
+  from what they see, moved at a person's pace): sets each scene up, demonstrates it, and
+  redoes a demonstration they saw fail (each try recorded and charged: the demonstration's
   duration plus the set-up overhead).
 
 Both are sim-only: the set-up and "what the person sees" read the simulator.
@@ -17,10 +18,11 @@ from __future__ import annotations
 import logging
 import time
 
+from experiments.teleop import teleoperate
 from schemas import endpoints as ep
 from schemas.criteria import ResetMode
 from schemas.run import PhaseKind, Plan
-from schemas.sim import GroundTruthRequest, ObjectPlacement, PlaceRequest
+from schemas.sim import GroundTruthRequest, ObjectPlacement, PlaceRequest, SettleRequest
 from schemas.verification import Verdict, VerdictValue
 from services.bus import Bus, RpcError
 from services.orchestrator.collectors import CollectorContext, CommandOutcome
@@ -39,9 +41,10 @@ def _unverified(why: str) -> Verdict:
 
 
 async def _demonstrate(
-    ctx: CollectorContext, name: str, k: int, attempt: int
+    ctx: CollectorContext, name: str, k: int, attempt: int, by_hand: bool = False
 ) -> tuple[CommandOutcome, int]:
-    """Journal the attempt's start and run the plan's collection routine once."""
+    """Journal the attempt's start and run the plan's collection routine once: on the cell's
+    own grasping, or (``by_hand``) teleoperated by the stand-in."""
     rec = ctx.rec
     assert rec.plan is not None
     ctx.at(PhaseKind.collect, attempt)
@@ -62,6 +65,9 @@ async def _demonstrate(
         attempt=attempt,
     )
     started = time.time_ns()
+    if by_hand:
+        tasks = list(rec.plan.collection)
+        return await teleoperate(ctx.bus, tasks, SettleRequest().seconds), started
     return await ctx.command(list(rec.plan.collection)), started
 
 
@@ -155,7 +161,7 @@ class TeleopCollector:
         for attempt in range(first, TELEOP_TRIES + 1):
             if rec.create.scenario is not None and (k > 0 or attempt > 1):
                 await self._set_up(ctx.bus, rec.plan, rec, k, attempt)
-            out, started = await _demonstrate(ctx, self.name, k, attempt)
+            out, started = await _demonstrate(ctx, self.name, k, attempt, by_hand=True)
             done = True
             if attempt < TELEOP_TRIES:
                 done = await self._looks_done(ctx.bus, rec.plan)

@@ -101,6 +101,12 @@ class ObjectState(Wire):
     on_table: bool
     container: str | None = None  # the container holding most of it, if any
     fraction_inside: float = 0.0  # of that container's inner volume test, 0..1
+    # its shape as a person looking at it sees it (sim ground truth): the footprint's length
+    # and width along and across its long axis, that axis's heading, and its lowest and
+    # highest point (world z)
+    footprint_m: tuple[float, float] = (0.0, 0.0)
+    long_axis_rad: float = 0.0
+    z_range_m: tuple[float, float] = (0.0, 0.0)
 
     @property
     def yaw_rad(self) -> float:

@@ -467,6 +467,9 @@ class SimWorld:
             and abs(pos[1]) < 0.6
         )
         q = body.xquat
+        xy = pts[:, :2] - pts[:, :2].mean(axis=0)
+        _, _, vt = np.linalg.svd(xy, full_matrices=False)
+        along, across = xy @ vt[0], xy @ vt[1]
         return ObjectState(
             name=name,
             position_m=(float(pos[0]), float(pos[1]), float(pos[2])),
@@ -474,6 +477,9 @@ class SimWorld:
             on_table=on_table,
             container=best if frac > 0.05 else None,
             fraction_inside=round(frac, 3) if frac > 0.05 else 0.0,
+            footprint_m=(float(np.ptp(along)), float(np.ptp(across))),
+            long_axis_rad=float(np.arctan2(vt[0][1], vt[0][0])),
+            z_range_m=(float(pts[:, 2].min()), float(pts[:, 2].max())),
         )
 
     def ground_truth(self) -> GroundTruth:

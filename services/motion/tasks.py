@@ -90,11 +90,15 @@ class TaskRunner:
         executor: Executor,
         home_rad: np.ndarray,
         guards: WorkspaceGuards = GUARDS,
+        pace: float = 1.0,
     ) -> None:
+        """``pace``: every movement at this fraction of the chain's speed (a person
+        teleoperating moves slower than the scripted chain)."""
         self.grasps = grasps
         self.executor = executor
         self.home = np.asarray(home_rad, dtype=float)
         self.guards = guards
+        self.pace = pace
         self.ik = {arm: IKCache(ArmIK()) for arm in Arm}
 
     def check_guards(self, tasks: list[PickPlaceTask]) -> None:
@@ -254,7 +258,7 @@ class TaskRunner:
         """One phase; ``speed`` (a task's ``speed_scale``) slows the phases near objects and
         walls (``STRAIGHT``), never the free moves between them."""
         q0, g0 = await self.executor.arm_state(arm)
-        speed = speed if phase.name in STRAIGHT else 1.0
+        speed = (speed if phase.name in STRAIGHT else 1.0) * self.pace
         if phase.path is not None and phase.duration_s is None:
             points = path_trajectory(q0, phase.path, speed=speed)
         else:
