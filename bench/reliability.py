@@ -337,6 +337,10 @@ def _trial_args(a: tuple[str, str, int]) -> TrialResult:
     return trial(*a)
 
 
+def _teleop_args(a: tuple[str, str, int]) -> TrialResult:
+    return trial(*a, teleop=True)
+
+
 def _reset_args(a: tuple[str, int]) -> CycleResult:
     return reset_trial(*a, attempts=RESET_ATTEMPTS)
 
@@ -347,6 +351,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--soak", type=int, default=504, help="pick/place/reset cycles in the soak")
     ap.add_argument("--resets", type=int, default=50, help="reset trials per scene")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument(
+        "--teleop",
+        type=int,
+        default=0,
+        help="also this many seeded layouts per category for the teleoperation stand-in "
+        "(collection from the open table and next to another object into the basket)",
+    )
     ap.add_argument("--json", action="store_true", help="print one JSON object last")
     args = ap.parse_args(argv)
     jobs = [(c, ctx, s) for ctx in CONTEXTS for c in CATEGORIES for s in range(args.trials)]
@@ -356,6 +367,13 @@ def main(argv: list[str] | None = None) -> int:
             pool.map(_reset_args, [(sc, s) for sc in SCENE_OBJECTS for s in range(args.resets)])
         )
         soak = list(pool.map(soak_cycle, range(args.soak), chunksize=4))
+        teleop_jobs = [
+            (c, ctx, s)
+            for ctx in ("table", "next_to")
+            for c in CATEGORIES
+            for s in range(args.teleop)
+        ]
+        teleop = list(pool.map(_teleop_args, teleop_jobs, chunksize=4))
     rows = []
     rates = []
     for c in CATEGORIES:
@@ -428,10 +446,35 @@ def main(argv: list[str] | None = None) -> int:
         ["phase", "count"],
         [[k, v] for k, v in sorted(failures.items(), key=lambda kv: -kv[1])],
     )
+    if teleop:
+        print_table(
+            f"Teleoperation stand-in: single-attempt collection into the basket ({args.teleop}"
+            " seeded layouts per cell; the same layouts as above)",
+            ["category", "table", "next_to"],
+            [
+                [
+                    c,
+                    *(
+                        f"{sum(r.ok for r in cell)}/{len(cell)}"
+                        for ctx in ("table", "next_to")
+                        if (cell := [r for r in teleop if r.category == c and r.context == ctx])
+                    ),
+                ]
+                for c in CATEGORIES
+            ],
+        )
+        k = sum(r.ok for r in teleop)
+        lo, hi = wilson(k, len(teleop))
+        tw = np.array([r.wall_s for r in teleop])
+        print(f"teleop: {k}/{len(teleop)} [{lo:.2f}, {hi:.2f}], wall median {np.median(tw):.2f} s")
+        for r in teleop:
+            if not r.ok:
+                print(f"  teleop failed: {r.category} {r.context} seed {r.seed}: {r.reason}")
     if args.json:
         print(
             json.dumps(
                 {
+                    "teleop_rate": sum(r.ok for r in teleop) / len(teleop) if teleop else None,
                     "trials_per_cell": args.trials,
                     "overall_rate": sum(r.ok for r in table) / len(table),
                     "min_cell_rate": min(rates),
