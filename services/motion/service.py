@@ -118,7 +118,9 @@ class MotionService:
 
     async def run_tasks(self, batch: TaskBatch) -> TaskBatchResult:
         if self._busy.locked():
-            raise Rejected("a task batch is already running; one at a time")
+            raise Rejected(
+                "a task batch is already running; one at a time", reason=RejectReason.conflict
+            )
         async with self._busy:
             try:
                 runner = await self.runner()

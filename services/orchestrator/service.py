@@ -79,7 +79,7 @@ from schemas.sim import (
     SettleRequest,
 )
 from schemas.verification import Verdict, VerdictValue, VerifyRequest
-from services.bus import Bus, Rejected, RpcError
+from services.bus import Bus, Rejected, RpcError, RpcRemoteError
 from services.orchestrator.application import Round, apply_memory
 from services.orchestrator.collectors import CommandOutcome, load_collectors
 from services.orchestrator.config import OrchestratorSettings
@@ -629,14 +629,24 @@ class OrchestratorService:
         # the policy replaces the collection routine only; resets stay scripted
         policy = rec.create.collector == "policy" and rec.state is RunPhase.collect
         endpoint = ep.POLICY_RUN_TASKS if policy else ep.MOTION_RUN_TASKS
-        try:
-            batch = await self.bus.call(
-                endpoint,
-                TaskBatch(tasks=tasks, mode=rec.plan.mode),
-                timeout_s=self.settings.phase_timeout_s,
-            )
-        except RpcError as exc:
-            return CommandOutcome(None, f"infrastructure: {exc}", 0.0)
+        loop = asyncio.get_running_loop()
+        busy_until = loop.time() + self.settings.service_wait_s
+        while True:
+            try:
+                batch = await self.bus.call(
+                    endpoint,
+                    TaskBatch(tasks=tasks, mode=rec.plan.mode),
+                    timeout_s=self.settings.phase_timeout_s,
+                )
+                break
+            except RpcRemoteError as exc:
+                # the arms are still finishing a batch (of a run that was aborted): wait
+                if exc.reply.reason is RejectReason.conflict and loop.time() < busy_until:
+                    await asyncio.sleep(0.5)
+                    continue
+                return CommandOutcome(None, f"infrastructure: {exc}", 0.0)
+            except RpcError as exc:
+                return CommandOutcome(None, f"infrastructure: {exc}", 0.0)
         robot_s = 0.0
         try:
             wait = self.settings.settle_s if settle_s is None else settle_s

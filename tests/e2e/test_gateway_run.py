@@ -122,12 +122,14 @@ class Events:
         self.task.cancel()
 
 
-async def start_alerting_run(api: httpx.AsyncClient) -> str:
+async def start_alerting_run(api: httpx.AsyncClient, knobs: FailureKnobs | None = None) -> str:
     create = RunCreate(
         target_episodes=1,
         retry_limit=1,
         auto_confirm=True,
-        scenario=SceneReset(scene="bluebox", objects=["pepper"], seed=1, knobs=FailureKnobs()),
+        scenario=SceneReset(
+            scene="bluebox", objects=["pepper"], seed=1, knobs=knobs or FailureKnobs()
+        ),
     )
     for _ in range(60):  # a cell just started: preflight refuses until every service is up
         r = await api.post("/runs", json=create.model_dump(mode="json"))
@@ -350,6 +352,8 @@ async def test_telegram_reply_is_applied_once_and_confirmed_in_the_chat(
 
 
 UNSURE = "use the left arm"  # names no object: the ALERT's pepper is a guess, asked back
+# an ALERT about the pepper whatever the rules earlier tests stored: the segmenter misses it
+MISSED_PEPPER = FailureKnobs(segmentation_gaps=["pepper"])
 
 
 async def test_an_unsure_reading_is_asked_back_on_the_phone_and_stored_only_after_yes(
@@ -357,11 +361,12 @@ async def test_an_unsure_reading_is_asked_back_on_the_phone_and_stored_only_afte
 ) -> None:
     """The webhook and Telegram get the same read-back; "no" changes nothing, "yes" stores
     the reading that was read back (the page is checked in the browser test below)."""
-    run_id = await start_alerting_run(api)
+    run_id = await start_alerting_run(api, MISSED_PEPPER)
     raw, hdr = signed({"delivery_id": "rb-1", "sender": "ops-phone", "text": UNSURE})
     r = await api.post("/webhooks/generic", content=raw, headers=hdr)
     assert r.status_code == 200, r.text
-    assert r.json()["reply"].startswith("Did you mean: the left arm for ['pepper']?")
+    alert = (await api.get(f"/runs/{run_id}")).json()["alert"]
+    assert r.json()["reply"].startswith("Did you mean: the left arm for ['pepper']?"), alert
     assert await memory(api) == []
     raw, hdr = signed({"delivery_id": "rb-2", "sender": "ops-phone", "text": "no"})
     r = await api.post("/webhooks/generic", content=raw, headers=hdr)
@@ -418,7 +423,7 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
     from selenium.webdriver.support import expected_conditions as ec
     from selenium.webdriver.support.ui import WebDriverWait
 
-    run_id = await start_alerting_run(api)
+    run_id = await start_alerting_run(api, MISSED_PEPPER)
     reasons = (await api.get(f"/runs/{run_id}")).json()["alert"]["reasons"]
 
     def in_browser() -> str:
