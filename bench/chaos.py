@@ -31,7 +31,47 @@ from services.recording.mcap_log import read_messages
 from z2s.cell import load_cell
 from z2s.journal import Journal, replay
 
-__all__ = ["ChaosResult", "chaos_trial"]
+__all__ = ["ChaosResult", "Launched", "chaos_trial", "supervised_pid"]
+
+
+class Launched:
+    """``python -m services.launch`` (what ``make up`` runs) as a child: its printed lines,
+    waiting for the cluster, Ctrl-C and the exit code."""
+
+    def __init__(self, env: dict[str, str]) -> None:
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "services.launch"],
+            env=env,
+            cwd=REPO,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
+        self.lines: list[str] = []
+        self._reader = threading.Thread(
+            target=lambda: self.lines.extend(self.proc.stdout or []), daemon=True
+        )
+        self._reader.start()
+
+    def wait_up(self, timeout_s: float = 240) -> None:
+        deadline = time.monotonic() + timeout_s
+        while not any("cluster up" in line for line in self.lines):
+            if self.proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError("the cell did not come up:\n" + "".join(self.lines[-20:]))
+            time.sleep(0.2)
+
+    def stop(self, timeout_s: float = 90) -> int:
+        """Ctrl-C; the launcher's exit code (killed and -9 past ``timeout_s``)."""
+        self.proc.send_signal(signal.SIGINT)
+        try:
+            code = self.proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            code = -9
+        self._reader.join(timeout=5)
+        if self.proc.stdout is not None:
+            self.proc.stdout.close()
+        return code
 
 
 @dataclass(frozen=True, slots=True)
@@ -56,7 +96,7 @@ def _free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def _pid(sock: Path, name: str) -> int:
+def supervised_pid(sock: Path, name: str) -> int:
     """The process's pid while supervisord says it runs, else 0."""
     transport = SupervisorTransport(None, None, f"unix://{sock}")
     try:
@@ -82,27 +122,13 @@ def chaos_trial(victim: str, data_dir: Path, k: int = 2, timeout_s: float = 600)
         MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"),
     )
     t_start = time.monotonic()
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "services.launch"],
-        env=env,
-        cwd=REPO,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-    )
-    lines: list[str] = []
-    reader = threading.Thread(target=lambda: lines.extend(proc.stdout or []), daemon=True)
-    reader.start()
+    cell = Launched(env)
     sock = data_dir / "run" / "supervisor.sock"
     back_s: float | None = None
     run: dict[str, object] = {}
     note = ""
     try:
-        deadline = time.monotonic() + 240
-        while not any("cluster up" in line for line in lines):
-            if proc.poll() is not None or time.monotonic() > deadline:
-                raise RuntimeError("the cell did not come up:\n" + "".join(lines[-20:]))
-            time.sleep(0.2)
+        cell.wait_up()
         headers = {"Authorization": f"Bearer {token}"}
         with httpx.Client(base_url=f"http://127.0.0.1:{gateway}", headers=headers) as api:
             create = RunCreate(
@@ -121,12 +147,12 @@ def chaos_trial(victim: str, data_dir: Path, k: int = 2, timeout_s: float = 600)
                     raise RuntimeError("the run never started collecting")
                 time.sleep(0.1)
             time.sleep(1.5)  # mid-phase: the arm is moving
-            old = _pid(sock, victim)
+            old = supervised_pid(sock, victim)
             os.kill(old, signal.SIGKILL)
             t0 = time.monotonic()
             while time.monotonic() - t0 < 60:
                 try:
-                    if _pid(sock, victim) not in (0, old):
+                    if supervised_pid(sock, victim) not in (0, old):
                         back_s = time.monotonic() - t0
                         break
                 except OSError:
@@ -150,14 +176,7 @@ def chaos_trial(victim: str, data_dir: Path, k: int = 2, timeout_s: float = 600)
     except (RuntimeError, httpx.HTTPError, OSError) as exc:
         note = str(exc).splitlines()[0][:120]
     finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=90)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-        reader.join(timeout=5)
-        if proc.stdout is not None:
-            proc.stdout.close()
+        cell.stop()
     counted = duplicated = unreadable = alerts = 0
     lost = k
     folder = Path(str(run["folder"])) if "folder" in run else None

@@ -9,21 +9,18 @@ import contextlib
 import os
 import signal
 import socket
-import subprocess
-import sys
 import threading
 import time
-import xmlrpc.client
 from pathlib import Path
 
 import httpx
 import pytest
-from supervisor.xmlrpc import SupervisorTransport
 
+from bench.chaos import Launched, supervised_pid
 from schemas.run import RunCreate
 from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings
-from tests.conftest import REPO, child_env, free_port
+from tests.conftest import child_env, free_port
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(600)]
 
@@ -45,23 +42,10 @@ def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path:
         Z2S_RECORDING_LIVE_PORT="0",
         Z2S_LOG_LEVEL="INFO",
     )
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "services.launch"],
-        env=env,
-        cwd=REPO,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-    )
-    lines: list[str] = []
-    reader = threading.Thread(target=lambda: lines.extend(proc.stdout or []), daemon=True)
-    reader.start()
+    cell = Launched(env)
+    lines = cell.lines
     try:
-        deadline = time.monotonic() + 240
-        while not any("cluster up" in line for line in lines):
-            assert proc.poll() is None, "".join(lines)
-            assert time.monotonic() < deadline, "".join(lines)
-            time.sleep(0.2)
+        cell.wait_up()
         assert any(f"http://127.0.0.1:{gateway}/" in line for line in lines)
         headers = {"Authorization": f"Bearer {token}"}
         with httpx.Client(base_url=f"http://127.0.0.1:{gateway}", headers=headers) as api:
@@ -112,15 +96,7 @@ def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path:
         viewer.start()
         assert stream_open.wait(10)
     finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            code = proc.wait(timeout=60)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            raise
-        reader.join(timeout=5)
-        if proc.stdout is not None:
-            proc.stdout.close()
+        code = cell.stop(60)
     assert code == 0, "".join(lines[-20:])
     assert any("every process stopped cleanly" in line for line in lines)
     assert not listening(gateway)
@@ -130,24 +106,13 @@ def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path:
         assert f"{name} stopped (rc=0)" in log
 
 
-def _pid(sock: Path, name: str) -> int:
-    transport = SupervisorTransport(None, None, f"unix://{sock}")
-    try:
-        proxy = xmlrpc.client.ServerProxy("http://127.0.0.1", transport=transport)
-        info = proxy.supervisor.getProcessInfo(name)
-    finally:
-        transport.close()
-    assert isinstance(info, dict)
-    return int(info["pid"])
-
-
 async def _back(settings: BusSettings, sock: Path, name: str, old: int, within_s: float) -> float:
     """Seconds until ``name`` runs under a new pid and is alive on the bus again."""
     t0 = time.monotonic()
     async with Bus(settings, "chaos", declare_alive=False) as bus:
         watcher = bus.watch_alive()
         while time.monotonic() - t0 < within_s:
-            if _pid(sock, name) not in (0, old) and name in watcher.alive:
+            if supervised_pid(sock, name) not in (0, old) and name in watcher.alive:
                 return time.monotonic() - t0
             await asyncio.sleep(0.2)
     raise AssertionError(f"{name} not back within {within_s} s")
@@ -165,43 +130,22 @@ def test_a_killed_service_and_a_hung_one_are_restarted_and_ctrl_c_still_stops_al
         Z2S_GATEWAY_PORT=str(gateway),
         Z2S_RECORDING_LIVE_PORT="0",
     )
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "services.launch"],
-        env=env,
-        cwd=REPO,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-    )
-    lines: list[str] = []
-    reader = threading.Thread(target=lambda: lines.extend(proc.stdout or []), daemon=True)
-    reader.start()
+    cell = Launched(env)
+    lines = cell.lines
     sock = tmp_path / "run" / "supervisor.sock"
     settings = BusSettings(cell="heal", zenoh_connect=[f"tcp/127.0.0.1:{router}"])
     try:
-        deadline = time.monotonic() + 240
-        while not any("cluster up" in line for line in lines):
-            assert proc.poll() is None, "".join(lines)
-            assert time.monotonic() < deadline, "".join(lines)
-            time.sleep(0.2)
-        killed = _pid(sock, "motion")
+        cell.wait_up()
+        killed = supervised_pid(sock, "motion")
         os.kill(killed, signal.SIGKILL)
         assert asyncio.run(_back(settings, sock, "motion", killed, 10.0)) < 10.0
-        hung = _pid(sock, "grasp")
+        hung = supervised_pid(sock, "grasp")
         os.kill(hung, signal.SIGSTOP)  # alive as a process, silent on the bus
         asyncio.run(_back(settings, sock, "grasp", hung, 45.0))
         assert any("motion exited and was restarted" in line for line in lines), lines
         assert any("grasp runs but has been off the bus" in line for line in lines), lines
     finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            code = proc.wait(timeout=90)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            raise
-        reader.join(timeout=5)
-        if proc.stdout is not None:
-            proc.stdout.close()
+        code = cell.stop()
     assert code == 0, "".join(lines[-20:])
     assert not listening(gateway)
     log = (tmp_path / "logs" / "cluster.log").read_text()
