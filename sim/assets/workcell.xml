@@ -20,6 +20,10 @@
   <asset>
     <model name="piper" file="piper_arm.xml"/>
     <texture name="wood" type="2d" builtin="flat" rgb1="0.72 0.6 0.45" width="64" height="64"/>
+    <!-- the lab around the cell: a wrist camera at home looks past the table at it, not into
+         a black void (which the recording's quality check would rightly call a dark camera) -->
+    <texture name="lab" type="skybox" builtin="gradient" rgb1="0.78 0.79 0.8" rgb2="0.52 0.53 0.55"
+             width="64" height="64"/>
     <material name="table" texture="wood" rgba="0.78 0.68 0.55 1"/>
   </asset>
   <worldbody>
