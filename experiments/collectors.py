@@ -5,10 +5,12 @@
 - ``scripted``: the plan's collection and reset routines looped once per episode with no
   verification, no retries and no language; the monitoring operator restores by hand what a
   reset leaves unusable.
-- ``teleop``: a stand-in for a person teleoperating (:mod:`experiments.teleop`: grasps chosen
-  from what they see, moved at a person's pace): sets each scene up, demonstrates it, and
+- ``teleop``: a stand-in for a person teleoperating: sets each scene up, demonstrates it, and
   redoes a demonstration they saw fail (each try recorded and charged: the demonstration's
-  duration plus the set-up overhead).
+  duration plus the set-up overhead). :mod:`experiments.teleop` holds the person's own hands
+  (grasps chosen from what they see, a person's pace), measured by ``bench reliability
+  --teleop``; the collector switches to them (``by_hand``) once the policy trainer reads
+  episodes demonstrated through ``motion/execute``.
 
 Both are sim-only: the set-up and "what the person sees" read the simulator.
 """
@@ -161,7 +163,9 @@ class TeleopCollector:
         for attempt in range(first, TELEOP_TRIES + 1):
             if rec.create.scenario is not None and (k > 0 or attempt > 1):
                 await self._set_up(ctx.bus, rec.plan, rec, k, attempt)
-            out, started = await _demonstrate(ctx, self.name, k, attempt, by_hand=True)
+            # by_hand=True (the stand-in's own grasps, experiments.teleop) waits on the policy
+            # trainer reading episodes commanded through motion/execute
+            out, started = await _demonstrate(ctx, self.name, k, attempt)
             done = True
             if attempt < TELEOP_TRIES:
                 done = await self._looks_done(ctx.bus, rec.plan)
