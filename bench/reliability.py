@@ -15,9 +15,12 @@ import asyncio
 import json
 import math
 import os
+import sys
 import time
+from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from typing import TypeVar
 
 import numpy as np
 
@@ -29,6 +32,9 @@ from services.motion.tasks import TaskRunner
 from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_legs
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
 from z2s.taxonomy import CATEGORIES
+
+_T = TypeVar("_T")
+_R = TypeVar("_R")
 
 __all__ = ["CONTEXTS", "TrialResult", "reset_trial", "soak_cycle", "trial", "wilson"]
 
@@ -345,6 +351,23 @@ def _reset_args(a: tuple[str, int]) -> CycleResult:
     return reset_trial(*a, attempts=RESET_ATTEMPTS)
 
 
+def _mapped(
+    pool: ProcessPoolExecutor, fn: Callable[[_T], _R], jobs: Sequence[_T], label: str
+) -> list[_R]:
+    """``pool.map`` in order, with a progress line on stderr every tenth of the jobs."""
+    out: list[_R] = []
+    step = max(1, len(jobs) // 10)
+    t0 = time.monotonic()
+    results: Iterable[_R] = pool.map(fn, jobs, chunksize=4)
+    for r in results:
+        out.append(r)
+        if len(out) % step == 0 or len(out) == len(jobs):
+            print(
+                f"{label}: {len(out)}/{len(jobs)} in {time.monotonic() - t0:.0f} s", file=sys.stderr
+            )
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench reliability", description=__doc__)
     ap.add_argument("--trials", type=int, default=50, help="trials per category x context cell")
@@ -362,18 +385,17 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     jobs = [(c, ctx, s) for ctx in CONTEXTS for c in CATEGORIES for s in range(args.trials)]
     with ProcessPoolExecutor(args.workers) as pool:
-        table = list(pool.map(_trial_args, jobs, chunksize=4))
-        resets = list(
-            pool.map(_reset_args, [(sc, s) for sc in SCENE_OBJECTS for s in range(args.resets)])
-        )
-        soak = list(pool.map(soak_cycle, range(args.soak), chunksize=4))
+        table = _mapped(pool, _trial_args, jobs, "pick-and-place")
+        reset_jobs = [(sc, s) for sc in SCENE_OBJECTS for s in range(args.resets)]
+        resets = _mapped(pool, _reset_args, reset_jobs, "resets")
+        soak = _mapped(pool, soak_cycle, range(args.soak), "soak")
         teleop_jobs = [
             (c, ctx, s)
             for ctx in ("table", "next_to")
             for c in CATEGORIES
             for s in range(args.teleop)
         ]
-        teleop = list(pool.map(_teleop_args, teleop_jobs, chunksize=4))
+        teleop = _mapped(pool, _teleop_args, teleop_jobs, "teleop")
     rows = []
     rates = []
     for c in CATEGORIES:
