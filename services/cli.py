@@ -6,6 +6,7 @@
     z2s rejudge var/runs/<run>      re-judge a run's episodes under its current criterion
     z2s export var/runs/<run> --out var/datasets/<name>    the LeRobot training set
     z2s report var/runs/<run>       the HTML report of runs
+    z2s secure --router tls/10.0.0.5:7447    a multi-host cell's certificates and access control
 
 Each subcommand is the ``main`` of the module that owns it; ``z2s <cmd> --help`` says more.
 """
@@ -28,6 +29,7 @@ COMMANDS: dict[str, tuple[str, list[str], str]] = {
     "rejudge": ("services.recording.rejudge", [], "re-judge recorded episodes offline"),
     "export": ("services.recording.consolidate", [], "consolidate runs into a training set"),
     "report": ("services.recording.report", [], "write the HTML report of runs"),
+    "secure": ("services.bus.secure", [], "make a secure cell's CA, certificates, Zenoh configs"),
 }
 
 

@@ -2,6 +2,11 @@
 
     python -m services.launch --demo        # router + every service + a demo collection run
     python -m services.launch               # the cluster only; start runs with the REST API
+    python -m services.launch --only sim,motion --zenoh-dir var/zenoh-tls   # one host's part
+
+On several machines each host runs its part of the cell file (``--only``); ``--zenoh-dir``
+gives every process its own Zenoh config from ``z2s secure`` (mutual TLS, the router's access
+control), so the same command starts a secure cell.
 
 The processes are those of ``deploy/cell.yaml``, run under supervisord
 (:mod:`services.supervision`): one that exits is restarted, one that hangs (it left the bus
@@ -60,8 +65,10 @@ class Follower:
         demo: RunCreate | None,
         gateway: GatewaySettings,
         watchdog: Watchdog | None = None,
+        zenoh_config: Path | None = None,
     ):
         self.services = services
+        self.zenoh_config = zenoh_config
         self.demo = demo
         self.gateway = gateway
         self.watchdog = watchdog
@@ -78,6 +85,8 @@ class Follower:
 
     async def _main(self) -> None:
         settings = load_settings(BusSettings)
+        if self.zenoh_config is not None:
+            settings = load_settings(BusSettings, zenoh_config=self.zenoh_config)
         dog = self.watchdog
         async with Bus(settings, "launcher", declare_alive=False) as bus:
             watcher = bus.watch_alive(
@@ -100,6 +109,10 @@ class Follower:
                     watching.cancel()
 
     async def _start_and_follow(self) -> None:
+        if "gateway" not in self.services:  # another host serves the REST API
+            self.ready.set()
+            _say(f"{', '.join(self.services)} alive; Ctrl-C stops them")
+            return
         async with httpx.AsyncClient(base_url=self.base, headers=self.headers, timeout=30) as web:
             for _ in range(600):
                 try:
@@ -167,14 +180,42 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--objects", default="banana,avocado")
     p.add_argument("--cell", type=Path, default=CELL_FILE, help="the cell file (processes)")
     p.add_argument("--log", type=Path, default=None, help="cluster log (default: <data>/logs)")
+    p.add_argument(
+        "--only",
+        default=os.environ.get("Z2S_PROCESSES", ""),
+        help="comma-separated processes of the cell file this host runs (default: all)",
+    )
+    p.add_argument(
+        "--zenoh-dir",
+        type=Path,
+        default=os.environ.get("Z2S_ZENOH_DIR") or None,
+        help="a secure cell's configs (z2s secure): each process uses <dir>/<name>.json5",
+    )
     args = p.parse_args(argv)
 
     gateway = load_settings(GatewaySettings)
     log_path = args.log or gateway.data_dir / "logs" / "cluster.log"
     log_path.parent.mkdir(parents=True, exist_ok=True)
     cell = load_cell(args.cell)
-    services = cell.services
+    names = [n.strip() for n in args.only.split(",") if n.strip()] or list(cell.processes)
+    unknown = [n for n in names if n not in cell.processes]
+    if unknown:
+        p.error(f"--only names {unknown}, not processes of {args.cell}: {list(cell.processes)}")
+    services = [n for n in cell.services if n in names]
+    program_env: dict[str, dict[str, str]] = {}
+    launcher_config = None
+    if args.zenoh_dir is not None:
+        zdir = args.zenoh_dir.resolve()
+        for name in ["launcher", *names]:
+            if not (zdir / f"{name}.json5").is_file():
+                p.error(f"{zdir / f'{name}.json5'} is missing: make it with `z2s secure`")
+        for name in names:
+            key = "Z2S_ROUTER_CONFIG" if name == "router" else "Z2S_ZENOH_CONFIG"
+            program_env[name] = {key: str(zdir / f"{name}.json5")}
+        launcher_config = zdir / "launcher.json5"
     demo = None
+    if args.demo and "gateway" not in names:
+        p.error("--demo starts its run through the gateway: run it on the gateway's host")
     if args.demo:
         demo = RunCreate(
             target_episodes=args.episodes,
@@ -204,13 +245,13 @@ def main(argv: list[str] | None = None) -> int:
 
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
-    sup = Supervisor(cell, gateway.data_dir / "run", log_path.parent, env)
-    _say(f"starting {len(cell.processes)} processes from {args.cell}; logs: {log_path.parent}")
+    sup = Supervisor(cell, gateway.data_dir / "run", log_path.parent, env, names, program_env)
+    _say(f"starting {len(names)} processes from {args.cell}; logs: {log_path.parent}")
     t0 = time.monotonic()
     sup.start(REPO_ROOT)
-    note(f"supervisord started: {', '.join(cell.processes)} ({sup.conf})")
+    note(f"supervisord started: {', '.join(names)} ({sup.conf})")
     watchdog = Watchdog(sup, lambda line: note(line, loud=True))
-    follower = Follower(services, demo, gateway, watchdog)
+    follower = Follower(services, demo, gateway, watchdog, launcher_config)
     threading.Thread(target=follower.run, name="follower", daemon=True).start()
     while not stop.wait(0.5):  # until Ctrl-C / SIGTERM
         if not sup.alive:
@@ -219,11 +260,11 @@ def main(argv: list[str] | None = None) -> int:
     watchdog.stopping = True
     _say("stopping every process ...")
     codes = sup.stop_all()
-    for name in cell.processes:
+    for name in names:
         note(f"{name} stopped (rc={codes.get(name)})")
     sup.shutdown()
     out.close()
-    bad = {n: codes.get(n) for n in cell.processes if codes.get(n) != 0}
+    bad = {n: codes.get(n) for n in names if codes.get(n) != 0}
     if bad:
         _say(f"stopped after {time.monotonic() - t0:.0f} s; unclean exits: {bad} (see {log_path})")
         return 1

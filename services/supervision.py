@@ -61,10 +61,24 @@ def _conf_value(value: str) -> str:
 
 
 class Supervisor:
-    """One supervisord for the cell's processes (file order is start order)."""
+    """One supervisord for the cell's processes on this host (file order is start order).
 
-    def __init__(self, cell: CellFile, run_dir: Path, log_dir: Path, env: dict[str, str]) -> None:
+    ``names``: the processes this host runs (default: all of the cell file); ``program_env``:
+    environment a process gets on top of ``env`` (its own Zenoh config on a secure cell).
+    """
+
+    def __init__(
+        self,
+        cell: CellFile,
+        run_dir: Path,
+        log_dir: Path,
+        env: dict[str, str],
+        names: list[str] | None = None,
+        program_env: dict[str, dict[str, str]] | None = None,
+    ) -> None:
         self.cell = cell
+        self.names = [n for n in cell.processes if names is None or n in names]
+        self.program_env = program_env or {}
         self.run_dir, self.log_dir = run_dir, log_dir
         self.env = env
         self.socket = run_dir / "supervisor.sock"
@@ -96,7 +110,7 @@ class Supervisor:
             "[rpcinterface:supervisor]",
             "supervisor.rpcinterface_factory = supervisor.rpcinterface:make_main_rpcinterface",
         ]
-        for i, name in enumerate(self.cell.processes):
+        for i, name in enumerate(self.names):
             # the venv's interpreter, whatever PATH the supervisor was given
             args = shlex.split(self.cell.command(name))
             if args[0] == "python":
@@ -119,6 +133,9 @@ class Supervisor:
                 "stdout_logfile_maxbytes=50MB",
                 "stdout_logfile_backups=3",
             ]
+            if extra := self.program_env.get(name):
+                pairs = ",".join(f'{k}="{_conf_value(v)}"' for k, v in extra.items())
+                lines.append(f"environment={pairs}")
         self.conf.write_text("\n".join(lines) + "\n")
 
     def start(self, cwd: Path, timeout_s: float = 30.0) -> None:

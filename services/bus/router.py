@@ -1,7 +1,9 @@
 """The cell's Zenoh router: a Python session in router mode (no zenohd binary is needed).
 
 ``python -m services.bus.router`` listens on ``deploy/zenoh-router.json5``'s endpoint
-(``tcp/127.0.0.1:7447``); ``Z2S_ROUTER_LISTEN`` overrides it (comma-separated endpoints).
+(``tcp/127.0.0.1:7447``); ``Z2S_ROUTER_CONFIG`` names another config file (a secure cell's
+``router.json5`` from ``z2s secure``) and ``Z2S_ROUTER_LISTEN`` overrides the listen endpoints
+(comma-separated).
 Stops cleanly on SIGINT/SIGTERM.
 """
 
@@ -38,8 +40,9 @@ def main() -> int:
     stop = threading.Event()
     signal.signal(signal.SIGINT, lambda *_: stop.set())
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    session = open_router(listen)
-    log.info("router %s listening on %s", session.zid(), listen or "deploy/zenoh-router.json5")
+    config = os.environ.get("Z2S_ROUTER_CONFIG") or None
+    session = open_router(listen, Path(config) if config else None)
+    log.info("router %s listening on %s", session.zid(), listen or config or "zenoh-router.json5")
     stop.wait()
     session.close()
     log.info("router stopped")
