@@ -38,9 +38,13 @@ class Launched:
     """``python -m services.launch`` (what ``make up`` runs) as a child: its printed lines,
     waiting for the cluster, Ctrl-C and the exit code."""
 
-    def __init__(self, env: dict[str, str]) -> None:
+    def __init__(
+        self, env: dict[str, str], args: list[str] | None = None, prefix: list[str] | None = None
+    ) -> None:
+        """``args``: the launcher's (e.g. ``--only sim,motion``); ``prefix``: what runs it (e.g.
+        ``ip netns exec <ns>`` for a host of its own)."""
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "services.launch"],
+            [*(prefix or []), sys.executable, "-m", "services.launch", *(args or [])],
             env=env,
             cwd=REPO,
             stdout=subprocess.PIPE,
@@ -55,7 +59,7 @@ class Launched:
 
     def wait_up(self, timeout_s: float = 240) -> None:
         deadline = time.monotonic() + timeout_s
-        while not any("cluster up" in line for line in self.lines):
+        while not any(("cluster up" in line or "Ctrl-C stops them" in line) for line in self.lines):
             if self.proc.poll() is not None or time.monotonic() > deadline:
                 raise RuntimeError("the cell did not come up:\n" + "".join(self.lines[-20:]))
             time.sleep(0.2)

@@ -111,7 +111,8 @@ class Follower:
     async def _start_and_follow(self) -> None:
         if "gateway" not in self.services:  # another host serves the REST API
             self.ready.set()
-            _say(f"{', '.join(self.services)} alive; Ctrl-C stops them")
+            here = ", ".join(self.services) or "the router"
+            _say(f"this host's part is up ({here}); Ctrl-C stops them")
             return
         async with httpx.AsyncClient(base_url=self.base, headers=self.headers, timeout=30) as web:
             for _ in range(600):

@@ -57,6 +57,7 @@ __all__ = [
 ROUTER = "router"
 LAUNCHER = "launcher"  # the process manager on each host: watches liveliness, nothing else
 CERT_DAYS = 3650
+ROUTER_WAIT_MS = 30_000  # how long a client's session waits for the router at start
 _PRIVATE = 0o600
 
 
@@ -307,9 +308,9 @@ def make_secure_cell(
             conf["access_control"] = cell_acl(cell, cell_name)
         else:
             cert, key = _leaf(ca, name, [name])
-            conf = _config(
-                "client", {"connect": {"endpoints": list(routers)}}, _tls(ca, cert, key, "connect")
-            )
+            # a host may come up before the router's: wait for it (bounded), then fail loudly
+            connect = {"endpoints": list(routers), "timeout_ms": ROUTER_WAIT_MS}
+            conf = _config("client", {"connect": connect}, _tls(ca, cert, key, "connect"))
         path = out / f"{name}.json5"
         header = f"// {name} of cell {cell_name}: made by `z2s secure`; holds a private key\n"
         _write_private(path, (header + json.dumps(conf, indent=2) + "\n").encode())
