@@ -42,10 +42,12 @@ processes:
            motion/run_tasks, policy/run_tasks, verification/verify, correction/parse, memory/list,
            memory/change]
     publishes: [orchestrator/events]
-    subscribes: [sim/joint_states, sim/camera/head, sim/camera/left_wrist, sim/camera/right_wrist]
+    subscribes: [sim/joint_states, sim/camera/head, sim/camera/left_wrist, sim/camera/right_wrist,
+                 recording/health]
   recording:
     module: services.recording
     serves: [recording/report]
+    publishes: [recording/health]
     uses: [sim/scene_info, sim/ground_truth]
     subscribes: [orchestrator/events, sim/joint_states, sim/camera/head, sim/camera/left_wrist,
                  sim/camera/right_wrist]

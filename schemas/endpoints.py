@@ -20,6 +20,7 @@ from typing import Any, Generic, TypeVar
 from pydantic import BaseModel
 
 from schemas import topics
+from schemas.health import StorageHealth
 from schemas.manipulation import (
     GraspPlan,
     GraspRequest,
@@ -169,6 +170,7 @@ PARSE = Endpoint("correction", "parse", ParseRequest, Correction, timeout_s=60.0
 MEMORY_LIST = Endpoint("memory", "list", MemoryQuery, MemoryList)
 MEMORY_CHANGE = Endpoint("memory", "change", MemoryChange, MemoryList)
 REPORT = Endpoint("recording", "report", RunQuery, RunReport, timeout_s=120.0)
+STORAGE_HEALTH = Topic("recording", "health", StorageHealth)  # the recorder's disk, ~1 Hz
 
 # --- the run --------------------------------------------------------------------------------
 RUN_START = Endpoint("orchestrator", "start", RunCreate, RunPublic, timeout_s=120.0)
@@ -217,4 +219,5 @@ TOPICS: tuple[Topic[Any] | FrameTopic[Any], ...] = (
     JOINT_STATES,
     *(camera(c) for c in CAMERAS),
     RUN_EVENTS,
+    STORAGE_HEALTH,
 )

@@ -2,15 +2,28 @@
 
 from __future__ import annotations
 
+from pydantic import Field
+
 from schemas.base import Message, Wire
 
-__all__ = ["Ping", "Pong", "Text"]
+__all__ = ["Ping", "Pong", "StorageHealth", "Text"]
 
 
 class Text(Message):
     """A line of text (logs, operator notes)."""
 
     text: str
+
+
+class StorageHealth(Message):
+    """The recorder's disk, published about once a second: free space under its data dir and
+    the write that failed last (``None`` once space is back). ``failed_episode_ids``: episodes
+    whose recording broke off on a write error (not complete: the run must not count them)."""
+
+    data_dir: str
+    free_mb: float
+    write_error: str | None = None
+    failed_episode_ids: list[str] = Field(default_factory=list)
 
 
 class Ping(Wire):

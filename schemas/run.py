@@ -150,6 +150,9 @@ class AlertInfo(Wire):
     attempts: int
     reasons: list[str]
     raised_ns: int
+    # the cell itself needs a person (a full disk), not the routine: the run resumes by itself
+    # once it is fixed, and no sentence is asked for
+    infrastructure: bool = False
 
 
 class RunSummary(Wire):

@@ -12,6 +12,7 @@ naming the file and line.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import time
@@ -48,6 +49,7 @@ __all__ = [
     "FREE_CELL_FAULTS",
     "Journal",
     "JournalError",
+    "JournalWriteError",
     "RunRecord",
     "apply",
     "parse_entry",
@@ -59,6 +61,10 @@ FREE_CELL_FAULTS = 3
 
 class JournalError(ValueError):
     """A journal line that is not a valid entry (the message names the file and line)."""
+
+
+class JournalWriteError(OSError):
+    """An entry that could not be written (a full disk); the journal is as it was before."""
 
 
 def parse_entry(raw: dict[str, Any]) -> JournalEntry:
@@ -77,11 +83,21 @@ class Journal:
             entry = parse_entry({"kind": kind, **data})
         except ValidationError as exc:
             raise JournalError(f"not a valid {kind!r} journal entry: {exc}") from exc
-        line = entry.model_dump_json(exclude_none=True) + "\n"
-        with self.path.open("a", encoding="utf-8") as f:
-            f.write(line)
-            f.flush()
-            os.fsync(f.fileno())
+        line = (entry.model_dump_json(exclude_none=True) + "\n").encode()
+        fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        try:
+            size = os.fstat(fd).st_size
+            try:
+                view = memoryview(line)
+                while view:
+                    view = view[os.write(fd, view) :]
+                os.fsync(fd)
+            except OSError as exc:  # a full disk: take back the torn line, count nothing
+                with contextlib.suppress(OSError):
+                    os.ftruncate(fd, size)
+                raise JournalWriteError(f"{self.path}: {kind} not written: {exc}") from exc
+        finally:
+            os.close(fd)
         return entry
 
     def entries(self) -> list[JournalEntry]:

@@ -41,6 +41,7 @@ from cryptography.hazmat.primitives import hashes, serialization
 from cryptography.hazmat.primitives.asymmetric import ec
 from cryptography.x509.oid import ExtendedKeyUsageOID, NameOID
 
+from schemas import endpoints as ep
 from schemas import topics
 from z2s.cell import CELL_FILE, CellFile, load_cell
 
@@ -70,14 +71,17 @@ def identities(cell: CellFile) -> list[str]:
     return [ROUTER, LAUNCHER, *cell.services]
 
 
-def _rpc_key(cell: str, name: str) -> str:
-    service, method = name.split("/", 1)
-    return topics.rpc(cell, service, method)
+_DECLARED = {d.name: d for d in (*ep.ENDPOINTS, *ep.TOPICS)}
 
 
-def _topic_key(cell: str, name: str) -> str:
-    service, *path = name.split("/")
-    return topics.topic(cell, service, *path)
+def _key(cell: str, name: str) -> str:
+    """The key of a declared endpoint or topic (``<service>/<name>``, as the cell file says)."""
+    try:
+        return _DECLARED[name].key(cell)
+    except KeyError:
+        raise SecureCellError(
+            f"the cell file names {name!r}, which schemas/endpoints.py does not declare"
+        ) from None
 
 
 def _rule(rid: str, flow: str, messages: list[str], keys: Iterable[str]) -> dict[str, Any]:
@@ -115,10 +119,10 @@ def cell_acl(cell: CellFile, cell_name: str) -> dict[str, Any]:
         own: list[dict[str, Any]] = [
             _rule(f"{name}-alive", "ingress", ["liveliness_token"], [topics.alive(cell_name, name)])
         ]
-        served = [_rpc_key(cell_name, e) for e in spec.serves]
-        used = [_rpc_key(cell_name, e) for e in spec.uses]
-        published = [_topic_key(cell_name, t) for t in spec.publishes]
-        subscribed = [_topic_key(cell_name, t) for t in spec.subscribes]
+        served = [_key(cell_name, e) for e in spec.serves]
+        used = [_key(cell_name, e) for e in spec.uses]
+        published = [_key(cell_name, t) for t in spec.publishes]
+        subscribed = [_key(cell_name, t) for t in spec.subscribes]
         if served:
             own.append(_rule(f"{name}-serve-in", "ingress", ["declare_queryable", "reply"], served))
             own.append(_rule(f"{name}-serve-out", "egress", ["query"], served))

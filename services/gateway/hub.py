@@ -55,13 +55,21 @@ class EventHub:
             q.put_nowait(ev)
         if ev.kind == "alert" and ev.data.alert is not None:
             alert = ev.data.alert
+            if alert.infrastructure:  # the cell needs a hand, not a sentence
+                title = "Zero2Skill ALERT: the cell needs you"
+                text = f"run {ev.run_id} waits: fix this and it goes on by itself."
+            else:
+                title = f"Zero2Skill ALERT: {alert.phase.value} phase needs you"
+                text = (
+                    f"run {ev.run_id}, episode {alert.episode_index + 1}: "
+                    f"failed {alert.attempts} times. Reply with what to change."
+                )
             self.notify(
                 Notification(
                     kind="alert",
                     run_id=ev.run_id,
-                    title=f"Zero2Skill ALERT: {alert.phase.value} phase needs you",
-                    text=f"run {ev.run_id}, episode {alert.episode_index + 1}: "
-                    f"failed {alert.attempts} times. Reply with what to change.",
+                    title=title,
+                    text=text,
                     reasons=list(alert.reasons),
                     image_jpeg=image,
                     link=self._link(ev.run_id),

@@ -31,6 +31,9 @@ class OrchestratorSettings(BaseSettings):
     # How long an attempt waits for a required service that is away (crashed, restarting)
     # before it counts as an infrastructure problem; a few such in a row raise an ALERT (s).
     service_wait_s: float = Field(default=30.0, gt=0)
+    # Room an episode needs on disk (MB): with less free under the data dir, or the recorder's,
+    # the run waits (an infrastructure ALERT, no attempt spent) until there is room again.
+    min_free_mb: float = Field(default=64.0, ge=0)
     # Sim time to let the scene settle after a phase's command (s).
     settle_s: float = Field(default=0.5, ge=0)
     # Timeout of one phase command (a batch of pick-and-place tasks), wall seconds.

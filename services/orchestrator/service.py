@@ -19,6 +19,7 @@ from __future__ import annotations
 import asyncio
 import logging
 import re
+import shutil
 import time
 import uuid
 import zlib
@@ -30,6 +31,7 @@ from pydantic import TypeAdapter
 from schemas import endpoints as ep
 from schemas.criteria import CollectionCriterion, ResetCriterion, render_prompt
 from schemas.endpoints import FrameTopic, Topic
+from schemas.health import StorageHealth
 from schemas.journal import JournalEntry, VerdictRecorded
 from schemas.manipulation import (
     PerceiveRequest,
@@ -101,7 +103,7 @@ from services.orchestrator.machine import (
 )
 from services.orchestrator.planner import Observation, embedded_plan, save_plan
 from z2s.imaging import encode_jpeg, to_b64
-from z2s.journal import Journal, RunRecord, apply, replay
+from z2s.journal import Journal, JournalWriteError, RunRecord, apply, replay
 from z2s.rule_metrics import rule_metrics
 from z2s.summary import summarize
 
@@ -139,6 +141,7 @@ class _Run:
         self.feedback: asyncio.Queue[Feedback] = asyncio.Queue()
         self.task: asyncio.Task[None] | None = None
         self.notified = 0  # raised_ns of the ALERT this process has notified
+        self.blocked: str | None = None  # what the run waits for that only a person fixes
         self.attempt = 0
         self.phase: PhaseKind | None = None
 
@@ -173,6 +176,12 @@ class OrchestratorService:
         self.bus.serve(ep.RUN_EPISODES, self.episodes)
         self.bus.serve(ep.RUN_RULES, self.rules)
         self.watcher = self.bus.watch_alive()
+        self.storage: StorageHealth | None = None
+        self._storage_sub = self.bus.subscribe(ep.STORAGE_HEALTH, maxsize=4)
+        self.bus.spawn(self._storage_sub.run(self._on_storage), name="storage health")
+
+    def _on_storage(self, h: StorageHealth) -> None:
+        self.storage = h
 
     async def run(self) -> None:
         for rec in self._load_all():
@@ -216,7 +225,7 @@ class OrchestratorService:
             summary=summarize(rec),
             folder=str(rec.folder),
             paused=rec.paused,
-            message=message or rec.message,
+            message=message or (run.blocked if run and run.blocked else "") or rec.message,
             read_back=rec.read_back.message if rec.read_back is not None else None,
         )
 
@@ -416,7 +425,13 @@ class OrchestratorService:
                 log.warning("run %s waits for preflight: %s", rec.run_id, missing)
                 await asyncio.sleep(1.0)
             while (cmd := next_command(rec)) is not None:
-                await self._execute(run, cmd)
+                try:
+                    await self._execute(run, cmd)
+                except JournalWriteError as exc:
+                    # nothing of the command was counted (the entry is not on disk): wait for
+                    # room, then the journal's own next command (the same attempt, again)
+                    log.error("run %s: %s", rec.run_id, exc)
+                    await self._wait_for_room(run, run.phase or PhaseKind.collect, cmd, str(exc))
         except asyncio.CancelledError:
             raise
         except Exception as exc:
@@ -518,6 +533,7 @@ class OrchestratorService:
             k=k,
             attempt=attempt,
         )
+        await self._wait_for_room(run, phase, cmd)
         started = time.time_ns()
         t0 = time.monotonic()
         # a service that crashed is being restarted: wait for it (bounded) before moving
@@ -548,6 +564,13 @@ class OrchestratorService:
             )
         else:
             verdict = await self._verify(rec, criterion, phase, k, attempt)
+        if phase is PhaseKind.collect and (broke := self._recording_broke(rec, k, attempt)):
+            verdict = Verdict(
+                verdict=VerdictValue.unknown,
+                prompt=render_prompt(criterion),
+                justification=f"infrastructure: recording: {broke}",
+                infrastructure_error=True,
+            )
         t2 = time.monotonic()
         episode = None
         if phase is PhaseKind.collect:
@@ -585,6 +608,66 @@ class OrchestratorService:
                 counted=episode.counted,
                 result=episode.model_dump(mode="json"),
             )
+
+    # --- room on disk ----------------------------------------------------------------------
+    def _storage_problem(self) -> str | None:
+        """Why an episode cannot be recorded now (a full disk), or None."""
+        need = self.settings.min_free_mb
+        try:
+            free = shutil.disk_usage(self.runs_dir).free / 1e6
+        except OSError:
+            free = 0.0
+        if free < need:
+            return (
+                f"disk full: {free:.0f} MB free under {self.settings.data_dir}"
+                f" (a run needs {need:.0f} MB)"
+            )
+        h = self.storage
+        if h is not None and h.write_error:
+            return f"recording: {h.write_error}"
+        if h is not None and h.free_mb < need:
+            return (
+                f"disk full: the recorder has {h.free_mb:.0f} MB free under {h.data_dir}"
+                f" (a run needs {need:.0f} MB)"
+            )
+        return None
+
+    def _recording_broke(self, rec: RunRecord, k: int, attempt: int) -> str | None:
+        h = self.storage
+        if h is None or episode_id(rec.run_id, k, attempt) not in h.failed_episode_ids:
+            return None
+        return h.write_error or "the episode's recording broke off"
+
+    async def _wait_for_room(
+        self, run: _Run, phase: PhaseKind, cmd: Command, problem: str | None = None
+    ) -> None:
+        """A full disk: an infrastructure ALERT (no attempt spent, nothing journaled: there is
+        no room for it), then the run waits and goes on by itself once there is room."""
+        problem = problem or self._storage_problem()
+        if problem is None:
+            return
+        rec = run.rec
+        k = getattr(cmd, "k", rec.episodes_done)
+        info = AlertInfo(
+            phase=phase,
+            episode_index=k,
+            attempts=0,
+            reasons=[f"infrastructure: {problem}"],
+            raised_ns=time.time_ns(),
+            infrastructure=True,
+        )
+        run.blocked = f"waiting for room on disk: {problem}"
+        self._emit(
+            rec,
+            "alert",
+            f"ALERT: infrastructure: {problem}; the run goes on by itself when there is room",
+            alert=info.model_dump(mode="json"),
+        )
+        while (still := self._storage_problem()) is not None:
+            run.blocked = f"waiting for room on disk: {still}"
+            await asyncio.sleep(1.0)
+        run.blocked = None
+        self._emit(rec, "state", "resumed: the disk has room again")
 
     async def _memory(self) -> list[MemoryEntry]:
         try:

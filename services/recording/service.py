@@ -6,18 +6,26 @@ frames go to the episode's MCAP while the arm moves; the attempt's ``episode`` e
 its verdict) closes it: final observations, statistics, rating, ``result.json``. Every run
 event also goes to ``runs/<run>/control.mcap``. At start-up, episodes the journal knows but
 whose ``result.json`` is missing (a crash) are rebuilt from their MCAP's complete chunks.
+
+A write that fails (a full disk) does not stop the recorder: the episode being written is
+closed where it broke, reported on ``recording/health`` as failed (so the orchestrator does
+not count it and pauses the run), and its folder is salvaged (complete chunks, a
+``result.json`` that says it is incomplete) once there is space again.
 """
 
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import logging
 import os
+import shutil
 from pathlib import Path
 
 import numpy as np
 
 from schemas import endpoints as ep
+from schemas.health import StorageHealth
 from schemas.rpc import RejectReason
 from schemas.run import EpisodeResult, PhaseKind, RunEvent, RunQuery, RunReport
 from schemas.sensors import CameraFrameMeta, JointState
@@ -36,6 +44,9 @@ __all__ = ["RecordingService", "reconcile"]
 
 log = logging.getLogger("z2s.recording")
 
+HEALTH_PERIOD_S = 1.0
+FAILED_KEPT = 50  # failed episode ids repeated on recording/health
+
 
 def reconcile(runs_dir: Path) -> list[str]:
     """Write ``result.json`` for journaled episodes that lack one; returns their ids."""
@@ -49,7 +60,11 @@ def reconcile(runs_dir: Path) -> list[str]:
             folder = journal.parent / "episodes" / episode.episode_id
             if (folder / "result.json").exists():
                 continue
-            salvage(folder, episode)
+            try:
+                salvage(folder, episode)
+            except OSError as exc:  # a full disk: the next start tries again
+                log.error("episode %s not salvaged: %s", episode.episode_id, exc)
+                continue
             fixed.append(episode.episode_id)
     return fixed
 
@@ -80,6 +95,9 @@ class RecordingService:
         self._control: dict[str, EpisodeLog] = {}
         self.live: LiveView | None = None
         self._bases: dict[str, np.ndarray] | None = None  # arm -> T_world_base, from scene_info
+        self.write_error: str | None = None  # the last write that failed, until space is back
+        self.failed: list[str] = []  # episodes whose recording broke off on a write error
+        self._unsalvaged: dict[str, tuple[Path, EpisodeResult]] = {}
 
     async def setup(self) -> None:
         self.events = self.bus.subscribe(ep.RUN_EVENTS, maxsize=256)
@@ -90,15 +108,19 @@ class RecordingService:
             self.live = LiveView(self.settings.live_host, self.settings.live_port)
             log.info("live view on ws://%s:%d", self.settings.live_host, self.live.port)
         self.bus.serve(ep.REPORT, self.report)
+        self.health = self.bus.publisher(ep.STORAGE_HEALTH)
         for eid in reconcile(self.runs_dir):
             log.warning("rebuilt result.json of %s after a crash", eid)
 
     async def run(self) -> None:
         try:
-            await asyncio.gather(self.events.run(self.on_event), self.joints.run(self.on_joints))
+            await asyncio.gather(
+                self.events.run(self.on_event), self.joints.run(self.on_joints), self._report()
+            )
         finally:
             if self.current is not None:
-                self.current.log.close()
+                with contextlib.suppress(OSError):
+                    self.current.log.close()
             for c in self._control.values():
                 c.close()
             if self.live is not None:
@@ -117,14 +139,83 @@ class RecordingService:
         page = await asyncio.to_thread(render_report, runs)
         return RunReport(run_id=name, html=page)
 
+    # --- storage ---------------------------------------------------------------------------
+    def _free_mb(self) -> float:
+        with contextlib.suppress(OSError):
+            return (
+                shutil.disk_usage(
+                    self.runs_dir if self.runs_dir.exists() else self.settings.data_dir
+                ).free
+                / 1e6
+            )
+        return 0.0
+
+    def _write_failed(self, exc: OSError, what: str) -> None:
+        """A write failed: the episode being written ends here (reported, salvaged later)."""
+        self.write_error = f"{exc.strerror or exc} while writing {what}"
+        log.error("recording: %s", self.write_error)
+        rec, self.current = self.current, None
+        if rec is not None:
+            self.failed = [*self.failed, rec.episode_id][-FAILED_KEPT:]
+            with contextlib.suppress(OSError):
+                rec.log.close()
+            self._publish_health()
+
+    def _publish_health(self) -> None:
+        self.health.put(
+            StorageHealth(
+                header=self.health.header(),
+                data_dir=str(self.settings.data_dir),
+                free_mb=self._free_mb(),
+                write_error=self.write_error,
+                failed_episode_ids=self.failed,
+            )
+        )
+
+    async def _report(self) -> None:
+        """``recording/health`` about once a second; broken episodes salvaged once they can be."""
+        while True:
+            for eid, (folder, result) in list(self._unsalvaged.items()):
+                try:
+                    await asyncio.to_thread(salvage, folder, result)
+                except OSError:
+                    break  # still no space
+                del self._unsalvaged[eid]
+                log.warning("episode %s salvaged after a write error", eid)
+            if self.write_error is not None and not self._unsalvaged and self._writable():
+                log.info("recording: the disk takes writes again")
+                self.write_error = None
+            self._publish_health()
+            await asyncio.sleep(HEALTH_PERIOD_S)
+
+    def _writable(self) -> bool:
+        probe = self.runs_dir / ".write-probe"
+        try:
+            self.runs_dir.mkdir(parents=True, exist_ok=True)
+            probe.write_bytes(b"\0" * 65536)
+            probe.unlink()
+            return True
+        except OSError:
+            with contextlib.suppress(OSError):
+                probe.unlink()
+            return False
+
+    # --- the bus's streams ------------------------------------------------------------------
     def on_joints(self, js: JointState) -> None:
         if self.live is not None:
             self.live.joint_state(js)
         if self.current is not None:
-            self.current.joint_state(js)
+            try:
+                self.current.joint_state(js)
+            except OSError as exc:
+                self._write_failed(exc, f"episode {self.current.episode_id}")
 
     async def on_event(self, ev: RunEvent) -> None:
-        self._control_log(ev)
+        try:
+            self._control_log(ev)
+        except OSError as exc:
+            self._control.pop(ev.run_id, None)
+            self._write_failed(exc, f"the control log of run {ev.run_id}")
         if self.live is not None:
             self.live.event(ev)
         if ev.kind == "attempt" and ev.data.phase is PhaseKind.collect:
@@ -161,8 +252,18 @@ class RecordingService:
         assert ev.data.attempt is not None
         eid = episode_id(ev.run_id, ev.data.k, ev.data.attempt)
         folder = self.runs_dir / ev.run_id / "episodes" / eid
-        self.current = EpisodeRecorder(folder, eid, self.settings.cameras)
-        await self._arm_bases(self.current)
+        if eid in self.failed:  # the attempt again (its verdict was never journaled): anew
+            self.failed = [f for f in self.failed if f != eid]
+            self._unsalvaged.pop(eid, None)
+            self._publish_health()
+        try:
+            self.current = EpisodeRecorder(folder, eid, self.settings.cameras)
+            await self._arm_bases(self.current)
+        except OSError as exc:
+            self.current = None
+            self.failed = [*self.failed, eid][-FAILED_KEPT:]
+            self._write_failed(exc, f"episode {eid}")
+            return
         await self._stop_cameras()
         for cam in self.settings.cameras:
             sub = self.bus.subscribe_frames(ep.camera(cam), maxsize=8)
@@ -183,7 +284,11 @@ class RecordingService:
 
     def _on_frame(self, frame: Frame[CameraFrameMeta]) -> None:
         if self.current is not None:
-            self.current.camera_frame(frame)
+            try:
+                self.current.camera_frame(frame)
+            except OSError as exc:
+                self._write_failed(exc, f"episode {self.current.episode_id}")
+                return
             if self.live is not None and self.current.moving:
                 self.live.image(
                     frame.meta.camera, np.asarray(frame.arrays["rgb"]), frame.meta.header.stamp_ns
@@ -202,7 +307,11 @@ class RecordingService:
             # its start was written by a recorder that is gone (this one was restarted)
             folder = self.runs_dir / result.run_id / "episodes" / result.episode_id
             if folder.exists() and not (folder / "result.json").exists():
-                await asyncio.to_thread(salvage, folder, result)
+                try:
+                    await asyncio.to_thread(salvage, folder, result)
+                except OSError as exc:  # the disk is still full: later
+                    log.warning("episode %s not salvaged yet: %s", result.episode_id, exc)
+                    self._unsalvaged[result.episode_id] = (folder, result)
             return
         self.current = None
         await self._stop_cameras()
@@ -221,7 +330,13 @@ class RecordingService:
         except RpcError:
             pass  # a real cell has no ground truth
         dataset = self._dataset(rec.folder.parent)
-        final = await asyncio.to_thread(rec.finish, result, dataset)
+        try:
+            final = await asyncio.to_thread(rec.finish, result, dataset)
+        except OSError as exc:
+            self.current = rec  # so the failure names it
+            self._write_failed(exc, f"episode {rec.episode_id}")
+            self._unsalvaged[result.episode_id] = (rec.folder, result)
+            return
         log.info(
             "episode %s recorded: %s, %s",
             final.episode_id,

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
+import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from bench.chaos import can_mount_tmpfs
 from schemas.criteria import Containment, ResetMode
 from schemas.manipulation import PickPlaceTask
 from schemas.run import PhaseKind, RunCreate, RunPhase
@@ -25,7 +28,7 @@ from services.orchestrator.planner import (
     load_plan,
     save_plan,
 )
-from z2s.journal import Journal, replay
+from z2s.journal import Journal, JournalWriteError, replay
 from z2s.summary import summarize
 
 pytestmark = pytest.mark.unit
@@ -78,6 +81,31 @@ def test_torn_last_line_is_ignored(tmp_path: Path) -> None:
     rec = replay(j.entries(), j.path.parent)
     assert rec.attempts_total == {}
     assert len(j.entries()) == 2
+
+
+def test_a_full_disk_leaves_the_journal_as_it_was(tmp_path: Path) -> None:
+    why = can_mount_tmpfs()
+    if why is not None:
+        pytest.skip(why)
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", str(disk)], check=True)
+    try:
+        j = _journal(disk)
+        with contextlib.suppress(OSError), (disk / "filler").open("wb") as f:
+            while True:
+                f.write(b"\0" * 4096)
+                f.flush()
+        before = j.path.read_bytes()
+        reason = "x" * 20000  # more than the few bytes a full tmpfs may still take
+        with pytest.raises(JournalWriteError, match="No space left"):
+            j.append("run_aborted", reason=reason)
+        assert j.path.read_bytes() == before  # no torn line, nothing counted
+        (disk / "filler").unlink()
+        j.append("run_aborted", reason="disk freed")
+        assert [e.kind for e in j.entries()] == ["run_created", "run_aborted"]
+    finally:
+        subprocess.run(["umount", "-l", str(disk)], check=False)
 
 
 def test_summary_tphm_is_successes_per_human_minute(tmp_path: Path) -> None:
