@@ -150,9 +150,15 @@ class CorrectiveMemory:
         self._entries: list[MemoryEntry] = []
         self._mtime: float | None = None
         self.error: str | None = None
+        # the last version that parsed, kept beside the file: a process that starts while the
+        # file is broken (a hand edit, a restart) still has the last good rules in force
+        self.last_good = path.with_name(f".{path.name}.last-good")
         if not path.exists():
             self._write([], "create", {})
         self.reload()
+        if self.error is not None and self.last_good.exists():
+            with contextlib.suppress(MemoryParseError, OSError):
+                self._entries = parse_markdown(self.last_good.read_text(encoding="utf-8"))
 
     @contextlib.contextmanager
     def _lock(self) -> Iterator[None]:
@@ -180,6 +186,10 @@ class CorrectiveMemory:
         self.error = None
         changed = entries != self._entries
         self._entries = entries
+        with contextlib.suppress(OSError):  # a full disk: the previous copy stays
+            tmp = self.last_good.with_name(self.last_good.name + ".tmp")
+            tmp.write_text(render_markdown(entries), encoding="utf-8")
+            os.replace(tmp, self.last_good)
         return changed
 
     @property

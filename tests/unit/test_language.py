@@ -296,6 +296,9 @@ def test_hand_edit_is_picked_up_and_a_broken_one_reported_with_its_line(tmp_path
     assert f"line {line}" in mem.error
     assert len(entries) == 1  # the last good version stays in force
     assert not entries[0].active
+    restarted = CorrectiveMemory(tmp_path / "m.md")  # a memory service started now
+    assert f"line {line}" in (restarted.error or "")
+    assert restarted.entries == entries  # ... keeps them in force too
     # new groups need no code change
     (tmp_path / "m.md").write_text(text.replace("## object_priorities", "## lighting_rules"))
     assert mem.entries[0].group == "lighting_rules"
