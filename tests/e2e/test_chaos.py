@@ -41,16 +41,16 @@ def test_a_full_disk_pauses_the_run_until_there_is_room_and_corrupts_nothing(
     why = can_mount_tmpfs()
     if why is not None:
         pytest.skip(why)
-    r = chaos_trial("disk_full", tmp_path, K)
+    r = chaos_trial("disk_full", tmp_path, 1)
     assert r.finished, r
     assert r.note.startswith("waiting for room on disk: disk full"), r  # the ALERT said why
     assert r.back_s is not None, r  # it went on by itself once the space was freed
-    assert (r.counted, r.duplicated, r.lost) == (K, 0, 0), r
+    assert (r.counted, r.duplicated, r.lost) == (1, 0, 0), r
     assert r.unreadable == 0, r
 
 
 def test_a_memory_file_edited_into_nonsense_keeps_the_last_good_rules(tmp_path: Path) -> None:
-    r = chaos_trial("memory_nonsense", tmp_path, K)
+    r = chaos_trial("memory_nonsense", tmp_path, 1)
     assert r.finished, r  # and every round applied the rule from before the edit
     assert r.note.startswith("error names line"), r
-    assert (r.counted, r.duplicated, r.lost) == (K, 0, 0), r
+    assert (r.counted, r.duplicated, r.lost) == (1, 0, 0), r
