@@ -362,6 +362,7 @@ def main(argv: list[str] | None = None) -> None:
     for v in victims:
         with tempfile.TemporaryDirectory(prefix=f"z2s-chaos-{v}-") as d:
             results.append(chaos_trial(v, Path(d), args.episodes))
+        print(f"chaos {v}: {results[-1]}", file=sys.stderr, flush=True)
     print_table(
         f"chaos: one process SIGKILLed mid-collection, runs of K={args.episodes}",
         [
