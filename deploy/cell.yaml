@@ -12,7 +12,7 @@ processes:
   sim:
     module: sim
     serves: [sim/reset, sim/execute, sim/place, sim/scene_info, sim/ground_truth, sim/segment,
-             sim/settle]
+             sim/settle, sim/halt]
     publishes: [sim/joint_states, sim/camera/head, sim/camera/left_wrist, sim/camera/right_wrist]
   perception:
     module: services.perception

@@ -50,6 +50,8 @@ from schemas.sim import (
     ExecutionResult,
     GroundTruth,
     GroundTruthRequest,
+    HaltReply,
+    HaltRequest,
     JointTrajectory,
     PlaceRequest,
     SceneInfo,
@@ -155,6 +157,7 @@ SIM_PLACE = Endpoint("sim", "place", PlaceRequest, SceneState)
 SIM_SCENE_INFO = Endpoint("sim", "scene_info", SceneInfoRequest, SceneInfo)
 SIM_GROUND_TRUTH = Endpoint("sim", "ground_truth", GroundTruthRequest, GroundTruth)
 SIM_SEGMENT = FrameEndpoint("sim", "segment", SegmentationRequest, SegmentationMeta)
+SIM_HALT = Endpoint("sim", "halt", HaltRequest, HaltReply, timeout_s=2.0)
 SIM_SETTLE = Endpoint("sim", "settle", SettleRequest, SceneState, timeout_s=30.0)
 
 # --- the pipeline ---------------------------------------------------------------------------
@@ -193,6 +196,7 @@ ENDPOINTS: tuple[Endpoint[Any, Any] | FrameEndpoint[Any, Any], ...] = (
     SIM_GROUND_TRUTH,
     SIM_SEGMENT,
     SIM_SETTLE,
+    SIM_HALT,
     PERCEIVE,
     GRASP_PLAN,
     MOTION_RUN_TASKS,

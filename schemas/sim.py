@@ -216,6 +216,17 @@ class ExecutionResult(Wire):
     sim_time_s: float
     steps: int
     fault: SimFault | None = None
+    halted: bool = False  # cut short by a halt (the arm holds where it stopped)
+
+
+class HaltRequest(Wire):
+    """Stop the arm's trajectory now (``None``: both arms); it holds where it stopped."""
+
+    arm: Arm | None = None
+
+
+class HaltReply(Wire):
+    halted: list[Arm]  # the arms that were moving and now stand still
 
 
 class SegmentationRequest(Wire):

@@ -7,6 +7,7 @@
     z2s export var/runs/<run> --out var/datasets/<name>    the LeRobot training set
     z2s report var/runs/<run>       the HTML report of runs
     z2s secure --router tls/10.0.0.5:7447    a multi-host cell's certificates and access control
+    z2s conform                     check the cell's driver (sim or hardware) against the contract
 
 Each subcommand is the ``main`` of the module that owns it; ``z2s <cmd> --help`` says more.
 """
@@ -30,6 +31,11 @@ COMMANDS: dict[str, tuple[str, list[str], str]] = {
     "export": ("services.recording.consolidate", [], "consolidate runs into a training set"),
     "report": ("services.recording.report", [], "write the HTML report of runs"),
     "secure": ("services.bus.secure", [], "make a secure cell's CA, certificates, Zenoh configs"),
+    "conform": (
+        "services.driver_contract",
+        [],
+        "check the running cell driver against the contract",
+    ),
 }
 
 

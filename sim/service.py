@@ -1,9 +1,10 @@
 """The sim driver service: steps the MuJoCo work cell and exposes it on the bus as a robot.
 
 Publishes ``sim/joint_states`` and ``sim/camera/{head,left_wrist,right_wrist}``; serves
-``sim/rpc/{reset,execute,place,scene_info,ground_truth,segment}``. Joint trajectories arrive
-as 30 Hz targets and are executed point by point; the loop yields between points so other
-calls stay responsive. Ground truth and segmentation are simulation-only endpoints.
+``sim/rpc/{reset,execute,place,scene_info,ground_truth,segment,settle,halt}``. Joint
+trajectories arrive as 30 Hz targets and are executed point by point; the loop yields between
+points so other calls stay responsive (``halt`` cuts a trajectory short: the arm holds where it
+stopped). Ground truth and segmentation are simulation-only endpoints.
 """
 
 from __future__ import annotations
@@ -24,6 +25,8 @@ from schemas.sim import (
     ExecutionResult,
     GroundTruth,
     GroundTruthRequest,
+    HaltReply,
+    HaltRequest,
     JointTrajectory,
     PlaceRequest,
     SceneInfo,
@@ -53,6 +56,8 @@ class SimService:
         )
         self._lock = asyncio.Lock()
         self._moving = False
+        self._running: set[Arm] = set()  # arms with a trajectory in progress
+        self._halt: set[Arm] = set()  # of those, the ones a halt has stopped
         self._last_camera_sim_s = -1.0
 
     async def setup(self) -> None:
@@ -66,6 +71,7 @@ class SimService:
         serve(ep.SIM_GROUND_TRUTH, self.ground_truth)
         serve(ep.SIM_SEGMENT, self.segment)
         serve(ep.SIM_SETTLE, self.settle)
+        serve(ep.SIM_HALT, self.halt)
 
     async def run(self) -> None:
         cam_period = 1.0 / self.settings.idle_camera_hz
@@ -154,11 +160,17 @@ class SimService:
         real_time = traj.real_time or self.settings.real_time
         async with self._lock:
             self._moving = True
+            self._running.add(traj.arm)
+            self._halt.discard(traj.arm)
             try:
                 max_err, steps = 0.0, 0
                 start_wall, start_sim = time.monotonic(), w.time_s
                 start = w.checkpoint()
                 for i, (q, g) in enumerate(zip(traj.positions_rad, traj.gripper_m, strict=True)):
+                    if traj.arm in self._halt:  # hold where it is now
+                        w.set_arm_target(traj.arm, w.arm_q(traj.arm), w.gripper_m(traj.arm))
+                        steps += w.step_for(traj.dt_s)
+                        break
                     target = np.asarray(q)
                     w.set_arm_target(traj.arm, target, g)
                     steps += w.step_for(traj.dt_s)
@@ -175,7 +187,8 @@ class SimService:
                         await asyncio.sleep(max(0.0, lag))
                     else:
                         await asyncio.sleep(0)
-                if traj.settle_s > 0 and w.fault is None:
+                halted = traj.arm in self._halt
+                if traj.settle_s > 0 and w.fault is None and not halted:
                     n = max(1, round(traj.settle_s / traj.dt_s))
                     for _ in range(n):
                         steps += w.step_for(traj.dt_s)
@@ -193,6 +206,7 @@ class SimService:
                 self.publish_joints(moving=False)
                 return ExecutionResult(
                     fault=fault,
+                    halted=halted,
                     arm=traj.arm,
                     final_rad=[float(v) for v in w.arm_q(traj.arm)],
                     final_gripper_m=w.gripper_m(traj.arm),
@@ -202,6 +216,16 @@ class SimService:
                 )
             finally:
                 self._moving = False
+                self._running.discard(traj.arm)
+                self._halt.discard(traj.arm)
+
+    async def halt(self, req: HaltRequest) -> HaltReply:
+        """Stop the named arm's trajectory (both: ``arm`` None) at its next point. Not behind
+        the execution lock: it must get through while a trajectory runs."""
+        arms = [req.arm] if req.arm is not None else [Arm(a) for a in ARMS]
+        stopped = [a for a in arms if a in self._running]
+        self._halt.update(stopped)
+        return HaltReply(halted=stopped)
 
     async def settle(self, req: SettleRequest) -> SceneState:
         async with self._lock:
@@ -235,7 +259,7 @@ class SimService:
                         width_px=self.settings.wrist_width_px,
                         height_px=self.settings.wrist_height_px,
                         fovy_deg=float(w.model.cam_fovy[w.model.camera(c).id]),
-                        has_depth=False,
+                        has_depth=True,  # RGB-D like the head (a closer look plans on it)
                     )
                     for c in CAMERAS[1:]
                 ],

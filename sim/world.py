@@ -36,6 +36,7 @@ __all__ = ["HOME_RAD", "ContainerBox", "SimWorld", "SimWorldError"]
 # Home posture of each arm (rad): folded up and back with the gripper forward, clear of the
 # head camera's view of the table.
 HOME_RAD = (0.0, 0.25, -0.9, 0.0, 0.75, 0.0)
+DEPTH_RANGE_M = 6.0  # an RGB-D camera's range: farther (the room's sky) reads 0, invalid
 
 # The fault watch (every WATCH_EVERY_STEPS physics steps): an object faster than anything the
 # arms move or a fall from the lift height produces (~2.2 m/s), deeper than this inside another
@@ -430,6 +431,7 @@ class SimWorld:
             r.update_scene(self.data, camera)
             z = r.render().astype(np.float32)
             r.disable_depth_rendering()
+            z[z > DEPTH_RANGE_M] = 0.0  # past its range an RGB-D camera reports no depth
             bias = self.knobs.head_depth_bias_mm / 1000.0 if camera == "head" else 0.0
             if bias:
                 z = np.where(z > 0, np.maximum(z - bias, 1e-3), 0).astype(np.float32)
