@@ -61,7 +61,8 @@ class WorldGrasps:
         self.min_score = min_score
         self.ik = ArmIK()
         self._frames: dict[str, dict[str, np.ndarray]] = {}
-        self.wrist_px = SimSettings().wrist_width_px, SimSettings().wrist_height_px
+        wrist = SimSettings().cameras().cameras["left_wrist"]
+        self.wrist_px = wrist.width_px, wrist.height_px
 
     async def plan(self, req: GraspRequest) -> GraspPlan:
         w = self.world

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-from pydantic import Field, field_validator
+from pathlib import Path
+
+from pydantic import AliasChoices, Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from schemas.bindings import BINDINGS_FILE, Bindings, load_bindings
 from sim.model import scenes
 from z2s.robot.model import RATE_HZ
 from z2s.taxonomy import CATEGORIES
@@ -13,7 +16,7 @@ __all__ = ["SimSettings"]
 
 
 class SimSettings(BaseSettings):
-    model_config = SettingsConfigDict(env_prefix="Z2S_SIM_", extra="ignore")
+    model_config = SettingsConfigDict(env_prefix="Z2S_SIM_", extra="ignore", populate_by_name=True)
 
     # Scene at start-up (sim/assets/scene_<scene>.xml); a reset RPC may change it.
     scene: str = "basket"
@@ -28,9 +31,30 @@ class SimSettings(BaseSettings):
     idle_joint_hz: float = Field(default=RATE_HZ, gt=0, le=200)
     # Camera publish rate while an arm moves (sim-time Hz): the recorded video rate.
     motion_camera_hz: float = Field(default=10.0, gt=0, le=60)
-    # Wrist camera resolution (the head camera is 640x480 RGB-D).
-    wrist_width_px: int = Field(default=320, gt=0)
-    wrist_height_px: int = Field(default=240, gt=0)
+    # The hardware bindings: each camera's resolution and depth (this driver serves a cell
+    # whose arms and cameras are all bound to "sim").
+    bindings: Path = Field(
+        default=BINDINGS_FILE, validation_alias=AliasChoices("Z2S_SIM_BINDINGS", "Z2S_BINDINGS")
+    )
+
+    @field_validator("bindings")
+    @classmethod
+    def _sim_bindings(cls, v: Path) -> Path:
+        b = load_bindings(v)  # a BindingsError (ValueError) names the file and field
+        real = {
+            name: binding.driver
+            for name, binding in [*b.arms.items(), *b.cameras.items()]
+            if binding.driver != "sim"
+        }
+        if real:
+            raise ValueError(
+                f"{v} binds {real} to hardware: this is the sim driver; start the cell's"
+                " hardware drivers instead (the sim serves only a cell bound to sim)"
+            )
+        return v
+
+    def cameras(self) -> Bindings:
+        return load_bindings(self.bindings)
 
     @field_validator("scene")
     @classmethod

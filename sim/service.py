@@ -12,12 +12,14 @@ from __future__ import annotations
 import asyncio
 import logging
 import time
+from typing import cast
 
 import numpy as np
 
 from schemas import endpoints as ep
+from schemas.bindings import CameraBinding
 from schemas.endpoints import CAMERAS
-from schemas.sensors import CameraFrameMeta, CameraIntrinsics, JointState
+from schemas.sensors import CameraFrameMeta, CameraIntrinsics, CameraName, JointState
 from schemas.sim import (
     Arm,
     ArmInfo,
@@ -51,8 +53,12 @@ class SimService:
     def __init__(self, bus: Bus, settings: SimSettings, world: SimWorld | None = None) -> None:
         self.bus = bus
         self.settings = settings
+        self.bindings = settings.cameras()
+        head = self.bindings.cameras["head"]
         self.world = world or SimWorld(
-            SceneReset(scene=settings.scene, objects=settings.object_list(), seed=settings.seed)
+            SceneReset(scene=settings.scene, objects=settings.object_list(), seed=settings.seed),
+            width=head.width_px,
+            height=head.height_px,
         )
         self._lock = asyncio.Lock()
         self._moving = False
@@ -110,7 +116,8 @@ class SimService:
             if cam in w.knobs.silent_cameras or not pub.has_subscribers:
                 continue
             width, height = self._size(cam)
-            arrays = w.render(cam, depth=True, width=width, height=height)
+            depth = self._camera(cam).depth
+            arrays = w.render(cam, depth=depth, width=width, height=height)
             fx, fy, cx, cy = w.camera_intrinsics(cam, width, height)
             meta = CameraFrameMeta(
                 header=pub.header(stamp_ns=self._sim_ns()),
@@ -247,22 +254,13 @@ class SimService:
             ],
             cameras=[
                 CameraInfo(
-                    name="head",
-                    width_px=w.width,
-                    height_px=w.height,
-                    fovy_deg=float(w.model.cam_fovy[w.model.camera("head").id]),
-                    has_depth=True,
-                ),
-                *[
-                    CameraInfo(
-                        name=c,
-                        width_px=self.settings.wrist_width_px,
-                        height_px=self.settings.wrist_height_px,
-                        fovy_deg=float(w.model.cam_fovy[w.model.camera(c).id]),
-                        has_depth=True,  # RGB-D like the head (a closer look plans on it)
-                    )
-                    for c in CAMERAS[1:]
-                ],
+                    name=c,
+                    width_px=self._size(c)[0],
+                    height_px=self._size(c)[1],
+                    fovy_deg=float(w.model.cam_fovy[w.model.camera(c).id]),
+                    has_depth=self._camera(c).depth,
+                )
+                for c in CAMERAS
             ],
             containers=sorted(w.containers),
             container_centers_m={
@@ -280,7 +278,11 @@ class SimService:
     def _size(self, camera: str) -> tuple[int, int]:
         if camera == "head":
             return self.world.width, self.world.height
-        return self.settings.wrist_width_px, self.settings.wrist_height_px
+        b = self._camera(camera)
+        return b.width_px, b.height_px
+
+    def _camera(self, camera: str) -> CameraBinding:
+        return self.bindings.cameras[cast(CameraName, camera)]
 
     async def segment(self, req: SegmentationRequest) -> Frame[SegmentationMeta]:
         w = self.world

@@ -1,0 +1,153 @@
+"""The hardware bindings file: which driver serves each arm and camera of the cell, and how.
+
+One YAML file (``deploy/bindings/sim.yaml`` by default, ``Z2S_BINDINGS`` names another)
+retargets the cell: the simulated cell and a real one differ only in this file. Per arm: the
+driver (``sim``, ``piper`` on a CAN interface, or a user's ``plugin`` by import path). Per
+camera of :data:`schemas.sensors.CAMERAS`: the driver (``sim``, ``realsense`` by serial number,
+or a ``plugin``), its resolution and rate, whether it serves depth, where its intrinsics come
+from (the device, or a file), and for a real camera its hand-eye extrinsics (the head's
+``T_world_cam``; a wrist camera's ``T_tcp_cam``, written by the calibration command). Errors
+name the file and the field (:class:`BindingsError`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+import yaml
+from pydantic import Field, ValidationError, field_validator, model_validator
+
+from schemas.base import Wire
+from schemas.sensors import CAMERAS, CameraName
+from schemas.sim import Arm
+
+__all__ = [
+    "BINDINGS_FILE",
+    "ArmBinding",
+    "Bindings",
+    "BindingsError",
+    "CameraBinding",
+    "PiperArm",
+    "PluginArm",
+    "PluginCamera",
+    "RealSenseCamera",
+    "SimArm",
+    "SimCamera",
+    "load_bindings",
+]
+
+BINDINGS_FILE = Path(__file__).resolve().parents[1] / "deploy" / "bindings" / "sim.yaml"
+
+Matrix4 = list[list[float]]
+
+
+def _rigid(v: Matrix4 | None) -> Matrix4 | None:
+    if v is None:
+        return v
+    m = np.asarray(v, dtype=float)
+    if m.shape != (4, 4) or not np.allclose(m[3], [0, 0, 0, 1]):
+        raise ValueError("must be a 4x4 homogeneous transform (last row 0 0 0 1)")
+    R = m[:3, :3]
+    if not np.allclose(R @ R.T, np.eye(3), atol=1e-4) or np.linalg.det(R) <= 0:
+        raise ValueError("its rotation part is not a rotation (orthonormal, det +1)")
+    return v
+
+
+class BindingsError(ValueError):
+    """A bindings file that does not parse or validate; the message names the file and field."""
+
+
+# --- arms -------------------------------------------------------------------------------------
+class SimArm(Wire):
+    driver: Literal["sim"] = "sim"
+
+
+class PiperArm(Wire):
+    """An AgileX Piper on a CAN interface (``piper_sdk`` over python-can)."""
+
+    driver: Literal["piper"]
+    can_interface: str = Field(min_length=1)  # e.g. "can0"
+    speed_scale: float = Field(default=0.3, gt=0, le=1)  # the first runs go slowly
+
+
+class PluginArm(Wire):
+    """A user's driver, ``package.module:Class``, given ``options``."""
+
+    driver: Literal["plugin"]
+    entry: str = Field(pattern=r"^[A-Za-z_][\w.]*:[A-Za-z_]\w*$")
+    options: dict[str, str | int | float | bool] = Field(default_factory=dict)
+
+
+ArmBinding = Annotated[SimArm | PiperArm | PluginArm, Field(discriminator="driver")]
+
+
+# --- cameras ----------------------------------------------------------------------------------
+class _Camera(Wire):
+    width_px: int = Field(gt=0, le=4096)
+    height_px: int = Field(gt=0, le=4096)
+    fps: float = Field(default=30.0, gt=0, le=120)
+    depth: bool = True  # serves depth_m aligned to the colour image
+
+
+class SimCamera(_Camera):
+    driver: Literal["sim"] = "sim"  # mounted where the scene file puts it
+
+
+class _Mounted(_Camera):
+    # hand-eye: the head's T_world_cam, a wrist camera's T_tcp_cam (from a calibration)
+    extrinsics: Matrix4 | None = None
+
+    @field_validator("extrinsics")
+    @classmethod
+    def _extrinsics_rigid(cls, v: Matrix4 | None) -> Matrix4 | None:
+        return _rigid(v)
+
+
+class RealSenseCamera(_Mounted):
+    """An Intel RealSense (``pyrealsense2``), found by serial number."""
+
+    driver: Literal["realsense"]
+    serial: str = Field(pattern=r"^\d{6,16}$")
+    intrinsics: Literal["device"] | Path = "device"  # from the device, or a calibration file
+
+
+class PluginCamera(_Mounted):
+    driver: Literal["plugin"]
+    entry: str = Field(pattern=r"^[A-Za-z_][\w.]*:[A-Za-z_]\w*$")
+    options: dict[str, str | int | float | bool] = Field(default_factory=dict)
+
+
+CameraBinding = Annotated[SimCamera | RealSenseCamera | PluginCamera, Field(discriminator="driver")]
+
+
+class Bindings(Wire):
+    arms: dict[Arm, ArmBinding]
+    cameras: dict[CameraName, CameraBinding]
+
+    @model_validator(mode="after")
+    def _complete(self) -> Bindings:
+        if set(self.arms) != set(Arm):
+            raise ValueError(f"arms: bind both {[a.value for a in Arm]}, got {list(self.arms)}")
+        missing = [c for c in CAMERAS if c not in self.cameras]
+        if missing:
+            raise ValueError(f"cameras: bind every camera of the cell; missing {missing}")
+        return self
+
+    @property
+    def simulated(self) -> bool:
+        """Every arm and camera is the simulator's."""
+        return all(b.driver == "sim" for b in [*self.arms.values(), *self.cameras.values()])
+
+
+def load_bindings(path: Path = BINDINGS_FILE) -> Bindings:
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+        return Bindings.model_validate(raw)
+    except (OSError, yaml.YAMLError) as exc:
+        raise BindingsError(f"{path}: {exc}") from exc
+    except ValidationError as exc:
+        e = exc.errors()[0]
+        where = ".".join(str(p) for p in e["loc"])
+        raise BindingsError(f"{path}: {where}: {e['msg']}") from exc
