@@ -10,10 +10,13 @@ Invariants:
 from __future__ import annotations
 
 import time
+from pathlib import Path
+from typing import TypeVar
 
-from pydantic import BaseModel, ConfigDict, Field
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-__all__ = ["Header", "Message", "Wire", "now_ns"]
+__all__ = ["Header", "Message", "Wire", "load_yaml_model", "now_ns"]
 
 
 def now_ns() -> int:
@@ -46,3 +49,19 @@ class Message(Wire):
     """A bus message: a header plus a typed body defined by the subclass."""
 
     header: Header
+
+
+_M = TypeVar("_M", bound=BaseModel)
+
+
+def load_yaml_model(path: Path, model: type[_M], error: type[ValueError]) -> _M:
+    """A YAML file validated as ``model``; ``error`` names the file and the first bad field
+    (``<file>: cameras.head.width_px: Input should be greater than 0``)."""
+    try:
+        return model.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
+    except (OSError, yaml.YAMLError) as exc:
+        raise error(f"{path}: {exc}") from exc
+    except ValidationError as exc:
+        e = exc.errors()[0]
+        where = ".".join(str(p) for p in e["loc"])
+        raise error(f"{path}: {where}: {e['msg']}" if where else f"{path}: {e['msg']}") from exc

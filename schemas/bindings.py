@@ -16,10 +16,9 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-import yaml
-from pydantic import Field, ValidationError, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 
-from schemas.base import Wire
+from schemas.base import Wire, load_yaml_model
 from schemas.sensors import CAMERAS, CameraName
 from schemas.sim import Arm
 
@@ -142,12 +141,4 @@ class Bindings(Wire):
 
 
 def load_bindings(path: Path = BINDINGS_FILE) -> Bindings:
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-        return Bindings.model_validate(raw)
-    except (OSError, yaml.YAMLError) as exc:
-        raise BindingsError(f"{path}: {exc}") from exc
-    except ValidationError as exc:
-        e = exc.errors()[0]
-        where = ".".join(str(p) for p in e["loc"])
-        raise BindingsError(f"{path}: {where}: {e['msg']}") from exc
+    return load_yaml_model(path, Bindings, BindingsError)

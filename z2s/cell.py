@@ -8,8 +8,9 @@ from __future__ import annotations
 from functools import cache
 from pathlib import Path
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+from schemas.base import load_yaml_model
 
 __all__ = ["CELL_FILE", "CellFile", "CellFileError", "Preflight", "ProcessSpec", "load_cell"]
 
@@ -61,12 +62,4 @@ class CellFile(BaseModel):
 
 @cache
 def load_cell(path: Path = CELL_FILE) -> CellFile:
-    try:
-        raw = yaml.safe_load(path.read_text())
-        return CellFile.model_validate(raw)
-    except (OSError, yaml.YAMLError) as exc:
-        raise CellFileError(f"{path}: {exc}") from exc
-    except ValidationError as exc:
-        e = exc.errors()[0]
-        where = ".".join(str(p) for p in e["loc"])
-        raise CellFileError(f"{path}: {where}: {e['msg']}") from exc
+    return load_yaml_model(path, CellFile, CellFileError)

@@ -17,10 +17,9 @@ import httpx
 import pytest
 
 from bench.chaos import Launched, supervised_pid
-from schemas.run import RunCreate
-from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings
 from tests.conftest import child_env, free_port
+from tests.e2e.runs import one_episode
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(600)]
 
@@ -49,33 +48,7 @@ def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path:
         assert any(f"http://127.0.0.1:{gateway}/" in line for line in lines)
         headers = {"Authorization": f"Bearer {token}"}
         with httpx.Client(base_url=f"http://127.0.0.1:{gateway}", headers=headers) as api:
-            create = RunCreate(
-                target_episodes=1,
-                scenario=SceneReset(
-                    scene="basket", objects=["banana"], seed=2, knobs=FailureKnobs()
-                ),
-            )
-            r = api.post("/runs", json=create.model_dump(mode="json"), timeout=180)
-            assert r.status_code == 201, r.text
-            run_id = r.json()["run_id"]
-            while (run := api.get(f"/runs/{run_id}").json())["state"] != "AWAIT_CONFIRM":
-                time.sleep(0.25)
-            plan = api.get(f"/runs/{run_id}/plan").json()
-            plan["collection_criterion"]["containment"] = "partly"  # reviewed and relaxed
-            plan["reset_criterion"]["mode"] = "all_outside"
-            r = api.post(f"/runs/{run_id}/confirm", json={"plan": plan})
-            assert r.status_code == 200, r.text
-            assert r.json()["plan"]["reset_criterion"]["mode"] == "all_outside"
-            deadline = time.monotonic() + 400
-            while (run := api.get(f"/runs/{run_id}").json())["state"] not in ("DONE", "ABORTED"):
-                if run["state"] == "AWAIT_FEEDBACK":  # the operator puts the scene back
-                    api.post(
-                        f"/runs/{run_id}/feedback",
-                        json={"utterance": "I reset it by hand", "physical_reset": True},
-                        timeout=60,
-                    )
-                assert time.monotonic() < deadline, run
-                time.sleep(0.5)
+            run = one_episode(api)
             assert run["state"] == "DONE", run
             assert run["episodes_done"] == 1
             assert Path(run["folder"], "summary.json").exists()

@@ -14,7 +14,6 @@ import secrets
 import shutil
 import subprocess
 import sys
-import time
 import uuid
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -26,12 +25,12 @@ from mcap.reader import make_reader
 
 from bench.chaos import Launched
 from schemas import endpoints as ep
-from schemas.run import RunCreate
-from schemas.sim import Arm, FailureKnobs, JointTrajectory, SceneReset
+from schemas.sim import Arm, JointTrajectory
 from services.bus import Bus, BusConfigError, BusSettings, RpcUnavailableError
 from services.bus.secure import make_secure_cell
 from sim.world import HOME_RAD
 from tests.conftest import REPO, child_env
+from tests.e2e.runs import one_episode
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(900)]
 
@@ -244,28 +243,7 @@ async def test_netns_acl_another_services_certificate_cannot_move_the_arm(
 def test_netns_a_run_completes_across_three_hosts(three_hosts: Cell) -> None:
     headers = {"Authorization": f"Bearer {three_hosts.token}"}
     with httpx.Client(base_url=three_hosts.api, headers=headers, timeout=60) as api:
-        create = RunCreate(
-            target_episodes=1,
-            scenario=SceneReset(scene="basket", objects=["banana"], seed=2, knobs=FailureKnobs()),
-        )
-        r = api.post("/runs", json=create.model_dump(mode="json"), timeout=180)
-        assert r.status_code == 201, r.text
-        run_id = r.json()["run_id"]
-        while (run := api.get(f"/runs/{run_id}").json())["state"] != "AWAIT_CONFIRM":
-            time.sleep(0.25)
-        plan = api.get(f"/runs/{run_id}/plan").json()
-        plan["collection_criterion"]["containment"] = "partly"
-        plan["reset_criterion"]["mode"] = "all_outside"
-        assert api.post(f"/runs/{run_id}/confirm", json={"plan": plan}).status_code == 200
-        deadline = time.monotonic() + 400
-        while (run := api.get(f"/runs/{run_id}").json())["state"] not in ("DONE", "ABORTED"):
-            if run["state"] == "AWAIT_FEEDBACK":
-                api.post(
-                    f"/runs/{run_id}/feedback",
-                    json={"utterance": "I reset it by hand", "physical_reset": True},
-                )
-            assert time.monotonic() < deadline, run
-            time.sleep(0.5)
+        run = one_episode(api)
     assert run["state"] == "DONE", run
     assert run["episodes_done"] == 1
     episodes = sorted(Path(run["folder"]).rglob("episode.mcap"))
