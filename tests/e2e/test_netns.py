@@ -230,14 +230,24 @@ async def test_netns_tls_a_machine_without_the_cells_certificate_cannot_join(
 async def test_netns_acl_another_services_certificate_cannot_move_the_arm(
     three_hosts: Cell,
 ) -> None:
-    async with Bus(three_hosts.settings("gateway"), "gateway", declare_alive=False) as bus:
-        with pytest.raises(RpcUnavailableError):
-            await bus.call(ep.SIM_EXECUTE, _reach(Arm.right, 0.5), timeout_s=3.0)
-    async with Bus(three_hosts.settings("recording"), "recording", declare_alive=False) as bus:
-        truth = await bus.call(ep.SIM_GROUND_TRUTH, ep.SIM_GROUND_TRUTH.request())
-        assert truth.objects is not None  # what recording may call, it can
-        with pytest.raises(RpcUnavailableError):
-            await bus.call(ep.SIM_EXECUTE, _reach(Arm.right, 0.5), timeout_s=3.0)
+    async with Bus(three_hosts.settings("motion"), "motion", declare_alive=False) as watcher:
+        before = await _right_arm(watcher)  # read with an identity that may see the joints
+        async with Bus(three_hosts.settings("gateway"), "gateway", declare_alive=False) as bus:
+            with pytest.raises(RpcUnavailableError):
+                await bus.call(ep.SIM_EXECUTE, _reach(Arm.right, 0.5), timeout_s=3.0)
+        async with Bus(three_hosts.settings("recording"), "recording", declare_alive=False) as bus:
+            truth = await bus.call(ep.SIM_GROUND_TRUTH, ep.SIM_GROUND_TRUTH.request())
+            assert truth.objects is not None  # what recording may call, it can
+            with pytest.raises(RpcUnavailableError):
+                await bus.call(ep.SIM_EXECUTE, _reach(Arm.right, 0.5), timeout_s=3.0)
+        after = await _right_arm(watcher)
+    assert abs(after[0] - before[0]) < 0.02, (before, after)  # the refused move was 0.5 rad
+
+
+async def _right_arm(bus: Bus) -> list[float]:
+    async with bus.subscribe(ep.JOINT_STATES, maxsize=4) as states:
+        js = await states.next(10.0)
+    return [p for n, p in zip(js.names, js.position_rad, strict=True) if n.startswith("right_")]
 
 
 def test_netns_a_run_completes_across_three_hosts(three_hosts: Cell) -> None:
