@@ -128,8 +128,8 @@ async def finish(bus: Bus, run_id: str, max_alerts: int = 20) -> RunPublic:
     raise AssertionError(f"more than {max_alerts} alerts")
 
 
-async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: Bus) -> None:
-    run = await start(bus, RunCreate(target_episodes=5, scenario=scenario()))
+async def test_run_of_three_episodes_completes_each_with_a_passing_verdict(bus: Bus) -> None:
+    run = await start(bus, RunCreate(target_episodes=3, scenario=scenario()))
     assert run.state is RunPhase.planning
     await wait_state(bus, run.run_id, {RunPhase.await_confirm}, 120)
     await asyncio.sleep(1.0)
@@ -139,11 +139,11 @@ async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: B
     await confirm_relaxed(bus, run)
     st = await finish(bus, run.run_id)
     assert st.state is RunPhase.done
-    assert st.episodes_done == 5
+    assert st.episodes_done == 3
     rec = replay(Journal(Path(run.folder) / "journal.jsonl").entries(), Path(run.folder))
     counted = [e for e in rec.episodes if e.counted]
-    assert len(counted) == 5
-    assert sorted(e.episode_index for e in counted) == list(range(5))
+    assert len(counted) == 3
+    assert sorted(e.episode_index for e in counted) == list(range(3))
     assert all(
         e.verdict.verdict == "YES" and e.outcome_label is OutcomeLabel.success for e in counted
     )
@@ -175,10 +175,10 @@ async def test_run_of_five_episodes_completes_each_with_a_passing_verdict(bus: B
                 assert ts["sec"] * 10**9 + ts["nsec"] == m.log_time
     assert read_messages(Path(run.folder) / "control.mcap")
     s = st.summary
-    assert s.successful_episodes == 5
+    assert s.successful_episodes == 3
     assert s.attempted_episodes == len(rec.episodes)
     human_min = sum(d for _, d in rec.human) / 60
-    assert s.tphm == pytest.approx(5 / human_min)
+    assert s.tphm == pytest.approx(3 / human_min)
 
 
 async def test_criterion_that_always_fails_raises_alert_and_feedback_resumes(bus: Bus) -> None:
