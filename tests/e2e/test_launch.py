@@ -1,6 +1,6 @@
 """``make up`` end to end: the launcher starts every process of ``deploy/cell.yaml``, one POST
 starts a run, the run completes, and SIGINT (Ctrl-C) stops everything cleanly, with an event
-stream open; a killed service and a hung one are restarted."""
+stream and a Foxglove live-view client open; a killed service and a hung one are restarted."""
 
 from __future__ import annotations
 
@@ -15,6 +15,9 @@ from pathlib import Path
 
 import httpx
 import pytest
+from websockets.exceptions import ConnectionClosed
+from websockets.sync.client import connect
+from websockets.typing import Subprotocol
 
 from bench.chaos import Launched, supervised_pid
 from services.bus import Bus, BusSettings
@@ -30,7 +33,7 @@ def listening(port: int) -> bool:
 
 
 def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path: Path) -> None:
-    router, gateway, token = free_port(), free_port(), "launch-token"
+    router, gateway, token, live = free_port(), free_port(), "launch-token", free_port()
     env = child_env(
         Z2S_CELL="launch",
         Z2S_ROUTER_LISTEN=f"tcp/127.0.0.1:{router}",
@@ -38,7 +41,7 @@ def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path:
         Z2S_DATA_DIR=str(tmp_path),
         Z2S_GATEWAY_PORT=str(gateway),
         Z2S_GATEWAY_TOKENS=f'["{token}"]',
-        Z2S_RECORDING_LIVE_PORT="0",
+        Z2S_RECORDING_LIVE_PORT=str(live),
         Z2S_LOG_LEVEL="INFO",
     )
     cell = Launched(env)
@@ -68,6 +71,20 @@ def test_one_command_start_one_post_run_completes_and_ctrl_c_stops_all(tmp_path:
         viewer = threading.Thread(target=follow, daemon=True)
         viewer.start()
         assert stream_open.wait(10)
+        # ... and Foxglove's live view stays connected to the recorder through it too
+        foxglove_open = threading.Event()
+
+        def watch_live() -> None:
+            with contextlib.suppress(OSError, ConnectionClosed):
+                url = f"ws://127.0.0.1:{live}"
+                with connect(url, subprotocols=[Subprotocol("foxglove.sdk.v1")]) as ws:
+                    ws.recv(timeout=10)  # the server's hello
+                    foxglove_open.set()
+                    for _ in ws:
+                        pass
+
+        threading.Thread(target=watch_live, daemon=True).start()
+        assert foxglove_open.wait(15)
     finally:
         code = cell.stop(60)
     assert code == 0, "".join(lines[-20:])
