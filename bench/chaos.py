@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -356,12 +357,22 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--episodes", type=int, default=2)
     p.add_argument("--only", default="", help="comma-separated processes (default: all)")
     p.add_argument("--json", action="store_true")
+    p.add_argument(
+        "--keep",
+        type=Path,
+        default=None,
+        help="keep each fault's data dir (journal, episodes, logs) under this folder",
+    )
     args = p.parse_args(argv)
     victims = args.only.split(",") if args.only else [*load_cell().processes, *OTHER_FAULTS]
     results = []
     for v in victims:
         with tempfile.TemporaryDirectory(prefix=f"z2s-chaos-{v}-") as d:
             results.append(chaos_trial(v, Path(d), args.episodes))
+            if args.keep is not None:  # what a surprising row needs looked at
+                shutil.copytree(
+                    d, args.keep / v, symlinks=True, ignore=shutil.ignore_patterns("*.sock")
+                )
         print(f"chaos {v}: {results[-1]}", file=sys.stderr, flush=True)
     print_table(
         f"chaos: one process SIGKILLed mid-collection, runs of K={args.episodes}",
