@@ -7,15 +7,17 @@ import sys
 
 from bench import bus, chaos, manipulation, orchestrator, parser, recording, reliability
 
+NAMES = ("bus", "manipulation", "reliability", "parser", "recording", "orchestrator", "chaos")
+
 
 def main() -> int:
-    which = {a for a in sys.argv[1:] if not a.startswith("--") and not a.isdigit()}
+    which = {a for a in sys.argv[1:] if a in NAMES}
+    rest = [a for a in sys.argv[1:] if a not in NAMES]  # options and their values
     if not which or "bus" in which:
         asyncio.run(bus.main())
     if not which or "manipulation" in which:
         asyncio.run(manipulation.main())
     if not which or "reliability" in which:
-        rest = [a for a in sys.argv[1:] if a.startswith("--") or a.isdigit()]
         reliability.main(rest)
     if not which or "parser" in which:
         parser.main()
@@ -24,7 +26,7 @@ def main() -> int:
     if not which or "orchestrator" in which:
         asyncio.run(orchestrator.main())
     if "chaos" in which:  # minutes per process: asked for by name only
-        chaos.main([a for a in sys.argv[1:] if a.startswith("--") or a.isdigit()])
+        chaos.main(rest)
     return 0
 
 

@@ -19,7 +19,8 @@ import sys
 import time
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import TypeVar
 
 import numpy as np
@@ -368,6 +369,15 @@ def _mapped(
     return out
 
 
+def _keep(path: Path | None, part: str, results: Sequence[object]) -> None:
+    """A finished part's results, one JSON line each, so a long run's parts outlive it."""
+    if path is None:
+        return
+    with path.open("a", encoding="utf-8") as f:
+        for r in results:
+            f.write(json.dumps({"part": part, **asdict(r)}) + "\n")  # type: ignore[call-overload]
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench reliability", description=__doc__)
     ap.add_argument("--trials", type=int, default=50, help="trials per category x context cell")
@@ -382,13 +392,22 @@ def main(argv: list[str] | None = None) -> int:
         "(collection from the open table and next to another object into the basket)",
     )
     ap.add_argument("--json", action="store_true", help="print one JSON object last")
+    ap.add_argument(
+        "--results",
+        type=Path,
+        default=None,
+        help="also append every trial's result to this JSONL file as each part finishes",
+    )
     args = ap.parse_args(argv)
     jobs = [(c, ctx, s) for ctx in CONTEXTS for c in CATEGORIES for s in range(args.trials)]
     with ProcessPoolExecutor(args.workers) as pool:
         table = _mapped(pool, _trial_args, jobs, "pick-and-place")
+        _keep(args.results, "pick-and-place", table)
         reset_jobs = [(sc, s) for sc in SCENE_OBJECTS for s in range(args.resets)]
         resets = _mapped(pool, _reset_args, reset_jobs, "resets")
+        _keep(args.results, "resets", resets)
         soak = _mapped(pool, soak_cycle, range(args.soak), "soak")
+        _keep(args.results, "soak", soak)
         teleop_jobs = [
             (c, ctx, s)
             for ctx in ("table", "next_to")
