@@ -61,7 +61,7 @@ class WorldGrasps:
         self.min_score = min_score
         self.ik = ArmIK()
         self._frames: dict[str, dict[str, np.ndarray]] = {}
-        wrist = SimSettings().cameras().cameras["left_wrist"]
+        wrist = SimSettings().hardware().cameras["left_wrist"]
         self.wrist_px = wrist.width_px, wrist.height_px
 
     async def plan(self, req: GraspRequest) -> GraspPlan:

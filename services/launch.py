@@ -84,9 +84,8 @@ class Follower:
             _say(f"stopped following: {exc}")
 
     async def _main(self) -> None:
-        settings = load_settings(BusSettings)
-        if self.zenoh_config is not None:
-            settings = load_settings(BusSettings, zenoh_config=self.zenoh_config)
+        own = {"zenoh_config": self.zenoh_config} if self.zenoh_config is not None else {}
+        settings = load_settings(BusSettings, **own)
         dog = self.watchdog
         async with Bus(settings, "launcher", declare_alive=False) as bus:
             watcher = bus.watch_alive(

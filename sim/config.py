@@ -53,7 +53,8 @@ class SimSettings(BaseSettings):
             )
         return v
 
-    def cameras(self) -> Bindings:
+    def hardware(self) -> Bindings:
+        """The bindings file, loaded (validated when the settings were)."""
         return load_bindings(self.bindings)
 
     @field_validator("scene")

@@ -53,7 +53,7 @@ class SimService:
     def __init__(self, bus: Bus, settings: SimSettings, world: SimWorld | None = None) -> None:
         self.bus = bus
         self.settings = settings
-        self.bindings = settings.cameras()
+        self.bindings = settings.hardware()
         head = self.bindings.cameras["head"]
         self.world = world or SimWorld(
             SceneReset(scene=settings.scene, objects=settings.object_list(), seed=settings.seed),
