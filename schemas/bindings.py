@@ -67,8 +67,17 @@ class PiperArm(Wire):
     """An AgileX Piper on a CAN interface (``piper_sdk`` over python-can)."""
 
     driver: Literal["piper"]
-    can_interface: str = Field(min_length=1)  # e.g. "can0"
-    speed_scale: float = Field(default=0.3, gt=0, le=1)  # the first runs go slowly
+    can_interface: str = Field(min_length=1)  # e.g. "can0" (a udp_multicast group for tests)
+    # python-can interface: socketcan for the USB-CAN adapter the arm ships with, slcan for a
+    # serial one, udp_multicast for the emulated arm of the tests
+    bustype: Literal["socketcan", "slcan", "udp_multicast"] = "socketcan"
+    # udp_multicast only: the UDP port (python-can binds every group to its port, so two arms
+    # on one host need two ports)
+    udp_port: int | None = Field(default=None, ge=1024, le=65535)
+    # trajectories run this much slower than planned, and the arm's own speed rate is capped
+    # at it (the first runs go slowly)
+    speed_scale: float = Field(default=0.3, gt=0, le=1)
+    gripper_effort_nm: float = Field(default=1.0, gt=0, le=5)  # the gripper's grip torque
 
 
 class PluginArm(Wire):
@@ -110,6 +119,8 @@ class RealSenseCamera(_Mounted):
     driver: Literal["realsense"]
     serial: str = Field(pattern=r"^\d{6,16}$")
     intrinsics: Literal["device"] | Path = "device"  # from the device, or a calibration file
+    # a recorded RealSense file (.db3/.bag) replayed in place of the device (tests, replays)
+    playback: Path | None = None
 
 
 class PluginCamera(_Mounted):

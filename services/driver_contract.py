@@ -220,9 +220,13 @@ async def _execute(bus: Bus) -> Check:
                     moving.append((await sub.next(5.0)).moving)
 
         watcher = asyncio.ensure_future(watch())
-        await asyncio.sleep(0.1)
-        out: ExecutionResult = await bus.call(ep.SIM_EXECUTE, _trajectory(start, 0.15, 0.0, 1.0))
-        watcher.cancel()
+        try:
+            await asyncio.sleep(0.1)
+            out: ExecutionResult = await bus.call(
+                ep.SIM_EXECUTE, _trajectory(start, 0.15, 0.0, 1.0)
+            )
+        finally:
+            watcher.cancel()
         last = start.copy()
         last[0] += 0.15
         err = float(np.abs(np.asarray(out.final_rad) - last).max())

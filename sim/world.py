@@ -28,14 +28,13 @@ from schemas.sim import (
     SimFaultKind,
 )
 from sim.model import scene_spec
-from z2s.robot.model import ARM_JOINTS, ARMS, GRIPPER_MAX_M
+from z2s.robot.model import ARM_JOINTS, ARMS, GRIPPER_MAX_M, HOME_RAD
 from z2s.taxonomy import CATEGORIES, VOCABULARY
 
 __all__ = ["HOME_RAD", "ContainerBox", "SimWorld", "SimWorldError"]
 
 # Home posture of each arm (rad): folded up and back with the gripper forward, clear of the
 # head camera's view of the table.
-HOME_RAD = (0.0, 0.25, -0.9, 0.0, 0.75, 0.0)
 DEPTH_RANGE_M = 6.0  # an RGB-D camera's range: farther (the room's sky) reads 0, invalid
 
 # The fault watch (every WATCH_EVERY_STEPS physics steps): an object faster than anything the

@@ -22,6 +22,7 @@ __all__ = [
     "ARM_XML",
     "FINGERTIP_M",
     "GRIPPER_MAX_M",
+    "HOME_RAD",
     "RATE_HZ",
     "TCP_OFFSET_M",
     "T_TCP_WRIST_CAM",
@@ -33,6 +34,7 @@ __all__ = [
 ARM_XML = Path(__file__).resolve().parent / "assets" / "piper_arm.xml"
 ARMS = ("left", "right")
 ARM_JOINTS = tuple(f"joint{i}" for i in range(1, 7))
+HOME_RAD = (0.0, 0.25, -0.9, 0.0, 0.75, 0.0)  # where each arm starts and returns to
 
 
 @cache

@@ -1,0 +1,7 @@
+"""``python -m hardware``: the hardware cell driver (the bindings file's arms and cameras)."""
+
+from hardware import cell
+from hardware.config import HardwareSettings
+from services.bus import service_main
+
+raise SystemExit(service_main("sim", HardwareSettings, cell.HardwareCell, cell.__doc__))
