@@ -4,7 +4,7 @@ PY ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.setup-stamp
-APT_PACKAGES := libegl1 libgl1-mesa-dri libgomp1 libusb-1.0-0
+APT_PACKAGES := libegl1 libgl1-mesa-dri libgomp1 libusb-1.0-0 libudev1
 # Only the tests need a browser: the operator page is checked in headless Chromium.
 TEST_APT_PACKAGES := chromium chromium-driver
 export MUJOCO_GL ?= egl
