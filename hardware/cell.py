@@ -68,7 +68,7 @@ from z2s.robot.ik import ArmIK
 from z2s.robot.model import ARM_JOINTS, ARMS, HOME_RAD, T_TCP_WRIST_CAM
 from z2s.taxonomy import VOCABULARY
 
-__all__ = ["ArmDriver", "CameraDriver", "HardwareCell", "build_arm", "build_camera"]
+__all__ = ["ArmDriver", "CameraDriver", "HardwareCell", "Layout", "build_arm", "build_camera"]
 
 log = logging.getLogger("z2s.hardware")
 
@@ -123,7 +123,7 @@ def build_camera(name: str, binding: CameraBinding) -> CameraDriver:
     raise HardwareError(f"camera {name}: the {binding.driver!r} driver is not hardware")
 
 
-class _Layout:
+class Layout:
     """The table as the scene file describes it: arm bases and containers (world frame)."""
 
     def __init__(self, scene: str) -> None:
@@ -157,7 +157,7 @@ class HardwareCell:
         self.bindings = settings.hardware()
         self.arms = arms or {a: build_arm(a, b) for a, b in self.bindings.arms.items()}
         self.cameras = cameras or {c: build_camera(c, b) for c, b in self.bindings.cameras.items()}
-        self.layout = _Layout(settings.scene)
+        self.layout = Layout(settings.scene)
         self.ik = ArmIK()
         self._running: set[Arm] = set()
         self._halt: set[Arm] = set()
