@@ -9,8 +9,9 @@
 processes:
   router:
     module: services.bus.router
-  sim:
+  sim:  # the cell driver: the simulator, or the hardware driver when the bindings name hardware
     module: sim
+    hardware_module: hardware
     serves: [sim/reset, sim/execute, sim/place, sim/scene_info, sim/ground_truth, sim/segment,
              sim/settle, sim/halt]
     publishes: [sim/joint_states, sim/camera/head, sim/camera/left_wrist, sim/camera/right_wrist]

@@ -6,7 +6,9 @@
 
 On several machines each host runs its part of the cell file (``--only``); ``--zenoh-dir``
 gives every process its own Zenoh config from ``z2s secure`` (mutual TLS, the router's access
-control), so the same command starts a secure cell.
+control), so the same command starts a secure cell. The bindings file (``Z2S_BINDINGS``,
+default ``deploy/bindings/sim.yaml``) picks the cell driver: the simulator, or the hardware
+driver (``python -m hardware``) when it binds real arms and cameras.
 
 The processes are those of ``deploy/cell.yaml``, run under supervisord
 (:mod:`services.supervision`): one that exits is restarted, one that hangs (it left the bus
@@ -36,6 +38,7 @@ from typing import Any, TextIO
 
 import httpx
 
+from schemas.bindings import BINDINGS_FILE, BindingsError, load_bindings
 from schemas.run import RunCreate
 from schemas.sim import FailureKnobs, SceneReset
 from services.bus import Bus, BusSettings, load_settings
@@ -196,7 +199,12 @@ def main(argv: list[str] | None = None) -> int:
     gateway = load_settings(GatewaySettings)
     log_path = args.log or gateway.data_dir / "logs" / "cluster.log"
     log_path.parent.mkdir(parents=True, exist_ok=True)
-    cell = load_cell(args.cell)
+    bindings_file = Path(os.environ.get("Z2S_BINDINGS") or BINDINGS_FILE)
+    try:
+        bindings = load_bindings(bindings_file)
+    except BindingsError as exc:
+        p.error(str(exc))
+    cell = load_cell(args.cell).for_bindings(bindings)
     names = [n.strip() for n in args.only.split(",") if n.strip()] or list(cell.processes)
     unknown = [n for n in names if n not in cell.processes]
     if unknown:
@@ -214,6 +222,8 @@ def main(argv: list[str] | None = None) -> int:
             program_env[name] = {key: str(zdir / f"{name}.json5")}
         launcher_config = zdir / "launcher.json5"
     demo = None
+    if args.demo and not bindings.simulated:
+        p.error(f"--demo runs in the simulator; {bindings_file} binds hardware: start runs by REST")
     if args.demo and "gateway" not in names:
         p.error("--demo starts its run through the gateway: run it on the gateway's host")
     if args.demo:

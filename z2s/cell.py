@@ -11,6 +11,7 @@ from pathlib import Path
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from schemas.base import load_yaml_model
+from schemas.bindings import Bindings
 
 __all__ = ["CELL_FILE", "CellFile", "CellFileError", "Preflight", "ProcessSpec", "load_cell"]
 
@@ -25,15 +26,17 @@ class ProcessSpec(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     module: str  # started as ``python -m <module>``
+    # the module started instead when the bindings file binds hardware (the cell driver)
+    hardware_module: str | None = None
     serves: list[str] = Field(default_factory=list)  # endpoints, "<service>/<method>"
     uses: list[str] = Field(default_factory=list)
     publishes: list[str] = Field(default_factory=list)  # topics, "<service>/<topic>"
     subscribes: list[str] = Field(default_factory=list)
 
-    @field_validator("module")
+    @field_validator("module", "hardware_module")
     @classmethod
-    def _module(cls, v: str) -> str:
-        if not all(part.isidentifier() for part in v.split(".")):
+    def _module(cls, v: str | None) -> str | None:
+        if v is not None and not all(part.isidentifier() for part in v.split(".")):
             raise ValueError(f"{v!r} is not a Python module path")
         return v
 
@@ -58,6 +61,17 @@ class CellFile(BaseModel):
 
     def command(self, name: str) -> str:
         return f"python -m {self.processes[name].module}"
+
+    def for_bindings(self, bindings: Bindings) -> CellFile:
+        """The cell as it runs on ``bindings``: a hardware-bound cell starts each process's
+        ``hardware_module`` (the hardware cell driver in place of the simulator)."""
+        if bindings.simulated:
+            return self
+        cell = self.model_copy(deep=True)
+        for spec in cell.processes.values():
+            if spec.hardware_module is not None:
+                spec.module = spec.hardware_module
+        return cell
 
 
 @cache

@@ -25,7 +25,7 @@ def sim(bus_env: dict[str, str]) -> Iterator[subprocess.Popen[bytes]]:
     proc.wait(timeout=20)
 
 
-async def test_the_sim_driver_meets_the_contract(
+async def test_conformance_the_sim_driver_meets_the_contract(
     sim: subprocess.Popen[bytes], bus_settings: BusSettings
 ) -> None:
     async with Bus(bus_settings, "conformance", declare_alive=False) as bus:

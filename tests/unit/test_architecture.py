@@ -69,9 +69,25 @@ def test_shared_libraries_depend_on_no_process() -> None:
 def test_key_expressions_are_built_only_from_declared_endpoints() -> None:
     """No process spells a service/method pair: calls name an endpoint from schemas.endpoints."""
     bad = []
-    for path in _sources("services", "sim", "experiments"):
+    for path in _sources("services", "sim", "hardware", "experiments"):
         text = path.read_text()
         for needle in ("topics.rpc(", "topics.topic("):
             if needle in text and path.parts[-2:] != ("bus", "bus.py"):
                 bad.append(f"{path.relative_to(REPO)} builds a key with {needle}")
+    assert not bad, "\n".join(bad)
+
+
+def test_the_hardware_drivers_import_no_service_and_no_simulator() -> None:
+    """The hardware cell driver stands beside the sim: it shares the bus, the schemas, the arm
+    model and the scene files' layout (``sim.model``), never the simulator or a service."""
+    bad = [
+        f"{p.relative_to(REPO)} imports {m}"
+        for p in _sources("hardware")
+        for m in _imports(p)
+        if (
+            (m.split(".")[0] in ("services", "experiments", "bench", "tests"))
+            and not m.startswith(f"services.{TRANSPORT}")
+        )
+        or (m.split(".")[0] == "sim" and m != "sim.model")
+    ]
     assert not bad, "\n".join(bad)

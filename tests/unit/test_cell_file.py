@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from schemas import endpoints
+from schemas.bindings import BINDINGS_FILE, load_bindings
 from schemas.endpoints import ENDPOINTS, TOPICS, Endpoint, FrameEndpoint, Topic
 from z2s.cell import CellFileError, load_cell
 
@@ -109,3 +110,26 @@ def test_a_bad_cell_file_names_the_field(tmp_path: Path) -> None:
     )
     with pytest.raises(CellFileError, match=r"processes\.sim\.module"):
         load_cell(bad)
+
+
+def test_the_hardware_driver_serves_the_contracts_share_of_the_sims_keys() -> None:
+    """The hardware driver stands in for the sim: the same topics, the contract's endpoints
+    (not the simulation-only reset, place, ground truth, segmentation, settle), no calls."""
+    spec = load_cell().processes["sim"]
+    assert spec.hardware_module is not None
+    real = declared(spec.hardware_module)
+    assert real["serves"] == {"sim/execute", "sim/halt", "sim/scene_info"}
+    assert real["serves"] <= set(spec.serves)
+    assert set(spec.publishes) - CAMERA_TOPICS == real["publishes"] - {"camera"}
+    assert "camera" in real["publishes"]
+    assert not real["uses"]
+
+
+def test_a_hardware_bindings_file_switches_the_cell_driver() -> None:
+    cell = load_cell()
+    assert cell.for_bindings(load_bindings()).command("sim") == "python -m sim"
+    piper = load_bindings(BINDINGS_FILE.with_name("piper-realsense.yaml"))
+    switched = cell.for_bindings(piper)
+    assert switched.command("sim") == "python -m hardware"
+    assert switched.command("motion") == cell.command("motion")
+    assert cell.command("sim") == "python -m sim"  # the loaded file itself is left alone

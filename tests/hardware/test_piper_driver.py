@@ -1,0 +1,128 @@
+"""The Piper driver on the vendor's ``piper_sdk`` against the emulated arm on a CAN bus
+(python-can's UDP multicast interface on loopback; the emulator speaks the arm's protocol)."""
+
+from __future__ import annotations
+
+import random
+import socket
+import time
+from collections.abc import Iterator
+
+import can
+import numpy as np
+import pytest
+
+from hardware.errors import ArmFault
+from hardware.piper import FEEDBACK_TIMEOUT_S, ArmState, PiperDriver
+from hardware.piper_emulator import PiperEmulator
+from schemas.bindings import PiperArm
+from schemas.sim import Arm
+from z2s.robot.model import HOME_RAD
+
+pytestmark = [pytest.mark.hardware, pytest.mark.timeout(60)]
+
+
+def _port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture
+def binding() -> PiperArm:
+    group = f"239.{random.randint(1, 250)}.{random.randint(1, 250)}.{random.randint(1, 250)}"
+    return PiperArm(
+        driver="piper",
+        can_interface=group,
+        bustype="udp_multicast",
+        udp_port=_port(),
+        speed_scale=0.4,
+    )
+
+
+@pytest.fixture
+def emulator(binding: PiperArm) -> Iterator[PiperEmulator]:
+    bus = can.Bus(interface="udp_multicast", channel=binding.can_interface, port=binding.udp_port)
+    emu = PiperEmulator(bus, q0_rad=np.asarray(HOME_RAD)).start()
+    yield emu
+    emu.stop()
+    bus.shutdown()
+
+
+@pytest.fixture
+def arm(binding: PiperArm, emulator: PiperEmulator) -> Iterator[PiperDriver]:
+    drv = PiperDriver(Arm.left, binding)
+    drv.connect()
+    yield drv
+    drv.close()
+
+
+def _until(cond: object, timeout_s: float = 3.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not cond():  # type: ignore[operator]
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.01)
+
+
+def test_piper_reads_the_arms_joints_in_radians(arm: PiperDriver) -> None:
+    r = arm.read()
+    assert np.abs(r.q_rad - HOME_RAD).max() < 1e-4  # 0.001 degree on the wire
+    assert r.fault is None
+    assert abs(r.stamp_s - time.time()) < 1.0
+
+
+def test_piper_moves_only_once_enabled_at_the_bindings_speed(
+    arm: PiperDriver, emulator: PiperEmulator
+) -> None:
+    target = np.asarray(HOME_RAD) + np.array([0.2, 0.1, -0.1, 0.0, 0.0, 0.3])
+    with pytest.raises(ArmFault, match="not enabled"):
+        arm.command(target, 0.02)
+    arm.enable()
+    assert arm.state is ArmState.enabled
+    assert emulator.state.enabled.all()
+    assert emulator.state.speed_rate == 40  # speed_scale 0.4
+    arm.command(target, 0.02)
+    _until(lambda: np.abs(arm.read().q_rad - target).max() < 1e-3)
+    _until(lambda: abs(arm.read().gripper_m - 0.02) < 1e-5)
+
+
+@pytest.mark.parametrize(
+    ("inject", "words"),
+    [("inject_collision", "collision"), ("press_estop", "emergency stop")],
+    ids=["collision", "estop"],
+)
+def test_piper_fault_stops_commands_naming_it(
+    arm: PiperDriver, emulator: PiperEmulator, inject: str, words: str
+) -> None:
+    arm.enable()
+    getattr(emulator, inject)()
+    _until(lambda: arm.fault() is not None)
+    with pytest.raises(ArmFault, match=words):
+        arm.command(np.asarray(HOME_RAD) + 0.1, 0.0)
+    held = emulator.joints()
+    time.sleep(0.2)
+    assert np.abs(emulator.joints() - held).max() < 1e-6
+    emulator.clear_fault()
+    _until(lambda: arm.fault() is None)
+    arm.command(np.asarray(HOME_RAD), 0.0)  # moves again once a person cleared it
+
+
+def test_piper_silent_feedback_is_a_fault(arm: PiperDriver, emulator: PiperEmulator) -> None:
+    arm.enable()
+    emulator.power_off()
+    time.sleep(FEEDBACK_TIMEOUT_S + 0.1)
+    assert "no feedback" in (arm.fault() or "")
+
+
+def test_piper_that_does_not_answer_fails_connect_with_what_to_check(binding: PiperArm) -> None:
+    drv = PiperDriver(Arm.right, binding)  # no emulator on this bus
+    with pytest.raises(ArmFault, match="is it powered"):
+        drv.connect(timeout_s=1.0)
+    assert drv.state is ArmState.closed
+
+
+def test_piper_close_disables_the_motors(arm: PiperDriver, emulator: PiperEmulator) -> None:
+    arm.enable()
+    arm.close()
+    assert not emulator.state.enabled.any()
+    assert arm.state is ArmState.closed
