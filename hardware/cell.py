@@ -270,7 +270,7 @@ class HardwareCell:
             raise Rejected("gripper_m and positions_rad must have one entry per point")
         if any(len(p) != len(ARM_JOINTS) for p in traj.positions_rad):
             raise Rejected(f"each point needs {len(ARM_JOINTS)} joint positions")
-        bad = trajectory_violations(traj, self.ik)
+        bad = trajectory_violations(traj, self.ik, self.bindings.guards)
         if bad:  # whoever planned it: the motion service checks too, a plug-in may not
             raise Rejected(
                 f"trajectory refused by the workspace guards: {'; '.join(bad)}",

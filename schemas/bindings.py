@@ -21,6 +21,7 @@ from pydantic import Field, field_validator, model_validator
 from schemas.base import Wire, load_yaml_model
 from schemas.sensors import CAMERAS, CameraName
 from schemas.sim import Arm
+from schemas.workspace import WorkspaceGuards
 
 __all__ = [
     "BINDINGS_FILE",
@@ -135,6 +136,10 @@ CameraBinding = Annotated[SimCamera | RealSenseCamera | PluginCamera, Field(disc
 class Bindings(Wire):
     arms: dict[Arm, ArmBinding]
     cameras: dict[CameraName, CameraBinding]
+    # where commanded motion may go (each arm's base frame): the report's guards unless the
+    # cell's table and mounts need others; the motion service and the hardware driver check
+    # every trajectory against them
+    guards: WorkspaceGuards = Field(default_factory=WorkspaceGuards)
 
     @model_validator(mode="after")
     def _complete(self) -> Bindings:

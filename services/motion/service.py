@@ -87,6 +87,7 @@ class MotionService:
         self._runner: TaskRunner | None = None
         self._busy = asyncio.Lock()
         self._ik: ArmIK | None = None
+        self.guards = settings.guards()
 
     async def setup(self) -> None:
         self.joints = self.bus.subscribe(ep.JOINT_STATES, maxsize=4, overflow=Overflow.KEEP_NEWEST)
@@ -99,14 +100,15 @@ class MotionService:
     async def runner(self) -> TaskRunner:
         if self._runner is None:
             info = await self.bus.call(ep.SIM_SCENE_INFO, SceneInfoRequest())
-            self._runner = TaskRunner(self.grasps, self.executor, np.asarray(info.arms[0].home_rad))
+            home = np.asarray(info.arms[0].home_rad)
+            self._runner = TaskRunner(self.grasps, self.executor, home, guards=self.guards)
         return self._runner
 
     async def execute(self, traj: JointTrajectory) -> ExecutionResult:
         """One trajectory from outside the phase chain, checked by the guards first."""
         if self._ik is None:
             self._ik = ArmIK()
-        problems = trajectory_violations(traj, self._ik)
+        problems = trajectory_violations(traj, self._ik, self.guards)
         if problems:
             raise Rejected(
                 f"trajectory refused by the workspace guards: {'; '.join(problems)}",

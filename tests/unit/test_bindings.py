@@ -12,6 +12,7 @@ from pydantic import ValidationError
 from schemas.bindings import BINDINGS_FILE, BindingsError, load_bindings
 from schemas.sim import SceneInfoRequest
 from services.bus.memory import MemoryBus, MemoryNetwork
+from services.motion.config import MotionSettings
 from sim.config import SimSettings
 from sim.service import SimService
 
@@ -57,8 +58,9 @@ def _edited(tmp_path: Path, edit: dict[str, object]) -> Path:
         ({"arms.left.can_interface": ""}, r"arms\.left\.piper\.can_interface"),
         ({"arms.left.driver": "ur5"}, r"arms\.left"),
         ({"cameras.right_wrist": None}, "missing \\['right_wrist'\\]"),
+        ({"guards": {"tcp_z_max_m": 0.4}}, r"guards\.tcp_z_max_m"),
     ],
-    ids=["width", "serial", "extrinsics", "can", "driver", "missing-camera"],
+    ids=["width", "serial", "extrinsics", "can", "driver", "missing-camera", "guards"],
 )
 def test_a_bad_bindings_file_names_the_field(
     tmp_path: Path, edit: dict[str, object], message: str
@@ -90,3 +92,12 @@ async def test_the_sim_serves_the_cameras_its_bindings_describe(tmp_path: Path) 
     assert not info["left_wrist"].has_depth
     assert info["right_wrist"].has_depth
     assert (info["head"].width_px, info["head"].height_px) == (640, 480)
+
+
+def test_the_bindings_guards_bound_what_motion_accepts(tmp_path: Path) -> None:
+    """A cell with a lower ceiling: the motion service's guards are the bindings file's."""
+    path = _edited(tmp_path, {"guards": {"tcp_z_range_m": [-0.16, 0.30]}})
+    guards = MotionSettings(bindings=path).guards()
+    assert guards.tcp_z_range_m == (-0.16, 0.30)
+    assert guards.tcp_violations((0.3, 0.0, 0.35))  # the report's guards would allow it
+    assert not load_bindings().guards.tcp_violations((0.3, 0.0, 0.35))
