@@ -112,7 +112,10 @@ def _episode_arrays(
             rgb = decode_image(from_b64(body["data"]))
             latest = cv2.resize(rgb[:, :, ::-1], VIDEO_SIZE, interpolation=cv2.INTER_AREA)
         elif channel.topic == "/joint_states":
-            pos = dict(zip(body["names"], body["position_rad"], strict=True))
+            if "joints" in body:  # foxglove.JointStates
+                pos = {j["name"]: j["position"] for j in body["joints"]}
+            else:  # a log from before the file used Foxglove's joint states
+                pos = dict(zip(body["names"], body["position_rad"], strict=True))
             states.append([pos[n] for n in STATE_NAMES])
             images.append(latest)
         elif channel.topic == "/tf":

@@ -68,7 +68,7 @@ class EpisodeRecorder:
             for name, T in self._bases.items():
                 self.log.write_transform("/tf", "world", f"{name}_base", T, js.header.stamp_ns)
             self._bases = {}
-        self.log.write_model("/joint_states", js, js.header.stamp_ns)
+        self.log.write_joint_states("/joint_states", js.names, js.position_rad, js.header.stamp_ns)
         arm = [
             p for n, p in zip(js.names, js.position_rad, strict=True) if not n.endswith("_gripper")
         ]

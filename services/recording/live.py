@@ -9,8 +9,9 @@ from __future__ import annotations
 
 import foxglove
 import numpy as np
-from foxglove.channels import CompressedImageChannel, LogChannel
-from foxglove.messages import CompressedImage, Log, LogLevel, Timestamp
+from foxglove.channels import CompressedImageChannel, JointStatesChannel, LogChannel
+from foxglove.messages import CompressedImage, JointStates, Log, LogLevel, Timestamp
+from foxglove.messages import JointState as FoxgloveJoint
 
 from schemas.run import RunEvent
 from schemas.sensors import JointState
@@ -30,17 +31,19 @@ class LiveView:
             name="zero2skill", host=host, port=port, context=self.context
         )
         self.port = self.server.port
-        self._joints = foxglove.Channel(
-            "/joint_states",
-            schema=JointState.model_json_schema(),
-            message_encoding="json",
-            context=self.context,
-        )
+        self._joints = JointStatesChannel("/joint_states", context=self.context)
         self._log = LogChannel("/log", context=self.context)
         self._images: dict[str, CompressedImageChannel] = {}
 
     def joint_state(self, js: JointState) -> None:
-        self._joints.log(js.model_dump(mode="json"), log_time=js.header.stamp_ns)
+        joints = [
+            FoxgloveJoint(name=n, position=p)
+            for n, p in zip(js.names, js.position_rad, strict=True)
+        ]
+        self._joints.log(
+            JointStates(timestamp=_ts(js.header.stamp_ns), joints=joints),
+            log_time=js.header.stamp_ns,
+        )
 
     def event(self, ev: RunEvent) -> None:
         level = LogLevel.Warning if ev.kind == "alert" else LogLevel.Info

@@ -1,9 +1,11 @@
 """MCAP episode logs readable in Foxglove, crash-safe by construction.
 
-Channels are JSON-encoded with a JSON schema: pydantic messages under their own schema names,
-images as ``foxglove.CompressedImage`` (JPEG), point clouds as ``foxglove.PointCloud``, frame
-transforms as ``foxglove.FrameTransform``, log lines as ``foxglove.Log`` (Foxglove's well-known
-schemas, which it reads in JSON encoding with base64 ``bytes`` fields).
+Channels are JSON-encoded with a JSON schema: joint states as ``foxglove.JointStates``, images
+as ``foxglove.CompressedImage`` (JPEG), calibrations as ``foxglove.CameraCalibration``, point
+clouds as ``foxglove.PointCloud``, frame transforms as ``foxglove.FrameTransform``, log lines as
+``foxglove.Log``: Foxglove's well-known schemas, their JSON schemas derived from the foxglove
+SDK's own definitions (:mod:`z2s.foxglove_schemas`); the cell's own messages (run events) under
+their pydantic schema names. Every stamp is the cell's clock (sim time in sim).
 
 Crash safety: messages go into zstd chunks with CRCs; the file is flushed and fsynced at least
 every ``flush_s`` (a killed writer keeps every complete chunk). The summary and footer are
@@ -28,82 +30,10 @@ from mcap.writer import CompressionType, Writer
 from pydantic import BaseModel
 
 from schemas.sensors import CameraIntrinsics
+from z2s.foxglove_schemas import json_schema
 from z2s.imaging import encode_jpeg, to_b64
 
-__all__ = ["FOXGLOVE_SCHEMAS", "EpisodeLog", "read_messages", "recover", "transform_matrix"]
-
-_TIME = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
-_VEC3 = {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}}
-_QUAT = {"type": "object", "properties": {k: {"type": "number"} for k in "xyzw"}}
-_BYTES = {"type": "string", "contentEncoding": "base64"}
-
-FOXGLOVE_SCHEMAS: dict[str, dict[str, Any]] = {
-    "foxglove.CompressedImage": {
-        "type": "object",
-        "properties": {
-            "timestamp": _TIME,
-            "frame_id": {"type": "string"},
-            "data": _BYTES,
-            "format": {"type": "string"},
-        },
-    },
-    "foxglove.FrameTransform": {
-        "type": "object",
-        "properties": {
-            "timestamp": _TIME,
-            "parent_frame_id": {"type": "string"},
-            "child_frame_id": {"type": "string"},
-            "translation": _VEC3,
-            "rotation": _QUAT,
-        },
-    },
-    "foxglove.PointCloud": {
-        "type": "object",
-        "properties": {
-            "timestamp": _TIME,
-            "frame_id": {"type": "string"},
-            "pose": {"type": "object", "properties": {"position": _VEC3, "orientation": _QUAT}},
-            "point_stride": {"type": "integer"},
-            "fields": {
-                "type": "array",
-                "items": {
-                    "type": "object",
-                    "properties": {
-                        "name": {"type": "string"},
-                        "offset": {"type": "integer"},
-                        "type": {"type": "integer"},
-                    },
-                },
-            },
-            "data": _BYTES,
-        },
-    },
-    "foxglove.CameraCalibration": {
-        "type": "object",
-        "properties": {
-            "timestamp": _TIME,
-            "frame_id": {"type": "string"},
-            "width": {"type": "integer"},
-            "height": {"type": "integer"},
-            "distortion_model": {"type": "string"},
-            "D": {"type": "array", "items": {"type": "number"}},
-            "K": {"type": "array", "items": {"type": "number"}},
-            "R": {"type": "array", "items": {"type": "number"}},
-            "P": {"type": "array", "items": {"type": "number"}},
-        },
-    },
-    "foxglove.Log": {
-        "type": "object",
-        "properties": {
-            "timestamp": _TIME,
-            "level": {"type": "integer"},
-            "message": {"type": "string"},
-            "name": {"type": "string"},
-            "file": {"type": "string"},
-            "line": {"type": "integer"},
-        },
-    },
-}
+__all__ = ["EpisodeLog", "read_messages", "recover", "transform_matrix"]
 
 
 def _stamp(ns: int) -> dict[str, int]:
@@ -188,6 +118,20 @@ class EpisodeLog:
             log_time_ns,
         )
 
+    def write_joint_states(
+        self, topic: str, names: list[str], position: list[float], stamp_ns: int
+    ) -> None:
+        """Revolute joints in radians, the grippers' openings in metres (prismatic)."""
+        body = {
+            "timestamp": _stamp(stamp_ns),
+            "joints": [
+                {"name": n, "position": float(p)} for n, p in zip(names, position, strict=True)
+            ],
+        }
+        self.write_json(
+            topic, "foxglove.JointStates", json_schema("foxglove.JointStates"), body, stamp_ns
+        )
+
     def write_image(self, topic: str, rgb: np.ndarray, frame_id: str, stamp_ns: int) -> None:
         body = {
             "timestamp": _stamp(stamp_ns),
@@ -198,7 +142,7 @@ class EpisodeLog:
         self.write_json(
             topic,
             "foxglove.CompressedImage",
-            FOXGLOVE_SCHEMAS["foxglove.CompressedImage"],
+            json_schema("foxglove.CompressedImage"),
             body,
             stamp_ns,
         )
@@ -217,7 +161,7 @@ class EpisodeLog:
         self.write_json(
             topic,
             "foxglove.FrameTransform",
-            FOXGLOVE_SCHEMAS["foxglove.FrameTransform"],
+            json_schema("foxglove.FrameTransform"),
             body,
             stamp_ns,
         )
@@ -241,7 +185,7 @@ class EpisodeLog:
         self.write_json(
             topic,
             "foxglove.CameraCalibration",
-            FOXGLOVE_SCHEMAS["foxglove.CameraCalibration"],
+            json_schema("foxglove.CameraCalibration"),
             body,
             stamp_ns,
         )
@@ -272,7 +216,7 @@ class EpisodeLog:
             "data": base64.b64encode(buf.tobytes()).decode(),
         }
         self.write_json(
-            topic, "foxglove.PointCloud", FOXGLOVE_SCHEMAS["foxglove.PointCloud"], body, stamp_ns
+            topic, "foxglove.PointCloud", json_schema("foxglove.PointCloud"), body, stamp_ns
         )
 
     def write_log(
@@ -286,7 +230,7 @@ class EpisodeLog:
             "file": "",
             "line": 0,
         }
-        self.write_json("/log", "foxglove.Log", FOXGLOVE_SCHEMAS["foxglove.Log"], body, stamp_ns)
+        self.write_json("/log", "foxglove.Log", json_schema("foxglove.Log"), body, stamp_ns)
 
     def _maybe_flush(self) -> None:
         if time.monotonic() - self._last_flush >= self._flush_s:

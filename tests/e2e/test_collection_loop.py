@@ -7,6 +7,7 @@ import json
 from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
 
+import jsonschema
 import pytest
 
 from schemas import endpoints as ep
@@ -28,6 +29,7 @@ from services.bus import Bus, BusSettings, RpcRemoteError
 from services.recording.mcap_log import read_messages
 from tests.cluster import Cluster, cluster
 from tests.conftest import child_env
+from z2s.foxglove_schemas import json_schema
 from z2s.journal import Journal, replay
 from z2s.rule_metrics import rule_metrics
 
@@ -158,7 +160,7 @@ async def test_run_of_three_episodes_completes_each_with_a_passing_verdict(bus: 
             continue
         messages = read_messages(folder / "episode.mcap")
         topics_seen = {ch.topic: sc.name for sc, ch, _ in messages if sc is not None}
-        assert topics_seen["/joint_states"] == "z2s.JointState"
+        assert topics_seen["/joint_states"] == "foxglove.JointStates"
         assert topics_seen["/camera/head"] == "foxglove.CompressedImage"
         assert topics_seen["/tf"] == "foxglove.FrameTransform"
         assert topics_seen["/camera/head/calibration"] == "foxglove.CameraCalibration"
@@ -166,11 +168,15 @@ async def test_run_of_three_episodes_completes_each_with_a_passing_verdict(bus: 
             json.loads(m.data)["child_frame_id"] for _, ch, m in messages if ch.topic == "/tf"
         }
         assert {"head", "left_base", "right_base"} <= frames  # the arms in the cameras' world
+        for sc, _, m in messages:  # Foxglove's messages as the SDK defines them, field by field
+            if sc is not None and sc.name.startswith("foxglove."):
+                assert json.loads(sc.data) == json_schema(sc.name)
+                jsonschema.validate(json.loads(m.data), json_schema(sc.name))
         # one clock: every message's log time and its own stamp on the cell's time base
         logged = [m.log_time for _, _, m in messages]
         assert max(logged) - min(logged) < 120e9, (min(logged), max(logged))
         for _, ch, m in messages:
-            if ch.topic == "/tf":
+            if ch.topic in ("/tf", "/joint_states") or ch.topic.startswith("/camera/"):
                 ts = json.loads(m.data)["timestamp"]
                 assert ts["sec"] * 10**9 + ts["nsec"] == m.log_time
     assert read_messages(Path(run.folder) / "control.mcap")

@@ -25,6 +25,7 @@ from services.perception.pipeline import perception_frame
 from services.perception.segmentation import HttpSegmenter, SegmentationError
 from sim.world import HOME_RAD, SimWorld
 from tests.chat_server import serve_app
+from z2s.foxglove_schemas import decode
 from z2s.imaging import decode_image, from_b64
 from z2s.robot.ik import ArmIK
 
@@ -149,6 +150,8 @@ async def test_live_view_speaks_the_foxglove_websocket_protocol() -> None:
             data = await asyncio.wait_for(ws.recv(), 5)
             assert isinstance(data, bytes)
             assert data[0] == 0x01  # messageData
-            assert json.loads(data[1 + 4 + 8 :])["position_rad"] == [0.5]
+            assert channels["/joint_states"]["schemaName"] == "foxglove.JointStates"
+            joints = decode("foxglove.JointStates", data[1 + 4 + 8 :])["joints"]
+            assert joints == [{"name": "j", "position": 0.5}]
     finally:
         view.close()
