@@ -9,7 +9,7 @@ from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from schemas.bindings import Bindings, load_bindings
 from z2s.robot.model import RATE_HZ
-from z2s.taxonomy import CATEGORIES
+from z2s.taxonomy import object_list
 
 __all__ = ["HardwareSettings"]
 
@@ -44,13 +44,11 @@ class HardwareSettings(BaseSettings):
     @field_validator("objects")
     @classmethod
     def _known_objects(cls, v: str) -> str:
-        bad = [o for o in v.split(",") if o.strip() and o.strip() not in CATEGORIES]
-        if bad:
-            raise ValueError(f"unknown objects {bad}; known: {', '.join(CATEGORIES)}")
+        object_list(v)  # a ValueError names the unknown ones
         return v
 
     def hardware(self) -> Bindings:
         return load_bindings(self.bindings)
 
     def object_list(self) -> list[str]:
-        return [o.strip() for o in self.objects.split(",") if o.strip()]
+        return object_list(self.objects)

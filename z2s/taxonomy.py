@@ -25,6 +25,7 @@ __all__ = [
     "VOCABULARY",
     "Category",
     "attributes_of",
+    "object_list",
     "sorting_basket",
 ]
 
@@ -98,6 +99,16 @@ ALIASES: dict[str, str] = {a: n for n, c in TAXONOMY.items() for a in c.aliases}
 
 def attributes_of(obj: str) -> frozenset[str]:
     return OBJECT_ATTRIBUTES.get(obj, frozenset())
+
+
+def object_list(objects: str) -> list[str]:
+    """The categories of a comma-separated setting (``"banana, pepper"``); an unknown one is a
+    ValueError naming the known ones (a settings validator's message)."""
+    names = [o.strip() for o in objects.split(",") if o.strip()]
+    bad = [o for o in names if o not in CATEGORIES]
+    if bad:
+        raise ValueError(f"unknown objects {bad}; known: {', '.join(CATEGORIES)}")
+    return names
 
 
 def sorting_basket(obj: str) -> str:

@@ -116,6 +116,20 @@ def _nominal(ik: ArmIK, T_world_base: np.ndarray, pos: np.ndarray, z: np.ndarray
     return sol.q
 
 
+def _samples(
+    s: BoardScene, ik: ArmIK, joints: list[np.ndarray], camera: str
+) -> tuple[list[np.ndarray], list[BoardView]]:
+    """The calibration's samples: FK of each pose where the camera sees the board."""
+    tcp, views = [], []
+    for q in joints:
+        v = s.view(q, camera)
+        if v is not None:
+            tcp.append(ik.fk(q))
+            views.append(v)
+    assert len(views) >= 12, f"{camera} saw the board in {len(views)} of {len(joints)} poses"
+    return tcp, views
+
+
 @pytest.fixture
 def gripper_board(tmp: Path) -> Iterator[BoardScene]:
     s = BoardScene(tmp, on_gripper=True)
@@ -137,13 +151,7 @@ def test_hand_eye_recovers_the_head_cameras_extrinsics(gripper_board: BoardScene
     pos = np.array([0.32, 0.10, 0.30])
     z = pos - truth[:3, 3]  # the gripper points away from the camera: the board faces it
     q0 = _nominal(ik, T_world_base, pos, z / np.linalg.norm(z))
-    tcp, views = [], []
-    for q in calibration_joints(q0, 20):
-        v = s.view(q, "head")
-        if v is not None:
-            tcp.append(ik.fk(q))
-            views.append(v)
-    assert len(views) >= 12, f"the head saw the board in {len(views)} of 20 poses"
+    tcp, views = _samples(s, ik, calibration_joints(q0, 20), "head")
     cal = solve_eye_to_hand(tcp, views, s.intrinsics("head"))
     dt, dR = _errors(T_world_base @ cal.T, truth)
     assert dt < TOL_M, f"{dt * 1000:.1f} mm off"
@@ -157,13 +165,7 @@ def test_hand_eye_recovers_the_wrist_cameras_extrinsics(table_board: BoardScene)
     board = _pose(s.d, "geom", "charuco")[:3, 3]
     # the wrist camera above the board, looking down at it
     q0 = _nominal(ik, T_world_base, board + np.array([-0.02, 0.0, 0.24]), np.array([0, 0, -1.0]))
-    tcp, views = [], []
-    for q in calibration_joints(q0, 20, seed=1):
-        v = s.view(q, "left_wrist")
-        if v is not None:
-            tcp.append(ik.fk(q))
-            views.append(v)
-    assert len(views) >= 12, f"the wrist saw the board in {len(views)} of 20 poses"
+    tcp, views = _samples(s, ik, calibration_joints(q0, 20, seed=1), "left_wrist")
     cal = solve_eye_in_hand(tcp, views, s.intrinsics("left_wrist"))
     dt, dR = _errors(cal.T, T_TCP_WRIST_CAM)
     assert dt < TOL_M, f"{dt * 1000:.1f} mm off"
