@@ -8,6 +8,7 @@ from pydantic import AliasChoices, Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from schemas.bindings import Bindings, load_bindings
+from sim.model import scene_path
 from z2s.robot.model import RATE_HZ
 from z2s.taxonomy import object_list
 
@@ -39,6 +40,12 @@ class HardwareSettings(BaseSettings):
                 f"{v} binds {sim} to the simulator: the hardware driver serves a cell whose"
                 " arms and cameras are all hardware (start the sim driver for a simulated one)"
             )
+        return v
+
+    @field_validator("scene")
+    @classmethod
+    def _known_layout(cls, v: str) -> str:
+        scene_path(v)  # a ValueError names the known scenes
         return v
 
     @field_validator("objects")
