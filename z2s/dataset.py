@@ -3,8 +3,10 @@ read by the policy (one place, so the two never disagree).
 
 A dataset folder holds ``meta/info.json``, ``meta/stats.json``, ``meta/tasks.parquet``, the
 episodes table ``meta/episodes/chunk-XXX/file-YYY.parquet``, frames in
-``data/chunk-XXX/file-YYY.parquet`` and one MP4 per camera in
-``videos/<video_key>/chunk-XXX/file-YYY.mp4``.
+``data/chunk-XXX/file-YYY.parquet``, one H.264 MP4 per camera in
+``videos/<video_key>/chunk-XXX/file-YYY.mp4`` and the cameras' calibration in
+``meta/calibration.json`` (a sidecar: LeRobot's tools rewrite ``info.json`` without keys they do
+not know).
 """
 
 from __future__ import annotations
@@ -21,7 +23,10 @@ __all__ = [
     "STATE_NAMES",
     "STATS_PATH",
     "TASKS_PATH",
+    "CALIBRATION_PATH",
+    "QUANTILES",
     "VIDEO_KEY",
+    "VIDEO_KEYS",
     "VIDEO_PATH",
     "VIDEO_SIZE",
     "data_file",
@@ -30,8 +35,10 @@ __all__ = [
 ]
 
 FPS = int(RATE_HZ)
-VIDEO_KEY = "observation.images.head"
-VIDEO_SIZE = (320, 240)  # width, height of the exported head video
+VIDEO_KEYS = {c: f"observation.images.{c}" for c in ("head", "left_wrist", "right_wrist")}
+VIDEO_KEY = VIDEO_KEYS["head"]  # the view the policy learns from
+VIDEO_SIZE = (320, 240)  # width, height of the exported videos unless the export says otherwise
+QUANTILES = (0.01, 0.10, 0.50, 0.90, 0.99)  # the quantiles LeRobot's stats carry (q01 ... q99)
 STATE_NAMES = [f"{a}_{j}" for a in ARMS for j in ARM_JOINTS] + [f"{a}_gripper" for a in ARMS]
 
 # templates as LeRobot writes them into info.json
@@ -41,6 +48,7 @@ EPISODES_PATH = "meta/episodes/chunk-{chunk_index:03d}/file-{file_index:03d}.par
 INFO_PATH = "meta/info.json"
 STATS_PATH = "meta/stats.json"
 TASKS_PATH = "meta/tasks.parquet"
+CALIBRATION_PATH = "meta/calibration.json"
 
 
 def data_file(root: Path, chunk_index: int = 0, file_index: int = 0) -> Path:

@@ -16,8 +16,8 @@ an object anywhere on the table; regressing keyframes from a global image code i
 memorised its training scenes and missed the object elsewhere).
 
 The grasp pixel becomes a 3-D point through the head camera's calibration, which the training
-set carries (``meta/info.json`` ``calibration``, from the episode logs) and the live camera
-frame carries at deployment.
+set carries (``meta/calibration.json``, from the episode logs) and the live camera frame
+carries at deployment.
 
 Training samples come from the LeRobot export (``services.recording.consolidate``): per
 episode, the 30 Hz joint states and the head video; each task of an episode is one sample,
@@ -37,7 +37,7 @@ import pyarrow.parquet as pq
 import torch
 from torch import nn
 
-from z2s.dataset import INFO_PATH, data_file, video_file
+from z2s.dataset import CALIBRATION_PATH, data_file, video_file
 from z2s.robot.camera import project_K
 from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import ARMS, GRIPPER_MAX_M
@@ -90,12 +90,14 @@ class Calibration:
     T_world_base: dict[str, np.ndarray]
 
     @classmethod
-    def from_info(cls, calib: dict[str, Any]) -> Calibration:
-        """From a training set's ``info.json`` ``calibration`` (intrinsics at its video size)."""
+    def from_dataset(cls, calib: dict[str, Any]) -> Calibration:
+        """From a training set's ``meta/calibration.json`` (the head's intrinsics at its video
+        size)."""
+        head = calib["head"]
         return cls.scaled(
-            np.asarray(calib["K"], float),
-            (int(calib["width"]), int(calib["height"])),
-            np.asarray(calib["T_world_cam"], float),
+            np.asarray(head["K"], float),
+            (int(head["width"]), int(head["height"])),
+            np.asarray(head["T_world_cam"], float),
             {a: np.asarray(T, float) for a, T in calib["T_world_base"].items()},
         )
 
@@ -210,14 +212,15 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
 
 def extract_samples(dataset: Path) -> Samples:
     """Every task of every episode in a LeRobot export, with the head image at its start."""
-    info = json.loads((dataset / INFO_PATH).read_text())
-    if "calibration" not in info:
+    path = dataset / CALIBRATION_PATH
+    calib = json.loads(path.read_text()) if path.is_file() else {}
+    if "head" not in calib:
         raise ValueError(
-            f"{dataset} carries no camera calibration (meta/info.json 'calibration'): "
-            "re-export it from episode logs that record /camera/head/calibration and the "
-            "arm base frames on /tf"
+            f"{dataset} carries no head camera calibration ({CALIBRATION_PATH}): re-export it"
+            " from episode logs that record /camera/head/calibration and the arm base frames"
+            " on /tf"
         )
-    calibration = Calibration.from_info(info["calibration"])
+    calibration = Calibration.from_dataset(calib)
     table = pq.read_table(data_file(dataset))
     states_all = np.asarray(table.column("observation.state").to_pylist(), np.float32)
     ep_index = np.asarray(table.column("episode_index").to_pylist())

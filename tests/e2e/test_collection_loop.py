@@ -8,6 +8,7 @@ from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
 
 import jsonschema
+import numpy as np
 import pytest
 
 from schemas import endpoints as ep
@@ -358,22 +359,53 @@ async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_
     assert files_a == files_b
     for rel in files_a:
         assert (tmp_path / "a" / rel).read_bytes() == (tmp_path / "b" / rel).read_bytes(), rel
-    # the exported dataset reads back with the schema and counts it claims
-    import cv2
+    # the exported dataset reads back with the schema and counts it claims (LeRobot v3.0)
+    import av
+    import pandas as pd
     import pyarrow.parquet as pq
 
-    info = json.loads((tmp_path / "a" / "meta" / "info.json").read_text())
-    data = pq.read_table(tmp_path / "a" / "data" / "chunk-000" / "file-000.parquet")
-    eps = pq.read_table(tmp_path / "a" / "meta" / "episodes" / "chunk-000" / "file-000.parquet")
+    root = tmp_path / "a"
+    info = json.loads((root / "meta" / "info.json").read_text())
+    data = pq.read_table(root / "data" / "chunk-000" / "file-000.parquet")
+    eps = pq.read_table(root / "meta" / "episodes" / "chunk-000" / "file-000.parquet")
     assert info["codebase_version"] == "v3.0"
     assert info["total_episodes"] == eps.num_rows == len(a.kept)
     assert info["total_frames"] == data.num_rows == sum(eps.column("length").to_pylist())
     assert data.schema.field("observation.state").type.list_size == 14
-    cap = cv2.VideoCapture(
-        str(tmp_path / "a" / "videos" / "observation.images.head" / "chunk-000" / "file-000.mp4")
+    assert "next.success" not in data.column_names  # the certified set: successes only
+    tasks = pd.read_parquet(root / "meta" / "tasks.parquet")  # as LeRobot reads it
+    assert tasks.index.name == "task"  # the task text is the index, its number the column
+    assert list(tasks.index) == sorted(set(a.instructions.values()))
+    assert tasks["task_index"].tolist() == [0]
+    stats = json.loads((root / "meta" / "stats.json").read_text())
+    assert {"mean", "std", "min", "max", "count", "q01", "q10", "q50", "q90", "q99"} <= set(
+        stats["observation.state"]
     )
-    assert int(cap.get(cv2.CAP_PROP_FRAME_COUNT)) == info["total_frames"]
-    cap.release()
+    assert {"meta/episodes/chunk_index", "stats/observation.state/q99"} <= set(eps.column_names)
+    ts = data.column("timestamp").to_pylist()
+    for cam in ("head", "left_wrist", "right_wrist"):
+        key = f"observation.images.{cam}"
+        assert np.asarray(stats[key]["mean"]).shape == (3, 1, 1)
+        assert info["features"][key]["info"]["video.codec"] == "h264"
+        with av.open(str(root / "videos" / key / "chunk-000" / "file-000.mp4")) as video:
+            stream = video.streams.video[0]
+            assert (stream.codec_context.name, stream.pix_fmt) == ("h264", "yuv420p")
+            times = [f.time for f in video.decode(stream)]
+        assert len(times) == info["total_frames"]
+        first = eps.column(f"videos/{key}/from_timestamp").to_pylist()[0]
+        assert times[0] == pytest.approx(first + ts[0], abs=1e-3)  # frames at capture time
+    calib = json.loads((root / "meta" / "calibration.json").read_text())
+    assert {"head", "T_world_base"} <= set(calib)
+    # with the failures: every episode of the run, labelled frame by frame
+    f = consolidate([run_dir], tmp_path / "f", include_failures=True)
+    assert len(f.kept) > len(a.kept)
+    fdata = pq.read_table(tmp_path / "f" / "data" / "chunk-000" / "file-000.parquet")
+    feps = pq.read_table(tmp_path / "f" / "meta" / "episodes" / "chunk-000" / "file-000.parquet")
+    outcomes = feps.column("outcome").to_pylist()
+    assert "success" in outcomes
+    assert set(outcomes) - {"success"}
+    assert sum(fdata.column("next.success").to_pylist()) == outcomes.count("success")
+    assert sum(fdata.column("next.done").to_pylist()) == len(outcomes)
     from services.recording.report import render_report
 
     page = render_report([run_dir])

@@ -64,9 +64,9 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
         # the training set carries the head camera's calibration and the arm bases the
         # policy's grasp pixel is turned into a point with
         ds = Path(r["exp3"]["datasets"][name]["path"])
-        calib = json.loads((ds / "meta" / "info.json").read_text())["calibration"]
+        calib = json.loads((ds / "meta" / "calibration.json").read_text())
         assert set(calib["T_world_base"]) == {"left", "right"}
-        assert (calib["width"], calib["height"]) == (320, 240)
+        assert (calib["head"]["width"], calib["head"]["height"]) == (320, 240)
     md = (out / "report.md").read_text()
     assert "Table 1" in md
     assert "Table 2" in md
