@@ -16,15 +16,15 @@ from pathlib import Path
 from z2s.robot.model import ARM_JOINTS, ARMS, RATE_HZ
 
 __all__ = [
+    "CALIBRATION_PATH",
     "DATA_PATH",
     "EPISODES_PATH",
     "FPS",
     "INFO_PATH",
+    "QUANTILES",
     "STATE_NAMES",
     "STATS_PATH",
     "TASKS_PATH",
-    "CALIBRATION_PATH",
-    "QUANTILES",
     "VIDEO_KEY",
     "VIDEO_KEYS",
     "VIDEO_PATH",
