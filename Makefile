@@ -10,7 +10,7 @@ TEST_APT_PACKAGES := chromium chromium-driver
 export MUJOCO_GL ?= egl
 export PYTHONPATH := $(CURDIR)
 
-.PHONY: setup system-packages test-packages apt-install run up test check lint format bench experiments clean
+.PHONY: setup system-packages test-packages apt-install run up test check lint format bench experiments clean lerobot-check
 
 setup: $(STAMP)
 
@@ -64,6 +64,12 @@ bench: setup
 CONFIG ?= full
 experiments: setup
 	$(BIN)/python -m experiments --config $(CONFIG)
+
+# The export read by LeRobot 0.6 itself, in its own Python 3.12 virtualenv (made once under
+# ~/.cache/zero2skill: LeRobot's torch is a download of about 4 GB); `make test` runs the same
+# test whenever that virtualenv exists.
+lerobot-check: setup
+	Z2S_LEROBOT_INSTALL=1 $(BIN)/python -m pytest -q -k lerobot tests/e2e/test_lerobot_export.py
 
 clean:
 	rm -rf $(VENV) var .pytest_cache .mypy_cache .ruff_cache
