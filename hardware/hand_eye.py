@@ -1,9 +1,9 @@
 """Hand-eye calibration from a ChArUco board held by the gripper (OpenCV ``aruco`` and
 ``calibrateHandEye``); writes the extrinsics into the bindings file.
 
-The board (:data:`BOARD`: 5 x 7 squares of 30 mm, 22 mm markers, ``DICT_5X5_100``; print it with
-``--print-board board.png`` at 100 % scale) is clamped in the gripper at an unknown but rigid
-offset. At each of a set of arm poses the camera sees it: its pose in the camera
+The board (:mod:`z2s.charuco`: 5 x 7 squares of 30 mm, 22 mm markers, ``DICT_5X5_100``; print it
+with ``--print-board board.png`` at 100 % scale) is clamped in the gripper at an unknown but
+rigid offset. At each of a set of arm poses the camera sees it: its pose in the camera
 (:func:`board_pose`: corners found by ``CharucoDetector``, pose by ``solvePnP``) and the TCP's
 pose in the arm base (the arm model's forward kinematics of the measured joints) make one
 sample. Two set-ups:
@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import json
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,13 +37,12 @@ from scipy.optimize import least_squares
 
 from schemas.bindings import load_bindings
 from schemas.sensors import CameraIntrinsics
+from z2s.charuco import BOARD, BOARD_SIZE_M, board_image
 from z2s.robot.model import joint_limits
 
 __all__ = [
-    "BOARD",
     "BoardView",
     "Calibration",
-    "board_image",
     "board_view",
     "calibration_joints",
     "main",
@@ -51,21 +51,7 @@ __all__ = [
     "write_extrinsics",
 ]
 
-SQUARES = (5, 7)  # columns, rows
-SQUARE_M = 0.03
-MARKER_M = 0.022
-DICTIONARY = cv2.aruco.DICT_5X5_100
-BOARD = cv2.aruco.CharucoBoard(
-    SQUARES, SQUARE_M, MARKER_M, cv2.aruco.getPredefinedDictionary(DICTIONARY)
-)
 MIN_CORNERS = 8  # fewer seen corners: the pose is not trusted
-BOARD_SIZE_M = (SQUARES[0] * SQUARE_M, SQUARES[1] * SQUARE_M)
-
-
-def board_image(px_per_m: float = 4000.0, margin_px: int = 0) -> np.ndarray:
-    """The board as a greyscale image (``px_per_m``: 4000 is about 100 dpi)."""
-    size = (round(BOARD_SIZE_M[0] * px_per_m), round(BOARD_SIZE_M[1] * px_per_m))
-    return np.asarray(BOARD.generateImage(size, marginSize=margin_px))
 
 
 def _K(k: CameraIntrinsics) -> np.ndarray:
@@ -258,6 +244,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--poses", type=int, default=20)
     p.add_argument("--bindings", type=Path, default=None, help="default: Z2S_BINDINGS")
     p.add_argument("--print-board", type=Path, default=None, help="write the board image, exit")
+    p.add_argument(
+        "--dry-run", action="store_true", help="print the extrinsics as JSON, write nothing"
+    )
     args = p.parse_args(argv)
     if args.print_board is not None:
         cv2.imwrite(str(args.print_board), board_image())
@@ -269,7 +258,7 @@ def main(argv: list[str] | None = None) -> int:
     from schemas.sim import Arm
 
     bindings = args.bindings or Path(os.environ.get("Z2S_BINDINGS", ""))
-    if not bindings.is_file():
+    if not args.dry_run and not bindings.is_file():
         p.error("name the bindings file to write: --bindings FILE or Z2S_BINDINGS")
     tcp, views, k = asyncio.run(_collect(args.camera, args.arm, args.poses))
     if args.camera == "head":
@@ -280,6 +269,9 @@ def main(argv: list[str] | None = None) -> int:
         cal = solve_eye_in_hand(tcp, views, k)
         T = cal.T
     print(f"{cal.samples} poses; corners reprojected within {cal.reprojection_px:.2f} px RMS")
+    if args.dry_run:
+        print(json.dumps({"camera": args.camera, "extrinsics": np.round(T, 6).tolist()}))
+        return 0
     write_extrinsics(bindings, args.camera, T)
     print(f"wrote cameras.{args.camera}.extrinsics into {bindings} (the old file: .bak)")
     return 0

@@ -85,6 +85,8 @@ class SceneReset(Wire):
     seed: int = 0
     placements: list[ObjectPlacement] | None = None  # explicit, instead of seeded
     knobs: FailureKnobs = Field(default_factory=FailureKnobs)
+    # the ChArUco board clamped in this arm's gripper (the hand-eye calibration, in sim)
+    calibration_board: Arm | None = None
 
 
 class PlaceRequest(Wire):

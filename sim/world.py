@@ -28,6 +28,7 @@ from schemas.sim import (
     SimFaultKind,
 )
 from sim.model import scene_spec
+from z2s.charuco import BOARD_SIZE_M, MOUNT_POS_M, MOUNT_QUAT, board_png
 from z2s.robot.model import ARM_JOINTS, ARMS, GRIPPER_MAX_M, HOME_RAD
 from z2s.taxonomy import CATEGORIES, VOCABULARY
 
@@ -81,6 +82,24 @@ class ContainerBox:
         )
 
 
+def _mount_board(spec: mujoco.MjSpec, arm: Arm) -> None:
+    """The ChArUco board in ``arm``'s gripper: a visual-only plate, textured with the board."""
+    spec.add_texture(name="charuco", type=mujoco.mjtTexture.mjTEXTURE_2D, file=str(board_png()))
+    mat = spec.add_material(name="charuco")
+    mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "charuco"
+    spec.body(f"{arm.value}_link6").add_geom(
+        name="charuco",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[BOARD_SIZE_M[0] / 2, BOARD_SIZE_M[1] / 2, 0.002],
+        pos=list(MOUNT_POS_M),
+        quat=list(MOUNT_QUAT),
+        material="charuco",
+        contype=0,
+        conaffinity=0,
+        mass=0.0,
+    )
+
+
 class SimWorld:
     """One MuJoCo work cell: a scene, its objects, two arms, cameras, and failure knobs."""
 
@@ -107,6 +126,8 @@ class SimWorld:
                 size=list(ob.half_size_m),
                 rgba=[0.5, 0.5, 0.55, 1],
             )
+        if request.calibration_board is not None:
+            _mount_board(spec, request.calibration_board)
         try:
             self.model = spec.compile()
         except ValueError as exc:

@@ -1,8 +1,9 @@
 """The export read by LeRobot itself: LeRobot 0.6 (Python >= 3.12, its own torch) in a separate
-virtualenv that the test makes once and keeps (``~/.cache/zero2skill/lerobot-0.6.1``), loading an export of two recorded episodes (one success, one failure,
-an idle stretch in each) with ``LeRobotDataset``, iterating a DataLoader, decoding all three views
-at their capture timestamps, reading the tasks as text and the stats with quantiles, and running
-LeRobot's own episode-deletion tool on the set (``-k lerobot``).
+virtualenv that the test makes once and keeps (``~/.cache/zero2skill/lerobot-0.6.1``), loading
+an export of two recorded episodes (one success, one failure, an idle stretch in each) with
+``LeRobotDataset``, iterating a DataLoader, decoding all three views at their capture
+timestamps, reading the tasks as text and the stats with quantiles, and running LeRobot's own
+episode-deletion tool on the set (``-k lerobot``).
 
 Making the virtualenv downloads LeRobot's CUDA build of torch (about 4 GB): ``make
 lerobot-check`` makes it and runs this test; ``make test`` runs it whenever the virtualenv is

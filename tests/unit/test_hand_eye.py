@@ -14,9 +14,7 @@ import numpy as np
 import pytest
 
 from hardware.hand_eye import (
-    BOARD_SIZE_M,
     BoardView,
-    board_image,
     board_view,
     calibration_joints,
     solve_eye_in_hand,
@@ -26,6 +24,7 @@ from hardware.hand_eye import (
 from schemas.bindings import BINDINGS_FILE, Bindings, load_bindings
 from schemas.sensors import CameraIntrinsics
 from sim.model import scene_spec
+from z2s.charuco import BOARD_SIZE_M, MOUNT_POS_M, MOUNT_QUAT, board_png
 from z2s.robot.ik import ArmIK, IKMode
 from z2s.robot.model import ARM_JOINTS, HOME_RAD, T_TCP_WRIST_CAM
 
@@ -48,8 +47,7 @@ class BoardScene:
     along the approach) or on the table, rendered kinematically at given joints."""
 
     def __init__(self, tmp: Path, on_gripper: bool) -> None:
-        png = tmp / "board.png"
-        cv2.imwrite(str(png), board_image())
+        png = board_png()
         spec = scene_spec("basket")
         spec.visual.global_.offwidth, spec.visual.global_.offheight = W, H
         spec.add_texture(name="charuco", type=mujoco.mjtTexture.mjTEXTURE_2D, file=str(png))
@@ -60,7 +58,7 @@ class BoardScene:
         box = mujoco.mjtGeom.mjGEOM_BOX
         if on_gripper:
             spec.body("left_link6").add_geom(
-                name="charuco", type=box, pos=[-0.13, 0, 0.14], quat=[0, 1, 0, 0], **geom
+                name="charuco", type=box, pos=list(MOUNT_POS_M), quat=list(MOUNT_QUAT), **geom
             )
         else:
             spec.worldbody.add_geom(name="charuco", type=box, pos=[0.28, 0.25, 0.16], **geom)
