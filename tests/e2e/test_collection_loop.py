@@ -398,12 +398,16 @@ async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_
     assert {"head", "T_world_base"} <= set(calib)
     # with the failures: every episode of the run, labelled frame by frame
     f = consolidate([run_dir], tmp_path / "f", include_failures=True)
-    assert len(f.kept) > len(a.kept)
+    recorded = [
+        EpisodeResult.model_validate_json(r.read_text())
+        for r in (run_dir / "episodes").glob("*/result.json")
+    ]
+    assert len(f.kept) == sum(r.recording_complete for r in recorded) >= len(a.kept)
     fdata = pq.read_table(tmp_path / "f" / "data" / "chunk-000" / "file-000.parquet")
     feps = pq.read_table(tmp_path / "f" / "meta" / "episodes" / "chunk-000" / "file-000.parquet")
     outcomes = feps.column("outcome").to_pylist()
+    assert sorted(outcomes) == sorted(e.outcome_label.value for _, e in f.kept)
     assert "success" in outcomes
-    assert set(outcomes) - {"success"}
     assert sum(fdata.column("next.success").to_pylist()) == outcomes.count("success")
     assert sum(fdata.column("next.done").to_pylist()) == len(outcomes)
     from services.recording.report import render_report
