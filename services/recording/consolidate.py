@@ -15,9 +15,10 @@ Output: ``manifest.json`` (frozen order: run id, then episode id; each source fi
 and the LeRobot v3.0 layout (:mod:`z2s.dataset`): ``meta/info.json``, ``meta/stats.json`` (mean,
 std, min, max, count, q01 ... q99; per-channel image statistics), ``meta/tasks.parquet`` (tasks
 indexed by their text, as LeRobot writes it), ``meta/episodes/chunk-000/file-000.parquet`` (with
-its ``meta/episodes/*`` and ``stats/*`` columns), ``data/chunk-000/file-000.parquet`` (a row per
-recorded joint state, ``timestamp`` its capture time), one H.264 video per camera (head and both
-wrists) at ``--size``, and ``meta/calibration.json``. Same inputs give the same bytes.
+its ``meta/episodes/*`` and ``stats/*`` columns), ``data/chunk-000/file-000.parquet`` (rows at
+the cell's 30 Hz over the episode's capture time, first recorded joint state to last: an idle
+stretch is kept, holding still), one H.264 video per camera (head and both wrists) at
+``--size``, and ``meta/calibration.json``. Same inputs give the same bytes.
 """
 
 from __future__ import annotations
@@ -236,27 +237,36 @@ def consolidate(
 
 
 def _video(path: Path, size: tuple[int, int]) -> tuple[Any, Any]:
-    """An H.264 (yuv420p) MP4 that browsers and LeRobot's decoders play, timed in ms so a
-    frame sits at its capture time; one thread and fixed options, so the bytes reproduce."""
+    """An H.264 (yuv420p) MP4 at the cell rate that browsers and LeRobot's decoders play; one
+    thread and fixed options, so the bytes reproduce."""
     path.parent.mkdir(parents=True, exist_ok=True)
     container = av.open(str(path), mode="w", format="mp4", options={"movflags": "+faststart"})
     stream = container.add_stream("libx264", rate=FPS)
     stream.width, stream.height = size
     stream.pix_fmt = "yuv420p"
-    stream.time_base = Fraction(1, 1000)
-    stream.codec_context.time_base = Fraction(1, 1000)
+    stream.time_base = Fraction(1, FPS)
+    stream.codec_context.time_base = Fraction(1, FPS)
     stream.options = {"crf": "23", "g": "2", "preset": "medium", "threads": "1"}
     return container, stream
 
 
-def _frame_times_ms(stamps_ns: np.ndarray) -> np.ndarray:
-    """Milliseconds since the episode's first frame, strictly increasing (the video's clock)."""
-    ms = (
-        np.round((stamps_ns - stamps_ns[0]) / 1e6).astype(np.int64) if len(stamps_ns) else stamps_ns
+def _on_the_grid(arr: EpisodeArrays) -> EpisodeArrays:
+    """The episode at the cell's constant rate from its first recorded joint state to its last
+    (LeRobot's format and tools take frame i at i / fps): each row the latest state and frames
+    at that time, so an idle stretch, when nothing was logged, holds still as the arm did."""
+    if not len(arr.stamps_ns):
+        return arr
+    step_ns = 1e9 / FPS
+    span = float(arr.stamps_ns[-1] - arr.stamps_ns[0])
+    n = int(np.ceil(span / step_ns - 1e-6)) + 1
+    grid = arr.stamps_ns[0] + np.round(np.arange(n) * step_ns).astype(np.int64)
+    pick = np.searchsorted(arr.stamps_ns, grid, side="right") - 1
+    return EpisodeArrays(
+        states=arr.states[pick],
+        stamps_ns=grid,
+        images={c: [frames[i] for i in pick] for c, frames in arr.images.items()},
+        calibration=arr.calibration,
     )
-    for i in range(1, len(ms)):
-        ms[i] = max(ms[i], ms[i - 1] + 1)
-    return ms
 
 
 def write_dataset(
@@ -266,10 +276,10 @@ def write_dataset(
     include_failures: bool = False,
 ) -> Selection:
     """Write the LeRobot v3.0 layout and the manifest for the episodes ``sel`` keeps (in order):
-    every camera as a video at ``size``, frames timed by capture, LeRobot's statistics (with
-    quantiles and per-channel image statistics) in ``meta/stats.json`` and per episode in its
-    table, tasks indexed by their text; ``include_failures`` adds ``next.success`` and
-    ``next.done`` for reward models and offline RL."""
+    every camera as a video at ``size``, rows on the cell-rate grid of capture time, LeRobot's
+    statistics (with quantiles and per-channel image statistics) in ``meta/stats.json`` and per
+    episode in its table, tasks indexed by their text; ``include_failures`` adds
+    ``next.success`` and ``next.done`` for reward models and offline RL."""
     if out.exists():
         shutil.rmtree(out)
     for f in (episodes_file(out), data_file(out)):
@@ -280,21 +290,20 @@ def write_dataset(
     cols: dict[str, list[Any]] = {k: [] for k in (*NUMERIC_COLUMNS, *FLAG_COLUMNS)}
     episodes: list[dict[str, Any]] = []
     all_images: dict[str, list[np.ndarray]] = {c: [] for c in VIDEO_KEYS}
-    index, t_video_ms = 0, 0
+    index, t_video = 0, 0  # frames so far: the set's row, the videos' frame
     calibration: dict[str, Any] = {}
     for e_idx, (folder, ep) in enumerate(sel.kept):
-        arr = _episode_arrays(folder, size)
+        arr = _on_the_grid(_episode_arrays(folder, size))
         calibration = calibration or arr.calibration
         n = len(arr.states)
         states = arr.states
         actions = np.concatenate([states[1:], states[-1:]]) if n else states
-        ms = _frame_times_ms(arr.stamps_ns)
         ti = task_index[sel.instructions[ep.run_id]]
         success = ep.outcome_label is OutcomeLabel.success
         ep_cols: dict[str, Any] = {
             "observation.state": states,
             "action": actions,
-            "timestamp": (ms / 1000.0).astype(np.float32),
+            "timestamp": (np.arange(n) / FPS).astype(np.float32),
             "frame_index": np.arange(n, dtype=np.int64),
             "episode_index": np.full(n, e_idx, dtype=np.int64),
             "index": np.arange(index, index + n, dtype=np.int64),
@@ -314,13 +323,12 @@ def write_dataset(
             "dataset_from_index": index,
             "dataset_to_index": index + n,
         }
-        duration_ms = int(ms[-1]) + round(1000 / FPS) if n else 0
         for c, key in VIDEO_KEYS.items():
             container, stream = videos[c]
-            for img, t in zip(arr.images[c], ms, strict=True):
+            for i, img in enumerate(arr.images[c]):
                 frame = av.VideoFrame.from_ndarray(np.ascontiguousarray(img), format="rgb24")
-                frame.pts = t_video_ms + int(t)
-                frame.time_base = Fraction(1, 1000)
+                frame.pts = t_video + i
+                frame.time_base = Fraction(1, FPS)
                 for packet in stream.encode(frame):
                     container.mux(packet)
             all_images[c] += arr.images[c][:: max(1, n // 20)]
@@ -328,8 +336,8 @@ def write_dataset(
                 stats[key] = _image_stats(arr.images[c])
             row[f"videos/{key}/chunk_index"] = 0
             row[f"videos/{key}/file_index"] = 0
-            row[f"videos/{key}/from_timestamp"] = t_video_ms / 1000.0
-            row[f"videos/{key}/to_timestamp"] = (t_video_ms + duration_ms) / 1000.0
+            row[f"videos/{key}/from_timestamp"] = t_video / FPS
+            row[f"videos/{key}/to_timestamp"] = (t_video + n) / FPS
         row["meta/episodes/chunk_index"] = 0
         row["meta/episodes/file_index"] = 0
         row |= {f"stats/{k}/{stat}": v for k, st in stats.items() for stat, v in st.items()}
@@ -340,7 +348,7 @@ def write_dataset(
         }
         episodes.append(row)
         index += n
-        t_video_ms += duration_ms
+        t_video += n
     for container, stream in videos.values():
         for packet in stream.encode():
             container.mux(packet)

@@ -1,7 +1,7 @@
 """The export read by LeRobot itself: LeRobot 0.6 (Python >= 3.12, its own torch) in a separate
 virtualenv that the test makes once and keeps (``~/.cache/zero2skill/lerobot-0.6.1``), loading
 an export of two recorded episodes (one success, one failure, an idle stretch in each) with
-``LeRobotDataset``, iterating a DataLoader, decoding all three views at their capture
+``LeRobotDataset``, iterating a DataLoader, decoding all three views at their
 timestamps, reading the tasks as text and the stats with quantiles, and running LeRobot's own
 episode-deletion tool on the set (``-k lerobot``).
 
@@ -125,7 +125,7 @@ def test_lerobot_reads_the_export_as_its_own(lerobot_python: Path, tmp_path: Pat
     assert out.returncode == 0, out.stderr[-4000:]
     seen = json.loads(out.stdout.strip().splitlines()[-1])
     assert seen["num_episodes"] == 2
-    assert seen["num_frames"] == 90
+    assert seen["num_frames"] == 2 * 76  # 2.496 s each at 30 Hz, the idle second kept
     assert seen["camera_keys"] == [f"observation.images.{c}" for c in CAMERAS]
     assert {"q01", "q10", "q50", "q90", "q99", "mean", "std", "min", "max"} <= set(
         seen["stats_keys"]
@@ -135,9 +135,9 @@ def test_lerobot_reads_the_export_as_its_own(lerobot_python: Path, tmp_path: Pat
     assert seen["task_types"] == ["str"]
     assert seen["frame_shapes"]["observation.images.head"] == [16, 3, 48, 64]
     assert seen["next_success"] == 1  # the successful episode's last frame
-    # frames decoded at their capture times: the first frame's colour, and the last one's
-    # (episode 1, frame 42: 5 * 42 red, 150 green) after an idle second
+    # frames decoded at their times: the first frame's colour, and the last one's (episode 1,
+    # camera frame 42: 5 * 42 red, 150 green) after an idle second
     assert seen["first_pixel"] == pytest.approx([0, 100, 0], abs=6)
     assert seen["last_pixel"] == pytest.approx([210, 150, 0], abs=6)
-    assert seen["timestamps"][1] == pytest.approx(44 * 0.034 + 1.0, abs=1e-3)
+    assert seen["timestamps"][1] == pytest.approx(75 / 30, abs=1e-4)
     assert seen["after_delete"] == 1
