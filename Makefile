@@ -5,8 +5,10 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.setup-stamp
 APT_PACKAGES := libegl1 libgl1-mesa-dri libgomp1 libusb-1.0-0 libudev1
-# Only the tests need a browser: the operator page is checked in headless Chromium.
-TEST_APT_PACKAGES := chromium chromium-driver
+# Only the tests need these: a browser (the operator page in headless Chromium) and FFmpeg's
+# libraries (LeRobot's video decoder in the export's conformance test).
+TEST_APT_PACKAGES := chromium chromium-driver libavcodec59 libavformat59 libavutil57 libswscale6 \
+	libswresample4 libavdevice59 libavfilter8
 export MUJOCO_GL ?= egl
 export PYTHONPATH := $(CURDIR)
 
@@ -65,9 +67,9 @@ CONFIG ?= full
 experiments: setup
 	$(BIN)/python -m experiments --config $(CONFIG)
 
-# The export read by LeRobot 0.6 itself, in its own Python 3.12 virtualenv (made once under
-# ~/.cache/zero2skill: LeRobot's torch is a download of about 4 GB); `make test` runs the same
-# test whenever that virtualenv exists.
+# The export read by LeRobot 0.6 too (make test reads it with LeRobot 0.4.4), in its own Python
+# 3.12 virtualenv made once under ~/.cache/zero2skill (its CUDA torch: a 5.4 GB download);
+# `make test` then runs the check on it as well.
 lerobot-check: setup
 	Z2S_LEROBOT_INSTALL=1 $(BIN)/python -m pytest -q -k lerobot tests/e2e/test_lerobot_export.py
 

@@ -1,20 +1,24 @@
-"""Run inside LeRobot's own virtualenv (Python >= 3.12) by ``tests/e2e/test_lerobot_export.py``:
-read an exported dataset with the real library and print what it saw as one JSON line.
+"""Run inside a virtualenv with LeRobot by ``tests/e2e/test_lerobot_export.py``: read an exported
+dataset with the real library, merge it with a second export and delete an episode with
+LeRobot's own tools, and print what it saw as one JSON line.
 
-    python tests/lerobot_reader.py DATASET_ROOT
+    python tests/lerobot_reader.py DATASET_ROOT SECOND_ROOT
 """
 
 import json
+import os
 import sys
 from pathlib import Path
+
+BACKEND = os.environ.get("Z2S_LEROBOT_VIDEO_BACKEND", "pyav")
 
 
 def main() -> None:
     import torch
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    root = Path(sys.argv[1])
-    ds = LeRobotDataset("local/zero2skill", root=root, video_backend="pyav")
+    root, second = Path(sys.argv[1]), Path(sys.argv[2])
+    ds = LeRobotDataset("local/zero2skill", root=root, video_backend=BACKEND)
     out: dict[str, object] = {
         "num_episodes": ds.num_episodes,
         "num_frames": ds.num_frames,
@@ -47,11 +51,18 @@ def main() -> None:
     out["first_pixel"] = (first["observation.images.head"][:, 0, 0] * 255).round().tolist()
     out["last_pixel"] = (last["observation.images.head"][:, 0, 0] * 255).round().tolist()
     out["timestamps"] = [float(first["timestamp"]), float(last["timestamp"])]
-    # LeRobot's own editing tool reads the episodes table and writes a new set
-    from lerobot.datasets.dataset_tools import delete_episodes
+    # LeRobot's own tools read the episodes table and write new sets
+    from lerobot.datasets.dataset_tools import delete_episodes, merge_datasets
 
+    other = LeRobotDataset("local/zero2skill-2", root=second, video_backend=BACKEND)
+    merged = merge_datasets([ds, other], "local/merged", output_dir=root.parent / "merged")
+    out["merged"] = [merged.num_episodes, merged.num_frames]
+    out["merged_last_task"] = merged[len(merged) - 1]["task"]
     kept = delete_episodes(ds, episode_indices=[0], output_dir=root.parent / "edited")
     out["after_delete"] = kept.num_episodes
+    import lerobot
+
+    out["lerobot"] = lerobot.__version__
     print(json.dumps(out))
 
 

@@ -1,13 +1,18 @@
-"""The export read by LeRobot itself: LeRobot 0.6 (Python >= 3.12, its own torch) in a separate
-virtualenv that the test makes once and keeps (``~/.cache/zero2skill/lerobot-0.6.1``), loading
-an export of two recorded episodes (one success, one failure, an idle stretch in each) with
-``LeRobotDataset``, iterating a DataLoader, decoding all three views at their
-timestamps, reading the tasks as text and the stats with quantiles, and running LeRobot's own
-episode-deletion tool on the set (``-k lerobot``).
+"""The export read by LeRobot itself (``pytest -k 'lerobot and conformance'``): two recorded
+episodes (one success, one failure, an idle second in each) exported, loaded with
+``LeRobotDataset``, iterated through a DataLoader with all three views decoded, the task read as
+the instruction's text and the stats with their quantiles; then LeRobot's own tools merge it
+with a second export and delete an episode.
 
-Making the virtualenv downloads LeRobot's CUDA build of torch (about 4 GB): ``make
-lerobot-check`` makes it and runs this test; ``make test`` runs it whenever the virtualenv is
-there and otherwise says how to make it (``Z2S_LEROBOT_INSTALL=1`` lets the test make it)."""
+Which LeRobot: 0.4.4, which reads the same v3.0 layout, installed ``--no-deps`` into a Python 3.11
+virtualenv beside this project's packages, with torch 2.14.1 and torchvision 0.29.1 (LeRobot
+imports torchvision, which does not import beside the project's CPU torch) and torchcodec 0.17
+on the system's FFmpeg libraries to decode (0.4.4's own backend calls a torchvision reader that
+0.29 no longer has); on this machine kind the torch pair lies on disk, so ``make test`` makes it
+in about three minutes and keeps it (``~/.cache/zero2skill/lerobot-0.4.4``). LeRobot 0.6.1
+needs Python 3.12 and its own CUDA torch (a 5.4 GB download that took 67 minutes here): ``make lerobot-check`` makes that
+virtualenv too, and the same test then also runs on it.
+"""
 
 from __future__ import annotations
 
@@ -15,6 +20,8 @@ import json
 import os
 import shutil
 import subprocess
+import sys
+import sysconfig
 from pathlib import Path
 
 import numpy as np
@@ -29,12 +36,17 @@ from services.recording.mcap_log import EpisodeLog
 from tests.conftest import REPO
 from z2s.dataset import STATE_NAMES
 
-pytestmark = [pytest.mark.e2e, pytest.mark.timeout(3000)]
+pytestmark = [pytest.mark.e2e, pytest.mark.timeout(3600)]
 
-LEROBOT = "lerobot[dataset]==0.6.1"
-VENV = Path(os.environ.get("Z2S_LEROBOT_VENV", Path.home() / ".cache/zero2skill/lerobot-0.6.1"))
+CACHE = Path(os.environ.get("Z2S_LEROBOT_CACHE", Path.home() / ".cache" / "zero2skill"))
 INSTRUCTION = "put the banana in the basket"
 CAMERAS = ("head", "left_wrist", "right_wrist")
+# LeRobot 0.4.4 beside the project's packages: what its dataset code imports, nothing more
+LEROBOT_044 = ["datasets>=4,<5", "pillow>=10,<13", "accelerate>=1,<2"]
+# torchvision 0.29 has no VideoReader, which LeRobot 0.4.4's pyav backend calls: it decodes
+# with torchcodec, on the system's FFmpeg libraries (make test-packages installs them)
+TORCH_044 = ["torch==2.14.1", "torchvision==0.29.1", "torchcodec==0.17.0"]
+BACKEND = {"0.4.4": "torchcodec", "0.6.1": "pyav"}
 
 
 def _python312() -> Path | None:
@@ -49,21 +61,36 @@ def _python312() -> Path | None:
     return None
 
 
-@pytest.fixture(scope="module")
-def lerobot_python() -> Path:
-    py = VENV / "bin" / "python"
-    ready = VENV / ".installed"
-    if not ready.exists():
-        if os.environ.get("Z2S_LEROBOT_INSTALL") != "1":
-            pytest.skip(f"LeRobot's virtualenv is not made ({VENV}): make lerobot-check")
-        base = _python312()
-        if base is None:
-            pytest.skip("LeRobot 0.6 needs Python >= 3.12, and none is installed")
-        shutil.rmtree(VENV, ignore_errors=True)
-        subprocess.run([str(base), "-m", "venv", str(VENV)], check=True)
-        subprocess.run([str(py), "-m", "pip", "install", "-q", LEROBOT], check=True, timeout=2400)
-        ready.write_text(LEROBOT)
-    return py
+def _make_044(venv: Path) -> None:
+    py = str(venv / "bin" / "python")
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    site = Path(sysconfig.get_paths(vars={"base": str(venv)})["purelib"])
+    # the project's packages, found after the virtualenv's own
+    (site / "zero2skill-project.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    pip = [py, "-m", "pip", "install", "-q"]
+    subprocess.run([*pip, "--no-deps", "lerobot==0.4.4"], check=True, timeout=600)
+    subprocess.run([*pip, *TORCH_044, *LEROBOT_044], check=True, timeout=2400)
+
+
+def _make_061(venv: Path) -> None:
+    base = _python312()
+    if base is None:
+        pytest.skip("LeRobot 0.6 needs Python >= 3.12, and none is installed")
+    subprocess.run([str(base), "-m", "venv", str(venv)], check=True)
+    pip = [str(venv / "bin" / "python"), "-m", "pip", "install", "-q"]
+    subprocess.run([*pip, "lerobot[dataset]==0.6.1"], check=True, timeout=5400)
+
+
+def _reader(version: str) -> Path:
+    """The virtualenv's python for this LeRobot version, made once and kept."""
+    venv = CACHE / f"lerobot-{version}"
+    if not (venv / ".installed").exists():
+        if version == "0.6.1" and os.environ.get("Z2S_LEROBOT_INSTALL") != "1":
+            pytest.skip(f"LeRobot 0.6.1's virtualenv is not made ({venv}): make lerobot-check")
+        shutil.rmtree(venv, ignore_errors=True)
+        (_make_044 if version == "0.4.4" else _make_061)(venv)
+        (venv / ".installed").write_text(version)
+    return venv / "bin" / "python"
 
 
 def _episode(folder: Path, index: int, success: bool, t0_ns: int) -> EpisodeResult:
@@ -106,24 +133,39 @@ def _episode(folder: Path, index: int, success: bool, t0_ns: int) -> EpisodeResu
     return result
 
 
-def test_lerobot_reads_the_export_as_its_own(lerobot_python: Path, tmp_path: Path) -> None:
+def _export(tmp_path: Path, name: str) -> Path:
     kept = []
     for i, success in enumerate((True, False)):
-        folder = tmp_path / "runs" / "run" / "episodes" / f"run-e{i:03d}-a1"
+        folder = tmp_path / name / "runs" / "run" / "episodes" / f"run-e{i:03d}-a1"
         folder.mkdir(parents=True)
         kept.append((folder, _episode(folder, i, success, 10**12 * (i + 1))))
     sel = Selection(kept=kept, rejected={}, stale=[], instructions={"run": INSTRUCTION})
-    root = tmp_path / "dataset"
+    root = tmp_path / name / "dataset"
     write_dataset(sel, root, size=(64, 48), include_failures=True)
+    return root
+
+
+@pytest.mark.parametrize("version", ["0.4.4", "0.6.1"])
+def test_lerobot_conformance_reads_merges_and_edits_the_export(
+    version: str, tmp_path: Path
+) -> None:
+    python = _reader(version)
+    first, second = _export(tmp_path, "a"), _export(tmp_path, "b")
     out = subprocess.run(
-        [str(lerobot_python), str(REPO / "tests" / "lerobot_reader.py"), str(root)],
+        [str(python), str(REPO / "tests" / "lerobot_reader.py"), str(first), str(second)],
         capture_output=True,
         text=True,
-        timeout=600,
-        env={**os.environ, "HF_HUB_OFFLINE": "1", "HF_DATASETS_OFFLINE": "1"},
+        timeout=900,
+        env={
+            **os.environ,
+            "HF_HUB_OFFLINE": "1",
+            "HF_DATASETS_OFFLINE": "1",
+            "Z2S_LEROBOT_VIDEO_BACKEND": BACKEND[version],
+        },
     )
     assert out.returncode == 0, out.stderr[-4000:]
     seen = json.loads(out.stdout.strip().splitlines()[-1])
+    assert seen["lerobot"] == version
     assert seen["num_episodes"] == 2
     assert seen["num_frames"] == 2 * 76  # 2.496 s each at 30 Hz, the idle second kept
     assert seen["camera_keys"] == [f"observation.images.{c}" for c in CAMERAS]
@@ -140,4 +182,6 @@ def test_lerobot_reads_the_export_as_its_own(lerobot_python: Path, tmp_path: Pat
     assert seen["first_pixel"] == pytest.approx([0, 100, 0], abs=6)
     assert seen["last_pixel"] == pytest.approx([210, 150, 0], abs=6)
     assert seen["timestamps"][1] == pytest.approx(75 / 30, abs=1e-4)
+    assert seen["merged"] == [4, 4 * 76]
+    assert seen["merged_last_task"] == INSTRUCTION
     assert seen["after_delete"] == 1
