@@ -10,8 +10,8 @@ imports torchvision, which does not import beside the project's CPU torch) and t
 on the system's FFmpeg libraries to decode (0.4.4's own backend calls a torchvision reader that
 0.29 no longer has); on this machine kind the torch pair lies on disk, so ``make test`` makes it
 in about three minutes and keeps it (``~/.cache/zero2skill/lerobot-0.4.4``). LeRobot 0.6.1
-needs Python 3.12 and its own CUDA torch (a 5.4 GB download that took 67 minutes here): ``make lerobot-check`` makes that
-virtualenv too, and the same test then also runs on it.
+needs Python 3.12 and its own CUDA torch (a 5.4 GB download that took 67 minutes here):
+``make lerobot-check`` makes that virtualenv too, and the same test then also runs on it.
 """
 
 from __future__ import annotations
