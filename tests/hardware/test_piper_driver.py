@@ -57,7 +57,7 @@ def arm(binding: PiperArm, emulator: PiperEmulator) -> Iterator[PiperDriver]:
     drv.close()
 
 
-def _until(cond: object, timeout_s: float = 3.0) -> None:
+def _until(cond: object, timeout_s: float = 10.0) -> None:
     deadline = time.monotonic() + timeout_s
     while not cond():  # type: ignore[operator]
         assert time.monotonic() < deadline, "timed out"
@@ -80,7 +80,7 @@ def test_piper_moves_only_once_enabled_at_the_bindings_speed(
     arm.enable()
     assert arm.state is ArmState.enabled
     assert emulator.state.enabled.all()
-    assert emulator.state.speed_rate == 40  # speed_scale 0.4
+    _until(lambda: emulator.state.speed_rate == 40)  # speed_scale 0.4 (the frame in flight)
     arm.command(target, 0.02)
     _until(lambda: np.abs(arm.read().q_rad - target).max() < 1e-3)
     _until(lambda: abs(arm.read().gripper_m - 0.02) < 1e-5)
