@@ -74,3 +74,12 @@ def bus_settings(router_endpoint: str, cell: str) -> BusSettings:
 def bus_env(router_endpoint: str, cell: str) -> dict[str, str]:
     """Environment for a service child process on this test's cell."""
     return child_env(Z2S_CELL=cell, Z2S_ZENOH_CONNECT=router_endpoint)
+
+
+@pytest.fixture
+def sim(bus_env: dict[str, str]) -> Iterator[subprocess.Popen[bytes]]:
+    """The sim driver as a real process on this test's cell."""
+    proc = subprocess.Popen([sys.executable, "-m", "sim"], env=bus_env, cwd=REPO)
+    yield proc
+    proc.terminate()
+    proc.wait(timeout=20)

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-from collections.abc import Iterator
 
 import pytest
 
@@ -15,14 +14,6 @@ from services.driver_contract import check_driver
 from tests.conftest import REPO
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(180)]
-
-
-@pytest.fixture
-def sim(bus_env: dict[str, str]) -> Iterator[subprocess.Popen[bytes]]:
-    proc = subprocess.Popen([sys.executable, "-m", "sim"], env=bus_env, cwd=REPO)
-    yield proc
-    proc.terminate()
-    proc.wait(timeout=20)
 
 
 async def test_conformance_the_sim_driver_meets_the_contract(

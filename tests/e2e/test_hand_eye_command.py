@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-from collections.abc import Iterator
 
 import cv2
 import numpy as np
@@ -25,14 +24,6 @@ from z2s.robot.model import HOME_RAD, RATE_HZ
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(600)]
 
 HAND_EYE = [sys.executable, "-m", "hardware.hand_eye"]
-
-
-@pytest.fixture
-def sim(bus_env: dict[str, str]) -> Iterator[subprocess.Popen[bytes]]:
-    proc = subprocess.Popen([sys.executable, "-m", "sim"], env=bus_env, cwd=REPO)
-    yield proc
-    proc.terminate()
-    proc.wait(timeout=20)
 
 
 async def test_hand_eye_command_recovers_the_sims_head_camera(
