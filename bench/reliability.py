@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import TypeVar
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from bench.harness import print_table
 from bench.inprocess import WorldExecutor, WorldGrasps
@@ -109,6 +110,46 @@ def _inside_spot(
         ):
             return x, y, yaw
     raise RuntimeError(f"{name} does not fit flat inside {container}")
+
+
+# the gap a person leaves between two objects laid inside one container
+FOOTPRINT_GAP_M = 0.015
+
+
+def _footprint(world: SimWorld, name: str, x: float, y: float, yaw: float) -> np.ndarray:
+    """The object's outline points (xy, world) lying at (x, y) turned by ``yaw``."""
+    rot = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
+    return np.asarray(world._obj_points[name][:, :2] @ rot.T + (x, y))
+
+
+def _gap(a: np.ndarray, b: np.ndarray) -> float:
+    """Closest distance between two footprints' points (they fill the body, 20 % in from its
+    surface: two that overlap have points close together)."""
+    return float(cKDTree(a).query(b)[0].min())
+
+
+def _inside_layout(
+    world: SimWorld, names: list[str], rng: np.random.Generator
+) -> tuple[list[ObjectPlacement], list[tuple[float, float]]]:
+    """Seeded spots inside the containers (round robin), each object flat and clear of the
+    others by ``FOOTPRINT_GAP_M``: the whole layout drawn again until every one fits."""
+    for _ in range(200):
+        placements: list[ObjectPlacement] = []
+        feet: list[np.ndarray] = []
+        for i, n in enumerate(names):
+            cont = list(world.containers)[i % len(world.containers)]
+            for _ in range(20):
+                x, y, yaw = _inside_spot(world, cont, n, rng)
+                foot = _footprint(world, n, x, y, yaw)
+                if all(_gap(foot, f) > FOOTPRINT_GAP_M for f in feet):
+                    break
+            else:
+                break
+            feet.append(foot)
+            placements.append(ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw))
+        else:
+            return placements, [(p.x_m, p.y_m) for p in placements]
+    raise RuntimeError(f"{names} do not fit side by side inside {list(world.containers)}")
 
 
 def _table_spot(
@@ -272,16 +313,7 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
     names = [str(n) for n in rng.choice(pool, size=n_objects, replace=False)]
     world = SimWorld(SceneReset(scene=scene, objects=names, seed=seed))
     try:
-        placements: list[ObjectPlacement] = []
-        spots: list[tuple[float, float]] = []
-        for i, n in enumerate(names):
-            cont = list(world.containers)[i % len(world.containers)]
-            for _ in range(50):
-                x, y, yaw = _inside_spot(world, cont, n, rng)
-                if all(math.hypot(x - a, y - b) > 0.07 for a, b in spots):
-                    break
-            spots.append((x, y))
-            placements.append(ObjectPlacement(name=n, x_m=x, y_m=y, yaw_rad=yaw))
+        placements, spots = _inside_layout(world, names, rng)
         world.place_objects(placements)
         goals: list[tuple[float, float]] = []
         for n in names:
@@ -423,7 +455,8 @@ def main(argv: list[str] | None = None) -> int:
             cell = [r for r in table if r.category == c and r.context == ctx]
             k = sum(r.ok for r in cell)
             lo, hi = wilson(k, len(cell))
-            rates.append(k / len(cell))
+            if cell:  # --trials 0: the table part is skipped
+                rates.append(k / len(cell))
             row.append(f"{k}/{len(cell)} [{lo:.2f}, {hi:.2f}]")
         rows.append(row)
     print_table(
@@ -459,7 +492,7 @@ def main(argv: list[str] | None = None) -> int:
         ],
         reset_rows,
     )
-    walls = np.array([r.wall_s for r in table])
+    walls = np.array([r.wall_s for r in table] or [math.nan])
     soak_faults = sum(r.faults for r in soak)  # the JSON key counts the soak only
     print_table(
         "Soak and timing",
@@ -517,12 +550,12 @@ def main(argv: list[str] | None = None) -> int:
                 {
                     "teleop_rate": sum(r.ok for r in teleop) / len(teleop) if teleop else None,
                     "trials_per_cell": args.trials,
-                    "overall_rate": sum(r.ok for r in table) / len(table),
-                    "min_cell_rate": min(rates),
+                    "overall_rate": sum(r.ok for r in table) / len(table) if table else None,
+                    "min_cell_rate": min(rates) if rates else None,
                     "reset_rate": sum(r.ok for r in resets) / max(1, len(resets)),
                     "soak_cycles": len(soak),
                     "soak_faults": soak_faults,
-                    "pick_place_wall_s_median": float(np.median(walls)),
+                    "pick_place_wall_s_median": float(np.median(walls)) if table else None,
                 }
             )
         )

@@ -57,6 +57,12 @@ PLACE_X_M = (0.16, 0.48)
 PLACE_Y_M = (-0.40, 0.40)
 
 
+# an object put down deep inside another is raised onto it in at most this many passes
+STACK_PASSES = 12
+STACK_CLEARANCE_M = 0.002
+STACK_DEPTH_M = 0.004  # put down less deep into another than this, it is left to the solver
+
+
 class SimWorldError(Exception):
     """A scene that cannot be built or a request the world cannot honour."""
 
@@ -147,6 +153,8 @@ class SimWorld:
             self.set_arm_target(Arm(arm), np.array(HOME_RAD), GRIPPER_MAX_M)
             self.data.qpos[self._arm_qpos[arm]] = HOME_RAD
         mujoco.mj_forward(self.model, self.data)
+        if overlap := self._overlap():
+            raise SimWorldError(f"the placements overlap: {overlap}; the scene is empty")
         self.step_for(0.4)
         self.fault = None  # objects dropped into place may bounce: not a fault of a motion
 
@@ -269,6 +277,7 @@ class SimWorld:
         missing = [o for o in self.objects if o not in by_name]
         if missing:
             raise SimWorldError(f"placements missing for {missing}")
+        laid: list[int] = []  # the bodies put down so far
         for i, name in enumerate(CATEGORIES):
             adr = self._obj_qpos[name]
             if name in by_name:
@@ -282,17 +291,58 @@ class SimWorld:
                 x, y = p.x_m + noise[0], p.y_m + noise[1]
                 d.qpos[adr : adr + 3] = (x, y, self.support_z(x, y) - bottom + 0.003)
                 d.qpos[adr + 3 : adr + 7] = (math.cos(p.yaw_rad / 2), 0, 0, math.sin(p.yaw_rad / 2))
+                # put down where another object already lies, it lies on top of it, as an
+                # object a person drops into a full basket does
+                self._lift_clear(name, laid)
+                laid.append(self._obj_body[name])
             else:  # out of the scene, resting on the floor under the table
                 d.qpos[adr : adr + 3] = (0.9 + 0.15 * (i % 4), -0.3 + 0.2 * (i // 4), -0.70)
                 d.qpos[adr + 3 : adr + 7] = (1, 0, 0, 0)
             d.qvel[self._obj_dof[name] : self._obj_dof[name] + 6] = 0
 
+    def _lift_clear(self, name: str, laid: list[int]) -> None:
+        """Raise ``name`` (its qpos just set) onto the objects in ``laid`` it was put down
+        deep inside (MuJoCo's own collision of the exact geoms); a graze is left to the
+        solver, as a person's hand would nudge it aside."""
+        m, d = self.model, self.data
+        adr, body = self._obj_qpos[name], self._obj_body[name]
+        others = set(laid)
+        for k in range(STACK_PASSES):
+            mujoco.mj_fwdPosition(m, d)
+            depth = 0.0
+            for i in range(d.ncon):
+                c = d.contact[i]
+                pair = {int(m.geom_bodyid[c.geom1]), int(m.geom_bodyid[c.geom2])}
+                if body in pair and (pair - {body}) & others:
+                    depth = max(depth, -float(c.dist))
+            if depth <= (STACK_DEPTH_M if k == 0 else 0.0):
+                return
+            d.qpos[adr + 2] += depth + STACK_CLEARANCE_M
+
     def place_objects(self, placements: list[ObjectPlacement], seed: int = 0) -> None:
-        """Teleport objects to a layout (a physical reset by a person), then let them settle."""
+        """Teleport objects to a layout (a physical reset by a person), then let them settle.
+        Placements that put one object inside another are refused and nothing moves."""
+        before = self.checkpoint()
         self._place(placements, np.random.default_rng(seed))
         mujoco.mj_forward(self.model, self.data)
+        if overlap := self._overlap():
+            self.restore(before)
+            raise SimWorldError(f"the placements overlap: {overlap}; nothing was moved")
         self.step_for(0.3)
         self.fault = None
+
+    def _overlap(self) -> str | None:
+        """Two objects placed inside one another (a layout no person could lay out): which,
+        and how deep; contacts after ``mj_forward``, before any step pushes them apart."""
+        m, d = self.model, self.data
+        bodies = {self._obj_body[n]: n for n in self.objects}
+        for i in range(d.ncon):
+            c = d.contact[i]
+            a = bodies.get(int(m.geom_bodyid[c.geom1]))
+            b = bodies.get(int(m.geom_bodyid[c.geom2]))
+            if a and b and a != b and c.dist < -FAULT_PENETRATION_M:
+                return f"{a} {-c.dist * 1000:.0f} mm inside {b}"
+        return None
 
     # --- stepping ------------------------------------------------------------------------
     @property

@@ -55,6 +55,21 @@ def test_a_thrown_object_is_a_sim_fault_and_the_sim_restores_the_scene() -> None
     assert world.object_state("avocado").on_table
 
 
+def test_an_object_put_down_where_another_lies_lands_on_it_not_inside_it() -> None:
+    # two objects put down on the same spot (a person dropping them into the box): the second
+    # lies on the first and settles, where inside one another the sim would report a
+    # penetration fault on every later motion
+    world = SimWorld(SceneReset(scene="bluebox", objects=["banana", "carambola"], seed=0))
+    same = [ObjectPlacement(name=n, x_m=0.30, y_m=0.0, yaw_rad=0.0) for n in world.objects]
+    world.place_objects(same)
+    assert world._overlap() is None
+    traj = JointTrajectory(arm=Arm.left, positions_rad=[list(HOME_RAD)] * 30, gripper_m=[0.035] * 30)
+    res = asyncio.run(WorldExecutor(world).execute(traj))
+    assert res.fault is None
+    banana, carambola = (world.object_state(n) for n in ("banana", "carambola"))
+    assert carambola.z_range_m[0] > banana.z_range_m[1] - 0.005  # on it, not in it
+
+
 def test_quiet_motion_raises_no_fault() -> None:
     world = SimWorld(SceneReset(scene="sorting", objects=["banana", "pepper"], seed=3))
     traj = JointTrajectory(arm=Arm.right, positions_rad=[list(HOME_RAD)] * 30, gripper_m=[0.0] * 30)
