@@ -60,10 +60,48 @@ def main() -> None:
     out["merged_last_task"] = merged[len(merged) - 1]["task"]
     kept = delete_episodes(ds, episode_indices=[0], output_dir=root.parent / "edited")
     out["after_delete"] = kept.num_episodes
+    out["viewer"] = _view(root)
     import lerobot
 
     out["lerobot"] = lerobot.__version__
     print(json.dumps(out))
+
+
+def _view(root: Path) -> dict[str, object] | None:
+    """LeRobot's dataset viewer (``lerobot-dataset-viz``, as a user runs it) on episode 0,
+    saved as a Rerun recording, and what Rerun's own reader finds in it; None where the
+    viewer's extra (Rerun) is not installed."""
+    import subprocess
+
+    try:
+        import rerun as rr
+    except ImportError:
+        return None
+    out_dir = root.parent / "viewer"
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "lerobot.scripts.lerobot_dataset_viz",
+            *("--repo-id", "local/zero2skill", "--root", str(root), "--episode-index", "0"),
+            *("--save", "1", "--output-dir", str(out_dir), "--num-workers", "0"),
+        ],
+        check=True,
+        capture_output=True,
+        timeout=600,
+    )
+    (rrd,) = out_dir.glob("*.rrd")
+    rec = rr.dataframe.load_recording(str(rrd))
+    entities = sorted({c.entity_path for c in rec.schema().component_columns()})
+    head = rec.view(index="frame_index", contents="/observation.images.head").select().read_all()
+    success = rec.view(index="frame_index", contents="/next.success").select().read_all()
+    return {
+        "file": rrd.name,
+        "images": [e for e in entities if e.startswith("/observation.images.")],
+        "state_dims": sum(e.startswith("/state/") for e in entities),
+        "head_frames": head.num_rows,
+        "last_success": success.column(success.column_names[-1]).to_pylist()[-1],
+    }
 
 
 if __name__ == "__main__":

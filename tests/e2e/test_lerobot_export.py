@@ -2,7 +2,8 @@
 episodes (one success, one failure, an idle second in each) exported, loaded with
 ``LeRobotDataset``, iterated through a DataLoader with all three views decoded, the task read as
 the instruction's text and the stats with their quantiles; then LeRobot's own tools merge it
-with a second export and delete an episode.
+with a second export and delete an episode, and its dataset viewer (``lerobot-dataset-viz``)
+saves the first episode as a Rerun recording, read back with Rerun's own reader.
 
 Which LeRobot: 0.4.4, which reads the same v3.0 layout, installed ``--no-deps`` into a Python 3.11
 virtualenv beside this project's packages, with torch 2.14.1 and torchvision 0.29.1 (LeRobot
@@ -43,6 +44,8 @@ INSTRUCTION = "put the banana in the basket"
 CAMERAS = ("head", "left_wrist", "right_wrist")
 # LeRobot 0.4.4 beside the project's packages: what its dataset code imports, nothing more
 LEROBOT_044 = ["datasets>=4,<5", "pillow>=10,<13", "accelerate>=1,<2"]
+# and what its dataset viewer (lerobot-dataset-viz) imports: Rerun within 0.4.4's own range
+VIZ_044 = ["rerun-sdk>=0.24,<0.27", "tqdm>=4,<5"]
 # torchvision 0.29 has no VideoReader, which LeRobot 0.4.4's pyav backend calls: it decodes
 # with torchcodec, on the system's FFmpeg libraries (make test-packages installs them)
 TORCH_044 = ["torch==2.14.1", "torchvision==0.29.1", "torchcodec==0.17.0"]
@@ -61,15 +64,19 @@ def _python312() -> Path | None:
     return None
 
 
+def _see_project(venv: Path) -> None:
+    """The project's packages, found after the virtualenv's own: this checkout's, whichever
+    clone made the kept virtualenv."""
+    site = Path(sysconfig.get_paths(vars={"base": str(venv)})["purelib"])
+    (site / "zero2skill-project.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+
+
 def _make_044(venv: Path) -> None:
     py = str(venv / "bin" / "python")
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
-    site = Path(sysconfig.get_paths(vars={"base": str(venv)})["purelib"])
-    # the project's packages, found after the virtualenv's own
-    (site / "zero2skill-project.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
     pip = [py, "-m", "pip", "install", "-q"]
     subprocess.run([*pip, "--no-deps", "lerobot==0.4.4"], check=True, timeout=600)
-    subprocess.run([*pip, *TORCH_044, *LEROBOT_044], check=True, timeout=2400)
+    subprocess.run([*pip, *TORCH_044, *LEROBOT_044, *VIZ_044], check=True, timeout=2400)
 
 
 def _make_061(venv: Path) -> None:
@@ -84,12 +91,19 @@ def _make_061(venv: Path) -> None:
 def _reader(version: str) -> Path:
     """The virtualenv's python for this LeRobot version, made once and kept."""
     venv = CACHE / f"lerobot-{version}"
-    if not (venv / ".installed").exists():
+    # the marker names what was installed: a virtualenv kept from other requirements is remade
+    wanted = " ".join(
+        [version, *TORCH_044, *LEROBOT_044, *VIZ_044] if version == "0.4.4" else [version]
+    )
+    marker = venv / ".installed"
+    if not marker.exists() or marker.read_text() != wanted:
         if version == "0.6.1" and os.environ.get("Z2S_LEROBOT_INSTALL") != "1":
             pytest.skip(f"LeRobot 0.6.1's virtualenv is not made ({venv}): make lerobot-check")
         shutil.rmtree(venv, ignore_errors=True)
         (_make_044 if version == "0.4.4" else _make_061)(venv)
-        (venv / ".installed").write_text(version)
+        marker.write_text(wanted)
+    if version == "0.4.4":
+        _see_project(venv)
     return venv / "bin" / "python"
 
 
@@ -185,3 +199,13 @@ def test_lerobot_conformance_reads_merges_and_edits_the_export(
     assert seen["merged"] == [4, 4 * 76]
     assert seen["merged_last_task"] == INSTRUCTION
     assert seen["after_delete"] == 1
+    # LeRobot's own viewer (lerobot-dataset-viz) shows the episode: every view, each joint and
+    # the success flag, frame by frame, in the Rerun recording it saves
+    viewer = seen["viewer"]
+    if version == "0.4.4":  # the 0.6.1 virtualenv is made without the viewer's extra
+        assert viewer is not None
+    if viewer is not None:
+        assert viewer["images"] == [f"/observation.images.{c}" for c in CAMERAS]
+        assert viewer["state_dims"] == len(STATE_NAMES)
+        assert viewer["head_frames"] == 76
+        assert viewer["last_success"] == [1.0]

@@ -63,7 +63,9 @@ def test_an_object_put_down_where_another_lies_lands_on_it_not_inside_it() -> No
     same = [ObjectPlacement(name=n, x_m=0.30, y_m=0.0, yaw_rad=0.0) for n in world.objects]
     world.place_objects(same)
     assert world._overlap() is None
-    traj = JointTrajectory(arm=Arm.left, positions_rad=[list(HOME_RAD)] * 30, gripper_m=[0.035] * 30)
+    traj = JointTrajectory(
+        arm=Arm.left, positions_rad=[list(HOME_RAD)] * 30, gripper_m=[0.035] * 30
+    )
     res = asyncio.run(WorldExecutor(world).execute(traj))
     assert res.fault is None
     banana, carambola = (world.object_state(n) for n in ("banana", "carambola"))
