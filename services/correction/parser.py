@@ -150,15 +150,18 @@ def extract_length_m(text: str) -> float | None:
 
 
 def _objects(text: str, known: list[str]) -> list[str]:
+    """The objects the text names, in the order it names them ("by chili I mean the skinny red
+    pepper": the chili first)."""
     t = f" {text.lower()} "
-    found = []
+    at: dict[str, int] = {}
     for alias, name in ALIASES.items():
-        if f" {alias} " in t or f" {alias}," in t or f" {alias}." in t:
-            found.append(name)
+        for end in (" ", ",", "."):
+            if (i := t.find(f" {alias}{end}")) >= 0:
+                at[name] = min(at.get(name, i), i)
     for name in list(OBJECT_ATTRIBUTES) + known:
-        if re.search(rf"\b{re.escape(name)}s?\b", t) and name not in found:
-            found.append(name)
-    return found
+        if (m := re.search(rf"\b{re.escape(name)}s?\b", t)) and name not in at:
+            at[name] = m.start()
+    return sorted(at, key=lambda n: at[n])
 
 
 def _attributes(text: str) -> list[str]:
@@ -179,7 +182,7 @@ def _arm(text: str) -> Arm | None:
     "don't use the right hand"); None when none is named or the named ones disagree."""
     t = text.lower()
     said: set[Arm] = set()
-    for m in re.finditer(r"\b(left|right) (arm|hand|one)\b", t):
+    for m in re.finditer(r"\b(left|right) (arm|hand|one|gripper|side arm)\b", t):
         arm = Arm(m.group(1))
         negated = re.search(
             r"\b(not|never|don'?t|do not|no|avoid|instead of|rather than)\b(?:\s+\w+){0,3}\s*$",
@@ -633,7 +636,7 @@ class EmbeddedParser:
         """A requirement outside the structured fields, appended in the operator's words to the
         verification prompt of the phase it concerns; refused when it states no requirement."""
         low = utt.lower()
-        if not REQUIREMENT.search(low):
+        if not (REQUIREMENT.search(low) or NOTE_STATE.search(low)):
             raise _Refused("I did not understand that; please rephrase the correction.")
         phase = "reset" if "reset" in low else req.context.phase or "collect"
         note = re.sub(r"^(also|and|please|oh)\s+", "", utt.strip().rstrip(".!"), flags=re.I)
@@ -654,8 +657,13 @@ class EmbeddedParser:
 # a question about what happened, not an instruction ("why did it fail?"); "how about ..."
 # and "can you ..." are requests
 QUESTION = re.compile(
-    r"^\s*(?:why|what(?! about| if| a | an )|how come|where|who(?! cares)|when|which)\b"
+    r"^\s*(?:why|what(?! about| if| a | an )|how come|who(?! cares))\b"
     r"(?!.*\b(?:should|must)\b)"
+    # "when/where/which" open a question only with an auxiliary after them or a question mark:
+    # "when resetting, just ..." and "where the basket is, go slower" are instructions
+    r"|^\s*(?:when|where|which)\b(?:\s+\w+)?\s+(?:will|would|did|does|do|is|are|was|were|"
+    r"can|could|has|have)\b(?!.*\b(?:should|must)\b)"
+    r"|^\s*(?:when|where|which)\b.*\?\s*$"
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
 )
 UNDO = re.compile(r"\b(undo|like before|as before|revert (?:that|it|the last))\b")
@@ -741,6 +749,7 @@ def _names_container(low: str, container: str) -> bool:
 
 
 # an operator taking back what they just typed: "2 cm deeper, no wait, higher"
+_DEFINES = re.compile(r"^\s*(?:and\s+)?by (?:the |a |an )?[\w-]+,? i mean", re.IGNORECASE)
 _TAKE_BACK = re.compile(
     r"(?:^|[\s,;.!-])(?:no+,?\s*wait|wait,?\s*no|no,?\s*sorry|sorry,?\s*no|i mean|i meant|"
     r"scratch that|make that|or rather|no,?\s*actually|actually,?\s*no|correction:|"
@@ -752,6 +761,8 @@ _TAKE_BACK = re.compile(
 def _self_corrected(utt: str, known: list[str]) -> str:
     """What is left after the last take-back; the objects the taken-back part named carry over
     when the rest names none ("the chili deeper, no wait, higher" -> "higher for the chili")."""
+    if _DEFINES.match(utt):  # "by chili I mean the thin red pod" defines a word
+        return utt
     parts = _TAKE_BACK.split(utt)
     if len(parts) < 2 or not parts[0].strip(" ,.;") or not parts[-1].strip(" ,.;"):
         return utt
@@ -823,6 +834,7 @@ def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
 _DESC_END = r"(?:,| when | while | if | so | because |$)"
 SEGMENT_PHRASE = (
     r"\bmeans? (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\b(?:look|search|check)(?:ing)? for (?:the |a |an )?\w+ as (?:the |a |an )?(.+?)" + _DESC_END,
     r"\bcall(?:ed)? (?:the |a |an )?\w+ (?:as )?(?:the |a |an )?(.+?)" + _DESC_END,
     r"\b(?:refers? to|is called) (?:the |a |an )?(.+?)" + _DESC_END,
     r"\blooks? like (?:the |a |an )?(.+?)" + _DESC_END,
@@ -833,6 +845,17 @@ READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not r
 CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
 # intents a containment sentence is often mistaken for: "... still counts as in the basket"
 # (sorting), "don't be so strict about the banana" (skip), "make sure it is not ..." (grip)
+# how an object lies, which the structured criterion cannot say (a note for the verifier) ...
+NOTE_STATE = re.compile(
+    r"\b(upright|stand\w*|lie flat|lies flat|lying flat|flat on|face (?:up|down)|upside down|"
+    r"right side up|stack\w*|piled?|on top of|touch\w*|lean\w*|tilt\w*|f[ae]ll over|tipped|"
+    r"squash\w*|spread out|in one bunch)\b"
+)
+# ... and the words that make a sentence about how far inside it is after all
+PARTLY_IN = re.compile(
+    r"\b(sticks? out|sticking out|poke\w*|partly|partial\w*|overhang\w*|hang\w* over|"
+    r"all the way in\w*|(?:fully|completely|entirely|half|mostly) in\w*|outside|rim|edge)\b"
+)
 _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
 
 
@@ -842,6 +865,9 @@ def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
     low = utt.lower()
     if "reset" in low:
         return None
+    if intent in CONTAINMENT_INTENTS and NOTE_STATE.search(low) and not PARTLY_IN.search(low):
+        # "the pepper must stand upright in the basket": a requirement on how it lies, a note
+        return "verification_note"
     pol = containment_polarity(utt)
     if intent in CONTAINMENT_INTENTS:
         if pol is None:
@@ -866,7 +892,9 @@ CUES = {
     ),
     "depth_offset": re.compile(r"\b(deeper|lower|further down|shallow\w*|below)\b"),
     "grip": re.compile(r"\b(firm\w*|gentl\w*|harder|squeeze|hold|grip)\b"),
-    "arm_selection": re.compile(r"\b(left|right) arm\b|\barm (for|to|should)\b"),
+    "arm_selection": re.compile(
+        r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b"
+    ),
     "skip_object": re.compile(r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on)\b"),
     "priority": re.compile(
         r"\b(first|last|before anything|for the end|goes last|begin with|start with)\b"
@@ -875,7 +903,10 @@ CUES = {
     "nudge": re.compile(
         r"\b(nudge|shift|move|closer|nearer|(?:farther|further)(?! (?:down|up|in)))\b"
     ),
-    "physical_reset": re.compile(r"\b(by hand|manually|myself|by me)\b"),
+    "physical_reset": re.compile(
+        r"\b(by hand|manually|myself|by me|off the floor|"
+        r"(?:i|i've|i have) (?:put|picked|moved|placed|reset|fixed)\b)"
+    ),
     "undo": re.compile(
         r"\b(undo|take (?:that |it )?back|like before|as before|revert\w*|cancel\w*|go back to)\b"
     ),

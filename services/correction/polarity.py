@@ -45,7 +45,7 @@ _WINDOW = 4  # words before a signal in which a negation flips it
 
 _ACCEPT = re.compile(
     r"\b(fine|ok|okay|alright|all right|acceptable|accept(?:ed|s|ing)?|counts?|good enough|"
-    r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?)\b"
+    r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?|credit)\b"
 )
 _REJECT = re.compile(r"\b(fail(?:s|ed|ing|ure)?|reject(?:s|ed|ing)?|wrong)\b")
 _NO_MATTER = re.compile(r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b")
@@ -79,8 +79,10 @@ def mentions_containment(text: str) -> bool:
 
 
 def _negated(low: str, start: int) -> bool:
-    """A negation among the few words before position ``start`` (or fused: "isn't", "don't")."""
-    before = low[:start].split()[-_WINDOW:]
+    """A negation among the few words before position ``start`` (or fused: "isn't", "don't"),
+    within its clause: "no partial credit, fully in or fail" does not negate "fully"."""
+    clause = re.split(r"[,;.!?]|\bbut\b", low[:start])[-1]
+    before = clause.split()[-_WINDOW:]
     return bool(re.search(_NEG, " ".join(before)))
 
 
@@ -107,6 +109,8 @@ def containment_polarity(text: str) -> Polarity | None:
             if neg:
                 votes.append("relax")
             continue
+        if low[: m.start()].endswith("to ") and _OBLIGE.search(low[: m.start()]):
+            continue  # "it has to be all the way in to pass": the purpose, not a permission
         if low[: m.start()].endswith("only "):
             # "only count it when ...", "only accept ... if": a condition, i.e. an obligation
             if not m.group(0).startswith("count"):  # "only count" is voted as one below
@@ -121,11 +125,24 @@ def containment_polarity(text: str) -> Polarity | None:
             votes.append("relax" if _negated(low, m.start()) else "tighten")
             continue
         votes.append("relax" if _negated(low, m.start()) else "tighten")
+    if not votes and _PARTIAL_STATE.search(low):  # no other word says which way
+        for m in _IS_IN.finditer(low):  # "resting on the rim is not in the basket"
+            votes.append("tighten" if m.group(1) else "relax")
     if not votes:
         return None
     if all(v == votes[0] for v in votes):
         return votes[0]
     return None
+
+
+# a state between in and out, and a sentence saying whether it is in
+_PARTIAL_STATE = re.compile(
+    r"\b(on the (?:rim|edge)|over the (?:rim|edge)|half|partly|partially|part of it|"
+    r"sticking out|sticks out|overhang\w*|hanging over)\b"
+)
+_IS_IN = re.compile(
+    r"\b(?:is|are|counts? as|still counts? as)( not|n't|nt)? (?:in|inside)\b(?! (?:order|case)\b)"
+)
 
 
 # ------------------------------------------------------------------ grip and depth polarity
@@ -215,7 +232,7 @@ def depth_polarity(text: str) -> DepthPolarity | None:
 # ------------------------------------------------------------------ reset criterion
 ResetPolarity = Literal["exact", "loose"]
 _EXACT = re.compile(
-    r"\b(exact\w*|precise\w*|original (?:spot|place|position|location)s?|"
+    r"\b(exact\w*|precise\w*|original (?:spot|place|position|location|layout|arrangement)s?|"
     r"same (?:spot|place|position|location)s?|where (?:it|they|each \w+|every\w*|\w+) "
     r"(?:was|were|started|began|came from|stood)|starting (?:spot|place|position)s?)\b"
 )
@@ -227,7 +244,7 @@ _LOOSE = re.compile(
 )
 
 _NEED_NOT = re.compile(
-    r"\b(?:does|do)(?:n't|nt| not) (?:need|have) to|\bno need\b|\bneedn't|\bneed not\b|"
+    r"\b(?:does|do)(?:n't|nt| not) (?:need|have to)|\bno need\b|\bneedn't|\bneed not\b|"
     r"\bnot necessary\b|\b(?:forget|ignore|disregard|never mind|don't worry about)\b"
 )
 

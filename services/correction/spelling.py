@@ -11,7 +11,7 @@ from functools import cache
 
 __all__ = ["Speller", "edit_distance"]
 
-_SUFFIXES = ("ing", "ed", "es", "s", "ly", "er", "est")
+_SUFFIXES = ("ing", "ed", "es", "s", "ly", "er", "est", "y")  # "picky" is "pick" + y
 # negations typed without their apostrophe: words, never slips of another word
 _FUSED = frozenset(
     [

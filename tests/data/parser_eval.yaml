@@ -821,3 +821,135 @@ meanings:
       - RIGHT ARM FOR THE PEPPER!!!
       - Pepper -> right arm.
       - "pepper: use the right arm, please."
+  # ------------------------------------------- second tune set (2026-12-17), written before the
+  # intent classifier it is used to check; may be looked at by later parser work
+  - id: t2_relax_overhang
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - overhang is fine, as long as most of it is in
+      - dont be picky when the end of the gourd is outside the basket
+      - i'd count it even with a bit hanging over
+      - mostly in = success
+  - id: t2_tighten_rim
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - resting on the rim is not in the basket
+      - the pepper has to be all the way inside to pass
+      - no partial credit, fully in or fail
+      - it's a fail if any part sticks out
+  - id: t2_reset_anywhere
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - when resetting just get everything out of the basket, any spot is fine
+      - the reset doesn't need the original layout
+      - reset = basket empty, that's all
+  - id: t2_sort_grape
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {grape: fruit_basket}}]}
+    phrasings:
+      - grapes go with the fruit
+      - the grape's place is the fruit basket
+      - put grapes into the fruit one
+  - id: t2_seg_chili
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [chili], words: [red]}]}
+    phrasings:
+      - the chili is the thin red one
+      - look for the chili as a small red pod
+      - by chili i mean the skinny red pepper
+  - id: t2_note_upright
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the pepper must stand upright in the basket at the end
+      - make sure nothing ends up stacked on the grapes
+      - check the plate lies flat, not tilted against the wall
+  - id: t2_depth_lower_grape
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [grape]}]}
+    phrasings:
+      - go lower on the grape
+      - you're grabbing the grape too high
+      - reach further down for the grape
+  - id: t2_depth_higher_avocado_cm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, offset_m: 0.01, objects: [avocado]}]}
+    phrasings:
+      - grasp the avocado 1 cm higher
+      - one centimetre less deep on the avocado
+      - the avocado grasp is 1cm too deep, raise it
+  - id: t2_grip_firm_gourd
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [gourd]}]}
+    phrasings:
+      - hold the gourd tighter, it slips
+      - squeeze the gourd harder
+      - the gourd keeps sliding out, grip it firmly
+  - id: t2_grip_gentle_grape
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - dont squeeze the grapes so hard
+      - softer on the grape please
+      - you're crushing the grape, ease off
+  - id: t2_arm_left_carambola
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [carambola]}]}
+    phrasings:
+      - the left arm should take the carambola
+      - carambola with the left gripper
+      - use your left hand for the carambola
+  - id: t2_skip_gourd
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}]}
+    phrasings:
+      - leave the gourd out of it
+      - don't pick up the gourd anymore
+      - the gourd can stay where it is, skip it
+  - id: t2_priority_avocado_first
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [avocado]}]}
+    phrasings:
+      - avocado first from now on
+      - begin with the avocado
+      - the avocado should be picked before the rest
+  - id: t2_retry_three
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 3}]}
+    phrasings:
+      - three attempts, then call me
+      - give it 3 tries before alerting me
+      - allow three retries per phase
+  - id: t2_settle_two
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 2}]}
+    phrasings:
+      - wait 2 seconds before verifying
+      - let it settle two seconds before the check
+      - pause two secs before the picture
+  - id: t2_nudge_left
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dy: 1}]}
+    phrasings:
+      - this time a little to the left
+      - just this once shift it left a bit
+      - for this attempt move it slightly left
+  - id: t2_physical
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - i put it back by hand
+      - fixed it myself, carry on
+      - picked the avocado off the floor and put it on the table
+  - id: t2_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - nice one
+      - brb
+      - that looks good
+      - morning all
