@@ -89,7 +89,9 @@ _NUM = r"(\d+(?:\.\d+)?|half an?|half|an?|one|two|three|four|five|six|seven|eigh
 _LEN = re.compile(
     _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
 )
-_COUNT = re.compile(_NUM + r"\s+(?:times|attempts|tries|retries)")
+_COUNT = re.compile(
+    _NUM + r"\s+(?:single\s+)?(?:times|attempts?|tries|try|retries|retry|shots?|goes)\b"
+)
 _SECONDS = re.compile(_NUM + r"\s*(?:s|sec|secs|seconds?)\b")
 ONE_SHOT = re.compile(
     r"\b(this time|just this once|this once|only now|for now|right now|just now|"
@@ -893,7 +895,8 @@ CUES = {
     "depth_offset": re.compile(r"\b(deeper|lower|further down|shallow\w*|below)\b"),
     "grip": re.compile(r"\b(firm\w*|gentl\w*|harder|squeeze|hold|grip)\b"),
     "arm_selection": re.compile(
-        r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b"
+        r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b|"
+        r"\b(?:with|by|for) the (?:left|right) one\b"
     ),
     "skip_object": re.compile(r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on)\b"),
     "priority": re.compile(

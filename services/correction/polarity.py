@@ -68,7 +68,7 @@ _TIGHTEN_STRICT = re.compile(r"\b(stricter|more strict|tighten\w*|be strict)\b")
 
 CONTAINMENT_WORDS = re.compile(
     r"\b(inside|in the (?:basket|box|container)|into the (?:basket|box)|partly|partial\w*|"
-    r"part of it|sticks? out|sticking out|pokes?|poking|hang\w* over|over the (?:rim|edge)|"
+    r"part of it|sticks? out|sticking out|pokes?|poking|hang\w* over|over the (?:rim|edge|side)|"
     r"overhang\w*|protrud\w*|"
     r"containment|fully in|completely in|entirely in|half in|mostly in|outside|strict|picky)\b"
 )
@@ -105,6 +105,8 @@ def containment_polarity(text: str) -> Polarity | None:
         votes.append("relax" if _negated(low, m.start()) else "tighten")
     for m in _ACCEPT.finditer(low):
         neg = _negated(low, m.start())
+        if re.match(r" as (?:a )?(?:fail|failure|reject)", low[m.end() :]):
+            continue  # "count it as a failure": the verdict word decides, voted above
         if m.group(0) == "mind":  # "I don't mind": acceptance; "mind the rim": nothing
             if neg:
                 votes.append("relax")
@@ -137,7 +139,7 @@ def containment_polarity(text: str) -> Polarity | None:
 
 # a state between in and out, and a sentence saying whether it is in
 _PARTIAL_STATE = re.compile(
-    r"\b(on the (?:rim|edge)|over the (?:rim|edge)|half|partly|partially|part of it|"
+    r"\b(on the (?:rim|edge)|over the (?:rim|edge|side)|half|partly|partially|part of it|"
     r"sticking out|sticks out|overhang\w*|hanging over)\b"
 )
 _IS_IN = re.compile(

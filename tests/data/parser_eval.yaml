@@ -953,3 +953,97 @@ meanings:
       - brb
       - that looks good
       - morning all
+  # ------------------------------------------- third tune set (2026-12-17), written before the
+  # comparison of intent classifiers it decided
+  - id: t3_relax_tip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - the tip can be outside, no problem
+      - u can count it if its mostly in the basket
+      - quit failing it when a little bit is over the side
+  - id: t3_tighten_all
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - anything over the side should count as a failure
+      - I want it completely in the basket before you call it done
+      - please only accept objects that are entirely in
+  - id: t3_reset_exact
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - the reset should bring everything back to exactly where it was at the start
+      - after a reset each object must be in its starting spot again
+  - id: t3_depth_plate_5mm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.005, objects: [plate]}]}
+    phrasings:
+      - "plate: 5 mm deeper"
+      - take the plate half a centimetre lower
+      - the plate needs a grasp 5mm further down
+  - id: t3_grip_firm_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [banana]}]}
+    phrasings:
+      - the banana falls out of the gripper, hold it tighter
+      - more grip on the banana pls
+      - clamp down harder on the banana
+  - id: t3_arm_right_grape
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [grape]}]}
+    phrasings:
+      - the grape is for the right arm
+      - have the right hand take the grape
+      - grape should be done with the right one
+  - id: t3_skip_chili
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [chili]}]}
+    phrasings:
+      - stop picking the chili
+      - chili is out, dont pick it
+      - just leave the chili, we don't need it
+  - id: t3_priority_grape_last
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [grape]}]}
+    phrasings:
+      - grape at the end please
+      - do the grape after all the others
+      - the grape comes last in every round
+  - id: t3_retry_one
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 1}]}
+    phrasings:
+      - only one try, then alert me
+      - a single attempt per phase is enough, then ask
+  - id: t3_settle_three
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 3}]}
+    phrasings:
+      - hold off three seconds before you verify
+      - 3 s settle time before the check
+  - id: t3_seg_avocado
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [avocado], words: [dark]}]}
+    phrasings:
+      - the avocado is the dark green pear shaped one
+      - search for the avocado as a dark oval
+  - id: t3_note_flat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - make sure the plate ends up lying flat on the bottom
+      - the grapes must not be underneath the banana
+  - id: t3_physical
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - ok I've put everything back myself
+      - I grabbed the chili from the floor and put it back, go ahead
+  - id: t3_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - hah, nice
+      - ok cool thanks
+      - this is taking a while
