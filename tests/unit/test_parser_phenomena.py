@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from bench.reliability import _centre, _nearest_arm, _run, _task
-from schemas.criteria import ResetMode
+from schemas.criteria import Containment, ResetMode
 from schemas.manipulation import TaskStatus
 from schemas.memory import (
     ArmChoice,
@@ -24,6 +24,7 @@ from schemas.memory import (
     MemoryEntry,
     ParseRequest,
     RetryLimit,
+    SegmentationPrompt,
     Skip,
     Speed,
 )
@@ -302,3 +303,65 @@ def test_what_the_operator_takes_back_mid_sentence_is_not_stored(
     value = getattr(adj, field[kind])
     assert value == (pytest.approx(want) if isinstance(want, float) else want), adj
     assert entry.trigger.objects == ["pepper"], entry
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        # a negation does not reach across a comma into the next clause
+        ("no partial credit, fully in or fail", Containment.fully),
+        # "to pass" after an obligation is what passing takes, not a permission
+        ("the pepper has to be all the way inside to pass", Containment.fully),
+        # a state between in and out, said to be in or not
+        ("resting on the rim is not in the basket", Containment.fully),
+        ("anything over the side should count as a failure", Containment.fully),
+        # "picky" is a word, not a slip of "pick"
+        ("dont be picky when the end of the banana is outside the basket", Containment.partly),
+    ],
+)
+def test_containment_keeps_its_sense_across_clauses_and_purposes(
+    parser: EmbeddedParser, text: str, want: Containment
+) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, CriterionEdit)
+    assert adj.containment is want, (text, adj)
+
+
+def test_how_an_object_must_lie_is_a_note_not_a_containment_rule(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "the pepper must stand upright in the basket at the end")
+    assert isinstance(adj, CriterionEdit)
+    assert adj.containment is None
+    assert adj.note == "The pepper must stand upright in the basket at the end"
+
+
+def test_an_instruction_opening_with_when_is_not_a_question(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "when resetting just get everything out of the basket, any spot is fine")
+    assert isinstance(adj, CriterionEdit)
+    assert adj.reset_mode is ResetMode.all_outside
+    assert parse(parser, "when will it be done?").kind is CorrectionKind.not_understood
+
+
+def test_by_x_i_mean_describes_x_and_takes_nothing_back(parser: EmbeddedParser) -> None:
+    c = parse(parser, "by pepper i mean the shiny red bell-shaped vegetable")
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.trigger.objects == ["pepper"]
+    assert isinstance(entry.correction, SegmentationPrompt)
+    assert "shiny red" in entry.correction.prompt
+
+
+@pytest.mark.parametrize(
+    ("text", "limit"), [("only one try, then alert me", 1), ("a single attempt, then ask", 1)]
+)
+def test_a_single_try_is_a_retry_limit_of_one(
+    parser: EmbeddedParser, text: str, limit: int
+) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, RetryLimit)
+    assert adj.limit == limit
+
+
+def test_the_gripper_names_the_arm(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "the avocado with the right gripper from now on")
+    assert isinstance(adj, ArmChoice)
+    assert adj.arm is Arm.right
