@@ -102,7 +102,7 @@ async def collect(
             edit = expert_plan(edit, scenario)
     limit = max_alerts if max_alerts is not None else 4 * episodes + 4
     operator = SimulatedOperator(cell, scenario, max_alerts=limit)
-    final = await operator.drive(run_id, plan_edit=edit)
+    final = await operator.drive(run_id, plan_edit=edit, label=f"{scenario.name} {source}")
     folder = Path(final["folder"])
     await _recorded(cell, run_id, folder)
     return SourceRun(

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import httpx
+from tqdm import tqdm
 
 from experiments.cell import Cell
 from schemas.run import PhaseKind
@@ -61,18 +62,29 @@ class SimulatedOperator:
         return str(r.json()["reply"])
 
     async def drive(
-        self, run_id: str, plan_edit: dict[str, Any] | None = None, timeout_s: float = 7200
+        self,
+        run_id: str,
+        plan_edit: dict[str, Any] | None = None,
+        timeout_s: float = 7200,
+        label: str = "",
     ) -> dict[str, Any]:
-        """Follow ``run_id`` to its end; returns the final RunPublic (JSON)."""
+        """Follow ``run_id`` to its end, with a progress bar on stderr (episodes done of the
+        target, elapsed, ETA, ALERTs answered); returns the final RunPublic (JSON)."""
         async with httpx.AsyncClient(
             base_url=self.cell.gateway_url, headers=self.headers, timeout=180
         ) as web:
             deadline = time.monotonic() + timeout_s
             answered: set[int] = set()
+            bar: tqdm[Any] | None = None
             while True:
                 run = (await web.get(f"/runs/{run_id}")).json()
                 state = run["state"]
+                if bar is None:
+                    bar = tqdm(total=run["target_episodes"], desc=label or run_id, unit="episode")
+                bar.update(run["episodes_done"] - bar.n)
+                bar.set_postfix_str(f"{state}, {len(self.alerts)} alerts", refresh=False)
                 if state in ("DONE", "ABORTED"):
+                    bar.close()
                     return dict(run)
                 if time.monotonic() > deadline:
                     await web.post(f"/runs/{run_id}/abort", json={"reason": "experiment timeout"})

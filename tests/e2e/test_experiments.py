@@ -4,6 +4,7 @@ the tables it writes are internally consistent and traceable to run folders."""
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -42,6 +43,9 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
             assert row["tphm"] == pytest.approx(row["successful"] / (row["human_time_s"] / 60))
         assert row["collection_success"] == pytest.approx(row["successful"] / row["attempted"])
     assert rows["scripted"]["collection_attempts"] == 2  # no retries: one attempt per episode
+    # each source's run showed a progress bar on stderr that ended at its target
+    for source in rows:
+        assert re.search(rf"\b{source}: 100%.*\b2/2 \[", proc.stderr), proc.stderr[-2000:]
     assert rows["teleop"]["teleoperation_time_s"] > 0
     assert rows["scripted"]["human_time_s"] >= rows["scripted"]["robot_time_s"]  # watched
 
