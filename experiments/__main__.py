@@ -1,8 +1,14 @@
-"""``python -m experiments [--config full|small|PATH] [--out DIR]`` (``make experiments``).
+"""``python -m experiments [--config full|small|PATH] [--out DIR] [--resume]``
+(``make experiments``).
 
 Starts a whole cell (``services.launch``) in a fresh data folder, runs the three experiments
 and the flywheel round against it, writes ``results.json`` (every number, with the run folders
-it came from) and renders ``report.md`` and ``report.html`` beside it.
+it came from, the wall time of each stage, the CPU seconds of each service and a ``summary``)
+and renders ``report.md`` and ``report.html`` beside it.
+
+``results.json`` is rewritten after every stage (each source's collection, Exp 2, each
+policy, the flywheel); ``--resume`` starts the cell again on the same data folder and runs
+only the stages it does not list, so a run that was stopped loses at most the stage it was in.
 """
 
 from __future__ import annotations
@@ -10,43 +16,106 @@ from __future__ import annotations
 import argparse
 import asyncio
 import json
+import os
 import shutil
 import time
+from collections.abc import Awaitable, Callable
 from pathlib import Path
 from typing import Any
 
 from experiments import exp1, exp2, exp3
 from experiments.cell import Cell, running_cell
+from experiments.common import label_episodes
 from experiments.config import ExperimentConfig, load_config
-from experiments.report import render
+from experiments.report import render, summary
 from schemas import endpoints as ep
 from schemas.policy import PolicyLoad
-from schemas.scenario import load_scenario
+from schemas.scenario import Scenario, load_scenario
 from services.bus import Bus
 from services.bus.config import REPO_ROOT
 from services.launch import cell_services
 
 SERVICES = set(cell_services())
+SOURCES = ("zero2skill", "scripted", "teleop")
+EQUAL_MINUTES = "teleop_equal_minutes"  # the teleop data Zero2Skill's human minutes buy
 
 
 def _say(text: str) -> None:
     print(f"[experiments] {text}", flush=True)
 
 
-async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path) -> dict[str, Any]:
-    results: dict[str, Any] = {"config": cfg.model_dump(mode="json"), "started": time.time()}
+class Stages:
+    """The run's stages: each is done once, timed, and saved with everything so far."""
+
+    def __init__(self, results: dict[str, Any], path: Path, cell: Cell) -> None:
+        self.results, self.path, self.cell = results, path, cell
+        results.setdefault("stages", {})
+
+    def done(self, name: str) -> bool:
+        return name in self.results["stages"]
+
+    async def run(self, name: str, work: Callable[[], Awaitable[None]]) -> None:
+        if self.done(name):
+            _say(f"{name}: done in an earlier run, kept")
+            return
+        cpu0, t0 = self.cell.cpu_seconds(), time.monotonic()
+        await work()
+        cpu1 = self.cell.cpu_seconds()
+        self.results["stages"][name] = {
+            "wall_s": time.monotonic() - t0,
+            "cpu_s": {k: round(v - cpu0.get(k, 0.0), 2) for k, v in cpu1.items()},
+        }
+        self.save()
+
+    def save(self) -> None:
+        tmp = self.path.with_suffix(".tmp")
+        tmp.write_text(json.dumps(self.results, indent=1, default=str))
+        os.replace(tmp, self.path)
+
+
+def _source_run(saved: dict[str, Any], scenario: Scenario) -> exp1.SourceRun:
+    folder = Path(saved["folder"])
+    return exp1.SourceRun(
+        source=saved["source"],
+        run_id=saved["run_id"],
+        folder=folder,
+        public=saved["public"],
+        labels=label_episodes(folder, scenario),
+        alerts_by_mode=saved["alerts_by_mode"],
+        operator_log=saved["operator_log"],
+    )
+
+
+async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[str, Any]) -> None:
     scenario = load_scenario(cfg.exp1.scenario)
+    stages = Stages(results, out / "results.json", cell)
+    saved: dict[str, Any] = results.setdefault("sources", {})
+    runs: dict[str, exp1.SourceRun] = {
+        s: _source_run(saved[s], scenario) for s in SOURCES if s in saved
+    }
     async with Bus(cell.bus_settings(), "experiments", declare_alive=False) as bus:
         if absent := await bus.watch_alive().wait_for(SERVICES, 120):
             raise RuntimeError(f"services not alive: {sorted(absent)}")
 
         # --- Experiment 1 ------------------------------------------------------------------
-        runs: dict[str, exp1.SourceRun] = {}
-        for source in ("zero2skill", "scripted", "teleop"):
-            _say(f"exp1: {source}, {cfg.exp1.episodes} episodes of {scenario.name}")
-            runs[source] = await exp1.collect(
-                cell, scenario, source, cfg.exp1.episodes, cfg.exp1.retry_limit
-            )
+        for source in SOURCES:
+
+            async def collect(source: str = source) -> None:
+                _say(f"exp1: {source}, {cfg.exp1.episodes} episodes of {scenario.name}")
+                run = await exp1.collect(
+                    cell, scenario, source, cfg.exp1.episodes, cfg.exp1.retry_limit
+                )
+                runs[source] = run
+                saved[source] = {
+                    "source": source,
+                    "run_id": run.run_id,
+                    "folder": str(run.folder),
+                    "public": run.public,
+                    "alerts_by_mode": run.alerts_by_mode,
+                    "operator_log": run.operator_log,
+                }
+
+            await stages.run(f"exp1:{source}", collect)
         results["exp1"] = {
             "scenario": scenario.name,
             "table1": [exp1.table1_row(r) for r in runs.values()],
@@ -54,57 +123,74 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path) -> dict[str, Any
             "runs": {k: str(r.folder) for k, r in runs.items()},
             "operator": {k: r.operator_log for k, r in runs.items()},
             "alerts_by_mode": {k: r.alerts_by_mode for k, r in runs.items()},
+            "timeline": {k: r.timeline() for k, r in runs.items()},
+            "phase_wall_s": {k: r.phase_wall_s() for k, r in runs.items()},
         }
 
         # --- Experiment 2 ------------------------------------------------------------------
-        e2 = cfg.exp2
-        verifier = []
-        for setting in e2.settings:
-            _say(f"exp2: verifier, {setting.scenario} {setting.phase.value}")
-            verifier.append(
-                await exp2.verifier_accuracy(
-                    bus,
-                    load_scenario(setting.scenario),
-                    setting.phase,
-                    setting.failure_mode,
-                    e2.verifier_cases,
+        async def experiment2() -> None:
+            e2 = cfg.exp2
+            verifier = []
+            for setting in e2.settings:
+                _say(f"exp2: verifier, {setting.scenario} {setting.phase.value}")
+                verifier.append(
+                    await exp2.verifier_accuracy(
+                        bus,
+                        load_scenario(setting.scenario),
+                        setting.phase,
+                        setting.failure_mode,
+                        e2.verifier_cases,
+                    )
                 )
+            _say("exp2: single-attempt success per object")
+            objects = await exp2.object_success(
+                bus,
+                e2.objects,
+                e2.attempts,
+                e2.segmentation_gaps,
+                e2.depth_bias_mm,
+                e2.aliases,
+                e2.depth_offsets,
             )
-        _say("exp2: single-attempt success per object")
-        objects = await exp2.object_success(
-            bus,
-            e2.objects,
-            e2.attempts,
-            e2.segmentation_gaps,
-            e2.depth_bias_mm,
-            e2.aliases,
-            e2.depth_offsets,
-        )
-        _say("exp2: arm selection")
-        arms = await exp2.arm_selection(bus, e2.objects, e2.arm_attempts)
-        results["exp2"] = {"verifier": verifier, "objects": objects, "arm_selection": arms}
+            _say("exp2: arm selection")
+            arms = await exp2.arm_selection(bus, e2.objects, e2.arm_attempts)
+            results["exp2"] = {"verifier": verifier, "objects": objects, "arm_selection": arms}
+
+        await stages.run("exp2", experiment2)
 
         # --- Experiment 3 ------------------------------------------------------------------
-        e3: dict[str, Any] = {"datasets": {}, "training": {}, "deploy": {}}
+        e3: dict[str, Any] = results.setdefault(
+            "exp3", {"datasets": {}, "training": {}, "deploy": {}}
+        )
+        data = dict(runs)
+        if "zero2skill" in runs and "teleop" in runs:
+            # the fair question: what the operator's minutes that Zero2Skill used buy by hand
+            budget = runs["zero2skill"].public["summary"]["human_time_s"]
+            data[EQUAL_MINUTES] = runs["teleop"].within(budget)
+            e3["equal_minutes_budget_s"] = budget
         policies: dict[str, Path] = {}
-        for name, run in runs.items():
-            ds, n = exp3.export([run], out / "datasets" / name)
-            e3["datasets"][name] = {"path": str(ds), "episodes": n}
-            if n == 0:
-                _say(f"exp3: {name} delivered no episode to train on")
-                continue
-            _say(f"exp3: training on {n} {name} episodes")
-            policies[name] = out / "policies" / f"{name}.pt"
-            e3["training"][name] = await asyncio.to_thread(
-                exp3.fit, ds, policies[name], cfg.exp3.iterations, cfg.seed
-            )
-        for name, path in policies.items():
-            _say(f"exp3: deploying the {name} policy, {cfg.exp3.trials} trials")
-            e3["deploy"][name] = await exp3.deploy(bus, scenario, path, cfg.exp3.trials)
-        results["exp3"] = e3
+        for name, run in data.items():
+
+            async def train_and_deploy(name: str = name, run: exp1.SourceRun = run) -> None:
+                ds, n = exp3.export([run], out / "datasets" / name)
+                e3["datasets"][name] = {"path": str(ds), "episodes": n}
+                if n == 0:
+                    _say(f"exp3: {name} delivered no episode to train on")
+                    return
+                _say(f"exp3: training on {n} {name} episodes")
+                path = out / "policies" / f"{name}.pt"
+                e3["training"][name] = await asyncio.to_thread(
+                    exp3.fit, ds, path, cfg.exp3.iterations, cfg.seed
+                )
+                _say(f"exp3: deploying the {name} policy, {cfg.exp3.trials} trials")
+                e3["deploy"][name] = await exp3.deploy(bus, scenario, path, cfg.exp3.trials)
+
+            await stages.run(f"exp3:{name}", train_and_deploy)
+            if name in e3["deploy"]:
+                policies[name] = Path(e3["deploy"][name]["policy"])
 
         # --- Flywheel ----------------------------------------------------------------------
-        if "zero2skill" in policies:
+        async def flywheel() -> None:
             _say(f"flywheel: the policy collects {cfg.flywheel.episodes} episodes in the loop")
             await bus.call(ep.POLICY_LOAD, PolicyLoad(path=str(policies["zero2skill"])))
             loop_run = await exp1.collect(
@@ -136,8 +222,12 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path) -> dict[str, Any
                 },
                 "run": str(loop_run.folder),
             }
-    results["finished"] = time.time()
-    return results
+
+        if "zero2skill" in policies:
+            await stages.run("flywheel", flywheel)
+    results["wall_s"] = sum(s["wall_s"] for s in results["stages"].values())
+    results["summary"] = summary(results)
+    stages.save()
 
 
 def _single_attempt(run: exp1.SourceRun) -> float:
@@ -150,17 +240,32 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m experiments")
     p.add_argument("--config", default="full")
     p.add_argument("--out", type=Path, default=None)
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="go on with the run in --out: keep the stages its results.json lists",
+    )
     args = p.parse_args(argv)
     cfg = load_config(args.config)
     out = args.out or REPO_ROOT / "var" / "experiments" / cfg.name
-    if out.exists():
-        shutil.rmtree(out)
-    out.mkdir(parents=True)
+    saved = out / "results.json"
+    results: dict[str, Any]
+    if args.resume and saved.exists():
+        results = json.loads(saved.read_text())
+        if results["config"] != cfg.model_dump(mode="json"):
+            raise SystemExit(f"{saved} was made with another configuration than {args.config!r}")
+        _say(f"resuming {out}: {', '.join(results['stages']) or 'no stage'} done")
+    else:
+        if out.exists():
+            shutil.rmtree(out)
+        out.mkdir(parents=True)
+        results = {"config": cfg.model_dump(mode="json"), "started": time.time()}
     t0 = time.monotonic()
     with running_cell(out / "cell") as cell:
         _say(f"cell up; data in {cell.data_dir}")
-        results = asyncio.run(run_all(cfg, cell, out))
-    (out / "results.json").write_text(json.dumps(results, indent=1, default=str))
+        asyncio.run(run_all(cfg, cell, out, results))
+    results["finished"] = time.time()
+    saved.write_text(json.dumps(results, indent=1, default=str))
     md, page = render(results)
     (out / "report.md").write_text(md)
     (out / "report.html").write_text(page)

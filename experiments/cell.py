@@ -19,7 +19,7 @@ from pathlib import Path
 from services.bus import BusSettings
 from services.bus.config import REPO_ROOT
 
-__all__ = ["Cell", "running_cell"]
+__all__ = ["Cell", "cpu_by_service", "running_cell"]
 
 
 def _free_port() -> int:
@@ -37,6 +37,13 @@ class Cell:
     token: str
     webhook_secret: str
     lines: list[str] = field(default_factory=list)
+    pid: int = 0  # the launcher's process
+
+    def cpu_seconds(self) -> dict[str, float]:
+        """CPU seconds each of the cell's services has used so far, its helper processes
+        (an encoder, a renderer) counted with it: the kernel's per-process counters
+        (``/proc/<pid>/stat``; Linux), summed by service."""
+        return cpu_by_service(self.pid)
 
     def bus_settings(self) -> BusSettings:
         return BusSettings(cell=self.name, zenoh_connect=[self.router], rpc_timeout_s=120)
@@ -44,6 +51,38 @@ class Cell:
     @property
     def runs_dir(self) -> Path:
         return self.data_dir / "runs"
+
+
+def _proc(pid: str) -> tuple[int, float, str] | None:
+    """(parent pid, CPU seconds, ``-m`` module or program) of one process; None if gone."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+        argv = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+    except OSError:
+        return None
+    fields = stat[stat.rindex(")") + 2 :].split()  # after "pid (comm) "
+    cpu = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")  # utime + stime
+    args = [a.decode(errors="replace") for a in argv if a]
+    module = args[args.index("-m") + 1] if "-m" in args[:-1] else Path(args[0]).name if args else ""
+    return int(fields[1]), cpu, module
+
+
+def cpu_by_service(root: int) -> dict[str, float]:
+    """CPU seconds of ``root``'s descendants, each counted with its nearest ancestor started as
+    ``python -m <module>`` (named by the module's last part)."""
+    procs = {int(p): info for p in os.listdir("/proc") if p.isdigit() and (info := _proc(p))}
+    out: dict[str, float] = {}
+    for pid, (_, cpu, _) in procs.items():
+        chain, p = [], pid
+        while p in procs and p != root:
+            chain.append(p)
+            p = procs[p][0]
+        if p != root:
+            continue  # not the cell's
+        owner = next((c for c in chain if "." in procs[c][2] or procs[c][2] == "sim"), pid)
+        name = procs[owner][2].rsplit(".", 1)[-1]
+        out[name] = out.get(name, 0.0) + cpu
+    return out
 
 
 @contextlib.contextmanager
@@ -86,6 +125,7 @@ def running_cell(data_dir: Path, name: str = "exp", timeout_s: float = 300) -> I
         stderr=subprocess.STDOUT,
         text=True,
     )
+    cell.pid = proc.pid
     reader = threading.Thread(target=lambda: cell.lines.extend(proc.stdout or []), daemon=True)
     reader.start()
     try:

@@ -7,16 +7,16 @@
   reset leaves unusable.
 - ``teleop``: a stand-in for a person teleoperating: sets each scene up, demonstrates it, and
   redoes a demonstration they saw fail (each try recorded and charged: the demonstration's
-  duration plus the set-up overhead). :mod:`experiments.teleop` holds the person's own hands
-  (grasps chosen from what they see, a person's pace), measured by ``bench reliability
-  --teleop``; the collector switches to them (``by_hand``) once the policy trainer reads
-  episodes demonstrated through ``motion/execute``.
+  duration plus the set-up overhead), with the person's own hands (:mod:`experiments.teleop`:
+  grasps chosen from what they see, a person's pace; measured by ``bench reliability
+  --teleop``).
 
 Both are sim-only: the set-up and "what the person sees" read the simulator.
 """
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import time
 
@@ -36,6 +36,7 @@ __all__ = ["SCRIPTED", "TELEOP", "ScriptedCollector", "TeleopCollector"]
 log = logging.getLogger("z2s.experiments")
 
 TELEOP_TRIES = 5  # demonstrations a teleoperator makes at most for one episode
+FINAL_WAIT_S = 15.0  # how long the person waits for the recorder to take the final scene
 
 
 def _unverified(why: str) -> Verdict:
@@ -81,7 +82,7 @@ def _record(
     verdict: Verdict,
     started: int,
     counted: bool,
-) -> None:
+) -> str:
     episode = ctx.episode_result(k, attempt, out, verdict, started)
     episode = episode.model_copy(update={"counted": counted})
     ctx.log(
@@ -101,6 +102,20 @@ def _record(
         counted=counted,
         result=episode.model_dump(mode="json"),
     )
+    return episode.episode_id
+
+
+async def _final_taken(ctx: CollectorContext, episode_id: str) -> None:
+    """Wait until the recorder has taken the episode's final scene (its ``final/`` state),
+    so that the person setting the next scene up by hand does not change it first; after
+    ``FINAL_WAIT_S`` (a recorder that is down) the person goes on."""
+    path = ctx.rec.folder / "episodes" / episode_id / "final" / "ground_truth.json"
+    deadline = time.monotonic() + FINAL_WAIT_S
+    while not path.exists():
+        if time.monotonic() > deadline:
+            log.warning("the recorder took no final state of %s; going on", episode_id)
+            return
+        await asyncio.sleep(0.05)
 
 
 class ScriptedCollector:
@@ -113,9 +128,8 @@ class ScriptedCollector:
         assert rec.plan is not None
         attempt = rec.attempts_total.get((PhaseKind.collect.value, k), 0) + 1
         out, started = await _demonstrate(ctx, self.name, k, attempt)
-        _record(
-            ctx, k, attempt, out, _unverified("not verified (scripted collector)"), started, True
-        )
+        verdict = _unverified("not verified (scripted collector)")
+        await _final_taken(ctx, _record(ctx, k, attempt, out, verdict, started, True))
         # the scripted reset routine, once; its reset is never checked, so the plan's scatter
         # applies whatever the criterion says
         ctx.at(PhaseKind.reset, 1)
@@ -163,9 +177,7 @@ class TeleopCollector:
         for attempt in range(first, TELEOP_TRIES + 1):
             if rec.create.scenario is not None and (k > 0 or attempt > 1):
                 await self._set_up(ctx.bus, rec.plan, rec, k, attempt)
-            # by_hand=True (the stand-in's own grasps, experiments.teleop) waits on the policy
-            # trainer reading episodes commanded through motion/execute
-            out, started = await _demonstrate(ctx, self.name, k, attempt)
+            out, started = await _demonstrate(ctx, self.name, k, attempt, by_hand=True)
             done = True
             if attempt < TELEOP_TRIES:
                 done = await self._looks_done(ctx.bus, rec.plan)
@@ -175,7 +187,7 @@ class TeleopCollector:
             )
             ctx.log("human", what="teleoperation", duration_s=out.robot_s)
             ctx.log("human", what="physical", duration_s=model.teleop_overhead_s)
-            _record(ctx, k, attempt, out, verdict, started, done)
+            await _final_taken(ctx, _record(ctx, k, attempt, out, verdict, started, done))
             if done:
                 return
 

@@ -9,6 +9,8 @@ labelled by the scenario's human criterion from its recorded final scene state.
 from __future__ import annotations
 
 import asyncio
+import dataclasses
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -36,6 +38,98 @@ class SourceRun:
     labels: list[EpisodeLabel]
     alerts_by_mode: dict[str, int] = field(default_factory=dict)
     operator_log: list[dict[str, Any]] = field(default_factory=list)
+
+    def journal(self) -> list[dict[str, Any]]:
+        path = self.folder / "journal.jsonl"
+        return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+    def human_s_by_episode(self) -> tuple[float, dict[int, float]]:
+        """The operator's charged seconds before the first episode (the plan's confirmation)
+        and those of each target episode k: its tries' teleoperation and set-up, answers to
+        its ALERTs, the restores it needed."""
+        start, per, k = 0.0, dict[int, float](), None
+        for e in self.journal():
+            if e["kind"] == "attempt_started":
+                k = int(e["k"])
+            elif e["kind"] == "human":
+                if k is None:
+                    start += float(e["duration_s"])
+                else:
+                    per[k] = per.get(k, 0.0) + float(e["duration_s"])
+        return start, per
+
+    def timeline(self) -> list[dict[str, Any]]:
+        """The run on the clock TpHM charges (Table 1's timeline): the robot's commanded
+        seconds for each attempt and the operator's modelled seconds for each interaction,
+        in the journal's order; teleoperation runs beside the robot, not after it, and a
+        watching operator (monitoring) spans the whole run."""
+        rows: list[dict[str, Any]] = []
+        clock, teleop, watch = 0.0, 0.0, 0.0
+        for e in self.journal():
+            kind = e["kind"]
+            if kind == "run_created":
+                model = (e.get("create") or {}).get("human_time") or {}
+                watch = float(model.get("monitoring_fraction", 0.0))
+            elif kind == "human" and e["what"] == "teleoperation":
+                teleop += float(e["duration_s"])
+            elif kind == "human":
+                d = float(e["duration_s"])
+                rows.append({"lane": "human", "what": e["what"], "start_s": clock, "duration_s": d})
+                clock += d
+            elif kind == "verdict":
+                d = float((e.get("timing") or {}).get("robot_s", 0.0))
+                what = str(e.get("phase") or "collect")
+                rows.append({"lane": "robot", "what": what, "start_s": clock, "duration_s": d})
+                if teleop:
+                    rows.append(
+                        {
+                            "lane": "human",
+                            "what": "teleoperation",
+                            "start_s": clock,
+                            "duration_s": teleop,
+                        }
+                    )
+                    teleop = 0.0
+                clock += d
+        if watch > 0:
+            rows.append(
+                {"lane": "human", "what": "monitoring", "start_s": 0.0, "duration_s": watch * clock}
+            )
+        return rows
+
+    def phase_wall_s(self) -> dict[str, float]:
+        """The run's wall seconds by what the loop was doing: commanding the cell (collection,
+        reset), verifying, waiting on the operator (an ALERT to its answer), and the rest."""
+        out = dict.fromkeys(("command_collect", "command_reset", "verify", "operator"), 0.0)
+        entries = self.journal()
+        alerted: int | None = None
+        for e in entries:
+            timing = e.get("timing") or {}
+            if e["kind"] == "verdict":
+                phase = "reset" if e.get("phase") == "reset" else "collect"
+                out[f"command_{phase}"] += float(timing.get("command_s", 0.0))
+                out["verify"] += float(timing.get("verify_s", 0.0))
+            elif e["kind"] == "alert":
+                alerted = int(e["t_ns"])
+            elif e["kind"] == "feedback" and alerted is not None:
+                out["operator"] += (int(e["t_ns"]) - alerted) / 1e9
+                alerted = None
+        wall = (int(entries[-1]["t_ns"]) - int(entries[0]["t_ns"])) / 1e9 if entries else 0.0
+        out["other"] = max(0.0, wall - sum(out.values()))
+        return out
+
+    def within(self, budget_s: float) -> SourceRun:
+        """The same run cut to the target episodes the operator had finished when their
+        charged time reached ``budget_s`` (the plan's confirmation included)."""
+        spent, per = self.human_s_by_episode()
+        keep: set[int] = set()
+        for k in sorted(per):
+            spent += per[k]
+            if spent > budget_s:
+                break
+            keep.add(k)
+        labels = [lab for lab in self.labels if lab.result.episode_index in keep]
+        return dataclasses.replace(self, labels=labels)
 
     def training_episodes(self) -> list[tuple[Path, EpisodeResult]]:
         """What this source delivers as training data: Zero2Skill (and the policy loop) its

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from scipy.stats import binomtest
 
 from experiments.common import ground_truth, reset_scene, run_tasks
 from experiments.exp1 import SourceRun
@@ -33,7 +34,7 @@ from services.orchestrator.layout import scattered
 from services.policy.model import KeyframePolicy, extract_samples, load_policy, save_policy, train
 from services.recording.consolidate import Selection, write_dataset
 
-__all__ = ["DEPLOY_SEED", "deploy", "deployment_scene", "export", "fit"]
+__all__ = ["DEPLOY_SEED", "deploy", "deployment_scene", "export", "fit", "interval"]
 
 DEPLOY_SEED = 10_000  # deployment layouts: seeded by DEPLOY_SEED + trial, never collected
 YAW_SPREAD_RAD = 0.3  # resets set objects down turned a little; so do deployment layouts
@@ -76,6 +77,14 @@ def export(runs: list[SourceRun], out: Path) -> tuple[Path, int]:
     return out, len(kept)
 
 
+def interval(k: int, n: int) -> tuple[float, float]:
+    """The 95 % Wilson score interval of a success rate (k of n trials)."""
+    if n == 0:
+        return (0.0, 1.0)
+    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    return (float(ci.low), float(ci.high))
+
+
 def fit(
     dataset: Path, out: Path, iterations: int, seed: int, init: Path | None = None
 ) -> dict[str, Any]:
@@ -116,6 +125,7 @@ async def deploy(bus: Bus, scenario: Scenario, policy: Path, trials: int) -> dic
         "trials": trials,
         "success": successes,
         "success_rate": successes / trials if trials else 0.0,
+        "interval_95": interval(successes, trials),
         "object_rate": placed / (trials * len(scenario.objects)) if trials else 0.0,
         "rows": rows,
     }

@@ -9,7 +9,7 @@ from typing import Any
 
 import plotly.graph_objects as go
 
-__all__ = ["PUBLISHED", "render", "tables"]
+__all__ = ["PUBLISHED", "render", "summary", "tables"]
 
 # The Zero2Skill report's published figures (Tables 1, 2, 4 and the policy table).
 PUBLISHED: dict[str, Any] = {
@@ -59,6 +59,7 @@ PUBLISHED: dict[str, Any] = {
 }
 
 SOURCES = ("teleop", "scripted", "zero2skill")
+PHASE_KEYS = ("command_collect", "command_reset", "verify", "operator", "other")
 NAMES = {"teleop": "Teleop stand-in", "scripted": "Scripts", "zero2skill": "Zero2Skill"}
 
 
@@ -182,27 +183,86 @@ def _table4(r: dict[str, Any]) -> Table:
     )
 
 
+POLICY_ROWS = (*SOURCES, "teleop_equal_minutes")
+POLICY_NAMES = {**NAMES, "teleop_equal_minutes": "Teleop stand-in, Zero2Skill's human minutes"}
+
+
 def _policy(r: dict[str, Any]) -> Table:
     rows = []
-    for s in SOURCES:
+    for s in POLICY_ROWS:
         d = r["exp3"]["deploy"].get(s)
-        ds = r["exp3"]["datasets"].get(s, {})
-        pub = PUBLISHED["policy"][s]
-        if d is None:
-            rows.append([NAMES[s], str(ds.get("episodes", 0)), "—", "—", f"{pub:.0f}"])
+        ds = r["exp3"]["datasets"].get(s)
+        if ds is None:
             continue
+        pub = PUBLISHED["policy"].get(s)
+        published = "—" if pub is None else f"{pub:.0f}"
+        if d is None:
+            rows.append([POLICY_NAMES[s], str(ds.get("episodes", 0)), "—", "—", "—", published])
+            continue
+        lo, hi = d.get("interval_95", (0.0, 1.0))
         rows.append(
             [
-                NAMES[s],
+                POLICY_NAMES[s],
                 str(ds.get("episodes", 0)),
                 f"{100 * d['success_rate']:.0f} ({d['success']}/{d['trials']})",
+                f"{100 * lo:.0f} to {100 * hi:.0f}",
                 f"{100 * d['object_rate']:.0f}",
-                f"{pub:.0f}",
+                published,
             ]
+        )
+    budget = r["exp3"].get("equal_minutes_budget_s")
+    note = "held-out layouts from the collection's distribution; 95 % Wilson intervals"
+    if budget is not None:
+        note += (
+            f"; the equal-minutes set is the teleop episodes finished within Zero2Skill's "
+            f"{budget / 60:.1f} human minutes"
         )
     return Table(
         "Policy success after behaviour cloning on each source (no agent, verifier or memory)",
-        ["Data source", "Training episodes", "Success (%)", "Objects placed (%)", "Published (%)"],
+        [
+            "Data source",
+            "Training episodes",
+            "Success (%)",
+            "95 % interval (%)",
+            "Objects placed (%)",
+            "Published (%)",
+        ],
+        rows,
+        note,
+    )
+
+
+def _profile(r: dict[str, Any]) -> Table | None:
+    """Where the wall time goes: each stage's wall seconds and its CPU seconds by service."""
+    stages = r.get("stages") or {}
+    if not stages:
+        return None
+    services = sorted({k for s in stages.values() for k in s["cpu_s"]})
+    total = {k: sum(s["cpu_s"].get(k, 0.0) for s in stages.values()) for k in services}
+    services = [k for k in sorted(services, key=lambda k: -total[k]) if total[k] >= 1.0]
+    rows = [
+        [name, _f(st["wall_s"] / 60), *(_f(st["cpu_s"].get(k, 0.0) / 60) for k in services)]
+        for name, st in stages.items()
+    ]
+    return Table(
+        "Where the wall time goes — each stage's wall minutes and CPU minutes by service",
+        ["Stage", "Wall (min)", *services],
+        rows,
+        "CPU minutes from the kernel's per-process counters, each service with its helper "
+        "processes; the sim process steps the physics and renders every camera frame",
+    )
+
+
+def _phases(r: dict[str, Any]) -> Table | None:
+    """Zero2Skill's loop, per attempt: commanding the cell, verifying, and the rest."""
+    rows = []
+    for source, tl in (r["exp1"].get("phase_wall_s") or {}).items():
+        rows.append([NAMES.get(source, source), *(_f(tl.get(k, 0.0) / 60) for k in PHASE_KEYS)])
+    if not rows:
+        return None
+    return Table(
+        "Where each source's wall time goes (min): the loop's own timings",
+        ["Source", "command collect", "command reset", "verify", "operator wait", "other"],
         rows,
     )
 
@@ -261,8 +321,37 @@ def targets(r: dict[str, Any]) -> list[str]:
 
 def tables(r: dict[str, Any]) -> list[Table]:
     out = [_table1(r), _table2(r), _fig5(r), _table3(r), _table4(r), _policy(r)]
-    fw = _flywheel(r)
-    return out + ([fw] if fw else [])
+    extra = [_flywheel(r), _phases(r), _profile(r)]
+    return out + [t for t in extra if t is not None]
+
+
+def _rate(dep: dict[str, Any], name: str) -> float | None:
+    d = dep.get(name)
+    return None if d is None else float(d["success_rate"])
+
+
+def summary(r: dict[str, Any]) -> dict[str, Any]:
+    """The run's headline numbers, each keyed by source where it has one."""
+    rows = {row["source"]: row for row in r["exp1"]["table1"]}
+    z = rows.get("zero2skill", {})
+    dep = r.get("exp3", {}).get("deploy", {})
+    key = {"zero2skill": "z2s", "teleop": "teleop", "scripted": "scripts"}
+    return {
+        "z2s_successful": z.get("successful"),
+        "z2s_attempted": z.get("attempted"),
+        "physical_interventions": z.get("physical_interventions"),
+        "alerts_per_failure_mode": z.get("alerts_per_failure_mode"),
+        "z2s_human_min": z["human_time_s"] / 60 if z else None,
+        "z2s_wall_s": z.get("wall_time_s"),
+        "successful": {key[s]: row["successful"] for s, row in rows.items()},
+        "attempted": {key[s]: row["attempted"] for s, row in rows.items()},
+        "tphm": {key[s]: row["tphm"] for s, row in rows.items()},
+        "policy_success_rate": {
+            **{key[s]: _rate(dep, s) for s in SOURCES},
+            "teleop_equal_minutes": _rate(dep, "teleop_equal_minutes"),
+        },
+        "wall_s": r.get("wall_s"),
+    }
 
 
 def _md(t: Table) -> str:
@@ -281,6 +370,46 @@ def _html_table(t: Table) -> str:
     )
     note = f"<p class='note'>{html.escape(t.note)}</p>" if t.note else ""
     return f"<h3>{html.escape(t.title)}</h3><table><tr>{head}</tr>{body}</table>{note}"
+
+
+LANE_COLOURS = {"robot": "#4c78a8", "human": "#e45756"}
+
+
+def _timeline(r: dict[str, Any]) -> go.Figure | None:
+    """Table 1's timeline: for each source, the robot's and the operator's time on the clock
+    TpHM charges (minutes from the run's start), one bar per interval."""
+    lines = r["exp1"].get("timeline") or {}
+    if not lines:
+        return None
+    fig = go.Figure()
+    shown: set[str] = set()
+    for source, rows in lines.items():
+        for lane in ("robot", "human"):
+            mine = [x for x in rows if x["lane"] == lane]
+            if not mine:
+                continue
+            fig.add_trace(
+                go.Bar(
+                    name=lane,
+                    legendgroup=lane,
+                    showlegend=lane not in shown,
+                    orientation="h",
+                    y=[f"{NAMES.get(source, source)} — {lane}"] * len(mine),
+                    x=[x["duration_s"] / 60 for x in mine],
+                    base=[x["start_s"] / 60 for x in mine],
+                    hovertext=[x["what"] for x in mine],
+                    marker_color=LANE_COLOURS[lane],
+                    opacity=0.45 if lane == "human" and mine[-1]["what"] == "monitoring" else 1,
+                )
+            )
+            shown.add(lane)
+    fig.update_layout(
+        title="Collection timeline: robot and human time per source (charged minutes)",
+        barmode="overlay",
+        xaxis_title="minutes from the run's start",
+        height=140 + 60 * len(lines),
+    )
+    return fig
 
 
 def render(r: dict[str, Any]) -> tuple[str, str]:
@@ -307,6 +436,8 @@ def render(r: dict[str, Any]) -> tuple[str, str]:
     )
     bar.update_layout(barmode="group", title="Single-attempt success per object (%)", height=380)
     figs.append(bar.to_html(full_html=False, include_plotlyjs="inline"))
+    if timeline := _timeline(r):
+        figs.append(timeline.to_html(full_html=False, include_plotlyjs=False))
     t1 = {row["source"]: row for row in r["exp1"]["table1"]}
     tphm = go.Figure([go.Bar(x=[NAMES[s] for s in t1], y=[row["tphm"] for row in t1.values()])])
     tphm.update_layout(title="TpHM per source", height=320)

@@ -137,6 +137,8 @@ async def teleoperate(bus: Bus, tasks: list[PickPlaceTask], settle_s: float) -> 
     runner = human_runner(
         GroundTruthGrasps(look, lambda r: bases[r.arm], home), MotionExecutor(bus), home
     )
+    # the person looks for the object itself, whatever a segmenter had to be told to find it
+    tasks = [t.model_copy(update={"text_prompt": t.object or t.text_prompt}) for t in tasks]
     started = (await bus.call(ep.SIM_GROUND_TRUTH, GroundTruthRequest())).sim_time_s
     try:
         batch = await runner.run(TaskBatch(tasks=tasks))

@@ -6,7 +6,8 @@ scene: basket
 objects: [banana, chili]
 seed: 100
 knobs:
-  head_depth_bias_mm: 12   # low objects (the chili) look taller: grasps come out too shallow
+  head_depth_bias_mm: 7    # low objects (the chili) look taller: grasps come out too shallow
+                           # (the chili then misses in about 1 layout of 5: bench reliability)
   reset_noise_m: 0.01
 reset_scatter_m: 0.05      # resets lay the objects out afresh within 5 cm of the start
 human_criterion:            # the labeller: each object mostly in the basket

@@ -71,8 +71,66 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
         calib = json.loads((ds / "meta" / "calibration.json").read_text())
         assert set(calib["T_world_base"]) == {"left", "right"}
         assert (calib["head"]["width"], calib["head"]["height"]) == (320, 240)
+    # the teleop data Zero2Skill's human minutes buy: the first teleop episodes within them
+    budget = rows["zero2skill"]["human_time_s"]
+    assert r["exp3"]["equal_minutes_budget_s"] == pytest.approx(budget)
+    equal = r["exp3"]["datasets"]["teleop_equal_minutes"]["episodes"]
+    assert equal <= r["exp3"]["datasets"]["teleop"]["episodes"]
+    for d in r["exp3"]["deploy"].values():
+        lo, hi = d["interval_95"]
+        assert lo <= d["success_rate"] <= hi
+
+    # Table 1's timeline: the operator's and the robot's charged seconds, interval by interval
+    line = r["exp1"]["timeline"]["zero2skill"]
+    human = sum(x["duration_s"] for x in line if x["lane"] == "human")
+    robot = sum(x["duration_s"] for x in line if x["lane"] == "robot")
+    assert human == pytest.approx(rows["zero2skill"]["human_time_s"])
+    assert robot == pytest.approx(rows["zero2skill"]["robot_time_s"])
+    watched = [x for x in r["exp1"]["timeline"]["scripted"] if x["what"] == "monitoring"]
+    assert len(watched) == 1
+    assert watched[0]["duration_s"] > 0
+
+    # every stage timed, with the CPU each service spent in it (the sim steps and renders)
+    stages = r["stages"]
+    assert {f"exp1:{s}" for s in rows} | {"exp2", "flywheel"} <= set(stages)
+    assert all(st["wall_s"] > 0 for st in stages.values())
+    assert stages["exp1:zero2skill"]["cpu_s"]["sim"] > 0
+    assert r["wall_s"] == pytest.approx(sum(st["wall_s"] for st in stages.values()))
+
+    # the headline numbers, keyed by source
+    summary = r["summary"]
+    assert summary["z2s_successful"] == rows["zero2skill"]["successful"]
+    assert summary["z2s_human_min"] == pytest.approx(budget / 60)
+    assert summary["tphm"] == {
+        "z2s": rows["zero2skill"]["tphm"],
+        "teleop": rows["teleop"]["tphm"],
+        "scripts": rows["scripted"]["tphm"],
+    }
+    assert set(summary["policy_success_rate"]) == {
+        "z2s",
+        "teleop",
+        "scripts",
+        "teleop_equal_minutes",
+    }
+
     md = (out / "report.md").read_text()
+    assert "Where the wall time goes" in md
     assert "Table 1" in md
     assert "Table 2" in md
     assert "(10.42)" in md  # the published figure beside ours
-    assert (out / "report.html").read_text().startswith("<!doctype html>")
+    page = (out / "report.html").read_text()
+    assert page.startswith("<!doctype html>")
+    assert "Collection timeline" in page
+
+    # a stopped run goes on where it stopped: with every stage saved, --resume runs none again
+    again = subprocess.run(
+        [sys.executable, "-m", "experiments", "--config", "small", "--out", str(out), "--resume"],
+        cwd=REPO,
+        env=child_env(Z2S_LOG_LEVEL="WARNING"),
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert again.returncode == 0, again.stdout[-4000:] + again.stderr[-4000:]
+    assert again.stdout.count("done in an earlier run, kept") == len(stages)
+    assert json.loads((out / "results.json").read_text())["summary"] == summary
