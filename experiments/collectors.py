@@ -23,7 +23,7 @@ import time
 from experiments.teleop import teleoperate
 from schemas import endpoints as ep
 from schemas.criteria import ResetMode
-from schemas.run import PhaseKind, Plan
+from schemas.run import PhaseKind, Plan, episode_id
 from schemas.sim import GroundTruthRequest, ObjectPlacement, PlaceRequest, SettleRequest
 from schemas.verification import Verdict, VerdictValue
 from services.bus import Bus, RpcError
@@ -36,7 +36,8 @@ __all__ = ["SCRIPTED", "TELEOP", "ScriptedCollector", "TeleopCollector"]
 log = logging.getLogger("z2s.experiments")
 
 TELEOP_TRIES = 5  # demonstrations a teleoperator makes at most for one episode
-FINAL_WAIT_S = 15.0  # how long the person waits for the recorder to take the final scene
+FINAL_WAIT_S = 15.0  # how long the person waits for the recorder (to start, to take the end)
+RECORDER_START_S = 0.2  # its camera streams join a moment after it opens the log
 
 
 def _unverified(why: str) -> Verdict:
@@ -67,6 +68,8 @@ async def _demonstrate(
         k=k,
         attempt=attempt,
     )
+    if by_hand:  # a person moves at once (the cell plans first): the recorder starts first
+        await _recording(ctx, episode_id(rec.run_id, k, attempt))
     started = time.time_ns()
     if by_hand:
         tasks = list(rec.plan.collection)
@@ -103,6 +106,18 @@ def _record(
         result=episode.model_dump(mode="json"),
     )
     return episode.episode_id
+
+
+async def _recording(ctx: CollectorContext, eid: str) -> None:
+    """Wait until the recorder has opened the episode's log (it records from then on)."""
+    path = ctx.rec.folder / "episodes" / eid / "episode.mcap"
+    deadline = time.monotonic() + FINAL_WAIT_S
+    while not path.exists():
+        if time.monotonic() > deadline:
+            log.warning("the recorder has not opened %s; going on", eid)
+            return
+        await asyncio.sleep(0.02)
+    await asyncio.sleep(RECORDER_START_S)
 
 
 async def _final_taken(ctx: CollectorContext, episode_id: str) -> None:

@@ -74,6 +74,8 @@ HELD_M = 0.005  # an opening above this before closing: the jaws were open aroun
 HOLD_FRAMES = 8  # the arm stands still at least this long after the jaws start closing on it
 STILL_RAD = 0.002  # per-frame joint motion below this: the arm is between phases
 MIN_PHASE_FRAMES = 6
+CHAIN_SPEED_RAD = 0.028  # the cell's chain: median per-frame joint motion while moving
+MIN_PACE = 0.2
 MIN_PHASE_RAD = 0.03
 POSE_DIM = 9  # position + 6-D rotation (the first two columns of the rotation matrix)
 DENSE = len(KEYFRAMES) * POSE_DIM
@@ -162,12 +164,20 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
         q = states[:, 6 * a : 6 * a + 6]
         g = states[:, 12 + a]
         speed = np.r_[np.linalg.norm(np.diff(q, axis=0), axis=1), 0.0]
+        # the episode's pace against the cell's own chain (a person teleoperating moves
+        # slower): "still" and "long enough" scale with it
+        moving_speeds = speed[speed > STILL_RAD]
+        pace = (
+            float(np.clip(np.median(moving_speeds) / CHAIN_SPEED_RAD, MIN_PACE, 1.0))
+            if len(moving_speeds)
+            else 1.0
+        )
         # phases: runs of motion long and large enough to be a move (the arm twitches while
         # the gripper closes on an object; that is not a phase)
         segs = [
             (s0, s1)
-            for s0, s1 in _segments(speed > STILL_RAD)
-            if s1 - s0 >= MIN_PHASE_FRAMES and np.abs(q[s1] - q[s0]).max() > MIN_PHASE_RAD
+            for s0, s1 in _segments(speed > STILL_RAD * pace)
+            if s1 - s0 >= MIN_PHASE_FRAMES / pace and np.abs(q[s1] - q[s0]).max() > MIN_PHASE_RAD
         ]
         starts = np.array([s0 for s0, _ in segs] + [len(g) + HOLD_FRAMES])
         moving = np.zeros(len(g), dtype=bool)
@@ -184,11 +194,17 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
                 close = i
                 was = g[close - 1]
                 shut = next((j for j in range(close, len(g)) if g[j] < was - 0.002), None)
-                if shut is None:
-                    break
-                opened = next((j for j in range(shut, len(g)) if g[j] >= was - 0.001), None)
+                opened = (
+                    None
+                    if shut is None
+                    else next((j for j in range(shut, len(g)) if g[j] >= was - 0.001), None)
+                )
                 if opened is None:
-                    break
+                    # the jaws narrowed and never opened that wide again: not a grasp and
+                    # release (they pre-shaped to the object at the start of a slow,
+                    # person-paced move, which stands nearly still for its first frames)
+                    i = close + 1
+                    continue
                 before = [s for s in segs if s[1] <= close]
                 after = [s for s in segs if s[0] >= close and s[1] < opened]
                 if len(before) >= 2 and len(after) >= 2:
@@ -203,7 +219,10 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
                         ]
                     )
                     tasks.append((a, to_pregrasp[0], kf))
-                i = opened + 1
+                    i = opened + 1
+                else:
+                    # no approach before it: the jaws pre-shaping before the arm set off
+                    i = close + 1
             else:
                 i += 1
     tasks.sort(key=lambda t: t[1])

@@ -22,7 +22,7 @@ failure_modes:
   - name: shallow grasp on the chili
     phase: collect
     match: ["chili is not in", "closed on nothing"]
-    sentences: ["grasp the chili 2 cm deeper", "go two centimeters deeper on the chili"]
+    sentences: ["grasp the chili 1 cm deeper", "go one centimeter deeper on the chili"]
   - name: exact reset
     phase: reset
     match: ["from where it started"]

@@ -23,17 +23,21 @@ pytestmark = pytest.mark.unit
 HOME = np.zeros(6)
 
 
-def synthetic_episode(targets: list[np.ndarray], opening: float = 0.035) -> np.ndarray:
+def synthetic_episode(
+    targets: list[np.ndarray], opening: float = 0.035, frames: int = 30
+) -> np.ndarray:
     """A left-arm pick-and-place recorded at 30 Hz: home -> pregrasp -> grasp, close, lift,
     transport, lower, open, retract, home; the right arm idle. (T, 14) like the export.
     ``opening``: the jaws pre-shaped to the object on the way to the pre-grasp and opened
-    only that far at the release (fully open again at home)."""
+    only that far at the release (fully open again at home); ``frames`` per move (a person
+    teleoperating moves slower than the cell's chain)."""
     pre, grasp, lift, transport, release = targets
     rows: list[np.ndarray] = []
     q, g = HOME, 0.035
 
-    def move(to: np.ndarray, grip: float, n: int = 30) -> None:
+    def move(to: np.ndarray, grip: float) -> None:
         nonlocal q, g
+        n = frames
         for k, p in enumerate(min_jerk(q, to, n / 30)):
             gk = g + (grip - g) * min(1.0, (k + 1) / 4)  # the fingers follow in a few frames
             rows.append(np.r_[p, np.zeros(6), gk, 0.035])
@@ -70,6 +74,17 @@ def test_keyframes_are_found_from_the_gripper_and_the_stops(opening: float) -> N
     arm, start, kf = tasks[0]
     assert arm == 0
     assert start <= 2
+    np.testing.assert_allclose(kf, np.stack(targets), atol=0.05)
+
+
+def test_keyframes_are_found_in_a_person_paced_demonstration() -> None:
+    """At a person's pace the arm stands nearly still for the first frames of each move, so
+    the jaws pre-shaping there look like a grasp; the real grasp is still the one found."""
+    rng = np.random.default_rng(2)
+    targets = [rng.uniform(-1, 1, 6) for _ in range(5)]
+    tasks = episode_tasks(synthetic_episode(targets, opening=0.022, frames=200))
+    assert len(tasks) == 1
+    _, _, kf = tasks[0]
     np.testing.assert_allclose(kf, np.stack(targets), atol=0.05)
 
 
