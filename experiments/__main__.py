@@ -174,6 +174,8 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[st
             async def train_and_deploy(name: str = name, run: exp1.SourceRun = run) -> None:
                 ds, n = exp3.export([run], out / "datasets" / name)
                 e3["datasets"][name] = {"path": str(ds), "episodes": n}
+                if n > 0:
+                    e3["datasets"][name]["stats"] = exp3.dataset_stats(ds, run)
                 if n == 0:
                     _say(f"exp3: {name} delivered no episode to train on")
                     return

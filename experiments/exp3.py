@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pyarrow.parquet as pq
 from scipy.stats import binomtest
 
 from experiments.common import ground_truth, reset_scene, run_tasks
@@ -33,8 +34,18 @@ from services.bus import Bus
 from services.orchestrator.layout import scattered
 from services.policy.model import KeyframePolicy, extract_samples, load_policy, save_policy, train
 from services.recording.consolidate import Selection, write_dataset
+from z2s.dataset import data_file
+from z2s.robot.ik import ArmIK
 
-__all__ = ["DEPLOY_SEED", "deploy", "deployment_scene", "export", "fit", "interval"]
+__all__ = [
+    "DEPLOY_SEED",
+    "dataset_stats",
+    "deploy",
+    "deployment_scene",
+    "export",
+    "fit",
+    "interval",
+]
 
 DEPLOY_SEED = 10_000  # deployment layouts: seeded by DEPLOY_SEED + trial, never collected
 YAW_SPREAD_RAD = 0.3  # resets set objects down turned a little; so do deployment layouts
@@ -75,6 +86,38 @@ def export(runs: list[SourceRun], out: Path) -> tuple[Path, int]:
     )
     write_dataset(sel, out)
     return out, len(kept)
+
+
+def dataset_stats(dataset: Path, run: SourceRun) -> dict[str, Any]:
+    """What a policy learns from, compared across sources: how many pick-and-places the
+    trainer finds per episode, how widely the grasps spread over the table, how smooth the
+    arm's motion is, and how many episodes are retries from a scene an earlier try left."""
+    samples = extract_samples(dataset)
+    ik = ArmIK()
+    bases = samples.calibration.T_world_base
+    grasps = np.array(
+        [
+            (bases["left" if a == 0 else "right"] @ ik.fk(kf[1].astype(float)))[:3, 3]
+            for a, kf in zip(samples.arm, samples.keyframes, strict=True)
+        ]
+    ).reshape(-1, 3)
+    table = pq.read_table(data_file(dataset))
+    states = np.asarray(table.column("observation.state").to_pylist(), np.float64)
+    episode = np.asarray(table.column("episode_index").to_pylist())
+    jerks = []
+    for e in np.unique(episode):
+        q = states[episode == e][:, :12]
+        if len(q) > 3:
+            jerks.append(float(np.abs(np.diff(q, n=3, axis=0)).max(axis=1).mean()))
+    kept = run.training_episodes()
+    return {
+        "episodes": len(np.unique(episode)),
+        "pick_and_places": len(samples),
+        "per_episode": len(samples) / max(1, len(np.unique(episode))),
+        "grasp_spread_m": [float(v) for v in grasps[:, :2].std(axis=0)] if len(grasps) else [],
+        "mean_jerk_rad": float(np.mean(jerks)) if jerks else None,
+        "retries": sum(r.attempt > 1 for _, r in kept),
+    }
 
 
 def interval(k: int, n: int) -> tuple[float, float]:

@@ -232,6 +232,44 @@ def _policy(r: dict[str, Any]) -> Table:
     )
 
 
+def _datasets(r: dict[str, Any]) -> Table | None:
+    """What each policy learned from (Exp 3's diagnosis: retries, smoothness, diversity)."""
+    rows = []
+    for s in POLICY_ROWS:
+        st = (r["exp3"]["datasets"].get(s) or {}).get("stats")
+        if not st:
+            continue
+        spread = st["grasp_spread_m"]
+        rows.append(
+            [
+                POLICY_NAMES[s],
+                str(st["episodes"]),
+                str(st["pick_and_places"]),
+                _f(st["per_episode"], 2),
+                " / ".join(f"{100 * v:.1f}" for v in spread) if spread else "—",
+                _f(1e3 * st["mean_jerk_rad"], 2) if st["mean_jerk_rad"] is not None else "—",
+                str(st["retries"]),
+            ]
+        )
+    if not rows:
+        return None
+    return Table(
+        "Training sets compared",
+        [
+            "Data source",
+            "Episodes",
+            "Pick-and-places found",
+            "Per episode",
+            "Grasp spread x / y (cm, std)",
+            "Jerk (mrad/frame³, mean)",
+            "Retries",
+        ],
+        rows,
+        "pick-and-places as the trainer finds them in the recorded joint states; retries: "
+        "episodes recorded from a scene an earlier try had left",
+    )
+
+
 def _profile(r: dict[str, Any]) -> Table | None:
     """Where the wall time goes: each stage's wall seconds and its CPU seconds by service."""
     stages = r.get("stages") or {}
@@ -321,7 +359,7 @@ def targets(r: dict[str, Any]) -> list[str]:
 
 def tables(r: dict[str, Any]) -> list[Table]:
     out = [_table1(r), _table2(r), _fig5(r), _table3(r), _table4(r), _policy(r)]
-    extra = [_flywheel(r), _phases(r), _profile(r)]
+    extra = [_datasets(r), _flywheel(r), _phases(r), _profile(r)]
     return out + [t for t in extra if t is not None]
 
 

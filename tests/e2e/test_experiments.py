@@ -71,6 +71,12 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
         calib = json.loads((ds / "meta" / "calibration.json").read_text())
         assert set(calib["T_world_base"]) == {"left", "right"}
         assert (calib["head"]["width"], calib["head"]["height"]) == (320, 240)
+    # what each policy learned from, compared (pick-and-places found, spread, smoothness)
+    for name, d in r["exp3"]["datasets"].items():
+        if d["episodes"]:
+            assert d["stats"]["episodes"] == d["episodes"], name
+            assert d["stats"]["pick_and_places"] >= 0
+
     # the teleop data Zero2Skill's human minutes buy: the first teleop episodes within them
     budget = rows["zero2skill"]["human_time_s"]
     assert r["exp3"]["equal_minutes_budget_s"] == pytest.approx(budget)
@@ -115,6 +121,7 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
 
     md = (out / "report.md").read_text()
     assert "Where the wall time goes" in md
+    assert "Training sets compared" in md
     assert "Table 1" in md
     assert "Table 2" in md
     assert "(10.42)" in md  # the published figure beside ours
