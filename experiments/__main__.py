@@ -174,8 +174,6 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[st
             async def train_and_deploy(name: str = name, run: exp1.SourceRun = run) -> None:
                 ds, n = exp3.export([run], out / "datasets" / name)
                 e3["datasets"][name] = {"path": str(ds), "episodes": n}
-                if n > 0:
-                    e3["datasets"][name]["stats"] = exp3.dataset_stats(ds, run)
                 if n == 0:
                     _say(f"exp3: {name} delivered no episode to train on")
                     return
@@ -227,6 +225,10 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[st
 
         if "zero2skill" in policies:
             await stages.run("flywheel", flywheel)
+    # derived from what the stages saved (so a resumed run fills in what a newer runner adds)
+    for name, d in e3["datasets"].items():
+        if d["episodes"] and name in data:
+            d["stats"] = exp3.dataset_stats(Path(d["path"]), data[name])
     results["wall_s"] = sum(s["wall_s"] for s in results["stages"].values())
     results["summary"] = summary(results)
     stages.save()
