@@ -29,7 +29,7 @@ from scipy.spatial import cKDTree
 from bench.harness import print_table
 from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
-from schemas.sim import Arm, ObjectPlacement, ObjectState, SceneReset
+from schemas.sim import Arm, FailureKnobs, ObjectPlacement, ObjectState, SceneReset
 from services.motion.tasks import TaskRunner
 from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_legs
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
@@ -50,6 +50,7 @@ CONTEXTS: dict[str, tuple[str, str | None]] = {
     "vegetable_basket": ("sorting", "vegetable_basket"),
 }
 SCENE_CONTAINER = {"basket": "basket", "bluebox": "blue_box", "sorting": "fruit_basket"}
+LOW_OBJECTS = ("chili", "plate")  # what the head depth bias hits (grasped near the table)
 NEIGHBOUR_GAP_M = 0.015  # footprint to footprint, for "next to another object"
 RESET_ATTEMPTS = 3  # a reset round and the loop's retries for what is still inside (N = 3)
 
@@ -215,12 +216,21 @@ def _task(world: SimWorld, name: str, arm: Arm, goal: tuple[float, float]) -> Pi
     return PickPlaceTask(text_prompt=name, object=name, arm=arm, x_place_m=px, y_place_m=py)
 
 
-def trial(category: str, context: str, seed: int, teleop: bool = False) -> TrialResult:
+def trial(
+    category: str,
+    context: str,
+    seed: int,
+    teleop: bool = False,
+    depth_bias_mm: float = 0.0,
+    depth_offset_m: float = 0.0,
+) -> TrialResult:
     """One seeded single-attempt pick-and-place of ``category`` in ``context`` (``teleop``:
-    by the teleoperation stand-in instead of the cell's own grasping)."""
+    by the teleoperation stand-in instead of the cell's own grasping; ``depth_bias_mm``: the
+    head depth knob on; ``depth_offset_m``: the task's grasp that much deeper)."""
     scene, start_in = CONTEXTS[context]
     rng = np.random.default_rng([seed, CATEGORIES.index(category), list(CONTEXTS).index(context)])
-    world = SimWorld(SceneReset(scene=scene, objects=[category], seed=seed))
+    knobs = FailureKnobs(head_depth_bias_mm=depth_bias_mm)
+    world = SimWorld(SceneReset(scene=scene, objects=[category], seed=seed, knobs=knobs))
     names = [category]
     try:
         if start_in is not None:
@@ -232,7 +242,9 @@ def trial(category: str, context: str, seed: int, teleop: bool = False) -> Trial
         else:
             if context == "next_to":
                 other = CATEGORIES[(CATEGORIES.index(category) + 1 + seed % 7) % len(CATEGORIES)]
-                world.reset(SceneReset(scene=scene, objects=[category, other], seed=seed))
+                world.reset(
+                    SceneReset(scene=scene, objects=[category, other], seed=seed, knobs=knobs)
+                )
                 names = [category, other]
                 p = world.data.body(category).xpos
                 gap = world.footprint_radius(category) + world.footprint_radius(other)
@@ -268,7 +280,10 @@ def trial(category: str, context: str, seed: int, teleop: bool = False) -> Trial
             goal = _centre(world, SCENE_CONTAINER[scene])
             want = SCENE_CONTAINER[scene]
         t0 = time.perf_counter()
-        results = asyncio.run(_run(world, [_task(world, category, arm, goal)], teleop))
+        task = _task(world, category, arm, goal).model_copy(
+            update={"depth_offset_m": depth_offset_m}
+        )
+        results = asyncio.run(_run(world, [task], teleop))
         wall = time.perf_counter() - t0
         fault = any(r.status is TaskStatus.fault for r in results)
         reason = _scene_problem(world, names) or _why(results)
@@ -380,6 +395,11 @@ def _teleop_args(a: tuple[str, str, int]) -> TrialResult:
     return trial(*a, teleop=True)
 
 
+def _depth_args(a: tuple[str, int, float, float]) -> TrialResult:
+    category, seed, bias, offset = a
+    return trial(category, "table", seed, depth_bias_mm=bias, depth_offset_m=offset)
+
+
 def _reset_args(a: tuple[str, int]) -> CycleResult:
     return reset_trial(*a, attempts=RESET_ATTEMPTS)
 
@@ -423,6 +443,15 @@ def main(argv: list[str] | None = None) -> int:
         help="also this many seeded layouts per category for the teleoperation stand-in "
         "(collection from the open table and next to another object into the basket)",
     )
+    ap.add_argument(
+        "--depth-bias",
+        default="",
+        help="comma-separated head depth biases (mm): the knob's effect on the low objects "
+        "(chili, plate) picked from the open table into the basket, --depth-trials seeded "
+        "layouts each, without and with each --depth-offsets grasp correction",
+    )
+    ap.add_argument("--depth-trials", type=int, default=20)
+    ap.add_argument("--depth-offsets", default="0.01", help="comma-separated offsets (m)")
     ap.add_argument("--json", action="store_true", help="print one JSON object last")
     ap.add_argument(
         "--results",
@@ -447,6 +476,19 @@ def main(argv: list[str] | None = None) -> int:
             for s in range(args.teleop)
         ]
         teleop = _mapped(pool, _teleop_args, teleop_jobs, "teleop")
+        biases = [float(b) for b in args.depth_bias.split(",") if b.strip()]
+        offsets = [0.0, *(float(o) for o in args.depth_offsets.split(",") if o.strip())]
+        depth_jobs = [
+            (c, s, b, o)
+            for c in LOW_OBJECTS
+            for b in biases
+            for o in offsets
+            for s in range(args.depth_trials)
+        ]
+        depth = list(
+            zip(depth_jobs, _mapped(pool, _depth_args, depth_jobs, "depth knob"), strict=True)
+        )
+        _keep(args.results, "depth knob", [r for _, r in depth])
     rows = []
     rates = []
     for c in CATEGORIES:
@@ -544,6 +586,30 @@ def main(argv: list[str] | None = None) -> int:
         for r in teleop:
             if not r.ok:
                 print(f"  teleop failed: {r.category} {r.context} seed {r.seed}: {r.reason}")
+    if depth:
+        cols = [f"+{1000 * o:.0f} mm deeper" if o else "no correction" for o in offsets]
+        print_table(
+            f"The head depth knob: single-attempt pick from the open table into the basket "
+            f"({args.depth_trials} seeded layouts per cell; successes/trials [Wilson 95 %])",
+            ["object", "bias (mm)", *cols],
+            [
+                [
+                    c,
+                    f"{b:g}",
+                    *(
+                        f"{k}/{len(cell)} [{lo:.2f}, {hi:.2f}]"
+                        for o in offsets
+                        if (
+                            cell := [r for (jc, _, jb, jo), r in depth if (jc, jb, jo) == (c, b, o)]
+                        )
+                        for k in [sum(r.ok for r in cell)]
+                        for lo, hi in [wilson(k, len(cell))]
+                    ),
+                ]
+                for c in LOW_OBJECTS
+                for b in biases
+            ],
+        )
     if args.json:
         print(
             json.dumps(
