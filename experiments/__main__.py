@@ -23,6 +23,8 @@ from collections.abc import Awaitable, Callable
 from pathlib import Path
 from typing import Any
 
+import httpx
+
 from experiments import exp1, exp2, exp3
 from experiments.cell import Cell, running_cell
 from experiments.common import label_episodes
@@ -30,6 +32,7 @@ from experiments.config import ExperimentConfig, load_config
 from experiments.report import render, summary
 from schemas import endpoints as ep
 from schemas.policy import PolicyLoad
+from schemas.run import RunPhase
 from schemas.scenario import Scenario, load_scenario
 from services.bus import Bus
 from services.bus.config import REPO_ROOT
@@ -96,6 +99,7 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[st
     async with Bus(cell.bus_settings(), "experiments", declare_alive=False) as bus:
         if absent := await bus.watch_alive().wait_for(SERVICES, 120):
             raise RuntimeError(f"services not alive: {sorted(absent)}")
+        await _abort_unfinished(cell)
 
         # --- Experiment 1 ------------------------------------------------------------------
         for source in SOURCES:
@@ -232,6 +236,19 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[st
     results["wall_s"] = sum(s["wall_s"] for s in results["stages"].values())
     results["summary"] = summary(results)
     stages.save()
+
+
+async def _abort_unfinished(cell: Cell) -> None:
+    """A stage stopped mid-run left its run unfinished, and the orchestrator takes an
+    unfinished run up again when it starts: abort it, so the stage runs afresh."""
+    headers = {"Authorization": f"Bearer {cell.token}"}
+    async with httpx.AsyncClient(base_url=cell.gateway_url, headers=headers, timeout=60) as web:
+        for run in (await web.get("/runs")).json()["runs"]:
+            if run["state"] not in (RunPhase.done.value, RunPhase.aborted.value):
+                _say(f"aborting run {run['run_id']} ({run['state']}), left by a stopped stage")
+                reason = {"reason": "the experiment was stopped mid-stage; the stage runs again"}
+                r = await web.post(f"/runs/{run['run_id']}/abort", json=reason)
+                r.raise_for_status()
 
 
 def _single_attempt(run: exp1.SourceRun) -> float:
