@@ -18,6 +18,7 @@ import asyncio
 import json
 import os
 import shutil
+import subprocess
 import time
 from collections.abc import Awaitable, Callable
 from pathlib import Path
@@ -65,6 +66,7 @@ class Stages:
         await work()
         cpu1 = self.cell.cpu_seconds()
         self.results["stages"][name] = {
+            "commit": _commit(),
             "wall_s": time.monotonic() - t0,
             "cpu_s": {k: round(v - cpu0.get(k, 0.0), 2) for k, v in cpu1.items()},
         }
@@ -74,6 +76,17 @@ class Stages:
         tmp = self.path.with_suffix(".tmp")
         tmp.write_text(json.dumps(self.results, indent=1, default=str))
         os.replace(tmp, self.path)
+
+
+def _commit() -> str | None:
+    """The code a stage ran (a resumed run's stages may come from different commits)."""
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, check=True
+        )
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return out.stdout.strip()
 
 
 def _source_run(saved: dict[str, Any], scenario: Scenario) -> exp1.SourceRun:
