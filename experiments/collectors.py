@@ -19,6 +19,7 @@ from __future__ import annotations
 import asyncio
 import logging
 import time
+from pathlib import Path
 
 from experiments.teleop import teleoperate
 from schemas import endpoints as ep
@@ -108,29 +109,30 @@ def _record(
     return episode.episode_id
 
 
-async def _recording(ctx: CollectorContext, eid: str) -> None:
-    """Wait until the recorder has opened the episode's log (it records from then on)."""
-    path = ctx.rec.folder / "episodes" / eid / "episode.mcap"
+async def _recorder_wrote(path: Path, what: str) -> bool:
+    """Wait until the recorder has written ``path``; False after ``FINAL_WAIT_S`` (a recorder
+    that is down: the person goes on)."""
     deadline = time.monotonic() + FINAL_WAIT_S
     while not path.exists():
         if time.monotonic() > deadline:
-            log.warning("the recorder has not opened %s; going on", eid)
-            return
+            log.warning("the recorder has not written %s; going on", what)
+            return False
         await asyncio.sleep(0.02)
-    await asyncio.sleep(RECORDER_START_S)
+    return True
+
+
+async def _recording(ctx: CollectorContext, eid: str) -> None:
+    """Wait until the recorder has opened the episode's log (it records from then on)."""
+    path = ctx.rec.folder / "episodes" / eid / "episode.mcap"
+    if await _recorder_wrote(path, f"the log of {eid}"):
+        await asyncio.sleep(RECORDER_START_S)
 
 
 async def _final_taken(ctx: CollectorContext, episode_id: str) -> None:
     """Wait until the recorder has taken the episode's final scene (its ``final/`` state),
-    so that the person setting the next scene up by hand does not change it first; after
-    ``FINAL_WAIT_S`` (a recorder that is down) the person goes on."""
+    so that the person setting the next scene up by hand does not change it first."""
     path = ctx.rec.folder / "episodes" / episode_id / "final" / "ground_truth.json"
-    deadline = time.monotonic() + FINAL_WAIT_S
-    while not path.exists():
-        if time.monotonic() > deadline:
-            log.warning("the recorder took no final state of %s; going on", episode_id)
-            return
-        await asyncio.sleep(0.05)
+    await _recorder_wrote(path, f"the final state of {episode_id}")
 
 
 class ScriptedCollector:

@@ -16,16 +16,20 @@ from tests.conftest import REPO, child_env
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(1500)]
 
 
-def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_path: Path) -> None:
-    out = tmp_path / "exp"
-    proc = subprocess.run(
-        [sys.executable, "-m", "experiments", "--config", "small", "--out", str(out)],
+def _experiments(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "experiments", "--config", "small", "--out", str(out), *extra],
         cwd=REPO,
         env=child_env(Z2S_LOG_LEVEL="WARNING"),
         capture_output=True,
         text=True,
         timeout=1400,
     )
+
+
+def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_path: Path) -> None:
+    out = tmp_path / "exp"
+    proc = _experiments(out)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
     r = json.loads((out / "results.json").read_text())
 
@@ -130,14 +134,7 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
     assert "Collection timeline" in page
 
     # a stopped run goes on where it stopped: with every stage saved, --resume runs none again
-    again = subprocess.run(
-        [sys.executable, "-m", "experiments", "--config", "small", "--out", str(out), "--resume"],
-        cwd=REPO,
-        env=child_env(Z2S_LOG_LEVEL="WARNING"),
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
+    again = _experiments(out, "--resume")
     assert again.returncode == 0, again.stdout[-4000:] + again.stderr[-4000:]
     assert again.stdout.count("done in an earlier run, kept") == len(stages)
     assert json.loads((out / "results.json").read_text())["summary"] == summary
