@@ -197,7 +197,8 @@ def _policy(r: dict[str, Any]) -> Table:
         pub = PUBLISHED["policy"].get(s)
         published = "—" if pub is None else f"{pub:.0f}"
         if d is None:
-            rows.append([POLICY_NAMES[s], str(ds.get("episodes", 0)), "—", "—", "—", published])
+            none = "0 (no episode to train on)" if ds.get("episodes", 0) == 0 else "—"
+            rows.append([POLICY_NAMES[s], str(ds.get("episodes", 0)), none, "—", "—", published])
             continue
         lo, hi = d.get("interval_95", (0.0, 1.0))
         rows.append(
@@ -363,16 +364,21 @@ def tables(r: dict[str, Any]) -> list[Table]:
     return out + [t for t in extra if t is not None]
 
 
-def _rate(dep: dict[str, Any], name: str) -> float | None:
-    d = dep.get(name)
-    return None if d is None else float(d["success_rate"])
+def _rate(r: dict[str, Any], name: str) -> float | None:
+    """A policy's success rate; 0 where its source delivered no episode to train on (no
+    policy succeeds), None where it was not run."""
+    e3 = r.get("exp3", {})
+    d = e3.get("deploy", {}).get(name)
+    if d is not None:
+        return float(d["success_rate"])
+    ds = e3.get("datasets", {}).get(name)
+    return 0.0 if ds is not None and ds["episodes"] == 0 else None
 
 
 def summary(r: dict[str, Any]) -> dict[str, Any]:
     """The run's headline numbers, each keyed by source where it has one."""
     rows = {row["source"]: row for row in r["exp1"]["table1"]}
     z = rows.get("zero2skill", {})
-    dep = r.get("exp3", {}).get("deploy", {})
     key = {"zero2skill": "z2s", "teleop": "teleop", "scripted": "scripts"}
     return {
         "z2s_successful": z.get("successful"),
@@ -385,8 +391,8 @@ def summary(r: dict[str, Any]) -> dict[str, Any]:
         "attempted": {key[s]: row["attempted"] for s, row in rows.items()},
         "tphm": {key[s]: row["tphm"] for s, row in rows.items()},
         "policy_success_rate": {
-            **{key[s]: _rate(dep, s) for s in SOURCES},
-            "teleop_equal_minutes": _rate(dep, "teleop_equal_minutes"),
+            **{key[s]: _rate(r, s) for s in SOURCES},
+            "teleop_equal_minutes": _rate(r, "teleop_equal_minutes"),
         },
         "wall_s": r.get("wall_s"),
     }
