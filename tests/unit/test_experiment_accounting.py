@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -16,7 +17,7 @@ pytestmark = pytest.mark.unit
 
 def _teleop_run(folder: Path) -> SourceRun:
     """Two demonstrations: 30 s and 40 s of teleoperation, 20 s of set-up each."""
-    entries = [
+    entries: list[dict[str, Any]] = [
         {"kind": "run_created", "create": {"human_time": {"monitoring_fraction": 0.0}}},
         {"kind": "human", "what": "plan_confirmation", "duration_s": 60.0},
     ]
@@ -50,7 +51,7 @@ def test_the_timeline_runs_teleoperation_beside_the_robot(tmp_path: Path) -> Non
 
 
 def test_a_source_with_nothing_to_train_on_scores_no_policy_success() -> None:
-    results = {
+    results: dict[str, Any] = {
         "exp1": {"table1": []},
         "exp3": {
             "datasets": {"teleop_equal_minutes": {"episodes": 0}, "teleop": {"episodes": 3}},
