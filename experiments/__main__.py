@@ -244,7 +244,7 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[st
             await stages.run("flywheel", flywheel)
     # derived from what the stages saved (so a resumed run fills in what a newer runner adds)
     for name, d in e3["datasets"].items():
-        if d["episodes"] and name in data:
+        if d["episodes"] and name in data and "stats" not in d:
             d["stats"] = exp3.dataset_stats(Path(d["path"]), data[name])
     results["wall_s"] = sum(s["wall_s"] for s in results["stages"].values())
     results["summary"] = summary(results)

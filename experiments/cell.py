@@ -53,8 +53,9 @@ class Cell:
         return self.data_dir / "runs"
 
 
-def _proc(pid: str) -> tuple[int, float, str] | None:
-    """(parent pid, CPU seconds, ``-m`` module or program) of one process; None if gone."""
+def _proc(pid: str) -> tuple[int, float, str | None] | None:
+    """(parent pid, CPU seconds, the module it runs with ``-m``, if any) of one process; None
+    if it is gone."""
     try:
         stat = Path(f"/proc/{pid}/stat").read_text()
         argv = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
@@ -63,7 +64,7 @@ def _proc(pid: str) -> tuple[int, float, str] | None:
     fields = stat[stat.rindex(")") + 2 :].split()  # after "pid (comm) "
     cpu = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")  # utime + stime
     args = [a.decode(errors="replace") for a in argv if a]
-    module = args[args.index("-m") + 1] if "-m" in args[:-1] else Path(args[0]).name if args else ""
+    module = args[args.index("-m") + 1] if "-m" in args[:-1] else None
     return int(fields[1]), cpu, module
 
 
@@ -79,8 +80,8 @@ def cpu_by_service(root: int) -> dict[str, float]:
             p = procs[p][0]
         if p != root:
             continue  # not the cell's
-        owner = next((c for c in chain if "." in procs[c][2] or procs[c][2] == "sim"), pid)
-        name = procs[owner][2].rsplit(".", 1)[-1]
+        module = next((m for c in chain if (m := procs[c][2]) is not None), "other")
+        name = module.rsplit(".", 1)[-1]
         out[name] = out.get(name, 0.0) + cpu
     return out
 

@@ -296,6 +296,8 @@ def _phases(r: dict[str, Any]) -> Table | None:
     """Zero2Skill's loop, per attempt: commanding the cell, verifying, and the rest."""
     rows = []
     for source, tl in (r["exp1"].get("phase_wall_s") or {}).items():
+        if not tl.get("command_collect"):
+            continue  # a baseline collector's journal carries no loop timings
         rows.append([NAMES.get(source, source), *(_f(tl.get(k, 0.0) / 60) for k in PHASE_KEYS)])
     if not rows:
         return None

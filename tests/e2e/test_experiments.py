@@ -79,7 +79,9 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
     for name, d in r["exp3"]["datasets"].items():
         if d["episodes"]:
             assert d["stats"]["episodes"] == d["episodes"], name
-            assert d["stats"]["pick_and_places"] >= 0
+            # the trainer finds a pick-and-place in every delivered successful episode
+            if name == "zero2skill":
+                assert d["stats"]["pick_and_places"] >= d["episodes"]
 
     # the teleop data Zero2Skill's human minutes buy: the first teleop episodes within them
     budget = rows["zero2skill"]["human_time_s"]
