@@ -18,7 +18,9 @@ import asyncio
 import json
 import os
 import shutil
+import signal
 import subprocess
+import sys
 import time
 from collections.abc import Awaitable, Callable
 from pathlib import Path
@@ -295,6 +297,8 @@ def main(argv: list[str] | None = None) -> int:
         out.mkdir(parents=True)
         results = {"config": cfg.model_dump(mode="json"), "started": time.time()}
     t0 = time.monotonic()
+    # a stopped run (kill, a process manager) stops its cell too: the stages saved are kept
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
     with running_cell(out / "cell") as cell:
         _say(f"cell up; data in {cell.data_dir}")
         asyncio.run(run_all(cfg, cell, out, results))

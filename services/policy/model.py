@@ -48,6 +48,7 @@ __all__ = [
     "Calibration",
     "KeyframePolicy",
     "Samples",
+    "descends",
     "episode_tasks",
     "extract_samples",
     "keyframe_joints",
@@ -77,6 +78,7 @@ MIN_PHASE_FRAMES = 6
 CHAIN_SPEED_RAD = 0.028  # the cell's chain: median per-frame joint motion while moving
 MIN_PACE = 0.2
 MIN_PHASE_RAD = 0.03
+DESCENT_M = 0.01  # a grasp lies at least this far below its pre-grasp and its lift
 POSE_DIM = 9  # position + 6-D rotation (the first two columns of the rotation matrix)
 DENSE = len(KEYFRAMES) * POSE_DIM
 LABEL_SIGMA_PX = 1.0  # the grasp-pixel target is a Gaussian this wide (heatmap pixels)
@@ -134,6 +136,7 @@ class Samples:
     keyframes: np.ndarray  # (N, 5, 6) joint angles of the moving arm
     episodes: np.ndarray  # (N,) episode index in the dataset
     calibration: Calibration
+    dropped: int = 0  # pick-and-places found but not kept (``descends``)
 
     def __len__(self) -> int:
         return len(self.arm)
@@ -262,19 +265,28 @@ def extract_samples(dataset: Path) -> Samples:
             arms.append(arm)
             kfs.append(kf)
             eps.append(int(e))
-    if not images:
-        return Samples(
-            np.zeros((0, IMAGE_H, IMAGE_W, 3), np.uint8),
-            np.zeros(0, np.int64),
-            np.zeros((0, 5, 6), np.float32),
-            np.zeros(0, np.int64),
+    if images:
+        found = Samples(
+            np.stack(images),
+            np.asarray(arms),
+            np.stack(kfs).astype(np.float32),
+            np.asarray(eps),
             calibration,
         )
+        keep = descends(world_keyframes(ArmIK(), found))
+        return Samples(
+            found.images[keep],
+            found.arm[keep],
+            found.keyframes[keep],
+            found.episodes[keep],
+            calibration,
+            dropped=int(np.sum(~keep)),
+        )
     return Samples(
-        np.stack(images),
-        np.asarray(arms),
-        np.stack(kfs).astype(np.float32),
-        np.asarray(eps),
+        np.zeros((0, IMAGE_H, IMAGE_W, 3), np.uint8),
+        np.zeros(0, np.int64),
+        np.zeros((0, 5, 6), np.float32),
+        np.zeros(0, np.int64),
         calibration,
     )
 
@@ -288,6 +300,17 @@ def _from_rot6(v: np.ndarray) -> np.ndarray:
     b = v[3:] - a * float(a @ v[3:])
     b /= max(float(np.linalg.norm(b)), 1e-9)
     return np.stack([a, b, np.cross(a, b)], axis=1)
+
+
+def descends(poses: np.ndarray) -> np.ndarray:
+    """(N, 5, 4, 4) world keyframes -> (N,) which are a pick the keyframes describe: the
+    gripper goes down from the pre-grasp to close and rises again for the lift. The joints
+    alone can segment a pick wrongly: an object slipping mid-move lets the jaws close further
+    with the arm up in the air (a "grasp" 0.5 m above the table), a lift that pauses ends its
+    phase 1 cm up. One such sample is enough to skew the standardised height every other
+    grasp is regressed to."""
+    z = poses[:, :, 2, 3]
+    return np.asarray((z[:, 1] < z[:, 0] - DESCENT_M) & (z[:, 1] < z[:, 2] - DESCENT_M))
 
 
 def world_keyframes(ik: ArmIK, samples: Samples) -> np.ndarray:
@@ -481,6 +504,7 @@ def train(
         losses.append(float(loss.detach()))
     info = {
         "samples": len(samples),
+        "samples_dropped": samples.dropped,
         "episodes": len(set(samples.episodes.tolist())),
         "iterations": iterations,
         "grasp_pixels_outside_image": outside,

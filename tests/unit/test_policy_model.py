@@ -11,6 +11,7 @@ from services.policy.model import (
     IMAGE_W,
     Calibration,
     Samples,
+    descends,
     episode_tasks,
     keyframe_joints,
     train,
@@ -86,6 +87,24 @@ def test_keyframes_are_found_in_a_person_paced_demonstration() -> None:
     assert len(tasks) == 1
     _, _, kf = tasks[0]
     np.testing.assert_allclose(kf, np.stack(targets), atol=0.05)
+
+
+def test_a_closing_that_is_not_a_pick_is_not_learned_from() -> None:
+    """A pick goes down to the grasp and up for the lift. Jaws closing on a slipping object
+    with the arm in the air, or a lift that pauses a centimetre up, are not picks to imitate."""
+    ik = ArmIK()
+    home = np.array([0.0, 0.6, -0.9, 0.0, 0.75, 0.0])
+    pick = ik.fk(home)
+    poses = np.stack([pick] * 5)
+    heights = {
+        "pick": (0.10, 0.03, 0.22),
+        "slip in the air": (0.48, 0.53, 0.29),
+        "lift paused": (0.11, 0.03, 0.035),
+    }
+    batch = np.stack([poses] * len(heights))
+    for i, (pre, grasp, lift) in enumerate(heights.values()):
+        batch[i, :3, 2, 3] = (pre, grasp, lift)
+    assert descends(batch).tolist() == [True, False, False]
 
 
 def _camera_over(points: np.ndarray) -> Calibration:
