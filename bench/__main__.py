@@ -5,9 +5,27 @@ from __future__ import annotations
 import asyncio
 import sys
 
-from bench import bus, chaos, manipulation, orchestrator, parser, recording, reliability
+from bench import (
+    bus,
+    cameras,
+    chaos,
+    manipulation,
+    orchestrator,
+    parser,
+    recording,
+    reliability,
+)
 
-NAMES = ("bus", "manipulation", "reliability", "parser", "recording", "orchestrator", "chaos")
+NAMES = (
+    "bus",
+    "cameras",
+    "manipulation",
+    "reliability",
+    "parser",
+    "recording",
+    "orchestrator",
+    "chaos",
+)
 
 
 def main() -> int:
@@ -23,6 +41,8 @@ def main() -> int:
         parser.main()
     if not which or "recording" in which:
         recording.main()
+    if not which or "cameras" in which:
+        cameras.main()
     if not which or "orchestrator" in which:
         asyncio.run(orchestrator.main())
     if "chaos" in which:  # minutes per process: asked for by name only

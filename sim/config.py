@@ -31,6 +31,10 @@ class SimSettings(BaseSettings):
     idle_joint_hz: float = Field(default=RATE_HZ, gt=0, le=200)
     # Camera publish rate while an arm moves (sim-time Hz): the recorded video rate.
     motion_camera_hz: float = Field(default=10.0, gt=0, le=60)
+    # Depth in the frames published while an arm moves. Off by default: then only the
+    # recorder listens, and it logs RGB; perception captures with the arms still. Depth costs
+    # a second render pass and 4 bytes a pixel on the bus (`python -m bench cameras`).
+    motion_depth: bool = False
     # The hardware bindings: each camera's resolution and depth (this driver serves a cell
     # whose arms and cameras are all bound to "sim").
     bindings: Path = Field(

@@ -110,14 +110,17 @@ class SimService:
             )
         )
 
-    def publish_cameras(self) -> None:
+    def publish_cameras(self, *, depth: bool = True) -> None:
+        """One frame from each camera someone listens to; RGB-D where it is bound so and
+        ``depth`` (frames an arm's motion publishes leave it out: ``motion_depth``)."""
         w = self.world
         for cam, pub in self.cam_pubs.items():
             if cam in w.knobs.silent_cameras or not pub.has_subscribers:
                 continue
             width, height = self._size(cam)
-            depth = self._camera(cam).depth
-            arrays = w.render(cam, depth=depth, width=width, height=height)
+            arrays = w.render(
+                cam, depth=depth and self._camera(cam).depth, width=width, height=height
+            )
             fx, fy, cx, cy = w.camera_intrinsics(cam, width, height)
             meta = CameraFrameMeta(
                 header=pub.header(stamp_ns=self._sim_ns()),
@@ -188,7 +191,7 @@ class SimService:
                         max_err = max(max_err, float(err.max()))
                     self.publish_joints(moving=True)
                     if w.time_s - self._last_camera_sim_s >= cam_period - 1e-9:
-                        self.publish_cameras()
+                        self.publish_cameras(depth=self.settings.motion_depth)
                     if real_time:
                         lag = (w.time_s - start_sim) - (time.monotonic() - start_wall)
                         await asyncio.sleep(max(0.0, lag))
@@ -203,7 +206,7 @@ class SimService:
                             break
                         self.publish_joints(moving=True)
                         if w.time_s - self._last_camera_sim_s >= cam_period - 1e-9:
-                            self.publish_cameras()
+                            self.publish_cameras(depth=self.settings.motion_depth)
                         await asyncio.sleep(0)
                 fault = w.fault
                 if fault is not None:  # the sim, not a person, puts the scene back

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import time
 
 import numpy as np
 
@@ -55,17 +56,26 @@ class PerceptionService:
         await asyncio.Event().wait()
 
     async def _fresh_frame(self, camera: str, timeout_s: float) -> Frame[CameraFrameMeta]:
-        try:
-            return await self.bus.capture(ep.camera(camera), timeout_s)
-        except TimeoutError:
-            raise Rejected(f"camera {camera!r} published no frame for {timeout_s:.1f} s") from None
+        """The camera's next RGB-D frame. A frame published while an arm moves may carry no
+        depth (the sim leaves it out then); the next one taken still does."""
+        deadline = time.monotonic() + timeout_s
+        frame = None
+        while frame is None or "depth_m" not in frame.arrays:
+            left = deadline - time.monotonic()
+            if left <= 0 and frame is not None:
+                raise Rejected(f"camera {camera!r} sends no depth image: it cannot be planned on")
+            try:
+                frame = await self.bus.capture(ep.camera(camera), max(left, 0.0))
+            except TimeoutError:
+                raise Rejected(
+                    f"camera {camera!r} published no frame for {timeout_s:.1f} s"
+                ) from None
+        return frame
 
     async def perceive(self, req: PerceiveRequest) -> Frame[PerceptionMeta]:
         cam = req.camera
         if req.fresh or cam not in self._captured:
             frame = await self._fresh_frame(cam, req.timeout_s)
-            if "depth_m" not in frame.arrays:
-                raise Rejected(f"camera {cam!r} sends no depth image: it cannot be planned on")
             self._captured[cam] = frame
             if self.http is None:
                 await self._refresh_embedded(cam)

@@ -3,6 +3,7 @@ motion, driven through the task interface and judged by the sim's ground truth."
 
 from __future__ import annotations
 
+import asyncio
 from collections.abc import AsyncIterator, Iterator
 
 import numpy as np
@@ -102,6 +103,30 @@ async def test_each_category_is_picked_into_the_basket(bus: Bus, obj: str) -> No
             break
     assert r.status is TaskStatus.completed, f"{r.failed_phase}: {r.reason}"
     assert await container_of(bus, obj) == "basket"
+
+
+async def test_frames_leave_depth_out_while_an_arm_moves_and_planning_still_gets_it(
+    bus: Bus,
+) -> None:
+    """The recorded motion frames are RGB (the recorder logs RGB; depth would double the
+    sim's camera work); every plan, made with the arms still, is made on depth."""
+    await reset(bus, ["banana"], SEEDS["banana"])
+    heard: list[bool] = []
+
+    async def listen() -> None:
+        async with bus.subscribe_frames(ep.camera("head"), maxsize=256) as sub:
+            async for frame in sub:
+                heard.append("depth_m" in frame.arrays)
+
+    listener = asyncio.create_task(listen())
+    await asyncio.sleep(0.5)
+    try:
+        result = await run(bus, [await basket_task(bus, "banana")])
+    finally:
+        listener.cancel()
+    assert result.results[0].status is TaskStatus.completed, result.results[0].reason
+    assert heard.count(False) >= 20, "the arm's motion published no RGB-only frames"
+    assert heard.count(True) >= 1, "no frame with the arms still carried depth"
 
 
 async def test_guards_reject_with_the_field_named_and_no_motion(bus: Bus) -> None:
