@@ -10,7 +10,9 @@ so that perception, motion, recording and the orchestrator work on it unchanged:
   radians within the arm model's joint limits, finger openings in metres within the stroke,
   at least ``MIN_JOINT_HZ`` while idle, stamps strictly increasing on the cell's clock;
 - ``sim/camera/<name>``: RGB uint8 at the declared size, with its intrinsics and a rigid
-  ``T_world_cam``; where declared RGB-D, float32 depth in metres aligned to the colour image;
+  ``T_world_cam``; where declared RGB-D, float32 depth in metres aligned to the colour image
+  in every frame taken with the arms still (a driver may leave it out while an arm moves:
+  the recorder logs RGB, and perception waits for a still frame);
   stamps on the same clock as the joint states;
 - ``sim/execute``: a trajectory is tracked (the reply's final joints at the last target, the
   reply's ``sim_time_s`` the cell's clock), the joint states say ``moving`` meanwhile, the
