@@ -25,6 +25,7 @@ NAMES = (
     "recording",
     "orchestrator",
     "chaos",
+    "speed",
 )
 
 
@@ -45,6 +46,8 @@ def main() -> int:
         cameras.main()
     if not which or "orchestrator" in which:
         asyncio.run(orchestrator.main())
+    if "speed" in which:  # two cells one after the other: asked for by name only
+        asyncio.run(orchestrator.speed())
     if "chaos" in which:  # minutes per process: asked for by name only
         chaos.main(rest)
     return 0

@@ -69,9 +69,10 @@ async def _run(bus: Bus, k: int) -> tuple[RunPublic, float, float]:
     return st, wall, truth1.sim_time_s - truth0.sim_time_s
 
 
-async def main(k: int = 20) -> None:
-    with tempfile.TemporaryDirectory() as tmp, router() as endpoint:
-        env = child_env(Z2S_CELL=CELL, Z2S_ZENOH_CONNECT=endpoint, Z2S_DATA_DIR=tmp)
+async def _cell_run(k: int, tmp: str, **settings: str) -> tuple[RunPublic, float, float]:
+    """A K-episode run on a fresh cell of these services (``settings``: their environment)."""
+    with router() as endpoint:
+        env = child_env(Z2S_CELL=CELL, Z2S_ZENOH_CONNECT=endpoint, Z2S_DATA_DIR=tmp, **settings)
         procs = [
             subprocess.Popen([sys.executable, "-m", m], env=env, cwd=REPO)
             for m in SERVICES.values()
@@ -82,12 +83,38 @@ async def main(k: int = 20) -> None:
             ) as bus:
                 if await bus.watch_alive().wait_for(set(SERVICES), 90):
                     raise RuntimeError("services did not start")
-                st, wall, sim = await _run(bus, k)
+                return await _run(bus, k)
         finally:
             for p in procs:
                 p.send_signal(signal.SIGINT)
             for p in procs:
                 p.wait(timeout=30)
+
+
+async def speed(k: int = 5) -> None:
+    """The loop's wall time with depth in the motion frames and without (the sim's default),
+    the same K-episode run on one machine one after the other."""
+    rows, per = [], {}
+    for label, depth in (("depth in motion frames", "1"), ("RGB-only motion frames", "0")):
+        with tempfile.TemporaryDirectory() as tmp:
+            st, wall, sim = await _cell_run(k, tmp, Z2S_SIM_MOTION_DEPTH=depth)
+        s = st.summary
+        per[label] = wall / max(1, s.attempted_episodes)
+        rows.append(
+            [label, f"{s.successful_episodes}/{s.attempted_episodes}", wall, per[label], sim / wall]
+        )
+    print_table(
+        f"Loop speed: K={k} runs (banana + avocado, basket), recording on",
+        ["motion frames", "counted / attempted", "wall (s)", "wall per attempt (s)", "sim / wall"],
+        rows,
+    )
+    a, b = per.values()
+    print(f"wall per attempt, depth / RGB-only: {a / b:.2f}x")
+
+
+async def main(k: int = 20) -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        st, wall, sim = await _cell_run(k, tmp)
         entries = Journal(Path(st.folder) / "journal.jsonl").entries()
         from services.recording.consolidate import consolidate
 
