@@ -33,6 +33,7 @@ from schemas.sim import Arm, FailureKnobs, ObjectPlacement, ObjectState, SceneRe
 from services.motion.tasks import TaskRunner
 from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_legs
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
+from z2s.stats import wilson
 from z2s.taxonomy import CATEGORIES
 
 _T = TypeVar("_T")
@@ -64,17 +65,6 @@ class TrialResult:
     reason: str
     wall_s: float
     fault: bool
-
-
-def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
-    """Wilson score 95 % interval of a success rate k / n."""
-    if n == 0:
-        return 0.0, 1.0
-    p = k / n
-    den = 1 + z * z / n
-    mid = (p + z * z / (2 * n)) / den
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
-    return max(0.0, mid - half), min(1.0, mid + half)
 
 
 def _bases(world: SimWorld) -> dict[Arm, np.ndarray]:

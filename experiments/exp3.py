@@ -16,7 +16,6 @@ from typing import Any
 
 import numpy as np
 import pyarrow.parquet as pq
-from scipy.stats import binomtest
 
 from experiments.common import ground_truth, reset_scene, run_tasks
 from experiments.exp1 import SourceRun
@@ -36,6 +35,7 @@ from services.policy.model import KeyframePolicy, extract_samples, load_policy, 
 from services.recording.consolidate import Selection, write_dataset
 from z2s.dataset import data_file
 from z2s.robot.ik import ArmIK
+from z2s.stats import wilson
 
 __all__ = [
     "DEPLOY_SEED",
@@ -122,10 +122,7 @@ def dataset_stats(dataset: Path, run: SourceRun) -> dict[str, Any]:
 
 def interval(k: int, n: int) -> tuple[float, float]:
     """The 95 % Wilson score interval of a success rate (k of n trials)."""
-    if n == 0:
-        return (0.0, 1.0)
-    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-    return (float(ci.low), float(ci.high))
+    return wilson(k, n)
 
 
 def fit(
