@@ -78,6 +78,7 @@ MIN_PHASE_FRAMES = 6
 CHAIN_SPEED_RAD = 0.028  # the cell's chain: median per-frame joint motion while moving
 MIN_PACE = 0.2
 MIN_PHASE_RAD = 0.03
+REST_RAD = 0.05  # within this of the episode's first pose, an arm is at rest (home)
 DESCENT_M = 0.01  # a grasp lies at least this far below its pre-grasp and its lift
 POSE_DIM = 9  # position + 6-D rotation (the first two columns of the rotation matrix)
 DENSE = len(KEYFRAMES) * POSE_DIM
@@ -160,8 +161,18 @@ def _segments(moving: np.ndarray) -> list[tuple[int, int]]:
     return out
 
 
+def _left_rest(q: np.ndarray, before: int) -> int:
+    """The last frame up to ``before`` with the arm still at the pose it rested in when the
+    episode began (home): the view the policy gets when it is asked for this pick. The move to
+    the pre-grasp can read as two phases (a min-jerk move stands nearly still where it starts
+    and ends), and its second half starts with the arm already over the object, in view."""
+    at_rest = np.flatnonzero(np.abs(q[: before + 1] - q[0]).max(axis=1) < REST_RAD)
+    return int(at_rest[-1]) if len(at_rest) else before
+
+
 def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
-    """Each pick-and-place in one episode: (arm, frame of its start, (5, 6) keyframes)."""
+    """Each pick-and-place in one episode: (arm, the frame it left its rest pose for it,
+    (5, 6) keyframes)."""
     tasks: list[tuple[int, int, np.ndarray]] = []
     for a in range(2):
         q = states[:, 6 * a : 6 * a + 6]
@@ -221,7 +232,7 @@ def episode_tasks(states: np.ndarray) -> list[tuple[int, int, np.ndarray]]:
                             q[opened - 1],
                         ]
                     )
-                    tasks.append((a, to_pregrasp[0], kf))
+                    tasks.append((a, _left_rest(q, to_pregrasp[0]), kf))
                     i = opened + 1
                 else:
                     # no approach before it: the jaws pre-shaping before the arm set off

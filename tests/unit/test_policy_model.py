@@ -25,13 +25,17 @@ HOME = np.zeros(6)
 
 
 def synthetic_episode(
-    targets: list[np.ndarray], opening: float = 0.035, frames: int = 30
+    targets: list[np.ndarray],
+    opening: float = 0.035,
+    frames: int = 30,
+    via: np.ndarray | None = None,
 ) -> np.ndarray:
     """A left-arm pick-and-place recorded at 30 Hz: home -> pregrasp -> grasp, close, lift,
     transport, lower, open, retract, home; the right arm idle. (T, 14) like the export.
     ``opening``: the jaws pre-shaped to the object on the way to the pre-grasp and opened
     only that far at the release (fully open again at home); ``frames`` per move (a person
-    teleoperating moves slower than the cell's chain)."""
+    teleoperating moves slower than the cell's chain); ``via``: a pose the arm stops at on its
+    way to the pre-grasp."""
     pre, grasp, lift, transport, release = targets
     rows: list[np.ndarray] = []
     q, g = HOME, 0.035
@@ -54,6 +58,10 @@ def synthetic_episode(
             rows.append(np.r_[q + twitch, np.zeros(6), gi, 0.035])
         g = grip
 
+    for _ in range(10):  # at rest at home when the episode begins
+        rows.append(np.r_[HOME, np.zeros(6), g, 0.035])
+    if via is not None:
+        move(via, opening)
     move(pre, opening)
     move(grasp, opening)
     hold(0.012)
@@ -74,7 +82,7 @@ def test_keyframes_are_found_from_the_gripper_and_the_stops(opening: float) -> N
     assert len(tasks) == 1
     arm, start, kf = tasks[0]
     assert arm == 0
-    assert start <= 2
+    assert 8 <= start <= 10  # the frame the arm left home
     np.testing.assert_allclose(kf, np.stack(targets), atol=0.05)
 
 
@@ -86,6 +94,20 @@ def test_keyframes_are_found_in_a_person_paced_demonstration() -> None:
     tasks = episode_tasks(synthetic_episode(targets, opening=0.022, frames=200))
     assert len(tasks) == 1
     _, _, kf = tasks[0]
+    np.testing.assert_allclose(kf, np.stack(targets), atol=0.05)
+
+
+def test_a_pick_is_seen_from_where_the_arm_rested_before_it() -> None:
+    """The policy is asked with the arms at home, so each sample's view is the one before the
+    arm left home, even when its way to the pre-grasp stops half-way."""
+    rng = np.random.default_rng(3)
+    targets = [rng.uniform(-1, 1, 6) for _ in range(5)]
+    episode = synthetic_episode(targets, via=(HOME + targets[0]) / 2)
+    tasks = episode_tasks(episode)
+    assert len(tasks) == 1
+    _, start, kf = tasks[0]
+    assert start < 10 + 15  # in the first half of the move to the stop
+    np.testing.assert_allclose(episode[start, :6], HOME, atol=0.05)
     np.testing.assert_allclose(kf, np.stack(targets), atol=0.05)
 
 
