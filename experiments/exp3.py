@@ -11,6 +11,7 @@ collection), success by the human criterion.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
@@ -75,6 +76,11 @@ def export(runs: list[SourceRun], out: Path) -> tuple[Path, int]:
         (pair for r in runs for pair in r.training_episodes()),
         key=lambda p: (p[1].run_id, p[1].episode_id),
     )
+    manifest = out / "manifest.json"  # written last: the export is complete
+    if manifest.is_file():
+        done = [e["episode_id"] for e in json.loads(manifest.read_text())["episodes"]]
+        if done == [ep.episode_id for _, ep in kept]:
+            return out, len(kept)  # a resumed run: these very episodes were exported already
     instructions = {r.run_id: str(r.public.get("instruction", "")) for r in runs}
     sel = Selection(
         kept=kept,
