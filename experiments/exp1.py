@@ -192,6 +192,10 @@ async def collect(
         while (run := (await web.get(f"/runs/{run_id}")).json())["plan"] is None:
             await asyncio.sleep(0.3)
         edit = {**run["plan"], "reset_scatter_m": scenario.reset_scatter_m}
+        if scenario.reset_scatter_m > 0 and edit["reset_criterion"]["mode"] == "exact_positions":
+            # a fresh layout each episode cannot also be every object back where it started:
+            # the operator who asks for the scatter checks resets for "out of the container"
+            edit["reset_criterion"] = {**edit["reset_criterion"], "mode": "all_outside"}
         if source == "teleop":
             edit = expert_plan(edit, scenario)
     limit = max_alerts if max_alerts is not None else 4 * episodes + 4

@@ -29,7 +29,7 @@ import numpy as np
 from pydantic import TypeAdapter
 
 from schemas import endpoints as ep
-from schemas.criteria import CollectionCriterion, ResetCriterion, render_prompt
+from schemas.criteria import CollectionCriterion, ResetCriterion, ResetMode, render_prompt
 from schemas.endpoints import FrameTopic, Topic
 from schemas.health import StorageHealth
 from schemas.journal import JournalEntry, VerdictRecorded
@@ -292,6 +292,14 @@ class OrchestratorService:
             raise _conflict(run.rec, "AWAIT_CONFIRM")
         plan = req.plan or run.rec.plan
         assert plan is not None
+        if plan.reset_scatter_m > 0 and plan.reset_criterion.mode is ResetMode.exact_positions:
+            raise Rejected(
+                f"the plan asks the reset to lay the objects out afresh (reset_scatter_m "
+                f"{plan.reset_scatter_m:g}) and its reset criterion wants every object back "
+                "exactly where it started (exact_positions): those contradict, so the scatter "
+                "would never apply. Set reset_criterion.mode to all_outside (or any_outside) "
+                "to scatter, or reset_scatter_m to 0 to put things back exactly."
+            )
         self._confirm(run, plan, req.duration_s)
         return self.public(run.rec)
 

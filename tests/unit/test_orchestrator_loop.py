@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from schemas import endpoints as ep
-from schemas.criteria import CollectionCriterion, Containment
+from schemas.criteria import CollectionCriterion, Containment, ResetMode
 from schemas.manipulation import TaskBatch, TaskBatchResult, TaskResult, TaskStatus
 from schemas.memory import (
     Correction,
@@ -290,6 +290,29 @@ async def test_an_unknown_collector_is_refused(make_cell: MakeCell) -> None:
     c = await make_cell([])
     with pytest.raises(RpcRemoteError, match="unknown collector 'nobody'"):
         await c.client.call(ep.RUN_START, RunCreate(collector="nobody"))
+
+
+async def test_a_scatter_the_reset_criterion_forbids_is_refused_at_confirmation(
+    make_cell: MakeCell,
+) -> None:
+    """A plan that asks for fresh layouts and for every object back exactly where it started
+    would silently record one layout; the confirmation says so and changes nothing."""
+    from services.bus import RpcRemoteError
+
+    c = await make_cell([])
+    run = await c.client.call(ep.RUN_START, RunCreate())
+    st = await wait_state(c.client, run.run_id, RunPhase.await_confirm)
+    assert st.plan is not None
+    assert st.plan.reset_criterion.mode is ResetMode.exact_positions
+    scatter = st.plan.model_copy(update={"reset_scatter_m": 0.05})
+    with pytest.raises(RpcRemoteError, match="contradict"):
+        await c.client.call(ep.RUN_CONFIRM, PlanConfirm(run_id=run.run_id, plan=scatter))
+    assert (await wait_state(c.client, run.run_id, RunPhase.await_confirm)).plan is not None
+    relaxed = scatter.model_copy(deep=True)
+    relaxed.reset_criterion.mode = ResetMode.all_outside
+    await c.client.call(ep.RUN_CONFIRM, PlanConfirm(run_id=run.run_id, plan=relaxed))
+    confirmed = [e for e in journal(c, run.run_id) if e["kind"] == "plan_confirmed"]
+    assert [e["plan"]["reset_criterion"]["mode"] for e in confirmed] == ["all_outside"]
 
 
 async def test_planning_survives_a_perception_that_is_down(make_cell: MakeCell) -> None:
