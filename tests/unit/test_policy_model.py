@@ -140,6 +140,7 @@ def _camera_over(points: np.ndarray) -> Calibration:
     return Calibration(K, T, bases)
 
 
+@pytest.mark.timeout(360)  # 250 training steps: minutes when other work shares the cores
 def test_behaviour_cloning_finds_the_object_the_demonstrations_grasped() -> None:
     """Demonstrations grasp a white block wherever it lies; on images it has not seen, the
     policy's grasp point lands on the block."""
