@@ -45,7 +45,6 @@ __all__ = [
     "deployment_scene",
     "export",
     "fit",
-    "interval",
 ]
 
 DEPLOY_SEED = 10_000  # deployment layouts: seeded by DEPLOY_SEED + trial, never collected
@@ -126,11 +125,6 @@ def dataset_stats(dataset: Path, run: SourceRun) -> dict[str, Any]:
     }
 
 
-def interval(k: int, n: int) -> tuple[float, float]:
-    """The 95 % Wilson score interval of a success rate (k of n trials)."""
-    return wilson(k, n)
-
-
 def fit(
     dataset: Path, out: Path, iterations: int, seed: int, init: Path | None = None
 ) -> dict[str, Any]:
@@ -171,7 +165,7 @@ async def deploy(bus: Bus, scenario: Scenario, policy: Path, trials: int) -> dic
         "trials": trials,
         "success": successes,
         "success_rate": successes / trials if trials else 0.0,
-        "interval_95": interval(successes, trials),
+        "interval_95": wilson(successes, trials),
         "object_rate": placed / (trials * len(scenario.objects)) if trials else 0.0,
         "rows": rows,
     }
