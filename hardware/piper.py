@@ -44,6 +44,10 @@ __all__ = ["FEEDBACK_TIMEOUT_S", "ArmReading", "ArmState", "PiperDriver"]
 log = logging.getLogger("z2s.hardware.piper")
 
 FEEDBACK_TIMEOUT_S = 0.25  # joint feedback older than this: the link or the arm is down
+# The joints arrive in three frames (0x2A5-0x2A7), the gripper and the status in others: the
+# first frame heard says the arm is there, not that every field has been heard. ``connect()``
+# returns once feedback has kept coming this long (twenty cycles of the arm's 200 Hz).
+FEEDBACK_SETTLE_S = 0.1
 ARM_STATUS = {  # the 0x2A1 arm_status codes that stop the arm (the vendor's names)
     0x01: "emergency stop",
     0x02: "no IK solution",
@@ -135,7 +139,10 @@ class PiperDriver:
             raise ArmFault(f"{self.arm.value} arm: cannot open {b.can_interface}: {exc}") from exc
         self._sdk = sdk
         deadline = time.monotonic() + timeout_s
-        while self._age_s() > FEEDBACK_TIMEOUT_S:
+        first: float | None = None
+        while first is None or self._stamp() < first + FEEDBACK_SETTLE_S:
+            if first is None and self._age_s() <= FEEDBACK_TIMEOUT_S:
+                first = self._stamp()
             if time.monotonic() > deadline:
                 self._disconnect()
                 raise ArmFault(
@@ -233,8 +240,11 @@ class PiperDriver:
             raise ArmFault(f"{self.arm.value} arm: not connected")
         return self._sdk
 
+    def _stamp(self) -> float:
+        return float(self._api().GetArmJointMsgs().time_stamp)
+
     def _age_s(self) -> float:
-        stamp = float(self._api().GetArmJointMsgs().time_stamp)
+        stamp = self._stamp()
         return math.inf if stamp <= 0 else max(0.0, time.time() - stamp)
 
     def _mode(self) -> None:

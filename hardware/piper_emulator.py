@@ -26,6 +26,7 @@ import argparse
 import contextlib
 import math
 import signal
+import random
 import struct
 import threading
 import time
@@ -87,6 +88,8 @@ class PiperEmulator:
         self._stop = threading.Event()
         self._threads: list[threading.Thread] = []
         self.frames_received = 0
+        self._lose: dict[int, float] = {}  # arbitration id -> the share of its frames lost
+        self._noise = random.Random(0)
 
     # --- what a person at the arm can do ---------------------------------------------------
     def inject_collision(self, motor: int = 2) -> None:
@@ -110,6 +113,12 @@ class PiperEmulator:
     def press_estop(self) -> None:
         with self._lock:
             self.state.estop = True
+
+    def lose_frames(self, arbitration_id: int, share: float) -> None:
+        """This share of the feedback frames with this id is lost on the bus (noise, a full
+        bus), drawn frame by frame from a seeded generator."""
+        with self._lock:
+            self._lose[arbitration_id] = share
 
     def joints(self) -> np.ndarray:
         with self._lock:
@@ -215,6 +224,10 @@ class PiperEmulator:
             out.append((LOW_SPEED_FB[m], struct.pack(">HhbBH", 240, 30, 30, bits, 0)))
         return [can.Message(arbitration_id=i, data=d, is_extended_id=False) for i, d in out]
 
+    def _lost(self, arbitration_id: int) -> bool:
+        share = self._lose.get(arbitration_id, 0.0)
+        return share > 0.0 and self._noise.random() < share
+
     def _feedback(self) -> None:
         period = 1.0 / FEEDBACK_HZ
         last = time.monotonic()
@@ -223,6 +236,7 @@ class PiperEmulator:
             with self._lock:
                 self._step(now - last)
                 frames = self._frames() if self.state.powered else []
+                frames = [f for f in frames if not self._lost(f.arbitration_id)]
             last = now
             for f in frames:
                 with contextlib.suppress(can.CanError):  # a full bus drops feedback, as the arm's

@@ -35,7 +35,7 @@ from schemas.sim import Arm, ExecutionResult, JointTrajectory
 from schemas.workspace import GUARDS, WorkspaceGuards
 from services.bus import RpcError
 from z2s.robot.ik import ArmIK, IKMode
-from z2s.robot.model import GRIPPER_MAX_M
+from z2s.robot.model import GRIPPER_MAX_M, inside_limits
 from z2s.robot.phases import (
     PRE_GRASP_BACKOFF_M,
     RETRACT_M,
@@ -258,6 +258,7 @@ class TaskRunner:
         """One phase; ``speed`` (a task's ``speed_scale``) slows the phases near objects and
         walls (``STRAIGHT``), never the free moves between them."""
         q0, g0 = await self.executor.arm_state(arm)
+        q0 = inside_limits(q0)
         speed = (speed if phase.name in STRAIGHT else 1.0) * self.pace
         if phase.path is not None and phase.duration_s is None:
             points = path_trajectory(q0, phase.path, speed=speed)

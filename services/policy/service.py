@@ -36,7 +36,7 @@ from services.policy.model import (
     load_policy,
 )
 from z2s.robot.ik import ArmIK
-from z2s.robot.model import ARMS, RATE_HZ
+from z2s.robot.model import ARMS, RATE_HZ, inside_limits
 from z2s.robot.phases import PhaseName, min_jerk, phase_duration
 
 __all__ = ["PolicyService"]
@@ -124,7 +124,7 @@ class PolicyService:
     ) -> TaskResult:
         s = self.settings
         sim_s = 0.0
-        q = home
+        q = inside_limits(home)
         plan = [
             (PhaseName.pre_grasp, kf[0], OPEN_M),
             (PhaseName.approach, kf[1], OPEN_M),
@@ -152,7 +152,7 @@ class PolicyService:
                 status, failed, reason = TaskStatus.failed, str(phase), exc.reply.message
                 break
             sim_s += res.sim_time_s
-            q = np.asarray(res.final_rad)
+            q = inside_limits(np.asarray(res.final_rad))
             if phase == "close" and res.final_gripper_m < 0.001 and status is TaskStatus.completed:
                 status, failed = TaskStatus.failed, "close"
                 reason = "the gripper closed on nothing (grasp missed)"

@@ -5,16 +5,18 @@ from __future__ import annotations
 
 import random
 import socket
+import threading
 import time
 from collections.abc import Iterator
 
 import can
 import numpy as np
+import piper_sdk  # noqa: F401  (imported here, not inside the loss window of connect())
 import pytest
 
 from hardware.errors import ArmFault
 from hardware.piper import FEEDBACK_TIMEOUT_S, ArmState, PiperDriver
-from hardware.piper_emulator import PiperEmulator
+from hardware.piper_emulator import JOINT_FB, PiperEmulator
 from schemas.bindings import PiperArm
 from schemas.sim import Arm
 from z2s.robot.model import HOME_RAD
@@ -84,6 +86,23 @@ def test_piper_moves_only_once_enabled_at_the_bindings_speed(
     arm.command(target, 0.02)
     _until(lambda: np.abs(arm.read().q_rad - target).max() < 1e-3)
     _until(lambda: abs(arm.read().gripper_m - 0.02) < 1e-5)
+
+
+def test_piper_connected_while_a_joint_frame_is_lost_reads_every_joint(
+    binding: PiperArm, emulator: PiperEmulator
+) -> None:
+    # Joints 1-2 are unheard for the first 60 ms while the other frames come through: a
+    # driver that trusts the first frame it hears would read them as zero.
+    emulator.lose_frames(JOINT_FB[0], 1.0)
+    heal = threading.Timer(0.06, emulator.lose_frames, (JOINT_FB[0], 0.0))
+    heal.start()
+    drv = PiperDriver(Arm.left, binding)
+    drv.connect()
+    try:
+        assert np.abs(drv.read().q_rad - HOME_RAD).max() < 1e-4
+    finally:
+        heal.join()
+        drv.close()
 
 
 @pytest.mark.parametrize(

@@ -17,7 +17,8 @@ from sim.config import SimSettings
 from sim.service import SimService
 from z2s.robot.guards import trajectory_violations
 from z2s.robot.ik import ArmIK
-from z2s.robot.model import joint_limits
+from z2s.robot.model import inside_limits, joint_limits
+from z2s.robot.phases import min_jerk, phase_duration
 
 pytestmark = pytest.mark.unit
 
@@ -37,6 +38,23 @@ def test_guard_names_the_point_and_the_joint() -> None:
     why = trajectory_violations(_traj(HOME, beyond), ArmIK())
     assert any("point 1" in w and "joint2" in w for w in why), why
     assert trajectory_violations(_traj(HOME, HOME), ArmIK()) == []
+
+
+def test_an_arm_settled_just_past_its_wrist_limit_can_be_moved_off_it() -> None:
+    """Seen in a policy's deployment: the wrist, sent to its limit with an object in hand,
+    stood 2-3 mrad past it, and every trajectory from there was refused at its first point."""
+    lim = joint_limits()
+    stood = np.asarray(HOME)
+    stood[5] = float(lim[5, 0]) - 0.003
+    target = np.asarray(HOME)
+    raw = min_jerk(stood, target, phase_duration(stood, target))
+    assert any(
+        "point 0" in w and "joint6" in w for w in trajectory_violations(_traj(*raw), ArmIK())
+    )
+    start = inside_limits(stood)
+    assert np.abs(start - stood).max() < 0.004  # a step of a few mrad, not a jump
+    fixed = min_jerk(start, target, phase_duration(start, target))
+    assert trajectory_violations(_traj(*fixed), ArmIK()) == []
 
 
 def test_guard_refuses_a_tcp_inside_the_table() -> None:

@@ -28,6 +28,7 @@ __all__ = [
     "T_TCP_WRIST_CAM",
     "WRIST_SELF_DEPTH_M",
     "arm_model",
+    "inside_limits",
     "joint_limits",
 ]
 
@@ -67,6 +68,14 @@ def joint_limits() -> np.ndarray:
     """(6, 2) lower/upper limits of the arm joints, from the arm file."""
     m = arm_model()
     return np.array([m.jnt_range[m.joint(j).id] for j in ARM_JOINTS])
+
+
+def inside_limits(q_rad: np.ndarray) -> np.ndarray:
+    """Where an arm stands, put inside its joint limits: where a trajectory starts from. An arm
+    sent to a limit under load can settle a few mrad past it, and a trajectory whose first point
+    lies there is refused by the motion guard, so the arm could not be moved off the limit."""
+    lim = joint_limits()
+    return np.clip(np.asarray(q_rad, dtype=float), lim[:, 0], lim[:, 1])
 
 
 def _T_tcp_wrist_cam() -> np.ndarray:
