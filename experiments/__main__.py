@@ -1,4 +1,4 @@
-"""``python -m experiments [--config full|small|PATH] [--out DIR] [--resume]``
+"""``python -m experiments [--config full|small|PATH] [--out DIR] [--resume [--redeploy]]``
 (``make experiments``).
 
 Starts a whole cell (``services.launch``) in a fresh data folder, runs the three experiments
@@ -9,6 +9,8 @@ and renders ``report.md`` and ``report.html`` beside it.
 ``results.json`` is rewritten after every stage (each source's collection, Exp 2, each
 policy, the flywheel); ``--resume`` starts the cell again on the same data folder and runs
 only the stages it does not list, so a run that was stopped loses at most the stage it was in.
+``--redeploy`` with it deploys Exp 3's saved policies again and reruns the flywheel, keeping
+the collections and the training: what a change to how policies are executed needs.
 """
 
 from __future__ import annotations
@@ -104,7 +106,13 @@ def _source_run(saved: dict[str, Any], scenario: Scenario) -> exp1.SourceRun:
     )
 
 
-async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[str, Any]) -> None:
+async def run_all(
+    cfg: ExperimentConfig,
+    cell: Cell,
+    out: Path,
+    results: dict[str, Any],
+    redeploy: bool = False,
+) -> None:
     scenario = load_scenario(cfg.exp1.scenario)
     stages = Stages(results, out / "results.json", cell)
     saved: dict[str, Any] = results.setdefault("sources", {})
@@ -191,13 +199,17 @@ async def run_all(cfg: ExperimentConfig, cell: Cell, out: Path, results: dict[st
         for name, run in data.items():
 
             async def train_and_deploy(name: str = name, run: exp1.SourceRun = run) -> None:
+                path = out / "policies" / f"{name}.pt"
+                if redeploy and name in e3["training"] and path.is_file():
+                    _say(f"exp3: deploying the saved {name} policy again, {cfg.exp3.trials} trials")
+                    e3["deploy"][name] = await exp3.deploy(bus, scenario, path, cfg.exp3.trials)
+                    return
                 ds, n = exp3.export([run], out / "datasets" / name)
                 e3["datasets"][name] = {"path": str(ds), "episodes": n}
                 if n == 0:
                     _say(f"exp3: {name} delivered no episode to train on")
                     return
                 _say(f"exp3: training on {n} {name} episodes")
-                path = out / "policies" / f"{name}.pt"
                 e3["training"][name] = await asyncio.to_thread(
                     exp3.fit, ds, path, cfg.exp3.iterations, cfg.seed
                 )
@@ -281,6 +293,12 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="go on with the run in --out: keep the stages its results.json lists",
     )
+    p.add_argument(
+        "--redeploy",
+        action="store_true",
+        help="with --resume: deploy Exp 3's saved policies again, keeping their training (after"
+        " a change to how a policy is executed), and run the flywheel again on them",
+    )
     args = p.parse_args(argv)
     cfg = load_config(args.config)
     out = args.out or REPO_ROOT / "var" / "experiments" / cfg.name
@@ -290,7 +308,14 @@ def main(argv: list[str] | None = None) -> int:
         results = json.loads(saved.read_text())
         if results["config"] != cfg.model_dump(mode="json"):
             raise SystemExit(f"{saved} was made with another configuration than {args.config!r}")
+        if args.redeploy:
+            again = [k for k in results["stages"] if k.startswith("exp3:") or k == "flywheel"]
+            for k in again:
+                del results["stages"][k]
+            results.pop("flywheel", None)
         _say(f"resuming {out}: {', '.join(results['stages']) or 'no stage'} done")
+    elif args.redeploy:
+        raise SystemExit("--redeploy goes with --resume: it deploys the policies of a saved run")
     else:
         if out.exists():
             shutil.rmtree(out)
@@ -301,7 +326,7 @@ def main(argv: list[str] | None = None) -> int:
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
     with running_cell(out / "cell") as cell:
         _say(f"cell up; data in {cell.data_dir}")
-        asyncio.run(run_all(cfg, cell, out, results))
+        asyncio.run(run_all(cfg, cell, out, results, redeploy=args.redeploy))
     results["finished"] = time.time()
     saved.write_text(json.dumps(results, indent=1, default=str))
     md, page = render(results)

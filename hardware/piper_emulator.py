@@ -25,8 +25,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import math
-import signal
 import random
+import signal
 import struct
 import threading
 import time

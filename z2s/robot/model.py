@@ -75,7 +75,8 @@ def inside_limits(q_rad: np.ndarray) -> np.ndarray:
     sent to a limit under load can settle a few mrad past it, and a trajectory whose first point
     lies there is refused by the motion guard, so the arm could not be moved off the limit."""
     lim = joint_limits()
-    return np.clip(np.asarray(q_rad, dtype=float), lim[:, 0], lim[:, 1])
+    out: np.ndarray = np.clip(np.asarray(q_rad, dtype=float), lim[:, 0], lim[:, 1])
+    return out
 
 
 def _T_tcp_wrist_cam() -> np.ndarray:
