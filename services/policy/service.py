@@ -43,6 +43,9 @@ __all__ = ["PolicyService"]
 
 log = logging.getLogger("z2s.policy")
 
+# the phases the jaws hold the object through: closed on nothing there, the task has failed
+HOLDING = (PhaseName.close, PhaseName.lift, PhaseName.transport, PhaseName.lower)
+
 
 class PolicyService:
     def __init__(self, bus: Bus, settings: PolicySettings) -> None:
@@ -153,9 +156,14 @@ class PolicyService:
                 break
             sim_s += res.sim_time_s
             q = inside_limits(np.asarray(res.final_rad))
-            if phase == "close" and res.final_gripper_m < 0.001 and status is TaskStatus.completed:
-                status, failed = TaskStatus.failed, "close"
-                reason = "the gripper closed on nothing (grasp missed)"
+            empty = res.final_gripper_m < 0.001  # the jaws met: nothing between them
+            if empty and status is TaskStatus.completed and phase in HOLDING:
+                status, failed = TaskStatus.failed, str(phase)
+                reason = (
+                    "the gripper closed on nothing (grasp missed)"
+                    if phase == "close"
+                    else f"the object slipped out of the gripper during {phase}"
+                )
         return TaskResult(
             task=task, status=status, failed_phase=failed, reason=reason, sim_time_s=sim_s
         )
