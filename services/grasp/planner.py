@@ -35,7 +35,9 @@ MAX_IK_CHECKS = 20
 # the shoulder (joint 2's origin) from the arm model; Piper reach is ~0.63 m shoulder to flange
 SHOULDER_M = np.array(arm_model().body("link2").pos) + np.array(arm_model().body("link1").pos)
 REACH_M = 0.62
-SUPPORT_PROBE_M = 0.035  # radius of the patch read for the surface height at the place point
+SUPPORT_PROBE_M = 0.035  # least radius of the patch read for the surface height at the place point
+PLACE_MARGIN_M = 0.01  # the object's reach around the place point, beyond its farthest point
+PLACE_TOP_PERCENTILE = 99  # the highest of what lies within it, depth noise aside
 HIDDEN_RING_PX = 12  # how far around the target's mask a raised surface counts as hiding it
 HIDDEN_MARGIN_M = 0.04  # hidden space is kept this far around the target's seen extent
 HIDDEN_STEP_M = 0.005
@@ -69,30 +71,43 @@ def _surface_z(points: np.ndarray, xy: np.ndarray, r0: float, r1: float, q: floa
 
 
 def _measure_support(
-    plan: GraspPlan,
-    points: np.ndarray,
-    on_target: np.ndarray,
-    T_world_base: np.ndarray,
-    place_xy_m: tuple[float, float] | None,
+    plan: GraspPlan, points: np.ndarray, on_target: np.ndarray, base_z: float
 ) -> None:
-    """The surface under the target (just outside its footprint, below its lowest point:
-    the table or a container's floor) and the surface at the place point (the highest of
-    what lies there: a floor, or objects already put down), in the arm's base frame."""
+    """The surface under the target (just outside its footprint, below its lowest point: the
+    table or a container's floor), in the arm's base frame."""
     target, rest = points[on_target], points[~on_target]
     if len(target) < 10 or len(rest) < 10:
         return
-    base_z = float(T_world_base[2, 3])
     centre = target[:, :2].mean(axis=0)
     radius = float(np.max(np.linalg.norm(target[:, :2] - centre, axis=1)))
     low = rest[rest[:, 2] < float(target[:, 2].min()) + 0.004]
     under = _surface_z(low, centre, radius + 0.005, radius + 0.04, 50)
     if under is not None:
         plan.support_z_m = under - base_z
-    if place_xy_m is not None:
-        p = T_world_base @ np.array([place_xy_m[0], place_xy_m[1], 0.0, 1.0])
-        there = _surface_z(rest, p[:2], 0.0, SUPPORT_PROBE_M, 90)
-        if there is not None:
-            plan.place_support_z_m = there - base_z
+
+
+def _measure_place(
+    plan: GraspPlan,
+    points: np.ndarray,
+    on_target: np.ndarray,
+    T_world_base: np.ndarray,
+    place_xy_m: tuple[float, float] | None,
+) -> None:
+    """The surface the chosen grasp puts the target down on, in the arm's base frame: the
+    highest of what lies within the object's reach of the place point (as far as its farthest
+    point from the grasp, plus a margin): a floor, objects already put down, or a container's
+    wall where the object held there would span it. So the object is let go clear of all of
+    it, however it is turned: a long one above a container's rim, not wedged between walls
+    (a learned policy replaying the put-down a few centimetres off catches the wall)."""
+    target, rest = points[on_target], points[~on_target]
+    if place_xy_m is None or len(target) < 10 or len(rest) < 10 or plan.T_base_tcp is None:
+        return
+    grasp = T_world_base @ np.asarray(plan.T_base_tcp)[:, 3]
+    reach = float(np.max(np.linalg.norm(target[:, :2] - grasp[:2], axis=1))) + PLACE_MARGIN_M
+    p = T_world_base @ np.array([place_xy_m[0], place_xy_m[1], 0.0, 1.0])
+    there = _surface_z(rest, p[:2], 0.0, max(SUPPORT_PROBE_M, reach), PLACE_TOP_PERCENTILE)
+    if there is not None:
+        plan.place_support_z_m = there - float(T_world_base[2, 3])
 
 
 def _slide_clear(
@@ -322,7 +337,7 @@ def plan_grasp(
     if len(target):
         seen = np.linalg.inv(T_world_base) @ np.append(np.median(target, axis=0), 1.0)
         plan.seen_at_m = (float(seen[0]), float(seen[1]), float(seen[2]))
-    _measure_support(plan, points, on_target, T_world_base, place_xy_m)
+    _measure_support(plan, points, on_target, float(T_world_base[2, 3]))
     # the space a wall or a neighbour hides beside the target (it crowds the target for the
     # slide too), and where a surface may run on through the target's own shadow
     hidden = _hidden_behind(points, on_target, frame.arrays["pixel"], mask, T_world_cam)
@@ -352,6 +367,7 @@ def plan_grasp(
         return plan
     tried = _choose(plan, cands, T_world_base, ik, home_rad, depth_offset_m)
     if plan.failure is None:
+        _measure_place(plan, points, on_target, T_world_base, place_xy_m)
         return plan
     if candidates is None:
         # none reachable held straight: the same grasps with the hand leaning out over it
@@ -362,6 +378,7 @@ def plan_grasp(
         if len(more):
             tried += _choose(plan, more, T_world_base, ik, home_rad, depth_offset_m)
             if plan.failure is None:
+                _measure_place(plan, points, on_target, T_world_base, place_xy_m)
                 return plan
     plan.failure = GraspFailure.unreachable
     plan.reason = f"the {arm.value} arm cannot reach any of {len(cands)} grasps ({tried} tried)"
