@@ -63,10 +63,11 @@ bench: setup
 
 # The report's experiments in sim, regenerated with fixed seeds (hours: see README);
 # CONFIG=small runs every step on a few episodes; RESUME=1 goes on with a stopped run;
-# REDEPLOY=1 with it deploys the saved policies again (their training kept).
+# REDEPLOY=1 with it deploys the saved policies again (their training kept); RERUN="exp1:scripted"
+# with it runs those stages again and what is built on them.
 CONFIG ?= full
 experiments: setup
-	$(BIN)/python -m experiments --config $(CONFIG) $(if $(RESUME),--resume) $(if $(REDEPLOY),--redeploy)
+	$(BIN)/python -m experiments --config $(CONFIG) $(if $(RESUME),--resume) $(if $(REDEPLOY),--redeploy) $(if $(RERUN),--rerun $(RERUN))
 
 # The export read by LeRobot 0.6 too (make test reads it with LeRobot 0.4.4), in its own Python
 # 3.12 virtualenv made once under ~/.cache/zero2skill (its CUDA torch: a 5.4 GB download);

@@ -11,6 +11,8 @@ policy, the flywheel); ``--resume`` starts the cell again on the same data folde
 only the stages it does not list, so a run that was stopped loses at most the stage it was in.
 ``--redeploy`` with it deploys Exp 3's saved policies again and reruns the flywheel, keeping
 the collections and the training: what a change to how policies are executed needs.
+``--rerun STAGE...`` with it runs the named stages again and every stage built on them (a
+source's collection, its policy; Zero2Skill's, the flywheel too).
 """
 
 from __future__ import annotations
@@ -284,6 +286,45 @@ def _single_attempt(run: exp1.SourceRun) -> float:
     return sum(e.counted for e in firsts) / len(firsts) if firsts else 0.0
 
 
+def downstream(stage: str) -> set[str]:
+    """``stage`` and every stage built on what it produces: a source's episodes train its
+    policy (Zero2Skill's human minutes bound the equal-minutes teleop set, its policy runs the
+    flywheel)."""
+    kind, _, name = stage.partition(":")
+    out = {stage}
+    if kind == "exp1":
+        out.add(f"exp3:{name}")
+        if name in ("zero2skill", "teleop"):
+            out.add(f"exp3:{EQUAL_MINUTES}")
+    if stage in ("exp1:zero2skill", "exp3:zero2skill"):
+        out.add("flywheel")
+    return out
+
+
+def _forget(results: dict[str, Any], stages: list[str]) -> None:
+    """Drop ``stages`` and what is built on them from a saved run, so a resumed run makes them
+    again; an unknown stage name is refused."""
+    known = {f"exp1:{s}" for s in SOURCES} | {f"exp3:{s}" for s in (*SOURCES, EQUAL_MINUTES)}
+    known |= {"exp2", "flywheel"}
+    if bad := sorted(set(stages) - known):
+        raise SystemExit(f"--rerun: no stage {', '.join(bad)} (stages: {', '.join(sorted(known))})")
+    drop = set().union(*(downstream(s) for s in stages))
+    e3 = results.get("exp3", {})
+    for stage in sorted(drop):
+        results["stages"].pop(stage, None)
+        kind, _, name = stage.partition(":")
+        if kind == "exp1":
+            results.get("sources", {}).pop(name, None)
+        elif kind == "exp3":
+            for part in ("datasets", "training", "deploy"):
+                e3.get(part, {}).pop(name, None)
+        elif kind == "flywheel":
+            results.pop("flywheel", None)
+        elif kind == "exp2":
+            results.pop("exp2", None)
+    _say(f"running again: {', '.join(sorted(drop))}")
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m experiments")
     p.add_argument("--config", default="full")
@@ -292,6 +333,14 @@ def main(argv: list[str] | None = None) -> int:
         "--resume",
         action="store_true",
         help="go on with the run in --out: keep the stages its results.json lists",
+    )
+    p.add_argument(
+        "--rerun",
+        nargs="+",
+        default=[],
+        metavar="STAGE",
+        help="with --resume: run these stages again (e.g. exp1:zero2skill), and every stage"
+        " built on what they produce",
     )
     p.add_argument(
         "--redeploy",
@@ -313,9 +362,11 @@ def main(argv: list[str] | None = None) -> int:
             for k in again:
                 del results["stages"][k]
             results.pop("flywheel", None)
+        if args.rerun:
+            _forget(results, args.rerun)
         _say(f"resuming {out}: {', '.join(results['stages']) or 'no stage'} done")
-    elif args.redeploy:
-        raise SystemExit("--redeploy goes with --resume: it deploys the policies of a saved run")
+    elif args.redeploy or args.rerun:
+        raise SystemExit("--redeploy and --rerun go with --resume: they change a saved run")
     else:
         if out.exists():
             shutil.rmtree(out)

@@ -62,3 +62,33 @@ def test_a_source_with_nothing_to_train_on_scores_no_policy_success() -> None:
     assert rates["teleop_equal_minutes"] == 0.0
     assert rates["teleop"] == 0.5
     assert rates["z2s"] is None  # not run
+
+
+def test_running_a_source_again_runs_again_what_was_built_on_it() -> None:
+    from experiments.__main__ import _forget
+
+    stages = [
+        "exp1:zero2skill",
+        "exp1:scripted",
+        "exp1:teleop",
+        "exp2",
+        "exp3:zero2skill",
+        "exp3:scripted",
+        "exp3:teleop",
+        "exp3:teleop_equal_minutes",
+        "flywheel",
+    ]
+    names = ("zero2skill", "scripted", "teleop", "teleop_equal_minutes")
+    results: dict[str, Any] = {
+        "stages": {s: {"wall_s": 1.0} for s in stages},
+        "sources": {s: {} for s in names[:3]},
+        "exp3": {part: {n: {} for n in names} for part in ("datasets", "training", "deploy")},
+        "flywheel": {"round1": {}},
+    }
+    _forget(results, ["exp1:scripted", "exp1:zero2skill"])
+    assert set(results["stages"]) == {"exp1:teleop", "exp2", "exp3:teleop"}
+    assert set(results["sources"]) == {"teleop"}
+    assert set(results["exp3"]["training"]) == {"teleop"}
+    assert "flywheel" not in results
+    with pytest.raises(SystemExit, match="no stage exp1:robot"):
+        _forget(results, ["exp1:robot"])
