@@ -180,7 +180,13 @@ def score_sentence(parser: Parses, meaning: dict[str, Any], sentence: str) -> Ou
             )
         )
     )
-    inverted = any(_opposite(w, g) for w in want_entries for g, _ in got)
+    # the opposite of what was meant, about the same objects ("the plate deeper and the
+    # avocado higher" stores a deeper and a higher rule, neither inverted)
+    inverted = any(
+        _opposite(w, g) and ("objects" not in w or sorted(w["objects"]) == o)
+        for w in want_entries
+        for g, o in got
+    )
     stored = c.kind is CorrectionKind.persistent
     return Outcome(
         meaning=meaning["id"],

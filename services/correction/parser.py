@@ -85,7 +85,10 @@ UNITS = {
     "inch": 0.0254,
     "in": 0.0254,
 }
-_NUM = r"(\d+(?:\.\d+)?|half an?|half|an?|one|two|three|four|five|six|seven|eight|nine|ten)"
+_NUM = (
+    r"((?:\d+|an?|one|two|three|four|five|six|seven|eight|nine|ten) and a half|"
+    r"\d+(?:\.\d+)?|half an?|half|an?|one|two|three|four|five|six|seven|eight|nine|ten)"
+)
 _LEN = re.compile(
     _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
 )
@@ -135,6 +138,8 @@ def sentence_encoder() -> Encoder:
 
 def _number(tok: str) -> float:
     tok = tok.strip().lower()
+    if tok.endswith(" and a half"):  # "one and a half", "2 and a half"
+        return _number(tok.removesuffix(" and a half")) + 0.5
     if tok in WORD_NUMBERS:
         return float(WORD_NUMBERS[tok])
     if tok.startswith("half"):
@@ -569,7 +574,7 @@ class EmbeddedParser:
                     d
                     if re.search(r"\b(forward|further|farther|away)\b", low)
                     else -d
-                    if re.search(r"\b(back|closer|toward)\b", low)
+                    if re.search(r"\b(back|closer|nearer|toward\w*)\b", low)
                     else 0.0
                 )
                 dy = (
@@ -717,7 +722,10 @@ REQUIREMENT = re.compile(
 )
 
 
-_CLAUSE = re.compile(r",\s*(?:and\s+)?(?:then\s+)?|;\s*|\s+and\s+(?=(?:the|for|use|grasp|go)\b)")
+_CLAUSE = re.compile(
+    r",\s*(?:and\s+|but\s+)?(?:then\s+)?|;\s*|\s+but\s+|"
+    r"\s+and\s+(?=(?:the|for|use|grasp|grab|grip|hold|squeeze|go|pick|also)\b)"
+)
 
 
 _PERCENT = re.compile(r"\b(\d{1,3})\s*(?:%|percent)")
@@ -783,7 +791,10 @@ def _clauses(utt: str) -> list[str]:
 
 # words that point at what the ALERT was about instead of naming it
 _PRONOUN = re.compile(r"\b(it|its|that one|this one|that object|this object|the object|them)\b")
-_OTHER_ARM = re.compile(r"\b(other|opposite|another|second) (arm|hand|one|side)\b")
+_OTHER_ARM = re.compile(
+    r"\b(other|opposite|another|second) (arm|hand|one|side)\b|\b(?:switch|swap|change) arms\b|"
+    r"\bthe other\b\s*[.!]*$"
+)
 
 
 def _in_reasons(ctx: CorrectionContext) -> list[str]:
@@ -806,8 +817,8 @@ def _referred(low: str, ctx: CorrectionContext) -> list[str]:
 def _there(low: str, ctx: CorrectionContext) -> str | None:
     """ "there", "in there": the container the ALERT is about (named in its reasons, or the
     scene's only one)."""
-    if not re.search(r"\bthere\b", low):
-        return None
+    if not re.search(r"\bthere\b", low) or re.search(r"\b(?:get|reach|make it) there\b", low):
+        return None  # "it can't get there": reaching, not a place
     text = " ".join(ctx.reasons).lower()
     named = [c for c in ctx.containers if c.replace("_", " ") in text]
     if len(named) == 1:
@@ -884,18 +895,23 @@ def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
 CUE_BONUS = 0.15
 CUES = {
     "relax_collection": re.compile(
-        r"\b(part|partly|partial\w*|piece|sticks? out|half|all the way)\b"
+        r"\b(part|partly|partial\w*|piece|sticks? out|half|all the way|poke\w*|pokes out|"
+        r"hang\w* over|mostly)\b"
     ),
     "tighten_collection": re.compile(r"\b(completely|entirely|fully|not good enough)\b"),
     "relax_reset": re.compile(r"\breset\w*\b|original (spot|position)|same (spot|place)"),
     "segmentation_prompt": re.compile(
         r"\b(is|are) the \w+|looks? like|\bcall(ed)? the\b|\bmeans\b|\brefers? to\b|"
-        r"\bwhen you (search|look)"
+        r"\bwhen you (search|look)|\b(?:look|search) for an? \w+|\bwhen i say\b"
     ),
-    "depth_offset": re.compile(r"\b(deeper|lower|further down|shallow\w*|below)\b"),
+    "depth_offset": re.compile(
+        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|too (?:deep|high|low))\b"
+    ),
     "grip": re.compile(r"\b(firm\w*|gentl\w*|harder|squeeze|hold|grip)\b"),
     "arm_selection": re.compile(
         r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b|"
+        r"\b(?:switch|swap|change) arms\b|\b(?:other|opposite) (?:arm|hand|one|side)\b|"
+        r"\bthe other\b\s*[.!]*$|"
         r"\b(?:with|by|for) the (?:left|right) one\b"
     ),
     "skip_object": re.compile(r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on)\b"),
@@ -908,7 +924,7 @@ CUES = {
     ),
     "physical_reset": re.compile(
         r"\b(by hand|manually|myself|by me|off the floor|"
-        r"(?:i|i've|i have) (?:put|picked|moved|placed|reset|fixed)\b)"
+        r"(?:i|i've|i have) (?:put|picked|moved|placed|reset|fixed)\b|back in place|i did it)"
     ),
     "undo": re.compile(
         r"\b(undo|take (?:that |it )?back|like before|as before|revert\w*|cancel\w*|go back to)\b"

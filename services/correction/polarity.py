@@ -176,7 +176,8 @@ _DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below)\b"
 )
 _DEPTH_HIGHER = re.compile(
-    r"\b(higher|shallower|less deep|further up|farther up|up(?:wards?)?|above|less low)\b"
+    r"\b(higher|shallower|less deep|further up|farther up|up(?:wards?)?|above|less low|"
+    r"rais(?:e|ed|ing))\b"
 )
 _DEPTH_TOO_DEEP = re.compile(_TOO + r"(deep|low|far down)\b")
 _DEPTH_TOO_HIGH = re.compile(_TOO + r"(shallow|high|far up)\b|\bnot deep enough\b")

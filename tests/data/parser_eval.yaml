@@ -1047,3 +1047,198 @@ meanings:
       - hah, nice
       - ok cool thanks
       - this is taking a while
+  # --- tune meanings written in a later round (2026-12-18), from the intents' meanings alone,
+  # to find where the parser fails on sentences it was not developed beside ---
+  - id: late_relax_containment_any_object
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - honestly if most of it is in the basket thats good enough
+      - you're being too picky, a bit hanging over the side is ok
+      - i'd call that inside even with the end poking out
+      - pls accept it when its mostly in
+  - id: late_tighten_containment_any_object
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - nothing may hang over the edge, it all has to be within the walls
+      - only count it once the whole thing is down inside
+      - if any bit is outside the basket then it's a fail
+      - "be stricter: completely in or it doesnt count"
+  - id: late_reset_exact
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - after resetting, each item must sit exactly where it started
+      - the reset only passes if everything is back on its original spot
+      - reset means the same layout as at the start, precisely
+      - put every object back in its starting place when you reset, exactly
+  - id: late_deeper_number
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.015, objects: [avocado]}]}
+    phrasings:
+      - go 15 mm lower on the avocado
+      - the avocado grasp needs to be one and a half centimetres deeper
+      - "avocado: grab 1.5cm further down"
+      - you're too high on the avocado by about 15 millimetres
+  - id: late_higher_number
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, offset_m: 0.01, objects: [gourd]}]}
+    phrasings:
+      - grab the gourd 1 cm higher, you hit the table
+      - the gourd grasp is a centimetre too deep
+      - raise the grasp on the gourd by 10 mm
+      - you go too low on the gourd, one centimeter up
+  - id: late_deeper_no_number
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [grape]}]}
+    phrasings:
+      - the fingers barely touch the grape, go deeper
+      - grab the grape lower down, youre only catching the top
+      - you keep pinching air above the grape
+      - get lower on the grapes
+  - id: late_firm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [pepper]}]}
+    phrasings:
+      - squeeze the pepper harder, it keeps slipping
+      - hold on to the pepper tighter
+      - the pepper falls out, use more force on it
+      - grip teh pepper firmer pls
+  - id: late_gentle
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [carambola]}]}
+    phrasings:
+      - you're crushing the carambola, ease off
+      - less force on the carambola please, it's soft
+      - handle the carambola more softly
+      - don't squeeze the carambola so hard
+  - id: late_arm_named
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [plate]}]}
+    phrasings:
+      - pick the plate up with the left arm from now on
+      - always use the left one for the plate
+      - plate -> left arm
+      - the left arm should handle the plate
+  - id: late_arm_other_from_alert
+    split: tune
+    context:
+      phase: collect
+      objects: [gourd]
+      arms: {gourd: right}
+      reasons: ["the gourd is still on the table"]
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [gourd]}]}
+    phrasings:
+      - try the other arm for that one
+      - switch arms for it
+      - that arm can't get there, use the other
+      - use the opposite arm on the gourd
+  - id: late_skip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - leave the grape alone, we don't need it
+      - forget about the grapes
+      - don't bother picking the grape anymore
+      - drop the grape from the task
+  - id: late_priority_first
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [plate]}]}
+    phrasings:
+      - do the plate before anything else
+      - start with the plate every time
+      - the plate should be picked first
+      - plate first, then the rest
+  - id: late_priority_last
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [banana]}]}
+    phrasings:
+      - leave the banana until the end
+      - pick the banana after everything else
+      - banana goes last
+      - save the banana for last
+  - id: late_retry_limit
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 4}]}
+    phrasings:
+      - give it four tries before you ask me
+      - allow 4 retries
+      - retry up to four times then alert me
+      - let it attempt 4 times before bothering me
+  - id: late_settle_time
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 3}]}
+    phrasings:
+      - give things 3 seconds to stop rolling before checking
+      - wait three seconds before you judge the result
+      - pause 3 s after letting go, then verify
+      - let it settle for three seconds before the check
+  - id: late_segmentation_prompt
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [carambola], words: [star]}]}
+    phrasings:
+      - carambola = that yellow fruit shaped like a star
+      - look for a star fruit when i say carambola
+      - carambola looks like a yellow star
+      - call the carambola a star fruit when you search for it
+  - id: late_nudge_toward_arms
+    split: tune
+    context:
+      phase: collect
+      objects: [chili]
+      reasons: ["the chili is still on the table", "the gripper closed on nothing"]
+    expect: {kind: one_shot, entries: [{kind: nudge, dx: -1}]}
+    phrasings:
+      - just this once, aim a little closer to the robot on the chili
+      - this time grab slightly nearer the arms
+      - for now shift the grasp a bit toward the robot
+      - "once: move it a couple of cm closer to the base"
+  - id: late_physical_reset
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - i put the things back by hand, carry on
+      - i've fixed the table myself, you can continue
+      - i reset it manually, go ahead
+      - everything's back in place, I did it, resume
+  - id: late_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - ok thanks
+      - lol what happened there
+      - i'm getting coffee brb
+      - nice work today
+  - id: late_compound_depth_grip
+    split: tune
+    expect:
+      kind: persistent
+      entries:
+        - {kind: depth_offset, sign: 1, objects: [chili]}
+        - {kind: grip, grip: firm, objects: [pepper]}
+    phrasings:
+      - go deeper on the chili, and hold the pepper tighter
+      - grab the chili lower down and grip the pepper harder
+      - chili needs a deeper grasp, also the pepper a firmer grip
+      - deeper on the chili; firmer on the pepper
+  - id: late_compound_two_depths
+    split: tune
+    expect:
+      kind: persistent
+      entries:
+        - {kind: depth_offset, sign: 1, offset_m: 0.01, objects: [plate]}
+        - {kind: depth_offset, sign: -1, offset_m: 0.01, objects: [avocado]}
+    phrasings:
+      - the plate 1 cm deeper and the avocado 1 cm higher
+      - grab the plate a centimetre lower, and the avocado a centimetre higher
+      - plate 10 mm deeper, avocado 10 mm higher
+      - go 1 cm deeper on the plate but 1 cm higher on the avocado
+  - id: late_note_orientation
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the avocado should sit with its flat side down in the basket
+      - the plate has to lie flat at the bottom, not tilted against the wall
+      - the banana should not be lying on top of the grape
+      - make sure nothing is stacked on top of the plate

@@ -120,3 +120,29 @@ def test_the_scorer_counts_a_rule_stored_for_chatter_and_a_flipped_containment()
     flipped = _Fixed(_persistent(CriterionEdit(containment=Containment.fully), []))
     o = score_sentence(flipped, relax, "partly inside is fine")
     assert (o.intent_ok, o.slots_ok, o.inverted, o.stored_wrong) == (True, False, True, True)
+
+
+def test_two_rules_of_opposite_sign_for_two_objects_are_not_an_inversion() -> None:
+    both = {
+        "id": "b",
+        "split": "tune",
+        "expect": {
+            "kind": "persistent",
+            "entries": [
+                {"kind": "depth_offset", "sign": 1, "objects": ["plate"]},
+                {"kind": "depth_offset", "sign": -1, "objects": ["avocado"]},
+            ],
+        },
+        "phrasings": [],
+    }
+    sentence = "the plate deeper and the avocado higher"
+
+    def reading(plate: float, avocado: float) -> _Fixed:
+        c = _persistent(DepthOffset(offset_m=plate), ["plate"])
+        c.entries += _persistent(DepthOffset(offset_m=avocado), ["avocado"]).entries
+        return _Fixed(c)
+
+    o = score_sentence(reading(0.01, -0.01), both, sentence)
+    assert (o.slots_ok, o.inverted, o.stored_wrong) == (True, False, False)
+    o = score_sentence(reading(-0.01, -0.01), both, sentence)  # the plate's flipped
+    assert (o.slots_ok, o.inverted, o.stored_wrong) == (False, True, True)
