@@ -23,6 +23,8 @@ import pytest
 
 from schemas.run import RunCreate
 from schemas.sim import FailureKnobs, SceneReset
+from services.bus import Bus
+from services.bus.config import BusSettings
 from services.gateway.signing import sign, verify
 from services.launch import cell_services
 from tests.cluster import cluster
@@ -77,14 +79,16 @@ def gateway(
 
 
 @pytest.fixture
-async def api(gateway: str) -> AsyncIterator[httpx.AsyncClient]:
+async def api(gateway: str, router_endpoint: str) -> AsyncIterator[httpx.AsyncClient]:
+    # every service alive, the correction service too (it declares itself once its model is
+    # loaded; preflight does not wait for it, and a reply before then is "please answer again")
+    settings = BusSettings(cell="gw", zenoh_connect=[router_endpoint])
+    async with Bus(settings, "tester", declare_alive=False) as bus:
+        missing = await bus.watch_alive().wait_for(set(SERVICES), 300)
+        assert not missing, f"services never came alive: {sorted(missing)}"
     headers = {"Authorization": f"Bearer {TOKEN}"}
     async with httpx.AsyncClient(base_url=gateway, headers=headers, timeout=180) as c:
-        for _ in range(600):  # every service alive: preflight passes
-            r = await c.get("/health")
-            if r.status_code == 200:
-                break
-            await asyncio.sleep(0.2)
+        assert (await c.get("/health")).status_code == 200
         yield c
 
 
