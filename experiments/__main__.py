@@ -1,4 +1,5 @@
-"""``python -m experiments [--config full|small|PATH] [--out DIR] [--resume [--redeploy]]``
+"""``python -m experiments [--config full|small|PATH] [--out DIR]
+[--resume [--redeploy] [--rerun STAGE...]]``
 (``make experiments``).
 
 Starts a whole cell (``services.launch``) in a fresh data folder, runs the three experiments

@@ -910,9 +910,7 @@ CUES = {
     "grip": re.compile(r"\b(firm\w*|gentl\w*|harder|squeeze|hold|grip)\b"),
     "arm_selection": re.compile(
         r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b|"
-        r"\b(?:switch|swap|change) arms\b|\b(?:other|opposite) (?:arm|hand|one|side)\b|"
-        r"\bthe other\b\s*[.!]*$|"
-        r"\b(?:with|by|for) the (?:left|right) one\b"
+        r"\b(?:with|by|for) the (?:left|right) one\b|" + _OTHER_ARM.pattern
     ),
     "skip_object": re.compile(r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on)\b"),
     "priority": re.compile(

@@ -127,7 +127,7 @@ class PolicyService:
     ) -> TaskResult:
         s = self.settings
         sim_s = 0.0
-        q = inside_limits(home)
+        q = home
         plan = [
             (PhaseName.pre_grasp, kf[0], OPEN_M),
             (PhaseName.approach, kf[1], OPEN_M),
