@@ -83,6 +83,8 @@ DESCENT_M = 0.01  # a grasp lies at least this far below its pre-grasp and its l
 POSE_DIM = 9  # position + 6-D rotation (the first two columns of the rotation matrix)
 DENSE = len(KEYFRAMES) * POSE_DIM
 LABEL_SIGMA_PX = 1.0  # the grasp-pixel target is a Gaussian this wide (heatmap pixels)
+# the same grasp turned 180 deg about its approach (TCP z): parallel jaws cannot tell them apart
+FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])
 
 
 @dataclass(frozen=True)
@@ -334,6 +336,30 @@ def world_keyframes(ik: ArmIK, samples: Samples) -> np.ndarray:
     return out
 
 
+def _closing_yaw(poses: np.ndarray) -> np.ndarray:
+    """(N, 5, 4, 4) -> (N,) the world yaw of the grasp keyframe's closing axis (TCP y)."""
+    return np.asarray(np.arctan2(poses[:, 1, 1, 1], poses[:, 1, 0, 1]))
+
+
+def symmetry_axis(poses: np.ndarray) -> float:
+    """The closing-axis yaw the demonstrations' grasps lie around, each taken modulo 180 deg
+    (half the circular mean of twice their yaws)."""
+    twice = 2.0 * _closing_yaw(poses)
+    return float(0.5 * np.arctan2(np.sin(twice).mean(), np.cos(twice).mean()))
+
+
+def canonical_grasps(poses: np.ndarray, yaw_ref: float) -> np.ndarray:
+    """The keyframes with each pre-grasp and grasp turned 180 deg about the approach where the
+    grasp's closing axis points more than 90 deg from ``yaw_ref``. A demonstration's sign is
+    arbitrary (a planner's tie-break, whichever the wrist reached); regressed as given, two
+    grasps 180 deg apart on the same object average to one closing along it."""
+    out = poses.copy()
+    off = np.angle(np.exp(1j * (_closing_yaw(poses) - yaw_ref)))
+    turn = np.abs(off) > np.pi / 2
+    out[turn, :2] = out[turn, :2] @ FLIP
+    return out
+
+
 def dense_targets(poses: np.ndarray) -> np.ndarray:
     """(N, 5, 4, 4) world keyframe poses -> (N, 45) what the per-pixel heads regress."""
     out = np.zeros((len(poses), len(KEYFRAMES), POSE_DIM), np.float32)
@@ -369,18 +395,36 @@ def keyframe_joints(
 ) -> tuple[np.ndarray, list[str]]:
     """(5, 4, 4) gripper poses in the arm's base frame -> (5, 6) joint targets, each solved
     from the previous one; a pose the arm cannot reach exactly is reached position-first.
-    Returns the keyframes it could not reach too."""
+    Returns the keyframes it could not reach too. Where the pre-grasp or the grasp cannot be
+    reached as predicted, the same grasp turned 180 deg about its approach is tried (the
+    wrist's joint limits allow one of the two)."""
+    q, problems, held = _keyframe_chain(ik, T_base, home)
+    if not held:
+        turned = T_base.copy()
+        turned[:2] = turned[:2] @ FLIP
+        q2, problems2, held2 = _keyframe_chain(ik, turned, home)
+        if held2 and len(problems2) <= len(problems):
+            return q2, problems2
+    return q, problems
+
+
+def _keyframe_chain(
+    ik: ArmIK, T_base: np.ndarray, home: np.ndarray
+) -> tuple[np.ndarray, list[str], bool]:
+    """The joint targets, the keyframes not reached, and whether the pre-grasp and the grasp
+    were reached as posed (not position-first)."""
     q = np.asarray(home, dtype=float)
-    out, problems = [], []
+    out, problems, held = [], [], True
     for k, (T, mode) in enumerate(zip(T_base, IK_MODES, strict=True)):
         res = ik.solve(T, q, mode=mode)
         if not res.ok and mode is IKMode.pose:
+            held = False
             res = ik.solve(T, q, mode=IKMode.position_first)
         if not res.ok:
             problems.append(f"{KEYFRAMES[k]} unreachable ({res.describe()})")
         q = res.q
         out.append(q)
-    return np.stack(out), problems
+    return np.stack(out), problems, held
 
 
 def _block(c_in: int, c_out: int, dilation: int = 1) -> nn.Sequential:
@@ -393,6 +437,7 @@ def _block(c_in: int, c_out: int, dilation: int = 1) -> nn.Sequential:
 
 class KeyframePolicy(nn.Module):
     coords: torch.Tensor
+    yaw_ref: torch.Tensor
     pixel_mean: torch.Tensor
     dense_mean: torch.Tensor
     dense_std: torch.Tensor
@@ -416,6 +461,7 @@ class KeyframePolicy(nn.Module):
             torch.linspace(-1, 1, IMAGE_H), torch.linspace(-1, 1, IMAGE_W), indexing="ij"
         )
         self.register_buffer("coords", torch.stack([xs, ys])[None])
+        self.register_buffer("yaw_ref", torch.zeros(()))  # canonical_grasps' reference (rad)
         self.register_buffer("pixel_mean", torch.full((IMAGE_H, IMAGE_W, 3), 127.0))
         self.register_buffer("dense_mean", torch.zeros(DENSE))
         self.register_buffer("dense_std", torch.ones(DENSE))
@@ -471,6 +517,9 @@ def train(
     if init is not None:
         model.load_state_dict(init.state_dict())
     poses = world_keyframes(ArmIK(), samples)
+    if init is None:
+        model.yaw_ref.fill_(symmetry_axis(poses))
+    poses = canonical_grasps(poses, float(model.yaw_ref))
     dense = torch.from_numpy(dense_targets(poses))
     if init is None:
         model.pixel_mean.copy_(torch.from_numpy(samples.images.astype(np.float32).mean(0)))
@@ -533,6 +582,8 @@ def save_policy(model: KeyframePolicy, path: Path, info: dict[str, Any]) -> None
 
 def load_policy(path: Path) -> KeyframePolicy:
     model = KeyframePolicy()
-    model.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    state = torch.load(path, map_location="cpu", weights_only=True)
+    state.setdefault("yaw_ref", torch.zeros(()))  # a policy saved before grasps were canonical
+    model.load_state_dict(state)
     model.eval()
     return model

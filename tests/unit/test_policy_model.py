@@ -7,10 +7,12 @@ import numpy as np
 import pytest
 
 from services.policy.model import (
+    FLIP,
     IMAGE_H,
     IMAGE_W,
     Calibration,
     Samples,
+    canonical_grasps,
     descends,
     episode_tasks,
     keyframe_joints,
@@ -174,6 +176,101 @@ def test_behaviour_cloning_finds_the_object_the_demonstrations_grasped() -> None
     assert np.median(errors) < 0.02, errors
 
 
+def _down_grasp(x: float, y: float, z: float, closing_yaw: float) -> np.ndarray:
+    """A grasp pose straight down with the jaws closing along ``closing_yaw`` (arm base)."""
+    closing = np.array([np.cos(closing_yaw), np.sin(closing_yaw), 0.0])
+    down = np.array([0.0, 0.0, -1.0])
+    T = np.eye(4)
+    T[:3, :3] = np.stack([np.cross(closing, down), closing, down], axis=1)
+    T[:3, 3] = (x, y, z)
+    return T
+
+
+def _bar_demonstrations(
+    n: int, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``n`` grasps across a bar lying at a random yaw, each demonstrated with the wrist
+    turned one way round or the other at random (parallel jaws cannot tell): (joint
+    keyframes (n, 5, 6), grasp points (n, 3), the bar's across direction (n,), whether the
+    wrist was turned the other way (n,))."""
+    ik = ArmIK()
+    kfs, points, across, turned = [], [], [], []
+    for _ in range(n):
+        q = np.array([rng.uniform(-0.3, 0.3), rng.uniform(0.6, 0.8), -0.8, 0.0, 0.6, 0.0])
+        # -1.57 +- 0.45 rad or the same +pi: both within the wrist's +-2.09 rad
+        q[5] = -np.pi / 2 + rng.uniform(-0.45, 0.45)
+        grasp = ik.fk(q)
+        flip = bool(rng.integers(0, 2))
+        if flip:
+            q[5] += np.pi
+        chain = np.stack([q] * 5)
+        chain[:, 1] += np.array([-0.1, 0.0, -0.15, -0.2, -0.1])  # above, at, up, away, down
+        chain[3:, 0] += 0.4
+        kfs.append(chain)
+        points.append(grasp[:3, 3])
+        across.append(float(np.arctan2(grasp[1, 1], grasp[0, 1])))
+        turned.append(flip)
+    return (
+        np.asarray(kfs, np.float32),
+        np.asarray(points),
+        np.asarray(across),
+        np.asarray(turned),
+    )
+
+
+def _bar_image(calib: Calibration, point: np.ndarray, across: float) -> np.ndarray:
+    """A white bar 7 cm long and 1.4 cm wide, its long side at right angles to ``across``."""
+    image = np.full((IMAGE_H, IMAGE_W, 3), 60, np.uint8)
+    along = np.array([-np.sin(across), np.cos(across), 0.0])
+    side = np.array([np.cos(across), np.sin(across), 0.0])
+    for s in np.linspace(-0.035, 0.035, 36):
+        for t in np.linspace(-0.007, 0.007, 8):
+            u, v = np.round(calib.project((point + s * along + t * side)[None])[0]).astype(int)
+            image[v, u] = 255
+    return image
+
+
+def _yaw_off(closing: np.ndarray, across: float) -> float:
+    """Degrees between a closing axis and a direction, modulo 180 (the jaws are symmetric)."""
+    d = abs(closing[0] * np.cos(across) + closing[1] * np.sin(across)) / np.hypot(*closing[:2])
+    return float(np.degrees(np.arccos(np.clip(d, 0.0, 1.0))))
+
+
+def test_grasps_180_degrees_apart_become_one_label() -> None:
+    """The same grasp demonstrated one way round or the other is learned as one."""
+    turned = np.stack([_down_grasp(0.3, 0.0, 0.05, 0.4)] * 5)
+    other = np.stack([_down_grasp(0.3, 0.0, 0.05, 0.4 + np.pi)] * 5)
+    out = canonical_grasps(np.stack([turned, other]), yaw_ref=0.4)
+    np.testing.assert_allclose(out[1, :2], out[0, :2], atol=1e-9)
+    np.testing.assert_allclose(out[1, 2:], other[2:], atol=1e-9)  # the carry is left as shown
+
+
+@pytest.mark.timeout(360)  # 250 training steps: minutes when other work shares the cores
+def test_behaviour_cloning_closes_the_jaws_across_the_object_however_they_were_shown() -> None:
+    """Demonstrations close the jaws across a bar lying at any yaw, half of them turned 180
+    deg (the planner's tie-break, whichever way the wrist reached). On bars it has not seen,
+    the policy closes across the bar, not along the average of the two ways round."""
+    rng = np.random.default_rng(4)
+    n, held_out = 48, 8
+    kfs, points, across, turned = _bar_demonstrations(n, rng)
+    assert 0.3 < turned.mean() < 0.7
+    calib = _camera_over(points)
+    images = np.stack([_bar_image(calib, p, a) for p, a in zip(points, across, strict=True)])
+    train_set = Samples(
+        images[:-held_out],
+        np.zeros(n - held_out, np.int64),
+        kfs[:-held_out],
+        np.arange(n - held_out),
+        calib,
+    )
+    model, _ = train(train_set, iterations=250, seed=0)
+    off = []
+    for i in range(n - held_out, n):
+        _, T = model.predict(images[i], calib)
+        off.append(_yaw_off(T[1, :3, 1], across[i]))
+    assert np.median(off) < 15.0, off
+
+
 def test_keyframe_poses_become_joint_targets_the_arm_reaches() -> None:
     ik = ArmIK()
     q_demo = np.array([[0.1, 0.7, -0.8, 0.0, 0.6, 0.1]] * 5) + np.linspace(0, 0.2, 5)[:, None]
@@ -182,3 +279,22 @@ def test_keyframe_poses_become_joint_targets_the_arm_reaches() -> None:
     assert problems == []
     for qk, Tk in zip(q, T, strict=True):
         np.testing.assert_allclose(ik.fk(qk)[:3, 3], Tk[:3, 3], atol=2e-3)
+
+
+def test_a_grasp_the_wrist_cannot_turn_to_is_reached_the_other_way_round() -> None:
+    """A predicted grasp past the wrist's limit is the same grasp turned 180 deg about the
+    approach: the joint targets reach it that way round, as posed, not position-first."""
+    ik = ArmIK()
+    for wrist in np.radians([-40.0, -15.0, 10.0, 35.0]):
+        q_demo = np.array([[0.1, 0.7, -0.8, 0.0, 0.6, wrist]] * 5)
+        q_demo[:, 1] += np.array([-0.1, 0.0, -0.15, -0.2, -0.1])  # above, at, up, away, down
+        q_demo[3:, 0] += 0.4
+        chain = np.stack([ik.fk(q) for q in q_demo])
+        chain[:2] = chain[:2] @ FLIP  # the wrist would have to turn past its limit for these
+        q, problems = keyframe_joints(ik, chain, np.zeros(6))
+        assert problems == []
+        for k in (0, 1):
+            got = ik.fk(q[k])
+            np.testing.assert_allclose(got[:3, 3], chain[k, :3, 3], atol=2e-3)
+            assert float(got[:3, 2] @ chain[k, :3, 2]) > np.cos(np.radians(2.0))  # approach
+            assert abs(float(got[:3, 1] @ chain[k, :3, 1])) > np.cos(np.radians(2.0))
