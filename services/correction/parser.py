@@ -225,6 +225,11 @@ class EmbeddedParser:
     def classify(self, utterance: str) -> tuple[str, float]:
         """Best intent and its score: max cosine similarity to the intent's examples (object
         names masked, so the phrasing decides, not the fruit) plus a bonus for its cue words."""
+        ranked = self.ranked(utterance)
+        return ranked[0]
+
+    def ranked(self, utterance: str) -> list[tuple[str, float]]:
+        """Every intent with its score (see :meth:`classify`), best first."""
         v = self.encode([_mask(utterance)])[0]
         sims = self.protos @ v
         best: dict[str, float] = {}
@@ -234,8 +239,7 @@ class EmbeddedParser:
         for label, cue in CUES.items():
             if label in best and cue.search(low):
                 best[label] += CUE_BONUS
-        intent = max(best, key=lambda k: best[k])
-        return intent, best[intent]
+        return sorted(best.items(), key=lambda kv: -kv[1])
 
     def parse(self, req: ParseRequest) -> Correction:
         """One sentence; a compound one ("the chili 2 cm deeper, and the plate 1 cm deeper")
@@ -269,9 +273,14 @@ class EmbeddedParser:
         return self._parse_one(utt, req)
 
     def _parse_one(self, utt: str, req: ParseRequest) -> Correction:
-        intent, conf = self.classify(utt)
+        ranked = self.ranked(utt)
+        (intent, conf), (other, other_conf) = (
+            ranked[0],
+            ranked[1] if len(ranked) > 1 else ("", -1.0),
+        )
+        close_call = conf - other_conf < CLOSE_CALL_MARGIN
         if UNDO.search(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
-            intent, conf = "undo", max(conf, self.threshold)
+            intent, conf, close_call = "undo", max(conf, self.threshold), False
         if intent == "chatter":
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -324,7 +333,27 @@ class EmbeddedParser:
         if isinstance(first, CriterionEdit) and first.note:
             intent = "verification_note"
         out.confidence, out.intent = conf, intent
-        return _as_edits(out, req.memory)
+        out = _as_edits(out, req.memory)
+        if (
+            close_call
+            and steered is None
+            and out.kind is not CorrectionKind.not_understood
+            and self._reads_as(other, utt, req)
+        ):
+            return _read_back(out, conf, intent)  # two readings this close: ask which
+        return out
+
+    def _reads_as(self, intent: str, utt: str, req: ParseRequest) -> bool:
+        """Whether the sentence makes a correction read as ``intent`` too (its slots found,
+        or its object taken from the ALERT)."""
+        if intent in ("", "chatter"):
+            return False
+        try:
+            return self._build(intent, utt, req).kind is not CorrectionKind.not_understood
+        except _Guessed:
+            return True
+        except _Refused:
+            return False
 
     def _build(self, intent: str, utt: str, req: ParseRequest) -> Correction:
         low = utt.lower()
@@ -855,6 +884,11 @@ SEGMENT_PHRASE = (
 )
 READ_BACK = "read_back"
 READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not refuse
+# the best intent ahead of the next by less than this, and the sentence reads as the next one
+# too (its slots are there): two readings are close, ask. Set from
+# leave-one-out classification of intents.yaml's own examples (each against the rest): below
+# 0.03 lay 6 of the 22 it got wrong and 2 of the 90 it got right (below 0.05: 8 and 3).
+CLOSE_CALL_MARGIN = 0.03
 CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
 # intents a containment sentence is often mistaken for: "... still counts as in the basket"
 # (sorting), "don't be so strict about the banana" (skip), "make sure it is not ..." (grip)

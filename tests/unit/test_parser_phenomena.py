@@ -6,6 +6,7 @@ the round applies to the tasks it concerns and the motion then runs slower."""
 from __future__ import annotations
 
 import asyncio
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -365,3 +366,23 @@ def test_the_gripper_names_the_arm(parser: EmbeddedParser) -> None:
     adj = stored(parser, "the avocado with the right gripper from now on")
     assert isinstance(adj, ArmChoice)
     assert adj.arm is Arm.right
+
+
+def test_a_sentence_that_reads_as_two_corrections_alike_is_asked_back(tmp_path: Path) -> None:
+    """Two intents whose examples the sentence matches equally well, and whose slots it fills
+    both: the parser asks which was meant and stores nothing; a sentence that reads as one of
+    them is stored."""
+    intents = tmp_path / "intents.yaml"
+    intents.write_text(
+        "depth_offset: [grasp the banana differently]\n"
+        "grip: [grasp the banana differently]\n"
+        "chatter: [hello there how are you]\n"
+    )
+    p = EmbeddedParser(intents=intents)
+    both = parse(p, "grasp the chili firmer 1 cm deeper")
+    assert both.kind is CorrectionKind.read_back, both.message
+    assert both.message.startswith("Did you mean:")
+    one = parse(p, "grasp the chili 1 cm deeper")
+    assert one.kind is CorrectionKind.persistent, one.message
+    (entry,) = one.entries
+    assert isinstance(entry.correction, DepthOffset)

@@ -142,40 +142,6 @@ def _camera_over(points: np.ndarray) -> Calibration:
     return Calibration(K, T, bases)
 
 
-@pytest.mark.timeout(360)  # 250 training steps: minutes when other work shares the cores
-def test_behaviour_cloning_finds_the_object_the_demonstrations_grasped() -> None:
-    """Demonstrations grasp a white block wherever it lies; on images it has not seen, the
-    policy's grasp point lands on the block."""
-    rng = np.random.default_rng(1)
-    ik = ArmIK()
-    n, held_out = 56, 8
-    home = np.array([0.0, 0.6, -0.9, 0.0, 0.75, 0.0])
-    kfs = np.stack([home + rng.uniform(-0.25, 0.25, (5, 6)) for _ in range(n)]).astype(np.float32)
-    arms = np.zeros(n, np.int64)
-    grasp = np.stack([ik.fk(k[1])[:3, 3] for k in kfs])
-    calib = _camera_over(grasp)
-    uv = calib.project(grasp)
-    assert (uv[:, 0] > 4).all()
-    assert (uv[:, 0] < IMAGE_W - 4).all()
-    assert (uv[:, 1] > 4).all()
-    assert (uv[:, 1] < IMAGE_H - 4).all()
-    images = np.full((n, IMAGE_H, IMAGE_W, 3), 60, np.uint8)
-    for i, (u, v) in enumerate(np.round(uv).astype(int)):
-        images[i, v - 3 : v + 4, u - 3 : u + 4] = 255
-    train_set = Samples(
-        images[:-held_out], arms[:-held_out], kfs[:-held_out], np.arange(n - held_out), calib
-    )
-    model, info = train(train_set, iterations=250, seed=0)
-    assert info["loss_last"] < info["loss_first"]
-    errors = []
-    for i in range(n - held_out, n):
-        arm, T = model.predict(images[i], calib)
-        assert arm == 0
-        assert T.shape == (5, 4, 4)
-        errors.append(np.linalg.norm(T[1, :2, 3] - grasp[i, :2]))
-    assert np.median(errors) < 0.02, errors
-
-
 def _down_grasp(x: float, y: float, z: float, closing_yaw: float) -> np.ndarray:
     """A grasp pose straight down with the jaws closing along ``closing_yaw`` (arm base)."""
     closing = np.array([np.cos(closing_yaw), np.sin(closing_yaw), 0.0])
@@ -245,16 +211,21 @@ def test_grasps_180_degrees_apart_become_one_label() -> None:
     np.testing.assert_allclose(out[1, 2:], other[2:], atol=1e-9)  # the carry is left as shown
 
 
-@pytest.mark.timeout(360)  # 250 training steps: minutes when other work shares the cores
-def test_behaviour_cloning_closes_the_jaws_across_the_object_however_they_were_shown() -> None:
-    """Demonstrations close the jaws across a bar lying at any yaw, half of them turned 180
-    deg (the planner's tie-break, whichever way the wrist reached). On bars it has not seen,
-    the policy closes across the bar, not along the average of the two ways round."""
+@pytest.mark.timeout(600)  # 250 training steps: minutes when other work shares the cores
+def test_behaviour_cloning_grasps_the_object_across_however_the_jaws_were_shown() -> None:
+    """Demonstrations grasp a white bar wherever it lies, the jaws closing across it, half of
+    them with the wrist turned 180 deg (the planner's tie-break, whichever way the wrist
+    reached). On images it has not seen, the policy's grasp lands on the bar and closes across
+    it, not along the average of the two ways round."""
     rng = np.random.default_rng(4)
-    n, held_out = 48, 8
+    n, held_out = 56, 8
     kfs, points, across, turned = _bar_demonstrations(n, rng)
     assert 0.3 < turned.mean() < 0.7
     calib = _camera_over(points)
+    uv = calib.project(points)
+    assert (uv > 6).all()
+    assert (uv[:, 0] < IMAGE_W - 6).all()
+    assert (uv[:, 1] < IMAGE_H - 6).all()
     images = np.stack([_bar_image(calib, p, a) for p, a in zip(points, across, strict=True)])
     train_set = Samples(
         images[:-held_out],
@@ -263,11 +234,16 @@ def test_behaviour_cloning_closes_the_jaws_across_the_object_however_they_were_s
         np.arange(n - held_out),
         calib,
     )
-    model, _ = train(train_set, iterations=250, seed=0)
-    off = []
+    model, info = train(train_set, iterations=250, seed=0)
+    assert info["loss_last"] < info["loss_first"]
+    errors, off = [], []
     for i in range(n - held_out, n):
-        _, T = model.predict(images[i], calib)
+        arm, T = model.predict(images[i], calib)
+        assert arm == 0
+        assert T.shape == (5, 4, 4)
+        errors.append(np.linalg.norm(T[1, :2, 3] - points[i, :2]))
         off.append(_yaw_off(T[1, :3, 1], across[i]))
+    assert np.median(errors) < 0.02, errors
     assert np.median(off) < 15.0, off
 
 
