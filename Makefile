@@ -47,10 +47,11 @@ up: setup
 	$(BIN)/z2s up
 
 # The suite on TEST_WORKERS processes (each with its own Zenoh router, cells and ports), a
-# test file to one process so its module fixtures (a running cell) start once.
+# test file to one process so its module fixtures (a running cell) start once, the files with
+# long tests first (tests/conftest.py).
 TEST_WORKERS ?= 2
 test: check test-packages
-	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder
 
 check: setup
 	$(BIN)/ruff format --check .
