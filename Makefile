@@ -47,11 +47,10 @@ up: setup
 	$(BIN)/z2s up
 
 # The suite on TEST_WORKERS processes (each with its own Zenoh router, cells and ports), a
-# test file to one process so its module fixtures (a running cell) start once, the files with
-# long tests first (tests/conftest.py).
+# test file to one process so its module fixtures (a running cell) start once.
 TEST_WORKERS ?= 2
 test: check test-packages
-	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 
 check: setup
 	$(BIN)/ruff format --check .

@@ -20,14 +20,6 @@ REPO = Path(__file__).resolve().parents[1]
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 
-def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Files with a test marked ``long`` first (the end-to-end ones before the rest), then the
-    others, each in its own order: on several processes the longest work starts first and the
-    short tests fill in beside it (``make test`` keeps this order: ``--no-loadscope-reorder``)."""
-    long_files = {item.path for item in items if item.get_closest_marker("long")}
-    items.sort(key=lambda item: (item.path not in long_files, item.path.parent.name != "e2e"))
-
-
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

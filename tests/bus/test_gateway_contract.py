@@ -92,7 +92,6 @@ def test_refusals_map_to_404_409_and_422_with_the_reason(gateway: str) -> None:
         assert c.get("/runs").json() == {"runs": []}  # refused requests changed nothing
 
 
-@pytest.mark.long
 def test_schemathesis_finds_no_server_error_and_no_undocumented_status(
     gateway: str, tmp_path: Path
 ) -> None:

@@ -18,7 +18,6 @@ pytestmark = [pytest.mark.e2e, pytest.mark.chaos, pytest.mark.timeout(900)]
 K = 2
 
 
-@pytest.mark.long
 @pytest.mark.parametrize("victim", ["motion", "recording"])
 def test_a_service_killed_mid_phase_loses_no_episode_and_counts_none_twice(
     tmp_path: Path, victim: str

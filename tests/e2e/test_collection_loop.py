@@ -298,7 +298,6 @@ async def test_killed_orchestrator_resumes_without_losing_or_doubling_episodes(
     assert len({e.episode_id for e in rec.episodes}) == len(rec.episodes)
 
 
-@pytest.mark.long
 async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_path: Path) -> None:
     from services.recording.consolidate import consolidate, select
     from services.recording.rejudge import final_criterion, rejudge_episode

@@ -27,7 +27,6 @@ def _experiments(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
     )
 
 
-@pytest.mark.long
 def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_path: Path) -> None:
     out = tmp_path / "exp"
     proc = _experiments(out)

@@ -211,7 +211,6 @@ def test_grasps_180_degrees_apart_become_one_label() -> None:
     np.testing.assert_allclose(out[1, 2:], other[2:], atol=1e-9)  # the carry is left as shown
 
 
-@pytest.mark.long
 @pytest.mark.timeout(600)  # 250 training steps: minutes when other work shares the cores
 def test_behaviour_cloning_grasps_the_object_across_however_the_jaws_were_shown() -> None:
     """Demonstrations grasp a white bar wherever it lies, the jaws closing across it, half of
