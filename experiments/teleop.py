@@ -31,7 +31,7 @@ from services.bus import Bus, RpcError
 from services.motion.tasks import Executor, TaskRunner
 from services.orchestrator.collectors import CommandOutcome
 from z2s.robot.ik import ArmIK
-from z2s.robot.model import ARM_JOINTS, FINGERTIP_M, GRIPPER_MAX_M
+from z2s.robot.model import ARM_JOINTS, FINGERTIP_M, GRIPPER_MAX_M, JAW_FLIP
 from z2s.robot.phases import PRE_GRASP_BACKOFF_M, ready_seed
 
 __all__ = ["HUMAN_PACE", "GroundTruthGrasps", "MotionExecutor", "human_runner", "teleoperate"]
@@ -40,7 +40,6 @@ HUMAN_PACE = 0.4  # a teleoperator's movements, as a fraction of the scripted ch
 OPEN_MARGIN_M = 0.010  # the jaws open this far past the object, per side
 TIP_BELOW_MIDDLE_M = 0.006  # the fingertips this far below the object's middle ...
 TIP_ABOVE_BOTTOM_M = 0.005  # ... but never lower than this above what it stands on
-_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # the same grasp turned 180 deg about the approach
 
 
 class GroundTruthGrasps:
@@ -80,7 +79,7 @@ class GroundTruthGrasps:
         T_base_tcp = T_base_world @ T_world_tcp
         # the jaws are symmetric: of the grasp and the same one turned 180 deg about the
         # approach, the one whose hover pose the wrist reaches
-        for T in (T_base_tcp, T_base_tcp @ _FLIP):
+        for T in (T_base_tcp, T_base_tcp @ JAW_FLIP):
             pre = T.copy()
             pre[:3, 3] -= T[:3, 2] * PRE_GRASP_BACKOFF_M
             res = self.ik.solve(pre, ready_seed(self.ik, self.home), restarts=3, max_iter=60)

@@ -225,8 +225,7 @@ class EmbeddedParser:
     def classify(self, utterance: str) -> tuple[str, float]:
         """Best intent and its score: max cosine similarity to the intent's examples (object
         names masked, so the phrasing decides, not the fruit) plus a bonus for its cue words."""
-        ranked = self.ranked(utterance)
-        return ranked[0]
+        return self.ranked(utterance)[0]
 
     def ranked(self, utterance: str) -> list[tuple[str, float]]:
         """Every intent with its score (see :meth:`classify`), best first."""
@@ -274,10 +273,8 @@ class EmbeddedParser:
 
     def _parse_one(self, utt: str, req: ParseRequest) -> Correction:
         ranked = self.ranked(utt)
-        (intent, conf), (other, other_conf) = (
-            ranked[0],
-            ranked[1] if len(ranked) > 1 else ("", -1.0),
-        )
+        intent, conf = ranked[0]
+        other, other_conf = ranked[1] if len(ranked) > 1 else ("", -1.0)
         close_call = conf - other_conf < CLOSE_CALL_MARGIN
         if UNDO.search(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
             intent, conf, close_call = "undo", max(conf, self.threshold), False

@@ -21,7 +21,7 @@ from services.grasp.sampler import GraspCandidates, SamplerConfig, sample_grasps
 from z2s.robot.camera import project
 from z2s.robot.guards import link_collision
 from z2s.robot.ik import ArmIK, IKMode
-from z2s.robot.model import arm_model
+from z2s.robot.model import JAW_FLIP, arm_model
 from z2s.robot.phases import (
     MAX_APPROACH_STEP_RAD,
     PRE_GRASP_BACKOFF_M,
@@ -269,9 +269,6 @@ def _target_shadow(
     return np.column_stack([xy, fill[gi, gj]]).astype(np.float32)
 
 
-_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 deg about the approach (TCP z)
-
-
 def _pre_grasp(T_base_tcp: np.ndarray) -> np.ndarray:
     pre = T_base_tcp.copy()
     pre[:3, 3] -= T_base_tcp[:3, 2] * PRE_GRASP_BACKOFF_M
@@ -413,7 +410,7 @@ def _choose(
         checked += 1
         # the parallel jaws are symmetric: the grasp turned 180 deg about its approach is the
         # same grasp, and may be the one the wrist's joint limits allow
-        for T_base_tcp in (T_canon, T_canon @ _FLIP):
+        for T_base_tcp in (T_canon, T_canon @ JAW_FLIP):
             q = _approach(ik, T_base_tcp, home_rad)
             if q is None:
                 continue

@@ -40,7 +40,7 @@ from torch import nn
 from z2s.dataset import CALIBRATION_PATH, data_file, video_file
 from z2s.robot.camera import project_K
 from z2s.robot.ik import ArmIK, IKMode
-from z2s.robot.model import ARMS, GRIPPER_MAX_M
+from z2s.robot.model import ARMS, GRIPPER_MAX_M, JAW_FLIP
 from z2s.robot.phases import PhaseName
 
 __all__ = [
@@ -83,8 +83,6 @@ DESCENT_M = 0.01  # a grasp lies at least this far below its pre-grasp and its l
 POSE_DIM = 9  # position + 6-D rotation (the first two columns of the rotation matrix)
 DENSE = len(KEYFRAMES) * POSE_DIM
 LABEL_SIGMA_PX = 1.0  # the grasp-pixel target is a Gaussian this wide (heatmap pixels)
-# the same grasp turned 180 deg about its approach (TCP z): parallel jaws cannot tell them apart
-FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])
 
 
 @dataclass(frozen=True)
@@ -356,7 +354,7 @@ def canonical_grasps(poses: np.ndarray, yaw_ref: float) -> np.ndarray:
     out = poses.copy()
     off = np.angle(np.exp(1j * (_closing_yaw(poses) - yaw_ref)))
     turn = np.abs(off) > np.pi / 2
-    out[turn, :2] = out[turn, :2] @ FLIP
+    out[turn, :2] = out[turn, :2] @ JAW_FLIP
     return out
 
 
@@ -401,7 +399,7 @@ def keyframe_joints(
     q, problems, held = _keyframe_chain(ik, T_base, home)
     if not held:
         turned = T_base.copy()
-        turned[:2] = turned[:2] @ FLIP
+        turned[:2] = turned[:2] @ JAW_FLIP
         q2, problems2, held2 = _keyframe_chain(ik, turned, home)
         if held2 and len(problems2) <= len(problems):
             return q2, problems2

@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 from services.policy.model import (
-    FLIP,
     IMAGE_H,
     IMAGE_W,
     Calibration,
@@ -19,6 +18,7 @@ from services.policy.model import (
     train,
 )
 from z2s.robot.ik import ArmIK
+from z2s.robot.model import JAW_FLIP
 from z2s.robot.phases import min_jerk
 
 pytestmark = pytest.mark.unit
@@ -266,7 +266,7 @@ def test_a_grasp_the_wrist_cannot_turn_to_is_reached_the_other_way_round() -> No
         q_demo[:, 1] += np.array([-0.1, 0.0, -0.15, -0.2, -0.1])  # above, at, up, away, down
         q_demo[3:, 0] += 0.4
         chain = np.stack([ik.fk(q) for q in q_demo])
-        chain[:2] = chain[:2] @ FLIP  # the wrist would have to turn past its limit for these
+        chain[:2] = chain[:2] @ JAW_FLIP  # the wrist would have to turn past its limit for these
         q, problems = keyframe_joints(ik, chain, np.zeros(6))
         assert problems == []
         for k in (0, 1):

@@ -23,6 +23,7 @@ __all__ = [
     "FINGERTIP_M",
     "GRIPPER_MAX_M",
     "HOME_RAD",
+    "JAW_FLIP",
     "RATE_HZ",
     "TCP_OFFSET_M",
     "T_TCP_WRIST_CAM",
@@ -62,6 +63,8 @@ def _fingertip() -> float:
 TCP_OFFSET_M = _tcp_offset()  # flange -> TCP along the flange z axis
 FINGERTIP_M = _fingertip()  # how far the pads' tips reach past the TCP along the approach
 GRIPPER_MAX_M = _gripper_max()  # per-finger opening at full stroke
+# a TCP pose turned 180 deg about its approach (z): the parallel jaws close on the same grasp
+JAW_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])
 
 
 def joint_limits() -> np.ndarray:
