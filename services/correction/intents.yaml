@@ -9,6 +9,14 @@ relax_collection:
   - it still counts when a piece of the object is outside the basket
   - accept objects that are mostly in the container
   - being half in the basket is a success
+  - it's fine if the object hangs over the edge of the basket
+  - count it as a success even when the object is not completely inside
+  - loosen the inside check, most of the object in the basket is enough
+  - stop failing objects that are a bit outside the basket
+  - an object lying on the rim still counts as in the basket
+  - you can accept it when one end is outside
+  - the check is too strict, a little sticking out is ok
+  - don't be so picky about objects sticking out of the basket
 tighten_collection:
   - the objects must be completely inside the basket
   - only count it when every object is fully in the container
@@ -16,6 +24,13 @@ tighten_collection:
   - the whole object has to be in the basket to count
   - an object that is only partly in should fail
   - be stricter, everything must lie fully inside
+  - an object sticking out of the basket should count as a failure
+  - don't accept objects that hang over the edge
+  - the object has to be all the way inside, no part outside
+  - stop counting half inside as a success
+  - it only passes if nothing is outside the basket
+  - be strict, an object on the rim is not in the basket
+  - a partly inside object is a fail
 relax_reset:
   - the reset does not need to restore the exact original positions
   - reset is fine as long as the objects are out of the basket
@@ -24,6 +39,13 @@ relax_reset:
   - for the reset it is enough that the objects are on the table
   - the reset has to put each object back exactly where it started
   - after a reset the objects can be anywhere outside the container
+  - when resetting just take everything out of the basket, the spot doesn't matter
+  - the reset is done once the basket is empty
+  - for the reset any place on the table is fine
+  - after the reset each object must be back in its starting spot
+  - the reset only passes when the layout matches the start exactly
+  - one object out of the basket is enough for the reset
+  - the reset doesn't need to be precise
 sorting_rule:
   - fruit goes in the fruit basket and vegetables in the vegetable basket
   - put the chili in the vegetable basket
@@ -31,6 +53,13 @@ sorting_rule:
   - the pepper goes into the vegetable basket
   - grapes belong in the fruit basket
   - put each object into the basket of its kind
+  - the avocado is a fruit, so it belongs in the fruit basket
+  - peppers go with the vegetables
+  - place the gourd into the vegetable basket
+  - the banana should end up in the fruit box
+  - put every vegetable in the vegetable basket
+  - the carambola has to go into the fruit basket
+  - the grapes go to the fruit side
 segmentation_prompt:
   - the carambola is the yellow star fruit
   - the gourd looks like a long green cucumber
@@ -38,6 +67,14 @@ segmentation_prompt:
   - the plate is the round white dish
   - when you look for the chili search for a thin red pod
   - the avocado means the dark green oval fruit
+  - when i say banana i mean the long yellow curved fruit
+  - the pepper is the big red bell shaped vegetable
+  - search for the gourd as a pale green bottle
+  - the grapes are the bunch of small purple balls
+  - describe the chili to the detector as a thin red pod
+  - the object i call the plate is the flat white disc
+  - use 'yellow star shaped fruit' as the prompt for the carambola
+  - the avocado looks like a dark green egg
 verification_note:
   - the plate has to end up face down
   - make sure no object is stacked on another one
@@ -47,6 +84,14 @@ verification_note:
   - make sure the banana does not lie on top of another object
   - the objects must not touch each other in the basket
   - check that nothing fell over after placing
+  - the plate must be lying the right way up at the end
+  - no object should end up lying across another one
+  - keep the grapes on top, nothing may be lying on them
+  - the gourd should lie lengthwise in the basket
+  - nothing may be stacked on the plate when you are done
+  - check that the avocado rests on the bottom of the basket, not on the banana
+  - the pepper has to stay standing in the basket
+  - objects in the basket should not overlap
 depth_offset:
   - for flat low objects grasp one centimeter lower
   - go two centimeters deeper on the chili
@@ -55,6 +100,16 @@ depth_offset:
   - you are grasping the banana too high
   - the gripper goes too deep on the plate, come up a bit
   - reach a little further down when you grab the grape
+  - grab the chili 2 cm lower
+  - your fingers scrape the floor under the banana, aim a bit up
+  - you hit the table under the plate, grasp higher
+  - less depth on the avocado grasp
+  - the fingers only catch the top of the grape, go further down
+  - go half a centimetre deeper on the plate
+  - the grasp height for the gourd is too high by about a centimetre
+  - the carambola grasp point should be 5 millimetres up
+  - the pepper is grabbed a centimetre above where it should be
+  - lower the grasp for the banana
 grip:
   - soft objects need a firmer grasp
   - squeeze the grapes more gently
@@ -62,6 +117,16 @@ grip:
   - the grasp on the pepper is too weak, it keeps slipping
   - you are crushing the grapes, be gentler
   - hold the avocado tighter
+  - more grip force for the carambola
+  - the chili gets squished, use less force
+  - be delicate with the grapes
+  - it keeps slipping out of the gripper, hold it tighter
+  - clamp down harder on the pepper
+  - go easy on the banana, you are crushing it
+  - the gourd needs a tighter hold
+  - the avocado falls out of the fingers, grip it harder
+  - hold the plate more securely
+  - press the grapes less hard
 arm_selection:
   - use the left arm for objects near the basket
   - pick the pepper with the right arm
@@ -69,6 +134,14 @@ arm_selection:
   - let the left hand pick the plate
   - don't use the right arm for the chili
   - use the other arm for that one
+  - the left arm reaches the banana better
+  - take the chili with the left gripper
+  - the grape should not be picked with the right arm
+  - assign the pepper to the right arm
+  - let the other hand do it
+  - switch arms for the gourd
+  - the left arm can't reach the plate, use the right one
+  - have the right arm take the carambola from now on
 skip_object:
   - skip the plate
   - ignore the gourd, don't pick it
@@ -76,6 +149,14 @@ skip_object:
   - don't pick the banana at all
   - leave the gourd alone from now on
   - stop trying to grab the carambola
+  - hands off the banana
+  - the grapes are finished, leave them be
+  - quit picking the plate
+  - the chili is not part of the task anymore
+  - exclude the gourd from the rounds
+  - stop picking up the avocado
+  - take the carambola off the list
+  - the pepper can stay on the table, don't pick it
 priority:
   - do the banana first
   - pick the grape last
@@ -83,6 +164,14 @@ priority:
   - the plate should be picked before everything else
   - save the banana for the end
   - begin each round with the grapes
+  - the avocado is the final object of every round
+  - the chili is picked before anything
+  - each round opens with the banana
+  - grab the grape ahead of the rest
+  - the plate waits until the end
+  - leave the gourd as the final pick
+  - go for the pepper first every round
+  - the carambola after everything else
 retry_limit:
   - retry up to five times before asking me
   - allow 4 attempts per phase
@@ -90,6 +179,14 @@ retry_limit:
   - give every phase three tries before you call me
   - set the number of retries to 2
   - don't retry more than once
+  - give it a couple of tries, then ask me
+  - after 2 failures, stop and alert me
+  - at most 5 tries for each phase
+  - five retries allowed before notifying me
+  - no more than three retries
+  - after one failed try, alert me
+  - give up after four attempts and ask for help
+  - raise the retry budget to 6
 nudge:
   - nudge it 2 cm to the left this time
   - move the grasp a bit to the right just this once
@@ -97,6 +194,12 @@ nudge:
   - move it a bit closer to the robot this time
   - this time shift the grasp 1 cm to the right
   - for this attempt place it a little further away
+  - only now, shift slightly right
+  - this round, grasp it nearer the robot
+  - on this try bring the grasp 1 cm back toward the base
+  - this once aim slightly more to the left
+  - shift the grasp a couple of centimetres forward this time
+  - for now grab it a little further from the base
 settle_time:
   - wait a second after releasing before you check
   - give the objects three seconds to settle before verifying
@@ -104,12 +207,23 @@ settle_time:
   - let things settle for a second before checking
   - take the verification picture two seconds after letting go
   - wait 3 seconds before you verify
+  - verify 4 s after opening the gripper
+  - the objects still move during the check, give them 4 seconds
+  - a short pause of half a second before the verification
+  - give the scene a couple of seconds to come to rest before the check
+  - delay the verification by 2 seconds
+  - don't check right after letting go, wait 3 s
 speed:
   - move slower near the basket
   - go half speed when you get close to the box
   - slow down around the container, you keep hitting it
   - be more careful with the arm near the walls
   - you can move at normal speed again
+  - slow down when you get close to the basket
+  - move more carefully near the box, you keep knocking it
+  - go at half speed around the container
+  - you are too fast near the basket
+  - normal speed is fine again near the basket
 # not a correction: small talk, thanks, opinions; the parser answers "nothing was changed"
 chatter:
   - thanks, good job
@@ -118,12 +232,26 @@ chatter:
   - lunch break in ten minutes
   - the weather is nice today
   - ok
+  - let me check something
+  - gonna grab a coffee
+  - hi there
+  - oops
+  - try harder
+  - that's not right
+  - nope
+  - nice, keep going
+  - hang on a second
+  - interesting
 undo:
   - undo that
   - take back my last correction
   - go back to how you did it before
   - forget the rule I just gave you
   - cancel the last change
+  - scrap the rule you just stored
+  - revert the last correction
+  - that last change was a mistake, take it back
+  - go back to the old behaviour
 physical_reset:
   - I reset the scene by hand
   - I put the objects back myself
@@ -131,3 +259,8 @@ physical_reset:
   - I picked the objects up from the floor and put them back
   - the scene is fixed by hand now, go on
   - done, I moved everything back manually
+  - i placed the chili back by hand
+  - i did the reset manually, go on
+  - i grabbed it from the floor and set it back, continue
+  - i placed the objects back where they were, carry on
+  - fixed the layout by hand, resume

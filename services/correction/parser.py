@@ -184,17 +184,28 @@ def _attributes(text: str) -> list[str]:
     return attrs
 
 
+# "the left arm", "the right one", "use the left" (at a clause's end)
+_ARM_NAMED = re.compile(
+    r"\b(left|right)(?: (?:arm|hand|one|gripper|side arm)\b|(?=\s*(?:[,;.!?]|$)))"
+)
+# said right after the arm: it should not be used ("the right arm shouldn't pick the chili")
+_ARM_REFUSED = re.compile(
+    r"\s+(?:should ?n'?t|should not|must ?n'?t|must not|can ?n'?t|cannot|can not|may not|"
+    r"is not|isn'?t|won'?t|never|keeps? (?:missing|failing))\b"
+)
+
+
 def _arm(text: str) -> Arm | None:
     """The arm named ("the left arm"); a negated one means the other ("not the left arm",
     "don't use the right hand"); None when none is named or the named ones disagree."""
-    t = text.lower()
+    t = text.lower().replace("\u2019", "'")
     said: set[Arm] = set()
-    for m in re.finditer(r"\b(left|right) (arm|hand|one|gripper|side arm)\b", t):
+    for m in _ARM_NAMED.finditer(t):
         arm = Arm(m.group(1))
+        clause = re.split(r"[,;.!?]|\bbut\b|\bso\b", t[: m.start()])[-1]
         negated = re.search(
-            r"\b(not|never|don'?t|do not|no|avoid|instead of|rather than)\b(?:\s+\w+){0,3}\s*$",
-            t[: m.start()],
-        )
+            r"\b(not|never|don'?t|do not|no|avoid|instead of|rather than|stop)\b", clause
+        ) or _ARM_REFUSED.match(t, m.end())
         said.add((Arm.right if arm is Arm.left else Arm.left) if negated else arm)
     return said.pop() if len(said) == 1 else None
 
@@ -319,7 +330,15 @@ class EmbeddedParser:
                 message="I did not understand that; please rephrase the correction.",
             )
         try:
-            out = self._build(intent, utt, req)
+            try:
+                out = self._build(intent, utt, req)
+            except _Refused:
+                # the best reading lacks its slots ("tighter grasp" has no depth direction): a
+                # runner-up close behind whose cue words are there and whose slots are found
+                alt = self._runner_up(ranked, steered is None, utt, req)
+                if alt is None:
+                    raise
+                intent, out = alt
         except _Guessed as g:  # the object came from the ALERT, not the sentence: ask
             return _read_back(_as_edits(g.correction, req.memory), conf, intent)
         except _Refused as exc:
@@ -339,6 +358,27 @@ class EmbeddedParser:
         ):
             return _read_back(out, conf, intent)  # two readings this close: ask which
         return out
+
+    def _runner_up(
+        self, ranked: list[tuple[str, float]], free: bool, utt: str, req: ParseRequest
+    ) -> tuple[str, Correction] | None:
+        """The next intent within ``RUNNER_UP_MARGIN`` of the best that the sentence's cue
+        words point at and whose slots it fills; None when there is none (or the containment
+        steering chose the intent)."""
+        if not free:
+            return None
+        best = ranked[0][1]
+        for alt, score in ranked[1:]:
+            if best - score > RUNNER_UP_MARGIN or score < self.threshold:
+                break
+            cue = CUES.get(alt)
+            if alt in ("chatter", "undo") or cue is None or not cue.search(utt.lower()):
+                continue
+            try:
+                return alt, self._build(alt, utt, req)
+            except _Refused:
+                continue
+        return None
 
     def _reads_as(self, intent: str, utt: str, req: ParseRequest) -> bool:
         """Whether the sentence makes a correction read as ``intent`` too (its slots found,
@@ -785,7 +825,10 @@ def _names_container(low: str, container: str) -> bool:
 
 
 # an operator taking back what they just typed: "2 cm deeper, no wait, higher"
-_DEFINES = re.compile(r"^\s*(?:and\s+)?by (?:the |a |an )?[\w-]+,? i mean", re.IGNORECASE)
+_DEFINES = re.compile(
+    r"^\s*(?:and\s+)?(?:by|when i say|if i say|whenever i say) (?:the |a |an )?[\w-]+,? i mean",
+    re.IGNORECASE,
+)
 _TAKE_BACK = re.compile(
     r"(?:^|[\s,;.!-])(?:no+,?\s*wait|wait,?\s*no|no,?\s*sorry|sorry,?\s*no|i mean|i meant|"
     r"scratch that|make that|or rather|no,?\s*actually|actually,?\s*no|correction:|"
@@ -872,7 +915,13 @@ def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
 # "call the gourd a green bottle gourd when you search for it", "the carambola is the ..."
 _DESC_END = r"(?:,| when | while | if | so | because |$)"
 SEGMENT_PHRASE = (
+    r"\bi mean (?:the |a |an |that )?(.+?)" + _DESC_END,
     r"\bmeans? (?:the |a |an )?(.+?)" + _DESC_END,
+    r"^(?:the |a |an )?[\w-]+\s*(?:=|:)\s*(?:the |a |an |that )?(.+?)" + _DESC_END,
+    r"\b(?:look|search|check)(?:ing)? for (?:the |a |an )?(.+?) when(?:ever)? i say\b",
+    r"\b(?:prompt|describe)\w* (?:the \w+ )?(?:to the \w+ )?(?:with |as )(?:the |a |an )?(.+?)"
+    + _DESC_END,
+    r"\buse ['\"]?(.+?)['\"]? as the (?:prompt|description)\b",
     r"\b(?:look|search|check)(?:ing)? for (?:the |a |an )?\w+ as (?:the |a |an )?(.+?)" + _DESC_END,
     r"\bcall(?:ed)? (?:the |a |an )?\w+ (?:as )?(?:the |a |an )?(.+?)" + _DESC_END,
     r"\b(?:refers? to|is called) (?:the |a |an )?(.+?)" + _DESC_END,
@@ -886,6 +935,8 @@ READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not r
 # leave-one-out classification of intents.yaml's own examples (each against the rest): below
 # 0.03 lay 6 of the 22 it got wrong and 2 of the 90 it got right (below 0.05: 8 and 3).
 CLOSE_CALL_MARGIN = 0.03
+# the best intent's slots missing, a runner-up at most this far behind is tried instead
+RUNNER_UP_MARGIN = 0.1
 CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
 # intents a containment sentence is often mistaken for: "... still counts as in the basket"
 # (sorting), "don't be so strict about the banana" (skip), "make sure it is not ..." (grip)
@@ -933,12 +984,16 @@ CUES = {
     "relax_reset": re.compile(r"\breset\w*\b|original (spot|position)|same (spot|place)"),
     "segmentation_prompt": re.compile(
         r"\b(is|are) the \w+|looks? like|\bcall(ed)? the\b|\bmeans\b|\brefers? to\b|"
-        r"\bwhen you (search|look)|\b(?:look|search) for an? \w+|\bwhen i say\b"
+        r"\bwhen you (search|look)|\b(?:look|search) for an? \w+|\bwhen i say\b|"
+        r"^(?:the )?\w+\s*=|\bprompt\b"
     ),
     "depth_offset": re.compile(
         r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|too (?:deep|high|low))\b"
     ),
-    "grip": re.compile(r"\b(firm\w*|gentl\w*|harder|squeeze|hold|grip)\b"),
+    "grip": re.compile(
+        r"\b(firm\w*|gentl\w*|harder|tight(?:er|ly)|squeez\w*|hold|grip\w*|crush\w*|squash\w*|"
+        r"slip\w*|less force|more force|lightly|softer)\b"
+    ),
     "arm_selection": re.compile(
         r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b|"
         r"\b(?:with|by|for) the (?:left|right) one\b|" + _OTHER_ARM.pattern
@@ -947,7 +1002,7 @@ CUES = {
     "priority": re.compile(
         r"\b(first|last|before anything|for the end|goes last|begin with|start with)\b"
     ),
-    "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+)\b"),
+    "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),
     "nudge": re.compile(
         r"\b(nudge|shift|move|closer|nearer|(?:farther|further)(?! (?:down|up|in)))\b"
     ),
@@ -959,7 +1014,10 @@ CUES = {
         r"\b(undo|take (?:that |it )?back|like before|as before|revert\w*|cancel\w*|go back to)\b"
     ),
     "speed": re.compile(r"\b(slow\w*|faster|speed\w*|quicker|bump\w*|knock\w*)\b"),
-    "settle_time": re.compile(r"\b(wait|settle\w*|pause)\b.*\b(s|sec\w*|seconds?)\b"),
+    "settle_time": re.compile(
+        r"\b(wait|settle\w*|pause|delay\w*|hold off)\b.*\b(s|sec\w*|seconds?)\b|"
+        r"\b(s|sec\w*|seconds?) (?:after|before)\b"
+    ),
 }
 
 

@@ -1242,3 +1242,247 @@ meanings:
       - the plate has to lie flat at the bottom, not tilted against the wall
       - the banana should not be lying on top of the grape
       - make sure nothing is stacked on top of the plate
+  # ---------------------------------------------------------------- tune, fourth batch: written
+  # before the parser work of its session, to measure on sentences the parser had not seen
+  - id: t4_relax_partly_counts
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - a fruit that's only partially in the basket is still a success
+      - count it as in even if one end is resting on the rim
+      - being a little outside the basket shouldn't make it fail
+      - relax the inside check, mostly inside is enough
+  - id: t4_tighten_no_overhang
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - the object needs to be fully within the basket to pass
+      - stop accepting things that are half out of the basket
+      - partially inside should be a failure
+      - be strict about it, nothing hanging out
+  - id: t4_reset_any_outside
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: any_outside}]}
+    phrasings:
+      - for the reset it's enough if one of them is out of the basket
+      - a reset is ok once at least one object is back on the table
+      - reset passes if a single object has left the basket
+  - id: t4_reset_loose
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - the reset doesn't have to be precise, just empty the basket
+      - when you reset, anywhere on the table will do
+      - don't worry about the exact spots during the reset
+  - id: t4_sort_pepper_veg
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {pepper: vegetable_basket}}]}
+    phrasings:
+      - peppers are vegetables, they belong in the vegetable basket
+      - the pepper should go to the veggie basket
+      - put the pepper with the other vegetables
+  - id: t4_sort_avocado_fruit
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {avocado: fruit_basket}}]}
+    phrasings:
+      - the avocado counts as a fruit, so the fruit basket
+      - avocado goes into the fruit basket, not the vegetable one
+      - place the avocado in the fruit basket
+  - id: t4_note_not_touching
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the grapes should not end up under anything
+      - make sure the banana isn't lying across the plate
+      - the gourd has to lie along the long side of the basket
+      - the plate must end up the right way up
+  - id: t4_seg_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [banana], words: [yellow]}]}
+    phrasings:
+      - the banana is the curved yellow fruit
+      - when i say banana i mean the long yellow curved thing
+      - search for the banana as a yellow crescent
+  - id: t4_seg_grape
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [grape], words: [purple]}]}
+    phrasings:
+      - the grape looks like a small purple ball
+      - grapes are the little purple round ones
+      - call the grape a purple berry when you look for it
+  - id: t4_depth_chili_2cm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.02, objects: [chili]}]}
+    phrasings:
+      - the chili needs to be grabbed 2 cm lower
+      - go two centimetres deeper when you pick the chili
+      - 'chili grasp: 20 mm further down'
+      - you're about 2cm too high on the chili
+  - id: t4_depth_banana_higher
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [banana]}]}
+    phrasings:
+      - the fingers hit the table under the banana, grab it higher
+      - don't go so deep on the banana
+      - the banana grasp is too low, come up a little
+  - id: t4_depth_plate_higher_5mm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, offset_m: 0.005, objects: [plate]}]}
+    phrasings:
+      - grab the plate 5 mm higher
+      - the plate grasp is half a centimetre too deep
+      - raise the plate grasp by 5mm
+  - id: t4_grip_firm_carambola
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [carambola]}]}
+    phrasings:
+      - the carambola slips out of the fingers, grip it harder
+      - use a stronger grip on the star fruit
+      - tighter grasp on the carambola please
+  - id: t4_grip_gentle_chili
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [chili]}]}
+    phrasings:
+      - go easy on the chili, it's getting squished
+      - the chili gets crushed, use less force
+      - grip the chili more lightly
+  - id: t4_grip_firm_from_alert
+    split: tune
+    context: {phase: collect, objects: [avocado], reasons: ['the avocado dropped during transport']}
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [avocado]}]}
+    phrasings:
+      - it keeps dropping, hold it tighter
+      - grip that one harder
+      - hold it more firmly, it fell out
+  - id: t4_arm_left_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [banana]}]}
+    phrasings:
+      - the banana is easier for the left arm
+      - use the left gripper to pick up the banana
+      - banana should always be picked by the left arm
+  - id: t4_arm_not_right_chili
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [chili]}]}
+    phrasings:
+      - never use the right arm for the chili
+      - the right arm shouldn't pick the chili, use the left
+      - don't pick the chili with the right hand
+  - id: t4_arm_other_from_alert
+    split: tune
+    context: {phase: collect, objects: [pepper], arms: {pepper: left}, reasons: ['the pepper is still on the table']}
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [pepper]}]}
+    phrasings:
+      - use the other arm for it
+      - let the other hand do the pepper
+      - that one should be picked with the other arm
+  - id: t4_skip_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [banana]}]}
+    phrasings:
+      - don't touch the banana
+      - we're done with the banana, leave it out
+      - no more banana picks
+  - id: t4_skip_from_alert
+    split: tune
+    context: {phase: collect, objects: [gourd], reasons: ['the gourd is still on the table']}
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}]}
+    phrasings:
+      - just skip the gourd from now on
+      - forget the gourd, it's too heavy
+  - id: t4_priority_chili_first
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [chili]}]}
+    phrasings:
+      - pick the chili before the others
+      - the chili comes first
+      - always start the round with the chili
+  - id: t4_priority_avocado_last
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [avocado]}]}
+    phrasings:
+      - do the avocado at the very end
+      - the avocado should be the last one you pick
+      - keep the avocado for last
+  - id: t4_retry_five
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 5}]}
+    phrasings:
+      - let it try five times before you ping me
+      - max 5 attempts per phase
+      - up to five retries is fine, then alert
+  - id: t4_retry_two_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 2}]}
+    phrasings:
+      - don't retry more than twice
+      - two goes and then ask me
+      - stop after 2 failed attempts and call me
+  - id: t4_settle_half_second
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 0.5}]}
+    phrasings:
+      - wait half a second before checking
+      - give it 0.5 s to settle before you verify
+  - id: t4_settle_four
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 4}]}
+    phrasings:
+      - things are still rolling when you check, wait 4 seconds
+      - give the scene four seconds before the verification
+      - take the picture 4 s after release
+  - id: t4_nudge_right
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dy: -1}]}
+    phrasings:
+      - this time move it 1 cm to the right
+      - just for this try, a bit more to the right
+      - shift the grasp right a touch, only this time
+  - id: t4_nudge_closer
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dx: -1}]}
+    phrasings:
+      - this time grab it a bit closer to you
+      - only this attempt, move the grasp 1 cm toward the arms
+  - id: t4_physical_reset
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - i've put the grape back on the table myself
+      - reset done by hand, you can go on
+      - picked it up off the floor for you, continue
+  - id: t4_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - hmm let me think
+      - back in five
+      - good morning
+      - wow that was close
+  - id: t4_vague
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - do better
+      - that was wrong
+      - not like that
+  - id: t4_compound_skip_grip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}, {kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - skip the plate and be gentler with the grapes
+      - leave the plate alone, and squeeze the grapes less
+  - id: t4_compound_arm_priority
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [avocado]}, {kind: priority, order: first, objects: [banana]}]}
+    phrasings:
+      - use the right arm for the avocado, and do the banana first
+      - avocado with the right arm; banana first
+  - id: t4_compound_depth_retry
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [gourd]}, {kind: retry_limit, limit: 3}]}
+    phrasings:
+      - grab the gourd deeper, and allow three attempts
+      - go lower on the gourd, and give each phase 3 tries
