@@ -93,7 +93,8 @@ _LEN = re.compile(
     _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
 )
 _COUNT = re.compile(
-    _NUM + r"\s+(?:single\s+)?(?:times|attempts?|tries|try|retries|retry|shots?|goes)\b"
+    _NUM + r"\s+(?:(?:single|failed|more|bad|unsuccessful|extra)\s+)?"
+    r"(?:times|attempts?|tries|try|retries|retry|shots?|goes|failures?)\b"
 )
 _SECONDS = re.compile(_NUM + r"\s*(?:s|sec|secs|seconds?)\b")
 ONE_SHOT = re.compile(
@@ -101,6 +102,17 @@ ONE_SHOT = re.compile(
     r"this (?:attempt|try|round|pick|grasp) only|(?:on |for )?this (?:attempt|try|round)|"
     r"next (?:attempt|try) only|only (?:this|the next) (?:attempt|try|time))\b"
 )
+# intents that set something of the whole cell, not of an object: a clause of a compound
+# sentence may say one without naming an object ("go deeper on the gourd, and allow 3 tries")
+CELL_WIDE = {
+    "relax_collection",
+    "tighten_collection",
+    "relax_reset",
+    "verification_note",
+    "retry_limit",
+    "settle_time",
+    "speed",
+}
 GROUPS = {
     "relax_collection": "verification_prompts",
     "tighten_collection": "verification_prompts",
@@ -266,11 +278,16 @@ class EmbeddedParser:
         clauses = _clauses(utt)
         if len(clauses) > 1:
             parts = [self._parse_one(c, req) for c in clauses]
+            # each clause its own correction: the ones about objects name their own, and no
+            # two clauses set the same setting of the whole cell
             named = [tuple(_objects(c, req.context.objects)) for c in clauses]
+            about = [
+                n or (GROUPS.get(p.intent, p.intent),) for n, p in zip(named, parts, strict=True)
+            ]
             if (
                 all(p.kind is CorrectionKind.persistent for p in parts)
-                and all(named)
-                and len(set(named)) == len(named)
+                and all(n or p.intent in CELL_WIDE for n, p in zip(named, parts, strict=True))
+                and len(set(about)) == len(about)
             ):
                 return Correction(
                     kind=CorrectionKind.persistent,
@@ -289,7 +306,7 @@ class EmbeddedParser:
         close_call = conf - other_conf < CLOSE_CALL_MARGIN
         if UNDO.search(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
             intent, conf, close_call = "undo", max(conf, self.threshold), False
-        if intent == "chatter":
+        if intent == "chatter" and (conf >= self.threshold or not mentions_containment(utt)):
             return Correction(
                 kind=CorrectionKind.not_understood,
                 confidence=conf,
@@ -372,7 +389,9 @@ class EmbeddedParser:
             if best - score > RUNNER_UP_MARGIN or score < self.threshold:
                 break
             cue = CUES.get(alt)
-            if alt in ("chatter", "undo") or cue is None or not cue.search(utt.lower()):
+            if alt in ("chatter", "undo") or alt in CONTAINMENT_INTENTS:
+                continue  # containment goes by its polarity words (see _steer_containment)
+            if cue is None or not cue.search(utt.lower()):
                 continue
             try:
                 return alt, self._build(alt, utt, req)
@@ -386,11 +405,15 @@ class EmbeddedParser:
         if intent in ("", "chatter"):
             return False
         try:
-            return self._build(intent, utt, req).kind is not CorrectionKind.not_understood
+            out = self._build(intent, utt, req)
         except _Guessed:
             return True
         except _Refused:
             return False
+        first = out.entries[0].correction if out.entries else None
+        if isinstance(first, CriterionEdit) and first.note and intent != "verification_note":
+            return False  # the sentence reads as a note, not as this intent
+        return out.kind is not CorrectionKind.not_understood
 
     def _build(self, intent: str, utt: str, req: ParseRequest) -> Correction:
         low = utt.lower()
@@ -450,10 +473,11 @@ class EmbeddedParser:
                     f"a reset succeeds with {what}",
                 )
             case "sorting_rule":
-                containers = [c for c in ctx.containers if _names_container(low, c)] or (
-                    ctx.containers
-                )
-                if "fruit" in low and "vegetable" in low:
+                said = [c for c in ctx.containers if _names_container(low, c)]
+                # "the fruit basket, not the vegetable one": the one not negated
+                meant = [c for c in said if not _container_negated(low, c)]
+                containers = meant or said or ctx.containers
+                if not objs and "fruit" in low and "vegetable" in low:
                     assign = {o: sorting_basket(o) for o in ctx.objects or list(OBJECT_ATTRIBUTES)}
                 elif objs and containers:
                     assign = dict.fromkeys(objs, containers[0])
@@ -480,6 +504,11 @@ class EmbeddedParser:
                         "'the carambola is the yellow star fruit'."
                     )
                 phrase = m.group(1).strip()
+                if not VISUAL.search(phrase):  # "bananas are my favourite": no description
+                    raise _Refused(
+                        "Nothing was changed. To help find an object, describe how it looks, "
+                        "e.g. 'the carambola is the yellow star fruit'."
+                    )
                 return persistent(
                     Trigger(objects=[objs[0]]),
                     SegmentationPrompt(prompt=phrase),
@@ -543,7 +572,12 @@ class EmbeddedParser:
                     raise _Guessed(out)
                 return out
             case "arm_selection":
-                arm = _arm(low) or _other_arm(low, objs, ctx)
+                named_arm = _arm(low)
+                arm = named_arm or _other_arm(low, objs, ctx)
+                if named_arm is None and arm is not None and not objs:
+                    # "use the other arm": other than the one the ALERT's object was tried with,
+                    # so that object is the one meant
+                    objs = alert
                 if arm is None:
                     raise _Refused("Which arm, left or right?")
                 near = next(
@@ -589,7 +623,12 @@ class EmbeddedParser:
             case "priority":
                 if not objs and not alert:
                     raise _Refused("Which object, and first or last?")
-                rank = 99 if re.search(r"\b(last|end|after)\b", low) else 0
+                if re.search(r"\b(last|end|after|final\w*|later)\b", low):
+                    rank = 99
+                elif re.search(r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?)\b", low):
+                    rank = 0
+                else:
+                    raise _Refused("Should that object be picked first or last?")
                 out = persistent(
                     Trigger(objects=objs or alert),
                     Priority(rank=rank),
@@ -790,7 +829,8 @@ REQUIREMENT = re.compile(
 
 _CLAUSE = re.compile(
     r",\s*(?:and\s+|but\s+)?(?:then\s+)?|;\s*|\s+but\s+|"
-    r"\s+and\s+(?=(?:the|for|use|grasp|grab|grip|hold|squeeze|go|pick|also)\b)"
+    r"\s+and\s+(?=(?:the|for|use|grasp|grab|grip|hold|squeeze|go|pick|also|be|skip|leave|"
+    r"do|start|allow|give|wait|let|don'?t|never|always|retry|move|slow|put|make|try)\b)"
 )
 
 
@@ -822,6 +862,17 @@ def _names_container(low: str, container: str) -> bool:
         return True
     head = container.split("_")[0]
     return bool(re.search(rf"\b{_CONTAINER_WORDS.get(head, re.escape(head) + 's?')}\b", low))
+
+
+def _container_negated(low: str, container: str) -> bool:
+    """ "not the vegetable one", "never into the fruit basket", "rather than the veg box"."""
+    head = container.split("_")[0]
+    word = _CONTAINER_WORDS.get(head, re.escape(head) + "s?")
+    return bool(
+        re.search(
+            rf"\b(?:not|never|rather than|instead of)\s+(?:\w+\s+){{0,2}}?(?:the\s+)?{word}\b", low
+        )
+    )
 
 
 # an operator taking back what they just typed: "2 cm deeper, no wait, higher"
@@ -928,6 +979,14 @@ SEGMENT_PHRASE = (
     r"\blooks? like (?:the |a |an )?(.+?)" + _DESC_END,
     r"\b(?:is|are) (?:the |a |an )?(.+?)" + _DESC_END,
 )
+# a segmentation prompt describes how the object looks: a colour, shape, size or likeness
+VISUAL = re.compile(
+    r"\b(red|green|yellow|purple|violet|white|orange|brown|black|dark|light|pale|bright|pink|"
+    r"round\w*|long|thin|skinny|slim|flat|curv\w*|bent|oval|star|ball|balls|disc|disk|dish|bunch|"
+    r"cluster|pod|bottle|small|big|large|little|tiny|tall|short|shiny|ribbed|ridged|bumpy|"
+    r"smooth|wrinkl\w*|shaped?|like|cylind\w*|crescent|egg|berr\w*|sphere|spher\w*|pear|"
+    r"cucumber|fruit|vegetable|plate|bowl|saucer|bell|stem|skin|glossy|matte|ceramic|plastic)\b"
+)
 READ_BACK = "read_back"
 READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not refuse
 # the best intent ahead of the next by less than this, and the sentence reads as the next one
@@ -960,9 +1019,12 @@ def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
     low = utt.lower()
     if "reset" in low:
         return None
-    if intent in CONTAINMENT_INTENTS and NOTE_STATE.search(low) and not PARTLY_IN.search(low):
+    if NOTE_STATE.search(low) and not PARTLY_IN.search(low):
         # "the pepper must stand upright in the basket": a requirement on how it lies, a note
-        return "verification_note"
+        if intent in CONTAINMENT_INTENTS:
+            return "verification_note"
+        if intent == "verification_note":
+            return None
     pol = containment_polarity(utt)
     if intent in CONTAINMENT_INTENTS:
         if pol is None:
@@ -1000,7 +1062,8 @@ CUES = {
     ),
     "skip_object": re.compile(r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on)\b"),
     "priority": re.compile(
-        r"\b(first|last|before anything|for the end|goes last|begin with|start with)\b"
+        r"\b(first|last|before anything|for the end|goes last|begin with|start with|very end|"
+        r"until the end|till the end|final (?:one|pick|object))\b"
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),
     "nudge": re.compile(

@@ -96,6 +96,8 @@ def containment_polarity(text: str) -> Polarity | None:
         votes.append("relax" if _negated(low, m.start()) else "tighten")
     for _ in _NO_MATTER.finditer(low):
         votes.append("relax")
+    for m in _EVEN_IF.finditer(low):  # "call it inside even with the end poking out"
+        votes.append("tighten" if _negated(low, m.start()) else "relax")
     for _ in _PROHIBIT.finditer(low):
         votes.append("tighten")
     for m in _PERMIT.finditer(low):
@@ -143,7 +145,14 @@ _PARTIAL_STATE = re.compile(
     r"sticking out|sticks out|overhang\w*|hanging over)\b"
 )
 _IS_IN = re.compile(
-    r"\b(?:is|are|counts? as|still counts? as)( not|n't|nt)? (?:in|inside)\b(?! (?:order|case)\b)"
+    r"\b(?:is|are|counts? as|still counts? as|call (?:it|that|them|this))( not|n't|nt)? "
+    r"(?:in|inside)\b(?! (?:order|case)\b)"
+)
+# a concession: whatever sticks out, it is in ("even if the tip sticks out", "even with a bit
+# hanging over the side")
+_EVEN_IF = re.compile(
+    r"\beven (?:with|if|when|though)\b(?:\s+\S+){0,6}?\s+(?:sticks? out|sticking out|pok\w*|"
+    r"hang\w*|over the (?:rim|edge|side)|outside|overhang\w*|protrud\w*)"
 )
 
 
@@ -164,6 +173,10 @@ _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squee
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er)|light(?:ly|er)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r)?|relax\w*|ease up)\b"
+)
+_GRIP_AMOUNT = re.compile(
+    r"\b(?:squeez\w*|grip\w*|press\w*|clamp\w*|pinch\w*)(?:\s+(?!than\b)\w+){0,3}?\s+(less|more)\b"
+    r"(?!\s+(?:gently|softly|lightly|firmly|tightly))"
 )
 _GRIP_HARM_FIRM = re.compile(
     r"\b(slip\w*|drop\w*|fall\w* out|falls?|slid\w* out|lost (?:it|the)|loses? (?:it|the))\b"
@@ -202,6 +215,8 @@ def grip_polarity(text: str) -> GripPolarity | None:
             votes.append("firm")  # "too gentle", "the grip is loose"
         else:
             votes.append("firm" if _negated(low, m.start()) else "gentle")
+    for m in _GRIP_AMOUNT.finditer(low):  # "squeeze the grapes less", "grip it more"
+        votes.append("gentle" if m.group(1) == "less" else "firm")
     votes += ["firm" for _ in _GRIP_HARM_FIRM.finditer(low)]
     votes += ["gentle" for _ in _GRIP_HARM_GENTLE.finditer(low)]
     if not votes:  # "don't squeeze it", "squeeze it": only when no adverb says how

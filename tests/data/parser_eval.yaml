@@ -1375,7 +1375,7 @@ meanings:
     context: {phase: collect, objects: [pepper], arms: {pepper: left}, reasons: ['the pepper is still on the table']}
     expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [pepper]}]}
     phrasings:
-      - use the other arm for it
+      - give it to the other arm
       - let the other hand do the pepper
       - that one should be picked with the other arm
   - id: t4_skip_banana
@@ -1459,15 +1459,15 @@ meanings:
     phrasings:
       - hmm let me think
       - back in five
-      - good morning
+      - morning, how's it going
       - wow that was close
   - id: t4_vague
     split: tune
     expect: {kind: not_understood}
     phrasings:
       - do better
-      - that was wrong
-      - not like that
+      - hmm that wasn't great
+      - ugh not again
   - id: t4_compound_skip_grip
     split: tune
     expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}, {kind: grip, grip: gentle, objects: [grape]}]}
