@@ -1067,7 +1067,8 @@ CUES = {
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),
     "nudge": re.compile(
-        r"\b(nudge|shift|move|closer|nearer|(?:farther|further)(?! (?:down|up|in)))\b"
+        r"\b(nudge|shift|move|closer|nearer|(?:farther|further)(?! (?:down|up|in))|forwards?|"
+        r"to the (?:left|right))\b"
     ),
     "physical_reset": re.compile(
         r"\b(by hand|manually|myself|by me|off the floor|"
@@ -1079,7 +1080,8 @@ CUES = {
     "speed": re.compile(r"\b(slow\w*|faster|speed\w*|quicker|bump\w*|knock\w*)\b"),
     "settle_time": re.compile(
         r"\b(wait|settle\w*|pause|delay\w*|hold off)\b.*\b(s|sec\w*|seconds?)\b|"
-        r"\b(s|sec\w*|seconds?) (?:after|before)\b"
+        r"\b(s|sec\w*|seconds?) (?:after|before)\b|"
+        r"\b(s|sec\w*|seconds?)\b.*\b(settle\w*|wait\w*|pause|rest|still)\b"
     ),
 }
 

@@ -59,7 +59,7 @@ _PERMIT = re.compile(
 )
 _OBLIGE = re.compile(
     r"\b(must|has to|have to|needs? to|need for|required?|requires?|insist\w*|"
-    r"only counts?|want every|whole object|completely|entirely|fully|all the way)\b"
+    r"only counts?|want every|whole object|completely|entirely|fully|wholly|all the way)\b"
 )
 _RELAX_STRICT = re.compile(
     r"\b(too strict|so strict|that strict|less strict|picky|lenient|relax\w*|loosen\w*|generous)\b"
@@ -122,7 +122,7 @@ def containment_polarity(text: str) -> Polarity | None:
             continue
         votes.append("tighten" if neg else "relax")
     for m in _OBLIGE.finditer(low):
-        if m.group(0) in ("completely", "entirely", "fully", "all the way"):
+        if m.group(0) in ("completely", "entirely", "fully", "wholly", "all the way"):
             # "no need for it to be completely inside": the obligation word decides, not these
             if _OBLIGE.search(low[: m.start()]) or _ACCEPT.search(low):
                 continue
@@ -131,7 +131,7 @@ def containment_polarity(text: str) -> Polarity | None:
         votes.append("relax" if _negated(low, m.start()) else "tighten")
     if not votes and _PARTIAL_STATE.search(low):  # no other word says which way
         for m in _IS_IN.finditer(low):  # "resting on the rim is not in the basket"
-            votes.append("tighten" if m.group(1) else "relax")
+            votes.append("tighten" if m.group(1) or m.group(2) else "relax")
     if not votes:
         return None
     if all(v == votes[0] for v in votes):
@@ -145,7 +145,8 @@ _PARTIAL_STATE = re.compile(
     r"sticking out|sticks out|overhang\w*|hanging over)\b"
 )
 _IS_IN = re.compile(
-    r"\b(?:is|are|counts? as|still counts? as|call (?:it|that|them|this))( not|n't|nt)? "
+    r"(?:\b(?:is|are|counts? as|still counts? as|call (?:it|that|them|this))( not|n't|nt)?|="
+    r"( not)?) "
     r"(?:in|inside)\b(?! (?:order|case)\b)"
 )
 # a concession: whatever sticks out, it is in ("even if the tip sticks out", "even with a bit
@@ -186,10 +187,10 @@ _GRIP_HARM_GENTLE = re.compile(
     r"hurt\w*)\b"
 )
 _DEPTH_DEEPER = re.compile(
-    r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below)\b"
+    r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below|more depth)\b"
 )
 _DEPTH_HIGHER = re.compile(
-    r"\b(higher|shallower|less deep|further up|farther up|up(?:wards?)?|above|less low|"
+    r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|above|less low|"
     r"rais(?:e|ed|ing))\b"
 )
 _DEPTH_TOO_DEEP = re.compile(_TOO + r"(deep|low|far down)\b")

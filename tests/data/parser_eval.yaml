@@ -1486,3 +1486,163 @@ meanings:
     phrasings:
       - grab the gourd deeper, and allow three attempts
       - go lower on the gourd, and give each phase 3 tries
+  # ---------------------------------------------------------------- tune, fifth batch: written
+  # after the fourth batch's fixes, to see whether they carry over to new sentences
+  - id: t5_relax_chatty
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - look, if the gourd is mostly in the basket just call it a success
+      - Its fine if the end of the banana rests on the edge!!
+      - could you please stop being so strict about things poking out of the basket
+      - partly in the basket = in the basket
+  - id: t5_tighten_chatty
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - if it's sitting on the rim, that's a fail
+      - I only want to see objects that are wholly inside counted as done
+      - anything with a bit outside the basket must be rejected
+  - id: t5_reset_exact
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - the reset has to restore the layout exactly as it was
+      - when resetting, put each thing back in its original spot precisely
+  - id: t5_sort_gourd_veg
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {gourd: vegetable_basket}}]}
+    phrasings:
+      - the gourd is a veggie, it goes into the vegetable basket
+      - gourds belong in the vegetable basket, not the fruit one
+  - id: t5_note_state
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the plate needs to be lying flat, not on its edge
+      - make sure the chili isn't hidden under the banana
+      - the avocado should not be touching the grapes
+  - id: t5_seg_pepper
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [pepper], words: [red]}]}
+    phrasings:
+      - the pepper is the big shiny red one
+      - pepper means the red bell pepper
+      - look for the pepper as a red bell shaped vegetable
+  - id: t5_depth_grape_5mm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.005, objects: [grape]}]}
+    phrasings:
+      - grasp the grape 5 mm deeper
+      - the grape needs half a cm more depth
+      - go five millimetres further down for the grapes
+  - id: t5_depth_pepper_higher
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [pepper]}]}
+    phrasings:
+      - grab the pepper a bit higher up
+      - the pepper grasp is too deep, go up
+      - you're going too low on the pepper
+  - id: t5_depth_from_alert
+    split: tune
+    context: {phase: collect, objects: [chili], reasons: ['the chili is still on the table', 'the gripper closed on nothing']}
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [chili]}]}
+    phrasings:
+      - grab it lower
+      - go deeper on that one
+      - you're too high on it, go lower
+  - id: t5_grip_gentle_grape
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - the grapes are getting squished, lighter grip please
+      - please handle the grapes gently
+      - less pressure on the grape
+  - id: t5_grip_firm_plate
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [plate]}]}
+    phrasings:
+      - the plate slides out of the fingers, grip it harder
+      - grip the plate more firmly
+      - a firmer grasp for the plate
+  - id: t5_arm_right_avocado
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [avocado]}]}
+    phrasings:
+      - the avocado should be grabbed with the right hand
+      - right gripper for the avocado from now on
+      - use the right arm, not the left, for the avocado
+  - id: t5_arm_left_from_alert
+    split: tune
+    context: {phase: collect, objects: [banana], arms: {banana: right}, reasons: ['the banana is still on the table']}
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [banana]}]}
+    phrasings:
+      - use the left arm for it
+      - try it with the left one
+      - the right arm keeps missing it, switch to the other arm
+  - id: t5_skip_carambola
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - leave the star fruit out from now on
+      - don't bother with the carambola anymore
+      - skip carambola
+  - id: t5_priority_gourd_first
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [gourd]}]}
+    phrasings:
+      - the gourd should be done first
+      - first the gourd, then everything else
+      - make the gourd your first pick
+  - id: t5_priority_chili_last
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [chili]}]}
+    phrasings:
+      - chili last please
+      - pick the chili at the end of each round
+  - id: t5_retry_three
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 3}]}
+    phrasings:
+      - give up after three tries and ask me
+      - three attempts max, then ping me
+      - allow 3 retries before the alert
+  - id: t5_settle_two
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 2}]}
+    phrasings:
+      - wait two seconds after letting go before checking
+      - give it 2 s to settle
+      - the check happens too fast, wait 2 seconds first
+  - id: t5_nudge_forward
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dx: 1}]}
+    phrasings:
+      - this time move the grasp 1 cm further away from the robot
+      - just this once, a bit forward
+  - id: t5_physical
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - ok I set everything back up by hand
+      - I manually put the banana back, go on
+  - id: t5_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - lmao
+      - are we done yet
+      - great stuff, keep it up
+      - gonna check on it later
+  - id: t5_compound_grip_depth
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}, {kind: depth_offset, sign: 1, objects: [plate]}]}
+    phrasings:
+      - be gentler with the banana and grab the plate deeper
+      - banana softer, plate lower
+  - id: t5_compound_skip_settle
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}, {kind: settle_time, seconds: 2}]}
+    phrasings:
+      - skip the gourd, and wait 2 seconds before checking
