@@ -277,12 +277,14 @@ class EmbeddedParser:
             )
         clauses = _clauses(utt)
         if len(clauses) > 1:
+            clauses = _carry_objects(clauses, req.context.objects)
             parts = [self._parse_one(c, req) for c in clauses]
             # each clause its own correction: the ones about objects name their own, and no
             # two clauses set the same setting of the whole cell
             named = [tuple(_objects(c, req.context.objects)) for c in clauses]
             about = [
-                n or (GROUPS.get(p.intent, p.intent),) for n, p in zip(named, parts, strict=True)
+                (*n, p.intent) if n else (GROUPS.get(p.intent, p.intent),)
+                for n, p in zip(named, parts, strict=True)
             ]
             if (
                 all(p.kind is CorrectionKind.persistent for p in parts)
@@ -490,21 +492,26 @@ class EmbeddedParser:
                     f"sorting: {assign}",
                 )
             case "segmentation_prompt":
-                m = next(
+                said = [
+                    found.group(1).strip()
+                    for pattern in SEGMENT_PHRASE
+                    for found in re.finditer(pattern, low.rstrip(" .!"))
+                ]
+                # the first that describes a look and is not just an object's own name
+                phrase = next(
                     (
-                        found
-                        for pattern in SEGMENT_PHRASE
-                        if (found := re.search(pattern, low.rstrip(" .!")))
+                        d
+                        for d in said
+                        if VISUAL.search(d) and _bare_name(d) not in OBJECT_ATTRIBUTES
                     ),
-                    None,
+                    "",
                 )
-                if not objs or not m:
+                if not objs or not said:
                     raise _Refused(
                         "Which object, and how should I describe it? e.g. "
                         "'the carambola is the yellow star fruit'."
                     )
-                phrase = m.group(1).strip()
-                if not VISUAL.search(phrase):  # "bananas are my favourite": no description
+                if not phrase:  # "bananas are my favourite": no description
                     raise _Refused(
                         "Nothing was changed. To help find an object, describe how it looks, "
                         "e.g. 'the carambola is the yellow star fruit'."
@@ -819,6 +826,20 @@ KEY_WORDS = [
     "slightly",
     "reset",
     "container",
+    # verbs of a direction, so that none is "corrected" into its opposite (lighten -> tighter)
+    "lighten",
+    "loosen",
+    "soften",
+    "weaken",
+    "tighten",
+    "strengthen",
+    "deepen",
+    "heighten",
+    "lessen",
+    "rough",
+    "roughly",
+    "weak",
+    "weaker",
 ]
 REQUIREMENT = re.compile(
     r"\b(make sure|ensure|has to|have to|must|should|needs? to|end up|ends up|may not|"
@@ -905,6 +926,18 @@ def _self_corrected(utt: str, known: list[str]) -> str:
     return tail
 
 
+def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:
+    """ "the grape 1 cm deeper, and hold it more gently": "it" in a later clause is the object
+    of the clause before."""
+    out: list[str] = []
+    for c in clauses:
+        prev = _objects(out[-1], known) if out else []
+        if prev and not _objects(c, known) and _PRONOUN.search(c.lower()):
+            c = f"{c} for the {' and the '.join(prev)}"
+        out.append(c)
+    return out
+
+
 def _clauses(utt: str) -> list[str]:
     return [c.strip(" .") for c in _CLAUSE.split(utt) if c and c.strip(" .")]
 
@@ -974,6 +1007,8 @@ SEGMENT_PHRASE = (
     + _DESC_END,
     r"\buse ['\"]?(.+?)['\"]? as the (?:prompt|description)\b",
     r"\b(?:look|search|check)(?:ing)? for (?:the |a |an )?\w+ as (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\bsegment(?:ing)? (?:the |a |an )?\w+ as (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\b(?:look|search)(?:ing)? for (?:the |a |an )?(.+?)" + _DESC_END,
     r"\bcall(?:ed)? (?:the |a |an )?\w+ (?:as )?(?:the |a |an )?(.+?)" + _DESC_END,
     r"\b(?:refers? to|is called) (?:the |a |an )?(.+?)" + _DESC_END,
     r"\blooks? like (?:the |a |an )?(.+?)" + _DESC_END,
@@ -987,6 +1022,13 @@ VISUAL = re.compile(
     r"smooth|wrinkl\w*|shaped?|like|cylind\w*|crescent|egg|berr\w*|sphere|spher\w*|pear|"
     r"cucumber|fruit|vegetable|plate|bowl|saucer|bell|stem|skin|glossy|matte|ceramic|plastic)\b"
 )
+
+
+def _bare_name(text: str) -> str:
+    """ "the plates" -> "plate": what a description is when it only names the object."""
+    return re.sub(r"^(?:the|a|an) ", "", text.strip()).removesuffix("s")
+
+
 READ_BACK = "read_back"
 READ_BACK_BAND = 0.04  # below the threshold by at most this much: ask, do not refuse
 # the best intent ahead of the next by less than this, and the sentence reads as the next one
@@ -1003,7 +1045,8 @@ CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tight
 NOTE_STATE = re.compile(
     r"\b(upright|stand\w*|lie flat|lies flat|lying flat|flat on|face (?:up|down)|upside down|"
     r"right side up|stack\w*|piled?|on top of|touch\w*|lean\w*|tilt\w*|f[ae]ll over|tipped|"
-    r"squash\w*|spread out|in one bunch)\b"
+    r"squash\w*|spread out|in one bunch|scatter\w*|in one piece|together|apart|separated?|"
+    r"hidden|underneath|propped)\b"
 )
 # ... and the words that make a sentence about how far inside it is after all
 PARTLY_IN = re.compile(
@@ -1047,7 +1090,7 @@ CUES = {
     "segmentation_prompt": re.compile(
         r"\b(is|are) the \w+|looks? like|\bcall(ed)? the\b|\bmeans\b|\brefers? to\b|"
         r"\bwhen you (search|look)|\b(?:look|search) for an? \w+|\bwhen i say\b|"
-        r"^(?:the )?\w+\s*=|\bprompt\b"
+        r"^(?:the )?\w+\s*=|\bprompt\b|\bsegment\w*\b|\bdescribe\b"
     ),
     "depth_offset": re.compile(
         r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|too (?:deep|high|low))\b"

@@ -78,6 +78,10 @@ def mentions_containment(text: str) -> bool:
     return bool(CONTAINMENT_WORDS.search(text.lower()))
 
 
+def _clause_before(low: str, start: int) -> str:
+    return re.split(r"[,;.!?]|\bbut\b", low[:start])[-1]
+
+
 def _negated(low: str, start: int) -> bool:
     """A negation among the few words before position ``start`` (or fused: "isn't", "don't"),
     within its clause: "no partial credit, fully in or fail" does not negate "fully"."""
@@ -115,7 +119,7 @@ def containment_polarity(text: str) -> Polarity | None:
             continue
         if low[: m.start()].endswith("to ") and _OBLIGE.search(low[: m.start()]):
             continue  # "it has to be all the way in to pass": the purpose, not a permission
-        if low[: m.start()].endswith("only "):
+        if re.search(r"\bonly\b(?:\s+\S+){0,4}\s*$", _clause_before(low, m.start())):
             # "only count it when ...", "only accept ... if": a condition, i.e. an obligation
             if not m.group(0).startswith("count"):  # "only count" is voted as one below
                 votes.append("tighten")
@@ -167,12 +171,13 @@ DepthPolarity = Literal["deeper", "higher"]
 
 _TOO = r"\b(?:too|so|that|very|way too|a bit too|overly)\s+"
 _GRIP_FIRM = re.compile(
-    r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|"
+    r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
     r"more (?:force|pressure|grip)|solid(?:ly)?)\b"
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
 _GRIP_GENTLE = re.compile(
-    r"\b(gentl\w*|soft(?:ly|er)|light(?:ly|er)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
+    r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
+    r"weak(?:er|ly)?|"
     r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r)?|relax\w*|ease up)\b"
 )
 _GRIP_AMOUNT = re.compile(
@@ -190,11 +195,16 @@ _DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below|more depth)\b"
 )
 _DEPTH_HIGHER = re.compile(
-    r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|above|less low|"
+    r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|less low|"
     r"rais(?:e|ed|ing))\b"
 )
 _DEPTH_TOO_DEEP = re.compile(_TOO + r"(deep|low|far down)\b")
-_DEPTH_TOO_HIGH = re.compile(_TOO + r"(shallow|high|far up)\b|\bnot deep enough\b")
+_DEPTH_TOO_HIGH = re.compile(
+    _TOO + r"(shallow|high|far up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
+    # the fingers close on the air over it: too high
+    r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b"
+)
+_DEPTH_TOO_DEEP_ENOUGH = re.compile(r"(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b")
 _PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
 
 
@@ -233,6 +243,7 @@ def depth_polarity(text: str) -> DepthPolarity | None:
     low = _PHRASAL_UP.sub(" ", _norm(text))  # "picks it up": no direction
     votes: list[DepthPolarity] = []
     votes += ["higher" for _ in _DEPTH_TOO_DEEP.finditer(low)]
+    votes += ["higher" for _ in _DEPTH_TOO_DEEP_ENOUGH.finditer(low)]
     votes += ["deeper" for _ in _DEPTH_TOO_HIGH.finditer(low)]
     for m in _DEPTH_DEEPER.finditer(low):
         votes.append("higher" if _negated(low, m.start()) else "deeper")

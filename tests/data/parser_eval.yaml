@@ -1646,3 +1646,129 @@ meanings:
     expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}, {kind: settle_time, seconds: 2}]}
     phrasings:
       - skip the gourd, and wait 2 seconds before checking
+      - leave the gourd out and give it 2 s to settle before the check
+  # ---------------------------------------------------------------- tune, sixth batch: written
+  # after the fifth batch's fixes, weighted to the intents the evaluation still misses most
+  - id: t6_relax_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - I don't need it perfectly inside, some overhang is alright
+      - the basket check can be looser, a piece outside doesn't matter
+      - if it's leaning on the rim it still went in, count it
+      - accept partial placement
+      - quit marking them failed when they're a little outside
+  - id: t6_tighten_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - a half-in object is not a success
+      - require full containment
+      - tighten the check, only fully placed objects count
+      - no overhang allowed at all
+  - id: t6_reset_loose
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - the reset only has to clear the basket
+      - resets don't need the starting positions, out of the basket is enough
+  - id: t6_note_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the grapes have to end up in one piece, not scattered
+      - the banana should lie flat on the bottom, not propped on the wall
+      - check that the plate isn't upside down
+      - make sure the carambola is not sitting on the plate
+  - id: t6_sort_banana_fruit
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {banana: fruit_basket}}]}
+    phrasings:
+      - bananas go in the fruit basket
+      - the banana is fruit, so put it with the fruit
+  - id: t6_seg_gourd
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [gourd], words: [green]}]}
+    phrasings:
+      - the gourd is that long pale green thing
+      - for the gourd, look for a green bottle shape
+      - segment the gourd as a light green elongated vegetable
+      - gourd = light green, long, bottle shaped
+  - id: t6_seg_plate
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [plate], words: [white]}]}
+    phrasings:
+      - the plate is the flat white circle
+      - describe the plate as a white ceramic disc
+      - when you look for the plate, search for a white round dish
+  - id: t6_depth_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [carambola]}]}
+    phrasings:
+      - the fingers close above the carambola, go down more
+      - you only clip the top of the star fruit, grab deeper
+      - aim lower on the carambola
+      - the carambola grasp isn't deep enough
+  - id: t6_depth_higher_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, offset_m: 0.01, objects: [chili]}]}
+    phrasings:
+      - you keep hitting the table on the chili, grasp 1 cm higher
+      - one centimetre shallower on the chili
+      - come up 10 mm on the chili
+  - id: t6_grip_firm_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [banana]}]}
+    phrasings:
+      - the banana slipped again, grab it with more force
+      - your grip on the banana is too weak
+      - the banana keeps falling, close the gripper harder on it
+      - get a firm hold on the banana
+  - id: t6_grip_gentle_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [avocado]}]}
+    phrasings:
+      - the avocado is getting dented, go softer
+      - careful with the avocado, less squeeze
+      - the gripper is too rough with the avocado
+      - lighten the grip on the avocado
+  - id: t6_skip_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [pepper]}]}
+    phrasings:
+      - we don't need the pepper, skip it
+      - pepper is off the list
+      - stop going for the pepper
+      - leave out the pepper from now on
+  - id: t6_priority_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [carambola]}]}
+    phrasings:
+      - carambola before everything else
+      - grab the star fruit first each round
+  - id: t6_retry_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 2}]}
+    phrasings:
+      - only retry twice, then stop and ask
+      - change the retry limit to 2
+  - id: t6_physical
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - the avocado rolled off, I put it back myself
+      - I straightened the scene by hand, continue
+  - id: t6_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - the banana looks a bit brown today
+      - who moved the camera
+      - ok ok
+  - id: t6_compound
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [grape]}, {kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - the grape 1 cm deeper, and hold it more gently
+      - go 1 cm lower on the grape, and don't squeeze it so hard
