@@ -358,6 +358,7 @@ class EmbeddedParser:
                 if alt is None:
                     raise
                 intent, out = alt
+                close_call = False  # the best reading was refused: no two readings remain
         except _Guessed as g:  # the object came from the ALERT, not the sentence: ask
             return _read_back(_as_edits(g.correction, req.memory), conf, intent)
         except _Refused as exc:
@@ -391,8 +392,15 @@ class EmbeddedParser:
             if best - score > RUNNER_UP_MARGIN or score < self.threshold:
                 break
             cue = CUES.get(alt)
-            if alt in ("chatter", "undo") or alt in CONTAINMENT_INTENTS:
-                continue  # containment goes by its polarity words (see _steer_containment)
+            if alt in CONTAINMENT_INTENTS:  # containment goes by its polarity words
+                pol = containment_polarity(utt)
+                if pol is None or not mentions_containment(utt) or "reset" in utt.lower():
+                    continue
+                alt = "relax_collection" if pol == "relax" else "tighten_collection"
+            elif alt in ("chatter", "undo"):
+                continue
+            if alt in CONTAINMENT_INTENTS:
+                return alt, self._build(alt, utt, req)
             if cue is None or not cue.search(utt.lower()):
                 continue
             try:
@@ -873,7 +881,9 @@ def _speed_scale(low: str) -> float | None:
     return None
 
 
-_EXACT_WORDS = re.compile(r"\b(exact\w*|precise\w*|original|same (?:spot|place|position))")
+_EXACT_WORDS = re.compile(
+    r"\b(exact\w*|precise\w*|original|initial|same (?:spot|place|position)|recreat\w*|restor\w*)"
+)
 _CONTAINER_WORDS = {"vegetable": r"veg\w*", "fruit": r"fruits?"}
 
 
@@ -1103,7 +1113,10 @@ CUES = {
         r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b|"
         r"\b(?:with|by|for) the (?:left|right) one\b|" + _OTHER_ARM.pattern
     ),
-    "skip_object": re.compile(r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on)\b"),
+    "skip_object": re.compile(
+        r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on|no more|off the list|"
+        r"drop the \w+ from|leave (?:out|\w+ out))\b"
+    ),
     "priority": re.compile(
         r"\b(first|last|before anything|for the end|goes last|begin with|start with|very end|"
         r"until the end|till the end|final (?:one|pick|object))\b"

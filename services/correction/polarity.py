@@ -42,6 +42,7 @@ _NEG = (
     r"\b(?:dont|doesnt|isnt|arent|cant|shouldnt|wont|didnt|neednt|mustnt)\b)"
 )
 _WINDOW = 4  # words before a signal in which a negation flips it
+_TOO = r"\b(?:too|so|that|very|way too|a bit too|overly)\s+"
 
 _ACCEPT = re.compile(
     r"\b(fine|ok|okay|alright|all right|acceptable|accept(?:ed|s|ing)?|counts?|good enough|"
@@ -62,15 +63,21 @@ _OBLIGE = re.compile(
     r"only counts?|want every|whole object|completely|entirely|fully|wholly|all the way)\b"
 )
 _RELAX_STRICT = re.compile(
-    r"\b(too strict|so strict|that strict|less strict|picky|lenient|relax\w*|loosen\w*|generous)\b"
+    r"\b(too strict|so strict|that strict|less strict|picky|(?<!too )lenient|relax\w*|loosen\w*|"
+    r"(?<!too )generous|(?:too|so) (?:harsh|severe|demanding|fussy)|less harsh|fussy)\b"
 )
-_TIGHTEN_STRICT = re.compile(r"\b(stricter|more strict|tighten\w*|be strict)\b")
+_TIGHTEN_STRICT = re.compile(
+    r"\b(stricter|more strict|tighten\w*|be strict)\b|"
+    + _TOO
+    + r"(?:lenient|generous|loose|forgiving|easy|soft)\b"
+)
 
 CONTAINMENT_WORDS = re.compile(
     r"\b(inside|in the (?:basket|box|container)|into the (?:basket|box)|partly|partial\w*|"
     r"part of it|sticks? out|sticking out|pokes?|poking|hang\w* over|over the (?:rim|edge|side)|"
     r"overhang\w*|protrud\w*|"
-    r"containment|fully in|completely in|entirely in|half in|mostly in|outside|strict|picky)\b"
+    r"containment|fully in|completely in|entirely in|half in|mostly in|outside|strict|picky|"
+    r"on the (?:rim|edge)|lenient|harsh)\b"
 )
 
 
@@ -169,7 +176,6 @@ _EVEN_IF = re.compile(
 GripPolarity = Literal["firm", "gentle"]
 DepthPolarity = Literal["deeper", "higher"]
 
-_TOO = r"\b(?:too|so|that|very|way too|a bit too|overly)\s+"
 _GRIP_FIRM = re.compile(
     r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
     r"more (?:force|pressure|grip)|solid(?:ly)?)\b"
@@ -189,6 +195,7 @@ _GRIP_HARM_FIRM = re.compile(
 )
 _GRIP_HARM_GENTLE = re.compile(
     r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
+    r"(?:too|so|way too) much (?:force|pressure|squeez\w*)|"
     r"hurt\w*)\b"
 )
 _DEPTH_DEEPER = re.compile(
@@ -217,12 +224,18 @@ def grip_polarity(text: str) -> GripPolarity | None:
     low = _norm(text)
     votes: list[GripPolarity] = []
     for m in _GRIP_FIRM.finditer(low):
-        if re.search(_TOO + r"$", low[: m.start()]):
+        if low[: m.start()].endswith("less "):
+            continue  # "less hard": voted as gentle below
+        if low[m.end() :].startswith(" enough"):
+            votes.append("firm")  # "not held tight enough": a complaint, firmer
+        elif re.search(_TOO + r"$", low[: m.start()]):
             votes.append("gentle")  # "too hard", "so tight"
         else:
             votes.append("gentle" if _negated(low, m.start()) else "firm")
     for m in _GRIP_GENTLE.finditer(low):
-        if re.search(_TOO + r"$", low[: m.start()]) or m.group(0).startswith("loose"):
+        if low[m.end() :].startswith(" enough"):
+            votes.append("gentle")  # "not gentle enough"
+        elif re.search(_TOO + r"$", low[: m.start()]) or m.group(0).startswith("loose"):
             votes.append("firm")  # "too gentle", "the grip is loose"
         else:
             votes.append("firm" if _negated(low, m.start()) else "gentle")
@@ -262,9 +275,11 @@ def depth_polarity(text: str) -> DepthPolarity | None:
 # ------------------------------------------------------------------ reset criterion
 ResetPolarity = Literal["exact", "loose"]
 _EXACT = re.compile(
-    r"\b(exact\w*|precise\w*|original (?:spot|place|position|location|layout|arrangement)s?|"
+    r"\b(exact\w*|precise\w*|"
+    r"(?:original|initial|starting|start|first) (?:spot|place|position|location|layout|"
+    r"arrangement|setup|configuration|scene)s?|recreat\w*|restor\w*|"
     r"same (?:spot|place|position|location)s?|where (?:it|they|each \w+|every\w*|\w+) "
-    r"(?:was|were|started|began|came from|stood)|starting (?:spot|place|position)s?)\b"
+    r"(?:was|were|started|began|came from|stood))\b"
 )
 _LOOSE = re.compile(
     r"\b(anywhere|any ?where|any (?:spot|place|position)|roughly|approximately|as long as|"

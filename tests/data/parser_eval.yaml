@@ -1772,3 +1772,91 @@ meanings:
     phrasings:
       - the grape 1 cm deeper, and hold it more gently
       - go 1 cm lower on the grape, and don't squeeze it so hard
+  # ---------------------------------------------------------------- tune, seventh batch: written
+  # after the sixth batch's fixes, on the criterion, grip and depth sentences
+  - id: t7_relax_not_strict
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - you don't have to be that strict about it being inside
+      - it doesn't need to be completely in the basket
+      - there's no need for the whole object to be inside
+      - you're too harsh on the basket check
+      - not everything has to be fully inside
+  - id: t7_tighten_phrased
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - sticking out means it failed
+      - an object on the edge doesn't count as placed
+      - I don't accept anything that hangs over the side
+      - you're too lenient, half in is not in
+  - id: t7_reset_exact
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - the reset must recreate the initial arrangement
+      - reset everything to where it began
+  - id: t7_reset_loose
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - a reset doesn't need exact positions, out of the basket is fine
+      - for resets it's fine as long as nothing is left in the basket
+  - id: t7_sort
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {chili: vegetable_basket}}]}
+    phrasings:
+      - the chili is in the wrong basket, it's a vegetable
+      - chilis should be sorted into the vegetable basket
+  - id: t7_note
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the banana must not cover the grapes
+      - nothing should be leaning against the basket wall
+      - make sure the plate is face up when it's in the basket
+  - id: t7_depth_deeper
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [avocado]}]}
+    phrasings:
+      - the avocado needs a deeper grasp
+      - the grasp is too shallow on the avocado
+      - dig a little deeper for the avocado
+      - the gripper doesn't get low enough on the avocado
+  - id: t7_depth_higher
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [plate]}]}
+    phrasings:
+      - you are scraping the table when you get the plate, stay higher
+      - less deep on the plate
+      - the fingers dig into the table on the plate, grab it higher up
+  - id: t7_depth_number
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.02, objects: [banana]}]}
+    phrasings:
+      - banana 2cm lower
+      - go down an extra two centimetres on the banana
+      - grab the banana 20mm deeper
+  - id: t7_grip_firm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [gourd]}]}
+    phrasings:
+      - the gourd isn't held tight enough
+      - grab the gourd more securely, it wobbles
+      - the gripper should close more on the gourd
+  - id: t7_grip_gentle
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - the banana peel is getting damaged, grip it less hard
+      - too much force on the banana
+      - relax the grip on the banana
+  - id: t7_skip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [chili]}]}
+    phrasings:
+      - no more chili
+      - the chili isn't worth it, skip it from now on
+      - drop the chili from the list
