@@ -242,7 +242,8 @@ class EmbeddedParser:
             words
             | set(KEY_WORDS)
             | set(OBJECT_ATTRIBUTES)
-            | {w for a in ALIASES for w in a.split()}
+            | {w for a in ALIASES for w in a.split()},
+            names=set(OBJECT_ATTRIBUTES) | {a for a in ALIASES if " " not in a},
         )
 
     def classify(self, utterance: str) -> tuple[str, float]:

@@ -49,7 +49,10 @@ _ACCEPT = re.compile(
     r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?|credit)\b"
 )
 _REJECT = re.compile(r"\b(fail(?:s|ed|ing|ure)?|reject(?:s|ed|ing)?|wrong)\b")
-_NO_MATTER = re.compile(r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b")
+_NO_MATTER = re.compile(
+    r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b|"
+    r"\b(?:does|do)(?:n't|nt| not) matter\b|\bdon'?t care\b"
+)
 _PROHIBIT = re.compile(
     r"\b(?:may|must|should|can)(?:n't| not|nt) (?:\w+ )?(?:stick|poke|hang|be outside|overhang)"
 )

@@ -41,6 +41,14 @@ _FUSED = frozenset(
 )
 
 
+def _slip_rank(word: str, key: str) -> tuple[int, bool, int]:
+    it = iter(key)
+    dropped = all(c in it for c in word)  # the word is the key with letters left out
+    prefix = next((i for i, (a, b) in enumerate(zip(word, key, strict=False)) if a != b), None)
+    shared = min(len(word), len(key)) if prefix is None else prefix
+    return edit_distance(word, key, 2), not dropped, -shared
+
+
 def edit_distance(a: str, b: str, limit: int = 2) -> int:
     """Optimal string alignment distance (insert, delete, substitute, swap neighbours),
     ``limit + 1`` as soon as it must exceed ``limit``."""
@@ -69,12 +77,20 @@ def _wordpiece_vocab() -> frozenset[str]:
 
 
 class Speller:
-    def __init__(self, keywords: Iterable[str], english: frozenset[str] | None = None) -> None:
-        self.keywords = frozenset(k.lower() for k in keywords if len(k) >= 3)
+    def __init__(
+        self,
+        keywords: Iterable[str],
+        english: frozenset[str] | None = None,
+        names: Iterable[str] = (),
+    ) -> None:
+        """``names``: the objects' names, which a word read as a stem plus a suffix may still
+        be a slip of ("peper" is "pep" + "er", but meant the pepper)."""
+        self.names = frozenset(n.lower() for n in names if len(n) >= 4)
+        self.keywords = frozenset(k.lower() for k in keywords if len(k) >= 3) | self.names
         self.english = english if english is not None else _wordpiece_vocab()
 
     def known(self, word: str) -> bool:
-        if word in self.keywords or word in self.english or word in _FUSED:
+        if self.whole_word(word):
             return True
         return any(
             word.endswith(s) and word[: -len(s)] in self.english
@@ -82,12 +98,25 @@ class Speller:
             if len(word) - len(s) >= 3
         )
 
+    def whole_word(self, word: str) -> bool:
+        return word in self.keywords or word in self.english or word in _FUSED
+
     def correct_word(self, word: str) -> str:
-        if len(word) < 3 or not word.isalpha() or self.known(word):
+        if len(word) < 3 or not word.isalpha() or self.whole_word(word):
             return word
+        if self.known(word):  # a stem and a suffix: only a slip of an object's name
+            name = [n for n in self.names if edit_distance(word, n, 1) <= 1]
+            return name[0] if len(name) == 1 else word
         limit = 2 if len(word) >= 7 else 1
-        near = {k for k in self.keywords if edit_distance(word, k, limit) <= limit}
-        return near.pop() if len(near) == 1 else word
+        near = [k for k in self.keywords if edit_distance(word, k, limit) <= limit]
+        if not near:
+            return word
+        # among equally near words, the likeliest slip: a dropped letter ("lowr": lower, not
+        # low; "lft": left, not let), then the longest shared beginning ("thre": three)
+        ranked = sorted(near, key=lambda k: _slip_rank(word, k))
+        if len(ranked) > 1 and _slip_rank(word, ranked[0]) == _slip_rank(word, ranked[1]):
+            return word
+        return ranked[0]
 
     def correct(self, text: str) -> str:
         """Each word corrected on its own; a contraction ("needn't") is left as it is."""

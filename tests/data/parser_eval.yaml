@@ -1860,3 +1860,104 @@ meanings:
       - no more chili
       - the chili isn't worth it, skip it from now on
       - drop the chili from the list
+  # ---------------------------------------------------------------- tune, eighth batch: written
+  # after the seventh batch's fixes: misspelt, terse, hedged and annoyed sentences
+  - id: t8_relax_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - its ok if it stiks out a bit
+      - partialy inside is fine
+      - maybe we could accept it when it's mostly in the baskit?
+      - ugh, it's IN the basket, a bit over the rim doesn't matter
+  - id: t8_tighten_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - compleetly inside only
+      - hanging over the edge is a failure, obviously
+      - i think it should only count if it's fully inisde
+  - id: t8_depth_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [pepper]}]}
+    phrasings:
+      - grasp the peper deeper
+      - go lowr on the pepper pls
+      - seriously, the pepper grasp is way too high
+      - perhaps try a slightly deeper grasp on the pepper?
+  - id: t8_depth_higher_terse
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [grape]}]}
+    phrasings:
+      - grape higher
+      - 'grapes: less deep'
+      - you're smashing into the table on the grapes, higher!!
+  - id: t8_grip_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [avocado]}]}
+    phrasings:
+      - hold the avocdo tighter
+      - firmr grip on the avocado
+      - for god's sake, the avocado keeps slipping, grip harder
+      - i'd say the avocado could use a stronger grip
+  - id: t8_grip_gentle_terse
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [plate]}]}
+    phrasings:
+      - 'plate: gentler'
+      - gentle with the plate!!
+      - you might want to hold the plate a little more softly
+  - id: t8_arm_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [gourd]}]}
+    phrasings:
+      - use the lft arm for the gourd
+      - gourd w/ left arm
+      - could the left arm do the gourd from now on?
+  - id: t8_skip_terse
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - skip grapes
+      - ignre the grapes
+      - honestly just forget the grapes, they never work
+  - id: t8_priority_terse
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [pepper]}]}
+    phrasings:
+      - pepper last
+      - do the pepper at the end pls
+      - i'd rather you picked the pepper last
+  - id: t8_retry_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 3}]}
+    phrasings:
+      - 3 retrys max
+      - only thre attempts then ask me
+      - maybe limit it to three tries?
+  - id: t8_settle_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 1}]}
+    phrasings:
+      - wiat 1 second before checking
+      - 1s settle before verify
+      - could you pause for a second before you check?
+  - id: t8_seg_typos
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [chili], words: [red]}]}
+    phrasings:
+      - the chilli is the skinny red one
+      - chili = small red pod
+  - id: t8_note_hedged
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - ideally the plate should end up flat on the bottom
+      - pls make sure nothing is piled on the banana
+  - id: t8_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - wtf
+      - seriously?
+      - meh
