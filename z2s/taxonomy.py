@@ -62,7 +62,7 @@ TAXONOMY: dict[str, Category] = {
             "chili",
             "low thin small vegetable red long",
             ("chilli", "chili pepper", "red chili", "small red pepper"),
-            ("chilli", "chilies", "chillies"),
+            ("chilli", "chilies", "chillies", "chili pepper", "chilli pepper", "small red pepper"),
             _VEG,
         ),
         _c("avocado", "fruit green round", ("dark green avocado",), ("avocados",), _FRUIT),
@@ -77,7 +77,7 @@ TAXONOMY: dict[str, Category] = {
             "carambola",
             "fruit yellow ribbed",
             ("star fruit", "starfruit", "yellow star fruit"),
-            ("star fruit", "starfruit"),
+            ("star fruit", "starfruit", "star-fruit"),
             _FRUIT,
         ),
         # tableware travels with the fruit in the sorting task
@@ -85,7 +85,7 @@ TAXONOMY: dict[str, Category] = {
             "plate",
             "flat low rigid white round",
             ("white plate", "small plate", "toy plate"),
-            ("plates",),
+            ("plates", "dish", "dishes"),
             _FRUIT,
         ),
     )

@@ -86,8 +86,9 @@ UNITS = {
     "in": 0.0254,
 }
 _NUM = (
-    r"((?:\d+|an?|one|two|three|four|five|six|seven|eight|nine|ten) and a half|"
-    r"\d+(?:\.\d+)?|half an?|half|an?|one|two|three|four|five|six|seven|eight|nine|ten)"
+    r"((?:\d+|an?|one|two|three|four|five|six|seven|eight|nine|ten) and a half|\d+/\d+|"
+    r"\d+(?:[.,]\d+)?|half an?|half|a couple of|a couple|couple of|a few|"
+    r"an?|one|two|three|four|five|six|seven|eight|nine|ten)"
 )
 _LEN = re.compile(
     _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
@@ -156,7 +157,14 @@ def _number(tok: str) -> float:
         return float(WORD_NUMBERS[tok])
     if tok.startswith("half"):
         return 0.5
-    return float(tok)
+    if "couple" in tok:
+        return 2.0
+    if tok == "a few":
+        return 3.0
+    if "/" in tok:  # "3/4 cm"
+        num, den = tok.split("/")
+        return float(num) / float(den) if float(den) else float(num)
+    return float(tok.replace(",", "."))
 
 
 def extract_length_m(text: str) -> float | None:
@@ -165,7 +173,10 @@ def extract_length_m(text: str) -> float | None:
         return None
     unit = m.group(2).rstrip("s")
     unit = "inch" if unit.startswith("inch") else unit
-    return _number(m.group(1)) * UNITS.get(unit, UNITS.get(unit[:2], 1.0))
+    amount = _number(m.group(1))
+    if text.lower()[m.end() :].startswith(" and a half"):  # "a centimetre and a half"
+        amount += 0.5
+    return amount * UNITS.get(unit, UNITS.get(unit[:2], 1.0))
 
 
 def _objects(text: str, known: list[str]) -> list[str]:
@@ -173,10 +184,11 @@ def _objects(text: str, known: list[str]) -> list[str]:
     pepper": the chili first)."""
     t = f" {text.lower()} "
     at: dict[str, int] = {}
-    for alias, name in ALIASES.items():
-        for end in (" ", ",", "."):
-            if (i := t.find(f" {alias}{end}")) >= 0:
-                at[name] = min(at.get(name, i), i)
+    for alias in sorted(ALIASES, key=len, reverse=True):  # "chili pepper" before "pepper"
+        name = ALIASES[alias]
+        for m in re.finditer(rf"(?<=[\s,.;:!?'\"(]){re.escape(alias)}(?=[\s,.;:!?'\")])", t):
+            at[name] = min(at.get(name, m.start()), m.start())
+            t = t[: m.start()] + " " * len(alias) + t[m.end() :]  # its words name nothing else
     for name in list(OBJECT_ATTRIBUTES) + known:
         if (m := re.search(rf"\b{re.escape(name)}s?\b", t)) and name not in at:
             at[name] = m.start()
@@ -1023,7 +1035,8 @@ SEGMENT_PHRASE = (
     r"\bcall(?:ed)? (?:the |a |an )?\w+ (?:as )?(?:the |a |an )?(.+?)" + _DESC_END,
     r"\b(?:refers? to|is called) (?:the |a |an )?(.+?)" + _DESC_END,
     r"\blooks? like (?:the |a |an )?(.+?)" + _DESC_END,
-    r"\b(?:is|are) (?:the |a |an )?(.+?)" + _DESC_END,
+    # "the gourd is the long green one", not "the banana is long" (a property, not a look)
+    r"\b(?:is|are) (?:the|a|an|that|this|those|these) (.+?)" + _DESC_END,
 )
 # a segmentation prompt describes how the object looks: a colour, shape, size or likeness
 VISUAL = re.compile(
