@@ -242,6 +242,10 @@ chatter:
   - nice, keep going
   - hang on a second
   - interesting
+  - I like the grapes
+  - the plate looks pretty
+  - I had an avocado for lunch
+  - the banana looks ripe today
 undo:
   - undo that
   - take back my last correction

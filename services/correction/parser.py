@@ -289,6 +289,9 @@ class EmbeddedParser:
                 "deeper'.",
             )
         clauses = _clauses(utt)
+        if len(clauses) == 1:  # "a centimetre lower on the chili and half a centimetre higher
+            # on the plate": each "and" a clause, kept only if each is a correction of its own
+            clauses = _and_clauses(utt)
         if len(clauses) > 1:
             clauses = _carry_objects(clauses, req.context.objects)
             parts = [self._parse_one(c, req) for c in clauses]
@@ -321,6 +324,8 @@ class EmbeddedParser:
         close_call = conf - other_conf < CLOSE_CALL_MARGIN
         if UNDO.search(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
             intent, conf, close_call = "undo", max(conf, self.threshold), False
+        elif BY_HAND.search(utt.lower()):  # "I've reset the objects myself": done by a person
+            intent, conf, close_call = "physical_reset", max(conf, self.threshold), False
         if intent == "chatter" and (conf >= self.threshold or not mentions_containment(utt)):
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -806,6 +811,10 @@ QUESTION = re.compile(
     r"|^\s*(?:when|where|which)\b.*\?\s*$"
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
 )
+BY_HAND = re.compile(
+    r"^(?:ok\w*,? |all good,? |done,? |right,? )?(?:i|i've|i have|i just|i've just)\b(?!.*\?)"
+    r".*\b(?:myself|by hand|manually|with my hands?)\b"
+)
 UNDO = re.compile(r"\b(undo|like before|as before|revert (?:that|it|the last))\b")
 # words the speller corrects towards besides the intents' example words
 KEY_WORDS = [
@@ -959,6 +968,13 @@ def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:
             c = f"{c} for the {' and the '.join(prev)}"
         out.append(c)
     return out
+
+
+def _and_clauses(utt: str) -> list[str]:
+    return [c.strip(" .") for c in _AND.split(utt) if c and c.strip(" .")]
+
+
+_AND = re.compile(r"\s+and\s+(?!a half\b)")
 
 
 def _clauses(utt: str) -> list[str]:

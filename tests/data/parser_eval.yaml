@@ -1961,3 +1961,83 @@ meanings:
       - wtf
       - seriously?
       - meh
+  # ---------------------------------------------------------------- tune, ninth batch: written
+  # after the eighth batch's fixes: the ALERT's context, compounds, retries, hand resets
+  - id: t9_depth_alert
+    split: tune
+    context: {phase: collect, objects: [plate], reasons: ['the plate is still on the table', 'the gripper closed on nothing']}
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [plate]}]}
+    phrasings:
+      - grab it 1 cm deeper
+      - that one needs a centimetre lower grasp
+      - go 10 mm further down on it
+  - id: t9_grip_alert
+    split: tune
+    context: {phase: collect, objects: [grape], reasons: ['the grape was crushed during the grasp']}
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - be gentler with it
+      - you squeezed it too hard, softer next time
+  - id: t9_skip_alert
+    split: tune
+    context: {phase: collect, objects: [carambola], reasons: ['the carambola is still on the table']}
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - skip that one from now on
+      - stop picking it up
+  - id: t9_priority_alert
+    split: tune
+    context: {phase: collect, objects: [banana], reasons: ['the banana is still on the table']}
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [banana]}]}
+    phrasings:
+      - do that one last
+      - leave it for the end of the round
+  - id: t9_compound_depths
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [chili]}, {kind: depth_offset, sign: -1, offset_m: 0.005, objects: [plate]}]}
+    phrasings:
+      - chili 1 cm deeper, plate 5 mm higher
+      - go a centimetre lower on the chili and half a centimetre higher on the plate
+      - the chili needs 1 cm more depth; the plate 5 mm less
+  - id: t9_compound_two_grips
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [gourd]}, {kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - hold the gourd tighter but the grapes more gently
+      - firmer on the gourd, softer on the grapes
+  - id: t9_retry_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 4}]}
+    phrasings:
+      - you get 4 shots at each phase
+      - don't ask me until you've tried four times
+      - retry limit 4
+      - no more than 4 attempts, then call me
+  - id: t9_physical_various
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - all good, I fixed it by hand
+      - the scene is restored manually, carry on
+      - I moved the plate back onto the table myself
+      - ok I've reset the objects myself, continue please
+  - id: t9_seg_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [avocado], words: [green]}]}
+    phrasings:
+      - to find the avocado, look for a dark green egg shape
+      - 'avocado: dark green and egg shaped'
+      - in the camera image the avocado is a dark green oval
+  - id: t9_settle_various
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 1.5}]}
+    phrasings:
+      - wait 1.5 seconds before you check
+      - give it one and a half seconds to settle
+  - id: t9_chatter_objects
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - the plate is a nice shade of white
+      - I had a banana for breakfast
+      - the gourd is funny looking
