@@ -343,6 +343,8 @@ class EmbeddedParser:
                 message="Nothing was changed. Did you mean that an object partly inside counts "
                 "as inside, or that only objects entirely inside count? Please say which.",
             )
+        if steered is None and _a_note_after_all(intent, utt):
+            steered = "verification_note"
         if steered is not None:
             intent, conf = steered, max(conf, self.threshold)
         cue = CUES.get(intent)
@@ -388,6 +390,8 @@ class EmbeddedParser:
             intent = "verification_note"
         out.confidence, out.intent = conf, intent
         out = _as_edits(out, req.memory)
+        if intent == "verification_note" and NOTE_STATE.search(utt.lower()):
+            close_call = False  # how an object must lie: a note, whatever else it resembles
         if (
             close_call
             and steered is None
@@ -478,7 +482,11 @@ class EmbeddedParser:
                 )
             case "relax_reset":
                 way = reset_polarity(low)
-                if re.search(r"\b(at least one|any one|one of them|a single)\b", low):
+                if re.search(
+                    r"\b(at least one|any one|one of them|a single|just one|only one|"
+                    r"one (?:thing|object|item))\b",
+                    low,
+                ):
                     mode = ResetMode.any_outside
                 elif way == "exact":
                     mode = ResetMode.exact_positions
@@ -505,7 +513,7 @@ class EmbeddedParser:
                 # "the fruit basket, not the vegetable one": the one not negated
                 meant = [c for c in said if not _container_negated(low, c)]
                 containers = meant or said or ctx.containers
-                if not objs and "fruit" in low and "vegetable" in low:
+                if not objs and re.search(r"\bfruits?\b", low) and re.search(r"\bveg\w*", low):
                     assign = {o: sorting_basket(o) for o in ctx.objects or list(OBJECT_ATTRIBUTES)}
                 elif objs and containers:
                     assign = dict.fromkeys(objs, containers[0])
@@ -978,7 +986,16 @@ _AND = re.compile(r"\s+and\s+(?!a half\b)")
 
 
 def _clauses(utt: str) -> list[str]:
-    return [c.strip(" .") for c in _CLAUSE.split(utt) if c and c.strip(" .")]
+    out: list[str] = []
+    for c in (c.strip(" .") for c in _CLAUSE.split(utt) if c and c.strip(" .")):
+        if out and _CONTRAST.match(c):  # "in one piece, not scattered": one requirement
+            out[-1] = f"{out[-1]}, {c}"
+        else:
+            out.append(c)
+    return out
+
+
+_CONTRAST = re.compile(r"(?:not|no|never|rather than|instead of|or)\b(?!\s*,)", re.IGNORECASE)
 
 
 # words that point at what the ALERT was about instead of naming it
@@ -1094,6 +1111,19 @@ PARTLY_IN = re.compile(
     r"all the way in\w*|(?:fully|completely|entirely|half|mostly) in\w*|outside|rim|edge)\b"
 )
 _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
+
+
+def _a_note_after_all(intent: str, utt: str) -> bool:
+    """ "make sure the pepper stays upright after you drop it": a requirement on how an object
+    lies, with no word of the intent it resembles (grip), is a note for the verifier."""
+    low = utt.lower()
+    cue = CUES.get(intent)
+    return (
+        intent not in ("verification_note", "chatter", "undo", *CONTAINMENT_INTENTS)
+        and bool(NOTE_STATE.search(low) and REQUIREMENT.search(low))
+        and not PARTLY_IN.search(low)
+        and not (cue is not None and cue.search(low))
+    )
 
 
 def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:

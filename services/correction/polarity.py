@@ -156,10 +156,11 @@ def containment_polarity(text: str) -> Polarity | None:
 # a state between in and out, and a sentence saying whether it is in
 _PARTIAL_STATE = re.compile(
     r"\b(on the (?:rim|edge)|over the (?:rim|edge|side)|half|partly|partially|part of it|"
-    r"sticking out|sticks out|overhang\w*|hanging over)\b"
+    r"sticking out|sticks out|overhang\w*|hanging over|halfway|hang\w* out)\b"
 )
 _IS_IN = re.compile(
-    r"(?:\b(?:is|are|counts? as|still counts? as|call (?:it|that|them|this))( not|n't|nt)?|="
+    r"(?:(?:\b(?:is|are)|'s|'re|\bcounts? as|\bstill counts? as|\bcall (?:it|that|them|this))"
+    r"( not|n't|nt)?(?: still)?|="
     r"( not)?) "
     r"(?:in|inside)\b(?! (?:order|case)\b)"
 )

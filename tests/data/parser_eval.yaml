@@ -2041,3 +2041,60 @@ meanings:
       - the plate is a nice shade of white
       - I had a banana for breakfast
       - the gourd is funny looking
+  # ---------------------------------------------------------------- tune, tenth batch: written
+  # after the ninth batch's fixes: sorting, notes and resets said in other ways
+  - id: t10_sort_by_kind
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {banana: fruit_basket, grape: fruit_basket, pepper: vegetable_basket, chili: vegetable_basket, avocado: fruit_basket, gourd: vegetable_basket, carambola: fruit_basket, plate: fruit_basket}}]}
+    phrasings:
+      - all the fruit in the fruit basket and all the vegetables in the vegetable basket
+      - sort them, fruits into one basket and veggies into the other
+      - keep fruit and vegetables apart, each in its own basket
+  - id: t10_sort_wrong_basket
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {pepper: vegetable_basket}}]}
+    phrasings:
+      - wrong basket! the pepper is a vegetable
+      - the pepper should have gone into the vegetable basket
+      - pepper -> vegetable basket
+  - id: t10_sort_alert
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket], phase: collect, objects: [avocado], reasons: ['the avocado is in the vegetable basket']}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {avocado: fruit_basket}}]}
+    phrasings:
+      - the avocado is a fruit, it belongs in the fruit basket
+      - avocados go with the fruit
+  - id: t10_note_position
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the grapes must stay in one bunch
+      - the plate should be at the bottom, under everything else
+      - objects should be spread out in the basket, not piled up
+      - make sure the pepper stays upright after you drop it
+  - id: t10_reset_any
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: any_outside}]}
+    phrasings:
+      - the reset passes once a single object is out of the basket
+      - for the reset, getting one thing out is enough
+  - id: t10_reset_loose
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - reset is fine when everything is out, wherever it lands
+      - you don't need to put things back in their old spots when resetting
+  - id: t10_relax_rim
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - resting on the rim is close enough, count it
+      - hanging halfway out is still inside for me
+  - id: t10_tighten_rim
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - on the rim is not inside
+      - if it's hanging halfway out it's not in
