@@ -44,6 +44,8 @@ from schemas.memory import (
 from schemas.sim import Arm
 from schemas.workspace import GUARDS
 from services.correction.polarity import (
+    GRIP_TROUBLE,
+    GRIP_WORDS,
     containment_polarity,
     depth_polarity,
     grip_polarity,
@@ -1113,11 +1115,15 @@ PARTLY_IN = re.compile(
 _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
 
 
+_GRIP_SAID = re.compile(r"\b(?:hold|grip\w*)\b|" + GRIP_WORDS.pattern)
+
+
 def _a_note_after_all(intent: str, utt: str) -> bool:
     """ "make sure the pepper stays upright after you drop it": a requirement on how an object
     lies, with no word of the intent it resembles (grip), is a note for the verifier."""
     low = utt.lower()
-    cue = CUES.get(intent)
+    # the grip's own words, not its troubles: "after you drop it" says nothing of the grip
+    cue = _GRIP_SAID if intent == "grip" else CUES.get(intent)
     return (
         intent not in ("verification_note", "chatter", "undo", *CONTAINMENT_INTENTS)
         and bool(NOTE_STATE.search(low) and REQUIREMENT.search(low))
@@ -1165,10 +1171,7 @@ CUES = {
     "depth_offset": re.compile(
         r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|too (?:deep|high|low))\b"
     ),
-    "grip": re.compile(
-        r"\b(firm\w*|gentl\w*|harder|tight(?:er|ly)|squeez\w*|hold|grip\w*|crush\w*|squash\w*|"
-        r"slip\w*|less force|more force|lightly|softer)\b"
-    ),
+    "grip": re.compile(r"\b(?:hold|grip\w*)\b|" + GRIP_WORDS.pattern + "|" + GRIP_TROUBLE.pattern),
     "arm_selection": re.compile(
         r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b|"
         r"\b(?:with|by|for) the (?:left|right) one\b|" + _OTHER_ARM.pattern

@@ -26,6 +26,8 @@ from typing import Literal
 
 __all__ = [
     "CONTAINMENT_WORDS",
+    "GRIP_TROUBLE",
+    "GRIP_WORDS",
     "Polarity",
     "containment_polarity",
     "depth_polarity",
@@ -187,7 +189,7 @@ _GRIP_FIRM = re.compile(
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
-    r"weak(?:er|ly)?|"
+    r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|"
     r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r)?|relax\w*|ease up)\b"
 )
 _GRIP_AMOUNT = re.compile(
@@ -199,7 +201,7 @@ _GRIP_HARM_FIRM = re.compile(
 )
 _GRIP_HARM_GENTLE = re.compile(
     r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
-    r"(?:too|so|way too) much (?:force|pressure|squeez\w*)|"
+    r"(?:too|so|that|way too) much (?:force|pressure|squeez\w*)|"
     r"hurt\w*)\b"
 )
 _DEPTH_DEEPER = re.compile(
@@ -216,7 +218,13 @@ _DEPTH_TOO_HIGH = re.compile(
     r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b"
 )
 _DEPTH_TOO_DEEP_ENOUGH = re.compile(r"(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b")
-_PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
+_PHRASAL_UP = re.compile(
+    r"\b(pick|lift|pull|hold|raise|eas|ease)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b"
+)
+_EASY_VERBS = ("take it", "go easy", "ease", "easy")  # phrases, not an adjective "too" can take
+# the words of a grip's strength, and of what a grip gets wrong ("it slipped", "crushed")
+GRIP_WORDS = re.compile("|".join(p.pattern for p in (_GRIP_FIRM, _GRIP_GENTLE, _GRIP_SQUEEZE)))
+GRIP_TROUBLE = re.compile("|".join(p.pattern for p in (_GRIP_HARM_FIRM, _GRIP_HARM_GENTLE)))
 
 
 def _norm(text: str) -> str:
@@ -239,6 +247,8 @@ def grip_polarity(text: str) -> GripPolarity | None:
     for m in _GRIP_GENTLE.finditer(low):
         if low[m.end() :].startswith(" enough"):
             votes.append("gentle")  # "not gentle enough"
+        elif m.group(0).startswith(_EASY_VERBS):
+            votes.append("firm" if _negated(low, m.start()) else "gentle")  # "so take it easy"
         elif re.search(_TOO + r"$", low[: m.start()]) or m.group(0).startswith("loose"):
             votes.append("firm")  # "too gentle", "the grip is loose"
         else:

@@ -2098,3 +2098,57 @@ meanings:
     phrasings:
       - on the rim is not inside
       - if it's hanging halfway out it's not in
+  # ---------------------------------------------------------------- tune, eleventh batch: written
+  # after the tenth batch's fixes: grips, skips and depths explained, hedged or indirect
+  - id: t11_grip_firm_because
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [pepper]}]}
+    phrasings:
+      - the pepper is heavy so it needs a stronger grip
+      - because the pepper is smooth it slides, so grip it more firmly
+      - it would help to clamp the pepper a bit harder
+      - the pepper wobbles in the fingers, more force please
+  - id: t11_grip_gentle_because
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - the grapes are soft so take it easy on them
+      - grapes burst if you squeeze like that, gently
+      - you're pinching the grapes too hard
+      - the grape needs a softer touch
+  - id: t11_grip_not_so
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [carambola]}]}
+    phrasings:
+      - not so tight on the carambola
+      - ease up on the star fruit
+      - the carambola doesn't need that much force
+  - id: t11_skip_because
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}]}
+    phrasings:
+      - the plate is too flat to pick, just skip it
+      - we can live without the plate, leave it
+      - remove the plate from the task
+      - don't pick up the plate, it's not part of this dataset
+  - id: t11_skip_negative
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [avocado]}]}
+    phrasings:
+      - never pick the avocado
+      - the avocado stays on the table
+      - no avocado this time or any other time
+  - id: t11_depth_because
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [gourd]}]}
+    phrasings:
+      - the gourd is lying low so you need to grab it deeper
+      - you miss the gourd because you close too high
+      - the gripper stops short above the gourd, go further down
+  - id: t11_depth_higher_because
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [avocado]}]}
+    phrasings:
+      - the fingers crash into the table on the avocado, grab it a bit higher
+      - you're going too deep on the avocado and hitting the table
+      - not so deep on the avocado
