@@ -55,21 +55,26 @@ _NO_MATTER = re.compile(
     r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b|"
     r"\b(?:does|do)(?:n't|nt| not) matter\b|\bdon'?t care\b"
 )
+_STICK_OUT = r"(?:stick|poke|hang|be outside|overhang|dangl\w*|jut|protrude|spill)"
 _PROHIBIT = re.compile(
-    r"\b(?:may|must|should|can)(?:n't| not|nt) (?:\w+ )?(?:stick|poke|hang|be outside|overhang)"
+    r"\b(?:may|must|should|can)(?:n't| not|nt) (?:\w+ )?" + _STICK_OUT + "|"
+    r"\b(?:nothing|no part|no object|none of (?:it|them)) (?:may|must|should|can|is allowed to) "
+    r"(?:\w+ )?" + _STICK_OUT
 )
 # a permission to stick out: "it can stick out", "may hang over the rim", "is allowed to poke"
 _PERMIT = re.compile(
-    r"\b(?:can|may|could|is allowed to|are allowed to|gets? to) (?:\w+ )?"
-    r"(?:stick|poke|hang|be outside|overhang|protrude)"
+    r"(?<!nothing )(?<!no part )\b(?:can|may|could|is allowed to|are allowed to|gets? to) "
+    r"(?:\w+ )?" + _STICK_OUT
 )
 _OBLIGE = re.compile(
     r"\b(must|has to|have to|needs? to|need for|required?|requires?|insist\w*|"
-    r"only counts?|want every|whole object|completely|entirely|fully|wholly|all the way)\b"
+    r"only counts?|want every|whole object|completely|entirely|fully|wholly|perfectly|"
+    r"all the way)\b"
 )
 _RELAX_STRICT = re.compile(
     r"\b(too strict|so strict|that strict|less strict|picky|(?<!too )lenient|relax\w*|loosen\w*|"
-    r"(?<!too )generous|(?:too|so) (?:harsh|severe|demanding|fussy)|less harsh|fussy)\b"
+    r"(?<!too )generous|(?:too|so|being) (?:harsh|severe|demanding|fussy|pedantic)|less harsh|"
+    r"fussy)\b"
 )
 _TIGHTEN_STRICT = re.compile(
     r"\b(stricter|more strict|tighten\w*|be strict)\b|"
@@ -82,7 +87,7 @@ CONTAINMENT_WORDS = re.compile(
     r"part of it|sticks? out|sticking out|pokes?|poking|hang\w* over|over the (?:rim|edge|side)|"
     r"overhang\w*|protrud\w*|"
     r"containment|fully in|completely in|entirely in|half in|mostly in|outside|strict|picky|"
-    r"on the (?:rim|edge)|lenient|harsh)\b"
+    r"on the (?:rim|edge)|lenient|harsh|contained|dangl\w*|jut\w*|brim)\b"
 )
 
 
@@ -138,7 +143,7 @@ def containment_polarity(text: str) -> Polarity | None:
             continue
         votes.append("tighten" if neg else "relax")
     for m in _OBLIGE.finditer(low):
-        if m.group(0) in ("completely", "entirely", "fully", "wholly", "all the way"):
+        if m.group(0) in ("completely", "entirely", "fully", "wholly", "perfectly", "all the way"):
             # "no need for it to be completely inside": the obligation word decides, not these
             if _OBLIGE.search(low[: m.start()]) or _ACCEPT.search(low):
                 continue
@@ -158,7 +163,7 @@ def containment_polarity(text: str) -> Polarity | None:
 # a state between in and out, and a sentence saying whether it is in
 _PARTIAL_STATE = re.compile(
     r"\b(on the (?:rim|edge)|over the (?:rim|edge|side)|half|partly|partially|part of it|"
-    r"sticking out|sticks out|overhang\w*|hanging over|halfway|hang\w* out)\b"
+    r"sticking out|sticks out|overhang\w*|hanging over|halfway|hang\w* out|mostly)\b"
 )
 _IS_IN = re.compile(
     r"(?:(?:\b(?:is|are)|'s|'re|\bcounts? as|\bstill counts? as|\bcall (?:it|that|them|this))"

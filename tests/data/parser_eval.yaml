@@ -2152,3 +2152,26 @@ meanings:
       - the fingers crash into the table on the avocado, grab it a bit higher
       - you're going too deep on the avocado and hitting the table
       - not so deep on the avocado
+  # ---------------------------------------------------------------- tune, twelfth batch: written
+  # after the eleventh batch's fixes: containment in rarer words
+  - id: t12_relax_rare
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - a bit jutting out over the brim is acceptable
+      - if the end dangles over the lip of the basket, it still counts
+      - you're being pedantic, mostly in the bin is in
+      - loosen up on the inside check
+      - stop being so fussy about the edges
+      - it needn't be perfectly contained
+      - the stem can protrude, that's fine
+  - id: t12_tighten_rare
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - it has to be fully contained in the bin
+      - anything protruding over the brim is a fail
+      - it must sit entirely within the basket walls
+      - don't pass it if it juts out
+      - nothing should dangle over the side
+      - be pedantic about it, fully in only
