@@ -44,6 +44,7 @@ from schemas.memory import (
 from schemas.sim import Arm
 from schemas.workspace import GUARDS
 from services.correction.polarity import (
+    DEPTH_WORDS,
     GRIP_TROUBLE,
     GRIP_WORDS,
     containment_polarity,
@@ -398,7 +399,7 @@ class EmbeddedParser:
             close_call
             and steered is None
             and out.kind is not CorrectionKind.not_understood
-            and self._reads_as(other, utt, req)
+            and self._reads_as(other, intent, utt, req)
         ):
             return _read_back(out, conf, intent)  # two readings this close: ask which
         return out
@@ -433,11 +434,15 @@ class EmbeddedParser:
                 continue
         return None
 
-    def _reads_as(self, intent: str, utt: str, req: ParseRequest) -> bool:
+    def _reads_as(self, intent: str, best: str, utt: str, req: ParseRequest) -> bool:
         """Whether the sentence makes a correction read as ``intent`` too (its slots found,
-        or its object taken from the ALERT)."""
+        or its object taken from the ALERT), as well as it reads as ``best``."""
         if intent in ("", "chatter"):
             return False
+        low = utt.lower()
+        mine, theirs = CUES.get(best), CUES.get(intent)
+        if mine and mine.search(low) and not (theirs and theirs.search(low)):
+            return False  # the words favour the best reading ("so high" is a depth word)
         try:
             out = self._build(intent, utt, req)
         except _Guessed:
@@ -1169,7 +1174,7 @@ CUES = {
         r"^(?:the )?\w+\s*=|\bprompt\b|\bsegment\w*\b|\bdescribe\b"
     ),
     "depth_offset": re.compile(
-        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|too (?:deep|high|low))\b"
+        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise)\b|" + DEPTH_WORDS.pattern
     ),
     "grip": re.compile(r"\b(?:hold|grip\w*)\b|" + GRIP_WORDS.pattern + "|" + GRIP_TROUBLE.pattern),
     "arm_selection": re.compile(

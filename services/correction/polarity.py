@@ -26,6 +26,7 @@ from typing import Literal
 
 __all__ = [
     "CONTAINMENT_WORDS",
+    "DEPTH_WORDS",
     "GRIP_TROUBLE",
     "GRIP_WORDS",
     "Polarity",
@@ -195,7 +196,7 @@ _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squee
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|"
-    r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r)?|relax\w*|ease up)\b"
+    r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|ease up)\b"
 )
 _GRIP_AMOUNT = re.compile(
     r"\b(?:squeez\w*|grip\w*|press\w*|clamp\w*|pinch\w*)(?:\s+(?!than\b)\w+){0,3}?\s+(less|more)\b"
@@ -229,6 +230,11 @@ _PHRASAL_UP = re.compile(
 _EASY_VERBS = ("take it", "go easy", "ease", "easy")  # phrases, not an adjective "too" can take
 # the words of a grip's strength, and of what a grip gets wrong ("it slipped", "crushed")
 GRIP_WORDS = re.compile("|".join(p.pattern for p in (_GRIP_FIRM, _GRIP_GENTLE, _GRIP_SQUEEZE)))
+# a complaint about a grasp's depth, either way ("so high", "too deep", "not low enough"); a
+# bare "up" or "down" is not one ("upside down", "end up")
+DEPTH_WORDS = re.compile(
+    "|".join(p.pattern for p in (_DEPTH_TOO_DEEP, _DEPTH_TOO_HIGH, _DEPTH_TOO_DEEP_ENOUGH))
+)
 GRIP_TROUBLE = re.compile("|".join(p.pattern for p in (_GRIP_HARM_FIRM, _GRIP_HARM_GENTLE)))
 
 

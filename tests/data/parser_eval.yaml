@@ -2175,3 +2175,52 @@ meanings:
       - don't pass it if it juts out
       - nothing should dangle over the side
       - be pedantic about it, fully in only
+  # ---------------------------------------------------------------- tune, thirteenth batch:
+  # written after the twelfth batch's fixes: negated directions in every slot that has a sense
+  - id: t13_depth_negated_deeper
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [banana]}]}
+    phrasings:
+      - don't grab the banana so high
+      - stop going so high on the banana
+      - the banana grasp shouldn't be that high
+  - id: t13_depth_negated_higher
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [chili]}]}
+    phrasings:
+      - don't grab the chili so low
+      - stop going so deep on the chili
+      - the chili doesn't need such a deep grasp
+  - id: t13_grip_negated_firm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [gourd]}]}
+    phrasings:
+      - don't be so gentle with the gourd
+      - the gourd isn't held firmly enough
+      - you hold the gourd too loosely
+  - id: t13_grip_negated_gentle
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - no need to grip the banana that hard
+      - you don't have to squeeze the banana
+      - don't hold the banana so tight
+  - id: t13_arm_negated
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [plate]}]}
+    phrasings:
+      - not the left arm for the plate, the right
+      - stop using the left arm on the plate
+      - the left hand shouldn't take the plate
+  - id: t13_priority_negated
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [grape]}]}
+    phrasings:
+      - don't start with the grape, do it last
+      - the grape shouldn't go first, leave it for the end
+  - id: t13_nudge_negated
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dy: 1}]}
+    phrasings:
+      - this time not so far right, move it a bit to the left
+      - just this once shift it left, not right
