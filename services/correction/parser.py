@@ -72,6 +72,19 @@ WORD_NUMBERS = {
     "eight": 8,
     "nine": 9,
     "ten": 10,
+    "eleven": 11,
+    "twelve": 12,
+    "thirteen": 13,
+    "fourteen": 14,
+    "fifteen": 15,
+    "sixteen": 16,
+    "seventeen": 17,
+    "eighteen": 18,
+    "nineteen": 19,
+    "twenty": 20,
+    "thirty": 30,
+    "forty": 40,
+    "fifty": 50,
     "half a": 0.5,
     "half": 0.5,
 }
@@ -88,10 +101,13 @@ UNITS = {
     "inch": 0.0254,
     "in": 0.0254,
 }
+_WORDS = (
+    r"(?:eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen|eighteen|nineteen|twenty|"
+    r"thirty|forty|fifty|one|two|three|four|five|six|seven|eight|nine|ten)"
+)
 _NUM = (
-    r"((?:\d+|an?|one|two|three|four|five|six|seven|eight|nine|ten) and a half|\d+/\d+|"
-    r"\d+(?:[.,]\d+)?|half an?|half|a couple of|a couple|couple of|a few|"
-    r"an?|one|two|three|four|five|six|seven|eight|nine|ten)"
+    r"((?:\d+|an?|" + _WORDS[3:-1] + r") and a half|\d+/\d+|"
+    r"\d+(?:[.,]\d+)?|half an?|half|a couple of|a couple|couple of|a few|an?|" + _WORDS + ")"
 )
 _LEN = re.compile(
     _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
@@ -671,6 +687,9 @@ class EmbeddedParser:
             case "priority":
                 if not objs and not alert:
                     raise _Refused("Which object, and first or last?")
+                if len(objs) > 1 and (order := re.search(r"\b(before|ahead of|after)\b", low)):
+                    # "do the banana before the grape": the one named before the word
+                    objs = _objects(utt[: order.start()], ctx.objects) or objs
                 if re.search(r"\b(last|end|after|final\w*|later)\b", low):
                     rank = 99
                 elif re.search(r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?)\b", low):

@@ -386,3 +386,75 @@ def test_a_sentence_that_reads_as_two_corrections_alike_is_asked_back(tmp_path: 
     assert one.kind is CorrectionKind.persistent, one.message
     (entry,) = one.entries
     assert isinstance(entry.correction, DepthOffset)
+
+
+@pytest.mark.parametrize(
+    ("text", "metres"),
+    [
+        ("go fifteen millimetres lower on the plate", 0.015),
+        ("grasp the plate 1,5 cm deeper", 0.015),  # a decimal comma, not "5 cm"
+        ("a centimetre and a half deeper on the plate", 0.015),
+        ("grab the plate a couple of centimetres lower", 0.02),
+    ],
+)
+def test_an_amount_is_read_as_said(parser: EmbeddedParser, text: str, metres: float) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, DepthOffset)
+    assert adj.offset_m == pytest.approx(metres), (text, adj)
+
+
+def test_a_direction_verb_is_not_spelt_into_its_opposite(parser: EmbeddedParser) -> None:
+    # "lighten" is one edit from nothing but two from "tighter": it stays what it is
+    assert stored(parser, "lighten the grip on the avocado") == Grip(grip="gentle")
+    assert stored(parser, "the avocado isn't held tight enough") == Grip(grip="firm")
+    assert stored(parser, "the pepper grasp isn't deep enough") == DepthOffset(offset_m=0.01)
+    assert parser.speller.correct("go lowr on the peper, use the lft arm") == (
+        "go lower on the pepper, use the left arm"
+    )
+
+
+def test_an_arm_refused_after_its_name_is_the_other_one(parser: EmbeddedParser) -> None:
+    assert stored(parser, "the right arm shouldn't pick the banana, use the left") == ArmChoice(
+        arm=Arm.left
+    )
+    assert stored(parser, "don't pick the banana with the right hand") == ArmChoice(arm=Arm.left)
+
+
+def test_each_clause_of_a_compound_sentence_is_its_own_rule(parser: EmbeddedParser) -> None:
+    c = parse(parser, "go deeper on the banana, and allow three attempts")
+    assert c.kind is CorrectionKind.persistent
+    assert sorted(type(e.correction).__name__ for e in c.entries) == ["DepthOffset", "RetryLimit"]
+    c = parse(parser, "the grape 1 cm deeper, and hold it more gently")  # "it": the grape
+    assert [(type(e.correction).__name__, e.trigger.objects) for e in c.entries] == [
+        ("DepthOffset", ["grape"]),
+        ("Grip", ["grape"]),
+    ]
+    c = parse(
+        parser, "go a centimetre lower on the plate and half a centimetre higher on the banana"
+    )
+    assert [e.correction for e in c.entries] == [
+        DepthOffset(offset_m=0.01),
+        DepthOffset(offset_m=-0.005),
+    ]
+
+
+def test_one_object_before_another_is_the_one_moved(parser: EmbeddedParser) -> None:
+    c = parse(parser, "do the banana before the grape")
+    assert c.kind is CorrectionKind.persistent
+    (entry,) = c.entries
+    assert entry.trigger.objects == ["banana"]
+    assert entry.correction.rank == 0  # type: ignore[union-attr]
+
+
+def test_a_chili_pepper_is_the_chili_and_a_property_is_no_description(
+    parser: EmbeddedParser,
+) -> None:
+    req = ParseRequest(
+        utterance="grab the chili pepper 1 cm deeper",
+        context=CTX.model_copy(update={"objects": [*CTX.objects, "chili"]}),
+    )
+    (entry,) = parser.parse(req).entries
+    assert entry.trigger.objects == ["chili"]
+    c = parse(parser, "bananas are my favourite")
+    assert c.kind is CorrectionKind.not_understood
+    assert not c.entries
