@@ -205,9 +205,10 @@ def _objects(text: str, known: list[str]) -> list[str]:
     at: dict[str, int] = {}
     for alias in sorted(ALIASES, key=len, reverse=True):  # "chili pepper" before "pepper"
         name = ALIASES[alias]
-        for m in re.finditer(rf"(?<=[\s,.;:!?'\"(]){re.escape(alias)}(?=[\s,.;:!?'\")])", t):
-            at[name] = min(at.get(name, m.start()), m.start())
-            t = t[: m.start()] + " " * len(alias) + t[m.end() :]  # its words name nothing else
+        for said in re.finditer(rf"(?<![a-z]){re.escape(alias)}(?![a-z])", t):
+            at[name] = min(at.get(name, said.start()), said.start())
+            # its words name nothing else ("chili pepper" is no pepper)
+            t = t[: said.start()] + " " * len(alias) + t[said.end() :]
     for name in list(OBJECT_ATTRIBUTES) + known:
         if (m := re.search(rf"\b{re.escape(name)}s?\b", t)) and name not in at:
             at[name] = m.start()
