@@ -329,7 +329,7 @@ class EmbeddedParser:
             ):
                 return Correction(
                     kind=CorrectionKind.persistent,
-                    entries=[e for p in parts for e in p.entries],
+                    entries=_one_sorting([e for p in parts for e in p.entries]),
                     edits=[e for p in parts for e in p.edits],
                     message=" ".join(p.message for p in parts),
                     confidence=min(p.confidence for p in parts),
@@ -536,12 +536,29 @@ class EmbeddedParser:
                 said = [c for c in ctx.containers if _names_container(low, c)]
                 # "the fruit basket, not the vegetable one": the one not negated
                 meant = [c for c in said if not _container_negated(low, c)]
-                containers = meant or said or ctx.containers
-                if not objs and re.search(r"\bfruits?\b", low) and re.search(r"\bveg\w*", low):
-                    assign = {o: sorting_basket(o) for o in ctx.objects or list(OBJECT_ATTRIBUTES)}
+                containers = meant or said
+                scene = ctx.objects or list(OBJECT_ATTRIBUTES)
+                # the kinds the sentence names, the containers' own names left out ("anything
+                # that is a vegetable goes to the vegetable basket")
+                kinds = _KIND_WORDS.findall(_CONTAINER_NAMES.sub(" ", low))
+                named_kinds = {"vegetable" if k.startswith("veg") else "fruit" for k in kinds}
+                if not objs and named_kinds == {"fruit", "vegetable"}:
+                    assign = {o: sorting_basket(o) for o in scene}
+                elif not objs and len(named_kinds) == 1 and len(containers) == 1:
+                    (kind,) = named_kinds
+                    assign = {
+                        o: containers[0] for o in scene if kind in OBJECT_ATTRIBUTES.get(o, ())
+                    }
                 elif objs and containers:
                     assign = dict.fromkeys(objs, containers[0])
+                elif objs and len(ctx.containers) == 1:
+                    assign = dict.fromkeys(objs, ctx.containers[0])
+                elif objs and all(sorting_basket(o) in ctx.containers for o in objs):
+                    # "the carambola is in the wrong basket": the basket of its kind
+                    assign = {o: sorting_basket(o) for o in objs}
                 else:
+                    raise _Refused("Which object goes into which container? Please name both.")
+                if not assign:
                     raise _Refused("Which object goes into which container? Please name both.")
                 return persistent(
                     Trigger(phase="collect"),
@@ -942,6 +959,10 @@ _EXACT_WORDS = re.compile(
     r"\b(exact\w*|precise\w*|original|initial|same (?:spot|place|position)|recreat\w*|restor\w*)"
 )
 _CONTAINER_WORDS = {"vegetable": r"veg\w*", "fruit": r"fruits?"}
+_CONTAINER_NAMES = re.compile(
+    r"\b(?:veg\w*|fruits?) (?:basket|box|bin|container|one|side)s?\b|\bthe other (?:basket|one)\b"
+)
+_KIND_WORDS = re.compile(r"\b(veg\w*|fruits?)\b")
 
 
 def _names_container(low: str, container: str) -> bool:
@@ -991,6 +1012,24 @@ def _self_corrected(utt: str, known: list[str]) -> str:
     if not _objects(tail, known) and (objs := _objects(head, known)):
         tail += " for the " + " and the ".join(objs)
     return tail
+
+
+def _one_sorting(entries: list[NewEntry]) -> list[NewEntry]:
+    """ "the gourd with the vegetables, the banana with the fruit": one sorting rule."""
+    sorts = [
+        e for e in entries if isinstance(e.correction, CriterionEdit) and e.correction.assignments
+    ]
+    if len(sorts) < 2:
+        return entries
+    merged: dict[str, str] = {}
+    for e in sorts:
+        assert isinstance(e.correction, CriterionEdit)
+        merged |= e.correction.assignments
+    head = sorts[0]
+    one = head.model_copy(
+        update={"correction": head.correction.model_copy(update={"assignments": merged})}
+    )
+    return [one if e is head else e for e in entries if e is head or all(e is not x for x in sorts)]
 
 
 def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:

@@ -458,3 +458,26 @@ def test_a_chili_pepper_is_the_chili_and_a_property_is_no_description(
     c = parse(parser, "bananas are my favourite")
     assert c.kind is CorrectionKind.not_understood
     assert not c.entries
+
+
+def test_a_sorting_rule_names_its_objects_by_kind_or_by_clause(parser: EmbeddedParser) -> None:
+    ctx = CorrectionContext(
+        objects=["banana", "gourd", "chili", "grape"],
+        containers=["fruit_basket", "vegetable_basket"],
+    )
+
+    def sorting(text: str) -> dict[str, str]:
+        c = parser.parse(ParseRequest(utterance=text, context=ctx))
+        assert c.kind is CorrectionKind.persistent, (text, c.message)
+        (entry,) = c.entries  # one rule, whatever the number of clauses
+        assert isinstance(entry.correction, CriterionEdit)
+        return dict(entry.correction.assignments)
+
+    veg = {"gourd": "vegetable_basket", "chili": "vegetable_basket"}
+    assert sorting("anything that is a vegetable goes to the vegetable basket") == veg
+    assert sorting("the gourd goes with the vegetables, the banana with the fruit") == {
+        "gourd": "vegetable_basket",
+        "banana": "fruit_basket",
+    }
+    # no basket named: the basket of the object's kind, never the first one listed
+    assert sorting("the chili ended up in the wrong basket") == {"chili": "vegetable_basket"}
