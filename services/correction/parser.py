@@ -324,6 +324,7 @@ class EmbeddedParser:
             ]
             if (
                 all(p.kind is CorrectionKind.persistent for p in parts)
+                and all(_said_outright(p.intent, c) for p, c in zip(parts, clauses, strict=True))
                 and all(n or p.intent in CELL_WIDE for n, p in zip(named, parts, strict=True))
                 and len(set(about)) == len(about)
             ):
@@ -710,7 +711,9 @@ class EmbeddedParser:
                     objs = _objects(utt[: order.start()], ctx.objects) or objs
                 if re.search(r"\b(last|end|after|final\w*|later)\b", low):
                     rank = 99
-                elif re.search(r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?)\b", low):
+                elif re.search(
+                    r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*)\b", low
+                ):
                     rank = 0
                 else:
                     raise _Refused("Should that object be picked first or last?")
@@ -746,6 +749,10 @@ class EmbeddedParser:
                     )
                 ):
                     n = _number(m.group(1))
+                if n is None and re.search(
+                    r"\b(?:no|without|zero) retr\w*|\b(?:don'?t|do not|never) retry\b", low
+                ):
+                    n = 1  # no retry: the one attempt, then the ALERT
                 if n is None:
                     raise _Refused("How many attempts per phase?")
                 if not 1 <= int(n) <= 20:
@@ -1014,6 +1021,24 @@ def _self_corrected(utt: str, known: list[str]) -> str:
     return tail
 
 
+def _said_outright(intent: str, clause: str) -> bool:
+    """Whether a clause says its correction in that correction's own words: "the chili wriggles
+    free, grip it harder" is one grip, its first clause a reason, not a skip."""
+    low = clause.lower()
+    if intent in CONTAINMENT_INTENTS:
+        return containment_polarity(clause) is not None
+    if intent == "verification_note":
+        return bool(REQUIREMENT.search(low) or NOTE_STATE.search(low))
+    if intent == "sorting_rule":
+        return bool(re.search(r"\b(basket|box|bin|container|fruits?|veg\w*)\b", low))
+    if intent == "depth_offset" and depth_polarity(low) is not None:
+        return True  # "the plate 5 mm less"
+    if intent == "grip" and grip_polarity(low) is not None:
+        return True
+    cue = CUES.get(intent)
+    return cue is None or bool(cue.search(low))
+
+
 def _one_sorting(entries: list[NewEntry]) -> list[NewEntry]:
     """ "the gourd with the vegetables, the banana with the fruit": one sorting rule."""
     sorts = [
@@ -1242,11 +1267,11 @@ CUES = {
     ),
     "skip_object": re.compile(
         r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on|no more|off the list|"
-        r"drop the \w+ from|leave (?:out|\w+ out))\b"
+        r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be))\b"
     ),
     "priority": re.compile(
         r"\b(first|last|before anything|for the end|goes last|begin with|start with|very end|"
-        r"until the end|till the end|final (?:one|pick|object))\b"
+        r"until the end|till the end|final (?:one|pick|object)|priorit\w*)\b"
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),
     "nudge": re.compile(

@@ -190,12 +190,12 @@ DepthPolarity = Literal["deeper", "higher"]
 
 _GRIP_FIRM = re.compile(
     r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
-    r"more (?:force|pressure|grip)|solid(?:ly)?)\b"
+    r"more (?:force|pressure|grip)|solid(?:ly)?|hang on to|hold on to|hold onto)\b"
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
-    r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|"
+    r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
     r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|ease up)\b"
 )
 _GRIP_AMOUNT = re.compile(

@@ -2224,3 +2224,49 @@ meanings:
     phrasings:
       - this time not so far right, move it a bit to the left
       - just this once shift it left, not right
+  # ---------------------------------------------------------------- tune, fourteenth batch:
+  # written after the thirteenth batch's fixes: skips, grips, retries in other words
+  - id: t14_skip_other_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - I don't want the grapes in this dataset
+      - exclude the grapes
+      - take the grapes out of the rotation
+      - pass on the grapes from now on
+      - the grapes are broken, leave them
+  - id: t14_grip_other_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [chili]}]}
+    phrasings:
+      - the chili needs a more solid grip
+      - close the gripper tighter around the chili
+      - the chili wriggles free, grip it harder
+      - hang on to the chili better
+  - id: t14_grip_gentle_other
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [gourd]}]}
+    phrasings:
+      - the gourd gets marks from the fingers, hold it gentler
+      - handle the gourd with care
+      - don't clamp down on the gourd so hard
+  - id: t14_retry_other
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 1}]}
+    phrasings:
+      - don't retry, ask me right away after a failure
+      - no retries, alert me straight away
+      - just one attempt then stop
+  - id: t14_priority_other
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [pepper]}]}
+    phrasings:
+      - the pepper has priority
+      - prioritise the pepper
+      - get the pepper out of the way first
+  - id: t14_seg_other
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [banana], words: [yellow]}]}
+    phrasings:
+      - tell the segmenter the banana is a yellow curved fruit
+      - the thing to look for when I say banana is a long yellow fruit
