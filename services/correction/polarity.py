@@ -52,13 +52,20 @@ _ACCEPT = re.compile(
     r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?|credit)\b"
 )
 _REJECT = re.compile(r"\b(fail(?:s|ed|ing|ure)?|reject(?:s|ed|ing)?|wrong)\b")
+# failing an object, itself called a mistake
+_WRONG_TO_FAIL = re.compile(
+    r"\b(?:fail\w*|reject\w*|marking (?:it|them) (?:as )?(?:failed|a fail\w*))\b.*\b(?:is|was|are)"
+    r" (?:wrong|a mistake|silly|unfair|not right|too harsh|overkill)\b"
+)
 _NO_MATTER = re.compile(
     r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b|"
     r"\b(?:does|do)(?:n't|nt| not) matter\b|\bdon'?t care\b"
 )
 _STICK_OUT = r"(?:stick|poke|hang|be outside|overhang|dangl\w*|jut|protrude|spill)"
 _PROHIBIT = re.compile(
-    r"\b(?:may|must|should|can)(?:n't| not|nt) (?:\w+ )?" + _STICK_OUT + "|"
+    r"\b(?:(?:may|must|should|can)(?:n't| not|nt)|can't|cannot|won't|mustn't) (?:\w+ )?"
+    + _STICK_OUT
+    + "|"
     r"\b(?:nothing|no part|no object|none of (?:it|them)) (?:may|must|should|can|is allowed to) "
     r"(?:\w+ )?" + _STICK_OUT
 )
@@ -68,7 +75,7 @@ _PERMIT = re.compile(
     r"(?:\w+ )?" + _STICK_OUT
 )
 _OBLIGE = re.compile(
-    r"\b(must|has to|have to|needs? to|need for|required?|requires?|insist\w*|"
+    r"\b(must|has to|have to|had to|needs? to|need for|required?|requires?|insist\w*|"
     r"only counts?|want every|whole object|completely|entirely|fully|wholly|perfectly|"
     r"all the way)\b"
 )
@@ -116,6 +123,8 @@ def containment_polarity(text: str) -> Polarity | None:
         votes.append("tighten" if _negated(low, m.start()) and "relax" in m.group(0) else "relax")
     for m in _TIGHTEN_STRICT.finditer(low):
         votes.append("relax" if _negated(low, m.start()) else "tighten")
+    if _WRONG_TO_FAIL.search(low):  # "failing it for sticking out is wrong"
+        return "relax"
     for _ in _NO_MATTER.finditer(low):
         votes.append("relax")
     for m in _EVEN_IF.finditer(low):  # "call it inside even with the end poking out"
@@ -194,7 +203,7 @@ _GRIP_FIRM = re.compile(
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
 _GRIP_GENTLE = re.compile(
-    r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
+    r"\b(gentl\w*|soft(?:ly|er|en)?|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
     r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|ease up)\b"
 )
@@ -203,7 +212,8 @@ _GRIP_AMOUNT = re.compile(
     r"(?!\s+(?:gently|softly|lightly|firmly|tightly))"
 )
 _GRIP_HARM_FIRM = re.compile(
-    r"\b(slip\w*|drop\w*|fall\w* out|falls?|slid\w* out|lost (?:it|the)|loses? (?:it|the))\b"
+    r"\b(slip\w*|drop\w*|fall\w* out|falls?|slid\w* out|lost (?:it|the)|loses? (?:it|the)|"
+    r"barely (?:hold|grip|grab|touch)\w*)\b"
 )
 _GRIP_HARM_GENTLE = re.compile(
     r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
@@ -211,7 +221,8 @@ _GRIP_HARM_GENTLE = re.compile(
     r"hurt\w*)\b"
 )
 _DEPTH_DEEPER = re.compile(
-    r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below|more depth)\b"
+    r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below(?! where)|"
+    r"more depth)\b"
 )
 _DEPTH_HIGHER = re.compile(
     r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|less low|"
@@ -221,9 +232,12 @@ _DEPTH_TOO_DEEP = re.compile(_TOO + r"(deep|low|far down)\b")
 _DEPTH_TOO_HIGH = re.compile(
     _TOO + r"(shallow|high|far up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
     # the fingers close on the air over it: too high
-    r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b"
+    r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b|"
+    r"\b(?:is|are|'re|stays?|ends? up)\s+(?:\w+\s+)?above\b|\babove where\b|\bless high\b"
 )
-_DEPTH_TOO_DEEP_ENOUGH = re.compile(r"(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b")
+_DEPTH_TOO_DEEP_ENOUGH = re.compile(
+    r"(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b|\bbelow where\b|\bless low\b"
+)
 _PHRASAL_UP = re.compile(
     r"\b(pick|lift|pull|hold|raise|eas|ease)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b"
 )
@@ -246,17 +260,25 @@ def grip_polarity(text: str) -> GripPolarity | None:
     """``firm``, ``gentle``, or None when the words point both ways or nowhere."""
     low = _norm(text)
     votes: list[GripPolarity] = []
+    # "you're not squeezing it enough": a complaint that there is too little, not a negation
+    short = bool(re.search(_NEG + r".*\benough\b", low))
     for m in _GRIP_FIRM.finditer(low):
         if low[: m.start()].endswith("less "):
-            continue  # "less hard": voted as gentle below
+            if not _GRIP_GENTLE.match(low, m.start() - 5):
+                votes.append("gentle")  # "less firm"; "less hard" is voted as gentle below
+            continue
         if low[m.end() :].startswith(" enough"):
             votes.append("firm")  # "not held tight enough": a complaint, firmer
         elif re.search(_TOO + r"$", low[: m.start()]):
             votes.append("gentle")  # "too hard", "so tight"
         else:
-            votes.append("gentle" if _negated(low, m.start()) else "firm")
+            votes.append("gentle" if _negated(low, m.start()) and not short else "firm")
     for m in _GRIP_GENTLE.finditer(low):
-        if low[m.end() :].startswith(" enough"):
+        if low[: m.start()].endswith("less ") and not m.group(0).startswith("less"):
+            votes.append("firm")  # "less gentle"
+        elif low[: m.start()].endswith("more ") and m.group(0).startswith("loose"):
+            votes.append("gentle")  # "held more loosely": a directive, not a complaint
+        elif low[m.end() :].startswith(" enough"):
             votes.append("gentle")  # "not gentle enough"
         elif m.group(0).startswith(_EASY_VERBS):
             votes.append("firm" if _negated(low, m.start()) else "gentle")  # "so take it easy"
@@ -270,7 +292,7 @@ def grip_polarity(text: str) -> GripPolarity | None:
     votes += ["gentle" for _ in _GRIP_HARM_GENTLE.finditer(low)]
     if not votes:  # "don't squeeze it", "squeeze it": only when no adverb says how
         for m in _GRIP_SQUEEZE.finditer(low):
-            votes.append("gentle" if _negated(low, m.start()) else "firm")
+            votes.append("gentle" if _negated(low, m.start()) and not short else "firm")
     if not votes or any(v != votes[0] for v in votes):
         return None
     return votes[0]
@@ -279,6 +301,7 @@ def grip_polarity(text: str) -> GripPolarity | None:
 def depth_polarity(text: str) -> DepthPolarity | None:
     """``deeper`` (further along the approach), ``higher``, or None when unclear."""
     low = _PHRASAL_UP.sub(" ", _norm(text))  # "picks it up": no direction
+    low = re.sub(r"\b(high|far) up\b", r"\1", low)  # "too high up": one complaint
     votes: list[DepthPolarity] = []
     votes += ["higher" for _ in _DEPTH_TOO_DEEP.finditer(low)]
     votes += ["higher" for _ in _DEPTH_TOO_DEEP_ENOUGH.finditer(low)]

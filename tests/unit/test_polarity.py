@@ -26,7 +26,7 @@ from schemas.memory import (
 from schemas.run import PhaseKind
 from schemas.sim import Arm, GroundTruth, ObjectState
 from services.correction.parser import EmbeddedParser
-from services.correction.polarity import containment_polarity
+from services.correction.polarity import containment_polarity, depth_polarity, grip_polarity
 from services.memory.store import CorrectiveMemory
 from services.orchestrator.application import apply_memory
 from services.orchestrator.planner import Observation, embedded_plan
@@ -281,3 +281,44 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
     assert apply_memory(plan, PhaseKind.collect, *args).settle_s == 2.0
     assert apply_memory(plan, PhaseKind.collect, *args[:2], []).settle_s is None
     assert apply_memory(plan, PhaseKind.reset, *args).settle_s is None  # the collect check only
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("you're not squeezing the pepper enough", "firm"),  # too little, not a negation
+        ("the grip is too soft on the pepper", "firm"),
+        ("less gentle with the gourd", "firm"),
+        ("less firm on the grapes", "gentle"),
+        ("the pepper could be held more loosely", "gentle"),  # a directive, not a complaint
+        ("you barely hold the banana", "firm"),
+    ],
+)
+def test_a_grip_said_by_degree_keeps_its_sense(text: str, want: str) -> None:
+    assert grip_polarity(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("the grasp is way below where it should be", "higher"),
+        ("you are above the banana when you close", "deeper"),
+        ("go less high on the gourd", "deeper"),
+        ("the grasp should be a little less low on the plate", "higher"),
+        ("you grab the avocado way too high up", "deeper"),
+    ],
+)
+def test_a_depth_said_as_where_the_grasp_is_keeps_its_sense(text: str, want: str) -> None:
+    assert depth_polarity(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("failing it for sticking out is wrong", "relax"),
+        ("i never said it had to be fully inside", "relax"),
+        ("it can't stick out at all", "tighten"),
+    ],
+)
+def test_containment_said_about_the_rule_itself_keeps_its_sense(text: str, want: str) -> None:
+    assert containment_polarity(text) == want
