@@ -80,14 +80,18 @@ _OBLIGE = re.compile(
     r"all the way)\b"
 )
 _RELAX_STRICT = re.compile(
-    r"\b(too strict|so strict|that strict|less strict|picky|(?<!too )lenient|relax\w*|loosen\w*|"
-    r"(?<!too )generous|(?:too|so|being) (?:harsh|severe|demanding|fussy|pedantic)|less harsh|"
-    r"fussy)\b"
+    r"\b(too strict|so strict|that strict|this strict|less strict|picky|"
+    r"(?<!too )(?<!so )(?<!that )(?<!this )lenient|relax\w*|loosen\w*|"
+    r"(?<!too )(?<!so )generous|(?:too|so|being) (?:harsh|severe|demanding|fussy|pedantic)|"
+    r"less harsh|fussy)\b"
 )
-_TIGHTEN_STRICT = re.compile(
-    r"\b(stricter|more strict|tighten\w*|be strict)\b|"
-    + _TOO
-    + r"(?:lenient|generous|loose|forgiving|easy|soft)\b"
+_TIGHTEN_STRICT = re.compile(r"\b(stricter|more strict|tighten\w*|be strict|strictly in\w*)\b")
+# a complaint that the check lets too much through: tighten, negated or not ("don't be so
+# lenient", "you're not strict enough")
+_TOO_LAX = re.compile(
+    _TOO
+    + r"(?:lenient|generous|loose|forgiving|easy|soft)\b|"
+    + r"(?:\bnot|n't)\s+(?:\w+\s+)?strict enough\b"
 )
 
 CONTAINMENT_WORDS = re.compile(
@@ -123,6 +127,7 @@ def containment_polarity(text: str) -> Polarity | None:
         votes.append("tighten" if _negated(low, m.start()) and "relax" in m.group(0) else "relax")
     for m in _TIGHTEN_STRICT.finditer(low):
         votes.append("relax" if _negated(low, m.start()) else "tighten")
+    votes += ["tighten" for _ in _TOO_LAX.finditer(low)]
     if _WRONG_TO_FAIL.search(low):  # "failing it for sticking out is wrong"
         return "relax"
     for _ in _NO_MATTER.finditer(low):

@@ -318,6 +318,10 @@ def test_a_depth_said_as_where_the_grasp_is_keeps_its_sense(text: str, want: str
         ("failing it for sticking out is wrong", "relax"),
         ("i never said it had to be fully inside", "relax"),
         ("it can't stick out at all", "tighten"),
+        ("you shouldn't be this strict", "relax"),
+        ("you're not strict enough", "tighten"),
+        ("don't be so lenient", "tighten"),
+        ("strictly inside only", "tighten"),
     ],
 )
 def test_containment_said_about_the_rule_itself_keeps_its_sense(text: str, want: str) -> None:
