@@ -3,6 +3,7 @@ operators were seen typing, contradiction replacement in Corrective Memory, comp
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -284,45 +285,29 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
 
 
 @pytest.mark.parametrize(
-    ("text", "want"),
+    ("read", "text", "want"),
     [
-        ("you're not squeezing the pepper enough", "firm"),  # too little, not a negation
-        ("the grip is too soft on the pepper", "firm"),
-        ("less gentle with the gourd", "firm"),
-        ("less firm on the grapes", "gentle"),
-        ("the pepper could be held more loosely", "gentle"),  # a directive, not a complaint
-        ("you barely hold the banana", "firm"),
+        (grip_polarity, "you're not squeezing the pepper enough", "firm"),  # too little
+        (grip_polarity, "the grip is too soft on the pepper", "firm"),
+        (grip_polarity, "less gentle with the gourd", "firm"),
+        (grip_polarity, "less firm on the grapes", "gentle"),
+        (grip_polarity, "the pepper could be held more loosely", "gentle"),  # a directive
+        (grip_polarity, "you barely hold the banana", "firm"),
+        (depth_polarity, "the grasp is way below where it should be", "higher"),
+        (depth_polarity, "you are above the banana when you close", "deeper"),
+        (depth_polarity, "go less high on the gourd", "deeper"),
+        (depth_polarity, "the grasp should be a little less low on the plate", "higher"),
+        (depth_polarity, "you grab the avocado way too high up", "deeper"),
+        (containment_polarity, "failing it for sticking out is wrong", "relax"),
+        (containment_polarity, "i never said it had to be fully inside", "relax"),
+        (containment_polarity, "it can't stick out at all", "tighten"),
+        (containment_polarity, "you shouldn't be this strict", "relax"),
+        (containment_polarity, "you're not strict enough", "tighten"),
+        (containment_polarity, "don't be so lenient", "tighten"),
+        (containment_polarity, "strictly inside only", "tighten"),
     ],
 )
-def test_a_grip_said_by_degree_keeps_its_sense(text: str, want: str) -> None:
-    assert grip_polarity(text) == want
-
-
-@pytest.mark.parametrize(
-    ("text", "want"),
-    [
-        ("the grasp is way below where it should be", "higher"),
-        ("you are above the banana when you close", "deeper"),
-        ("go less high on the gourd", "deeper"),
-        ("the grasp should be a little less low on the plate", "higher"),
-        ("you grab the avocado way too high up", "deeper"),
-    ],
-)
-def test_a_depth_said_as_where_the_grasp_is_keeps_its_sense(text: str, want: str) -> None:
-    assert depth_polarity(text) == want
-
-
-@pytest.mark.parametrize(
-    ("text", "want"),
-    [
-        ("failing it for sticking out is wrong", "relax"),
-        ("i never said it had to be fully inside", "relax"),
-        ("it can't stick out at all", "tighten"),
-        ("you shouldn't be this strict", "relax"),
-        ("you're not strict enough", "tighten"),
-        ("don't be so lenient", "tighten"),
-        ("strictly inside only", "tighten"),
-    ],
-)
-def test_containment_said_about_the_rule_itself_keeps_its_sense(text: str, want: str) -> None:
-    assert containment_polarity(text) == want
+def test_a_sense_said_by_degree_place_or_about_the_rule_is_kept(
+    read: Callable[[str], str | None], text: str, want: str
+) -> None:
+    assert read(text) == want
