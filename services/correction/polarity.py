@@ -208,7 +208,7 @@ _GRIP_FIRM = re.compile(
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
 _GRIP_GENTLE = re.compile(
-    r"\b(gentl\w*|soft(?:ly|er|en)?|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
+    r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
     r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|ease up)\b"
 )
@@ -218,7 +218,7 @@ _GRIP_AMOUNT = re.compile(
 )
 _GRIP_HARM_FIRM = re.compile(
     r"\b(slip\w*|drop\w*|fall\w* out|falls?|slid\w* out|lost (?:it|the)|loses? (?:it|the)|"
-    r"barely (?:hold|grip|grab|touch)\w*)\b"
+    r"barely (?:hold|grip|grab|touch)\w*|(?:too|so|way too) soft)\b"
 )
 _GRIP_HARM_GENTLE = re.compile(
     r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
