@@ -1267,7 +1267,8 @@ CUES = {
     ),
     "skip_object": re.compile(
         r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on|no more|off the list|"
-        r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be))\b"
+        r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be|where)|"
+        r"stays? where (?:it|they) (?:is|are))\b"
     ),
     "priority": re.compile(
         r"\b(first|last|before anything|for the end|goes last|begin with|start with|very end|"

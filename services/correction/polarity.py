@@ -162,6 +162,8 @@ def containment_polarity(text: str) -> Polarity | None:
             # "no need for it to be completely inside": the obligation word decides, not these
             if _OBLIGE.search(low[: m.start()]) or _ACCEPT.search(low):
                 continue
+            if _negated(low, m.start()) and _REJECT.search(_clause_before(low, m.start())):
+                continue  # "fail anything that is not completely in": what fails, voted above
             votes.append("relax" if _negated(low, m.start()) else "tighten")
             continue
         votes.append("relax" if _negated(low, m.start()) else "tighten")

@@ -2270,3 +2270,56 @@ meanings:
     phrasings:
       - tell the segmenter the banana is a yellow curved fruit
       - the thing to look for when I say banana is a long yellow fruit
+  # ---------------------------------------------------------------- tune, fifteenth batch:
+  # written after the fourteenth batch's fixes: polite framings, third person, run-on messages
+  - id: t15_depth_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [carambola]}]}
+    phrasings:
+      - Could you please grasp the carambola about a centimetre deeper from now on?
+      - It would be great if the robot grabbed the star fruit 1 cm lower.
+      - I'd like the carambola grasp to go 1 cm further down. Thanks!
+      - from now on the robot should take the carambola one centimetre deeper
+  - id: t15_grip_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [avocado]}]}
+    phrasings:
+      - In future, please be a bit gentler when you pick up the avocado.
+      - The robot should hold the avocado more softly.
+      - hey so the avocado is getting squeezed way too much can you go lighter on it
+  - id: t15_arm_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [gourd]}]}
+    phrasings:
+      - Next time, could the right arm take care of the gourd?
+      - I'd prefer the gourd to be picked with the right arm.
+  - id: t15_skip_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [chili]}]}
+    phrasings:
+      - Please don't bother picking the chili any more. Thanks.
+      - The robot should leave the chili where it is from now on.
+  - id: t15_containment_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - Could you please count it as a success when most of it is in the basket?
+      - I think the check should also accept objects that stick out a little. It is too strict now.
+  - id: t15_tighten_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - Please only count objects as placed when they are entirely inside the basket.
+      - The check should fail anything that is not completely in.
+  - id: t15_retry_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 2}]}
+    phrasings:
+      - Could you please only try twice before you notify me?
+      - The robot should give up after two attempts and ask me.
+  - id: t15_settle_polite
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 1}]}
+    phrasings:
+      - Please wait one second before taking the verification image.
+      - It would help to pause for 1 s after releasing, before you check.
