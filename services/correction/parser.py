@@ -101,13 +101,13 @@ UNITS = {
     "inch": 0.0254,
     "in": 0.0254,
 }
-_WORDS = (
-    r"(?:eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen|eighteen|nineteen|twenty|"
-    r"thirty|forty|fifty|one|two|three|four|five|six|seven|eight|nine|ten)"
+# the number words of WORD_NUMBERS, longest first ("fifteen" before "five")
+_WORDS = "|".join(
+    sorted((w for w in WORD_NUMBERS if w.isalpha() and w not in ("a", "an", "half")), key=len)[::-1]
 )
 _NUM = (
-    r"((?:\d+|an?|" + _WORDS[3:-1] + r") and a half|\d+/\d+|"
-    r"\d+(?:[.,]\d+)?|half an?|half|a couple of|a couple|couple of|a few|an?|" + _WORDS + ")"
+    r"((?:\d+|an?|" + _WORDS + r") and a half|\d+/\d+|"
+    r"\d+(?:[.,]\d+)?|half an?|half|a couple of|a couple|couple of|a few|an?|(?:" + _WORDS + "))"
 )
 _LEN = re.compile(
     _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
@@ -431,20 +431,18 @@ class EmbeddedParser:
         if not free:
             return None
         best = ranked[0][1]
+        low = utt.lower()
         for alt, score in ranked[1:]:
             if best - score > RUNNER_UP_MARGIN or score < self.threshold:
                 break
-            cue = CUES.get(alt)
             if alt in CONTAINMENT_INTENTS:  # containment goes by its polarity words
                 pol = containment_polarity(utt)
-                if pol is None or not mentions_containment(utt) or "reset" in utt.lower():
+                if pol is None or not mentions_containment(utt) or "reset" in low:
                     continue
-                alt = "relax_collection" if pol == "relax" else "tighten_collection"
-            elif alt in ("chatter", "undo"):
-                continue
-            if alt in CONTAINMENT_INTENTS:
-                return alt, self._build(alt, utt, req)
-            if cue is None or not cue.search(utt.lower()):
+                way = "relax_collection" if pol == "relax" else "tighten_collection"
+                return way, self._build(way, utt, req)
+            cue = CUES.get(alt)
+            if alt in ("chatter", "undo") or cue is None or not cue.search(low):
                 continue
             try:
                 return alt, self._build(alt, utt, req)
@@ -558,7 +556,7 @@ class EmbeddedParser:
                     # "the carambola is in the wrong basket": the basket of its kind
                     assign = {o: sorting_basket(o) for o in objs}
                 else:
-                    raise _Refused("Which object goes into which container? Please name both.")
+                    assign = {}
                 if not assign:
                     raise _Refused("Which object goes into which container? Please name both.")
                 return persistent(
@@ -976,14 +974,18 @@ def _names_container(low: str, container: str) -> bool:
     """ "the vegetable basket", "the veg basket", "with the vegetables", "fruit box"."""
     if container.replace("_", " ") in low:
         return True
+    return bool(re.search(rf"\b{_container_word(container)}\b", low))
+
+
+def _container_word(container: str) -> str:
+    """The word that names a container in a sentence: "veg..." for the vegetable basket."""
     head = container.split("_")[0]
-    return bool(re.search(rf"\b{_CONTAINER_WORDS.get(head, re.escape(head) + 's?')}\b", low))
+    return _CONTAINER_WORDS.get(head, re.escape(head) + "s?")
 
 
 def _container_negated(low: str, container: str) -> bool:
     """ "not the vegetable one", "never into the fruit basket", "rather than the veg box"."""
-    head = container.split("_")[0]
-    word = _CONTAINER_WORDS.get(head, re.escape(head) + "s?")
+    word = _container_word(container)
     return bool(
         re.search(
             rf"\b(?:not|never|rather than|instead of)\s+(?:\w+\s+){{0,2}}?(?:the\s+)?{word}\b", low
@@ -1260,7 +1262,7 @@ CUES = {
     "depth_offset": re.compile(
         r"\b(deeper|lower|further down|shallow\w*|below|higher|raise)\b|" + DEPTH_WORDS.pattern
     ),
-    "grip": re.compile(r"\b(?:hold|grip\w*)\b|" + GRIP_WORDS.pattern + "|" + GRIP_TROUBLE.pattern),
+    "grip": re.compile(_GRIP_SAID.pattern + "|" + GRIP_TROUBLE.pattern),
     "arm_selection": re.compile(
         r"\b(left|right) (?:arm|hand|gripper)\b|\barm (for|to|should)\b|"
         r"\b(?:with|by|for) the (?:left|right) one\b|" + _OTHER_ARM.pattern

@@ -114,8 +114,7 @@ def _clause_before(low: str, start: int) -> str:
 def _negated(low: str, start: int) -> bool:
     """A negation among the few words before position ``start`` (or fused: "isn't", "don't"),
     within its clause: "no partial credit, fully in or fail" does not negate "fully"."""
-    clause = re.split(r"[,;.!?]|\bbut\b", low[:start])[-1]
-    before = clause.split()[-_WINDOW:]
+    before = _clause_before(low, start).split()[-_WINDOW:]
     return bool(re.search(_NEG, " ".join(before)))
 
 
@@ -212,7 +211,7 @@ _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squee
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
-    r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|ease up)\b"
+    r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*)\b"
 )
 _GRIP_AMOUNT = re.compile(
     r"\b(?:squeez\w*|grip\w*|press\w*|clamp\w*|pinch\w*)(?:\s+(?!than\b)\w+){0,3}?\s+(less|more)\b"
@@ -235,27 +234,23 @@ _DEPTH_HIGHER = re.compile(
     r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|less low|"
     r"rais(?:e|ed|ing))\b"
 )
-_DEPTH_TOO_DEEP = re.compile(_TOO + r"(deep|low|far down)\b")
+_DEPTH_TOO_DEEP = re.compile(
+    _TOO + r"(deep|low|far down)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b|\bbelow where\b|"
+    r"\bless low\b"
+)
 _DEPTH_TOO_HIGH = re.compile(
     _TOO + r"(shallow|high|far up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
     # the fingers close on the air over it: too high
     r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b|"
     r"\b(?:is|are|'re|stays?|ends? up)\s+(?:\w+\s+)?above\b|\babove where\b|\bless high\b"
 )
-_DEPTH_TOO_DEEP_ENOUGH = re.compile(
-    r"(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b|\bbelow where\b|\bless low\b"
-)
-_PHRASAL_UP = re.compile(
-    r"\b(pick|lift|pull|hold|raise|eas|ease)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b"
-)
+_PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise|eas)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
 _EASY_VERBS = ("take it", "go easy", "ease", "easy")  # phrases, not an adjective "too" can take
 # the words of a grip's strength, and of what a grip gets wrong ("it slipped", "crushed")
 GRIP_WORDS = re.compile("|".join(p.pattern for p in (_GRIP_FIRM, _GRIP_GENTLE, _GRIP_SQUEEZE)))
 # a complaint about a grasp's depth, either way ("so high", "too deep", "not low enough"); a
 # bare "up" or "down" is not one ("upside down", "end up")
-DEPTH_WORDS = re.compile(
-    "|".join(p.pattern for p in (_DEPTH_TOO_DEEP, _DEPTH_TOO_HIGH, _DEPTH_TOO_DEEP_ENOUGH))
-)
+DEPTH_WORDS = re.compile("|".join(p.pattern for p in (_DEPTH_TOO_DEEP, _DEPTH_TOO_HIGH)))
 GRIP_TROUBLE = re.compile("|".join(p.pattern for p in (_GRIP_HARM_FIRM, _GRIP_HARM_GENTLE)))
 
 
@@ -311,7 +306,6 @@ def depth_polarity(text: str) -> DepthPolarity | None:
     low = re.sub(r"\b(high|far) up\b", r"\1", low)  # "too high up": one complaint
     votes: list[DepthPolarity] = []
     votes += ["higher" for _ in _DEPTH_TOO_DEEP.finditer(low)]
-    votes += ["higher" for _ in _DEPTH_TOO_DEEP_ENOUGH.finditer(low)]
     votes += ["deeper" for _ in _DEPTH_TOO_HIGH.finditer(low)]
     for m in _DEPTH_DEEPER.finditer(low):
         votes.append("higher" if _negated(low, m.start()) else "deeper")

@@ -24,6 +24,7 @@ from schemas.memory import (
     Grip,
     MemoryEntry,
     ParseRequest,
+    Priority,
     RetryLimit,
     SegmentationPrompt,
     Skip,
@@ -443,7 +444,7 @@ def test_one_object_before_another_is_the_one_moved(parser: EmbeddedParser) -> N
     assert c.kind is CorrectionKind.persistent
     (entry,) = c.entries
     assert entry.trigger.objects == ["banana"]
-    assert entry.correction.rank == 0  # type: ignore[union-attr]
+    assert entry.correction == Priority(rank=0)
 
 
 def test_a_chili_pepper_is_the_chili_and_a_property_is_no_description(
