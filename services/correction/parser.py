@@ -114,7 +114,7 @@ _LEN = re.compile(
 )
 _COUNT = re.compile(
     _NUM + r"\s+(?:(?:single|failed|more|bad|unsuccessful|extra)\s+)?"
-    r"(?:times|attempts?|tries|try|retries|retry|shots?|goes|failures?)\b"
+    r"(?:times|attempts?|tries|try|retries|retry|shots?|goes|failures?|fails)\b"
 )
 _SECONDS = re.compile(_NUM + r"\s*(?:s|sec|secs|seconds?)\b")
 ONE_SHOT = re.compile(
@@ -343,7 +343,7 @@ class EmbeddedParser:
         intent, conf = ranked[0]
         other, other_conf = ranked[1] if len(ranked) > 1 else ("", -1.0)
         close_call = conf - other_conf < CLOSE_CALL_MARGIN
-        if UNDO.search(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
+        if _undoes(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
             intent, conf, close_call = "undo", max(conf, self.threshold), False
         elif BY_HAND.search(utt.lower()):  # "I've reset the objects myself": done by a person
             intent, conf, close_call = "physical_reset", max(conf, self.threshold), False
@@ -456,6 +456,13 @@ class EmbeddedParser:
         if intent in ("", "chatter"):
             return False
         low = utt.lower()
+        if (
+            best == "sorting_rule"
+            and intent in CONTAINMENT_INTENTS
+            and _CONTAINER_NAMES.search(low)
+            and containment_polarity(utt) is None
+        ):
+            return False  # "gourd -> veg basket": a basket named, nothing of how far in
         mine, theirs = CUES.get(best), CUES.get(intent)
         if mine and mine.search(low) and not (theirs and theirs.search(low)):
             return False  # the words favour the best reading ("so high" is a depth word)
@@ -873,6 +880,15 @@ BY_HAND = re.compile(
     r".*\b(?:myself|by hand|manually|with my hands?)\b"
 )
 UNDO = re.compile(r"\b(undo|like before|as before|revert (?:that|it|the last))\b")
+
+
+def _undoes(low: str) -> bool:
+    """Whether the sentence asks to go back to before; "the same spots as before" says where
+    things go, not an undo."""
+    m = UNDO.search(low)
+    return m is not None and not (m.group(0) == "as before" and "same" in low[: m.start()])
+
+
 # words the speller corrects towards besides the intents' example words
 KEY_WORDS = [
     "firm",
@@ -930,7 +946,8 @@ KEY_WORDS = [
 ]
 REQUIREMENT = re.compile(
     r"\b(make sure|ensure|has to|have to|must|should|needs? to|end up|ends up|may not|"
-    r"must not|never|always|not rest\w*|on top of|check that|verify that|stack\w*|upside down|"
+    r"must not|never|always|(?:don'?t|do not) let|not rest\w*|on top of|check that|verify that|"
+    r"stack\w*|upside down|"
     r"face (?:up|down)|lying on|resting on|standing up|upright)\b"
 )
 
@@ -1195,7 +1212,8 @@ CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tight
 NOTE_STATE = re.compile(
     r"\b(upright|stand\w*|lie flat|lies flat|lying flat|flat on|face (?:up|down)|upside down|"
     r"right side up|stack\w*|piled?|on top of|touch\w*|lean\w*|tilt\w*|f[ae]ll over|tipped|"
-    r"squash\w*|spread out|in one bunch|scatter\w*|in one piece|together|apart|separated?|"
+    r"squash\w* (?:under|beneath|below|by|between)|spread out|in one bunch|scatter\w*|"
+    r"in one piece|together|apart|separated?|"
     r"hidden|underneath|propped)\b"
 )
 # ... and the words that make a sentence about how far inside it is after all

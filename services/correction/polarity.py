@@ -52,6 +52,12 @@ _ACCEPT = re.compile(
     r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?|credit)\b"
 )
 _REJECT = re.compile(r"\b(fail(?:s|ed|ing|ure)?|reject(?:s|ed|ing)?|wrong)\b")
+# the robot's verdict, disputed by what follows ("you passed that but half of it hung out")
+_DISPUTED = re.compile(
+    r"\b(?:you|u|it|the (?:robot|check|verifier|system))\s+(?:just\s+)?"
+    r"(passed|accepted|counted|approved|failed|rejected)\s+(?:it|that|this|them|the \w+)\b"
+    r"[^.!?]*?\bbut\b"
+)
 # failing an object, itself called a mistake
 _WRONG_TO_FAIL = re.compile(
     r"\b(?:fail\w*|reject\w*|marking (?:it|them) (?:as )?(?:failed|a fail\w*))\b.*\b(?:is|was|are)"
@@ -122,6 +128,13 @@ def containment_polarity(text: str) -> Polarity | None:
     """``relax``, ``tighten``, or None when the words point both ways or nowhere."""
     low = " ".join(text.lower().replace("\u2019", "'").split())  # a typographic apostrophe
     votes: list[Polarity] = []
+    disputed = [m.span(1) for m in _DISPUTED.finditer(low)]
+    for m in _DISPUTED.finditer(low):  # "you passed it, but it was hanging out": the verdict
+        votes.append("relax" if m.group(1) in ("failed", "rejected") else "tighten")
+
+    def said(m: re.Match[str]) -> bool:  # a verdict word not disputed in the same sentence
+        return m.span() not in disputed
+
     for m in _RELAX_STRICT.finditer(low):
         votes.append("tighten" if _negated(low, m.start()) and "relax" in m.group(0) else "relax")
     for m in _TIGHTEN_STRICT.finditer(low):
@@ -138,9 +151,9 @@ def containment_polarity(text: str) -> Polarity | None:
     for m in _PERMIT.finditer(low):
         if not _negated(low, m.start()):
             votes.append("relax")
-    for m in _REJECT.finditer(low):
+    for m in filter(said, _REJECT.finditer(low)):
         votes.append("relax" if _negated(low, m.start()) else "tighten")
-    for m in _ACCEPT.finditer(low):
+    for m in filter(said, _ACCEPT.finditer(low)):
         neg = _negated(low, m.start())
         if re.match(r" as (?:a )?(?:fail|failure|reject)", low[m.end() :]):
             continue  # "count it as a failure": the verdict word decides, voted above

@@ -2323,3 +2323,115 @@ meanings:
     phrasings:
       - Please wait one second before taking the verification image.
       - It would help to pause for 1 s after releasing, before you check.
+  # ---------------------------------------------------------------- tune, sixteenth batch: written
+  # after the fifteenth batch's fixes: chat register, annoyed, shouted, abbreviated, emoji
+  - id: t16_relax_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - "ugh it was IN the basket, a bit sticking out is totally fine lol"
+      - "srsly a tip over the edge still counts, stop failing those"
+      - "half in = in, ok?"
+  - id: t16_tighten_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - "nope, if ANY bit is outside the basket thats a fail"
+      - "u passed that but half of it was hanging out!! only count it when its all in"
+  - id: t16_reset_exact_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - "reset = put everything back where it was at the start pls"
+      - "after the reset stuff has to be in the exact same spots as before!!"
+  - id: t16_reset_loose_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - "dont care where stuff ends up after reset, just get it all out of the basket"
+      - "reset: anywhere on the table is ok, just not in the basket"
+  - id: t16_sort_chat
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {gourd: vegetable_basket}}]}
+    phrasings:
+      - "gourd -> veg basket. always."
+      - "omg the gourd is a VEGETABLE, veggie basket pls"
+  - id: t16_note_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - "the plate has to lie flat in there, not tilted on its side!!"
+      - "dont let the grapes get squashed under the other stuff"
+  - id: t16_depth_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [avocado]}]}
+    phrasings:
+      - "avocado: go deeper ffs"
+      - "u keep grabbing the very top of the avocado, get lower on it"
+  - id: t16_depth_higher_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, offset_m: 0.01, objects: [chili]}]}
+    phrasings:
+      - "chili: 1cm higher plz, ur scraping the table"
+      - "grab the chili like a cm further up thx"
+  - id: t16_grip_firm_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [gourd]}]}
+    phrasings:
+      - "GRIP THE GOURD HARDER it keeps falling out"
+      - "the gourd slipped AGAIN 🙄 squeeze it more"
+  - id: t16_grip_gentle_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - "whoa easy on the banana, ur crushing it"
+      - "banana's getting mushed, lighter grip pls"
+  - id: t16_arm_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [avocado]}]}
+    phrasings:
+      - "left arm for the avocado from now on k?"
+      - "avocado = left hand"
+  - id: t16_skip_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - "forget the starfruit, not worth it"
+      - "just leave the carambola, we're done with it"
+  - id: t16_priority_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [pepper]}]}
+    phrasings:
+      - "pepper FIRST, then the rest"
+      - "do the pepper before everything else pls"
+  - id: t16_retry_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 2}]}
+    phrasings:
+      - "2 tries max then ping me"
+      - "stop after 2 fails and tell me"
+  - id: t16_settle_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 2}]}
+    phrasings:
+      - "give it 2 sec to stop rolling before u check"
+      - "wait like 2 secs after dropping it, THEN look"
+  - id: t16_seg_chat
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [gourd], words: [green]}]}
+    phrasings:
+      - "the gourd is the long green thing, duh"
+      - "gourd = green and long, look for that"
+  - id: t16_physical_chat
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - "ok i put it all back myself, go"
+      - "fixed the table by hand, carry on"
+  - id: t16_chatter_chat
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - "lol nice one robot"
+      - "brb coffee"

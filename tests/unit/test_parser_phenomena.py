@@ -122,6 +122,11 @@ def test_a_depth_that_points_both_ways_is_asked_not_stored(parser: EmbeddedParse
         ("forget the original positions when you reset", ResetMode.all_outside),
         ("the reset does not need to restore the exact positions", ResetMode.all_outside),
         ("a reset is fine when at least one object is out", ResetMode.any_outside),
+        # "as before" says where things go here, it takes back no rule
+        (
+            "after the reset things must be in the exact same spots as before",
+            ResetMode.exact_positions,
+        ),
     ],
 )
 def test_a_reset_rule_is_exact_or_loose_as_said(
@@ -336,6 +341,16 @@ def test_how_an_object_must_lie_is_a_note_not_a_containment_rule(parser: Embedde
     assert adj.note == "The pepper must stand upright in the basket at the end"
 
 
+def test_an_object_squashed_under_the_others_is_a_note_not_a_grip(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "don't let the grapes get squashed under the other stuff")
+    assert isinstance(adj, CriterionEdit)
+    assert adj.note is not None
+    # squashed by the fingers is the grip's business
+    grip = stored(parser, "you're squashing the grapes, gentler")
+    assert isinstance(grip, Grip)
+    assert grip.grip == "gentle"
+
+
 def test_an_instruction_opening_with_when_is_not_a_question(parser: EmbeddedParser) -> None:
     adj = stored(parser, "when resetting just get everything out of the basket, any spot is fine")
     assert isinstance(adj, CriterionEdit)
@@ -353,7 +368,12 @@ def test_by_x_i_mean_describes_x_and_takes_nothing_back(parser: EmbeddedParser) 
 
 
 @pytest.mark.parametrize(
-    ("text", "limit"), [("only one try, then alert me", 1), ("a single attempt, then ask", 1)]
+    ("text", "limit"),
+    [
+        ("only one try, then alert me", 1),
+        ("a single attempt, then ask", 1),
+        ("stop after 2 fails and tell me", 2),
+    ],
 )
 def test_a_single_try_is_a_retry_limit_of_one(
     parser: EmbeddedParser, text: str, limit: int

@@ -305,6 +305,10 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         (containment_polarity, "you're not strict enough", "tighten"),
         (containment_polarity, "don't be so lenient", "tighten"),
         (containment_polarity, "strictly inside only", "tighten"),
+        # the robot's verdict, disputed: the opposite of the verdict word
+        (containment_polarity, "you passed that but half of it was hanging out", "tighten"),
+        (containment_polarity, "it approved the banana but the end was outside", "tighten"),
+        (containment_polarity, "you failed the banana but only the tip was out", "relax"),
     ],
 )
 def test_a_sense_said_by_degree_place_or_about_the_rule_is_kept(
