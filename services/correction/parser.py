@@ -441,7 +441,7 @@ class EmbeddedParser:
                     continue
                 way = "relax_collection" if pol == "relax" else "tighten_collection"
                 return way, self._build(way, utt, req)
-            cue = CUES.get(alt)
+            cue = _SORTING_CUE if alt == "sorting_rule" else CUES.get(alt)
             if alt in ("chatter", "undo") or cue is None or not cue.search(low):
                 continue
             try:
@@ -542,7 +542,11 @@ class EmbeddedParser:
                 said = [c for c in ctx.containers if _names_container(low, c)]
                 # "the fruit basket, not the vegetable one": the one not negated
                 meant = [c for c in said if not _container_negated(low, c)]
-                containers = meant or said
+                others = [c for c in ctx.containers if c not in said]
+                if said and not meant and len(others) != 1:
+                    raise _Refused("Which container should it go into instead? Please name it.")
+                # "the chili doesn't go with the fruit": the one container left
+                containers = meant or (others if said else [])
                 scene = ctx.objects or list(OBJECT_ATTRIBUTES)
                 # the kinds the sentence names, the containers' own names left out ("anything
                 # that is a vegetable goes to the vegetable basket")
@@ -714,7 +718,10 @@ class EmbeddedParser:
                 if len(objs) > 1 and (order := re.search(r"\b(before|ahead of|after)\b", low)):
                     # "do the banana before the grape": the one named before the word
                     objs = _objects(utt[: order.start()], ctx.objects) or objs
-                if re.search(r"\b(last|end|after|final\w*|later)\b", low):
+                rest = re.search(_THE_REST + r"\s+(?:\w+\s+)?(before|ahead of|after)\b", low)
+                if rest:  # "everything else before the plate": the plate last
+                    rank = 0 if rest.group(1) == "after" else 99
+                elif re.search(r"\b(last|end|after|final\w*|later)\b", low):
                     rank = 99
                 elif re.search(
                     r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*)\b", low
@@ -977,6 +984,8 @@ def _speed_scale(low: str) -> float | None:
     return None
 
 
+# the other objects, as a whole ("everything else before the plate")
+_THE_REST = r"\b(?:everything else|all the others|all the other \w+|the rest|anything else)"
 _EXACT_WORDS = re.compile(
     r"\b(exact\w*|precise\w*|original|initial|same (?:spot|place|position)|recreat\w*|restor\w*)"
 )
@@ -985,6 +994,9 @@ _CONTAINER_NAMES = re.compile(
     r"\b(?:veg\w*|fruits?) (?:basket|box|bin|container|one|side)s?\b|\bthe other (?:basket|one)\b"
 )
 _KIND_WORDS = re.compile(r"\b(veg\w*|fruits?)\b")
+# a sorting rule's words, for a runner-up only: a kind or a container ("wrong basket for the
+# chili, it's a veg"); as a cue of the classifier they would pull every basket sentence
+_SORTING_CUE = re.compile(_KIND_WORDS.pattern + r"|\b(?:basket|bin|box|belongs?)\b")
 
 
 def _names_container(low: str, container: str) -> bool:
@@ -1005,7 +1017,9 @@ def _container_negated(low: str, container: str) -> bool:
     word = _container_word(container)
     return bool(
         re.search(
-            rf"\b(?:not|never|rather than|instead of)\s+(?:\w+\s+){{0,2}}?(?:the\s+)?{word}\b", low
+            rf"(?:\bnot|n't|\bnever|\brather than|\binstead of)\s+(?:\w+\s+){{0,4}}?"
+            rf"(?:the\s+)?{word}\b",
+            low,
         )
     )
 
@@ -1214,12 +1228,14 @@ NOTE_STATE = re.compile(
     r"right side up|stack\w*|piled?|on top of|touch\w*|lean\w*|tilt\w*|f[ae]ll over|tipped|"
     r"squash\w* (?:under|beneath|below|by|between)|spread out|in one bunch|scatter\w*|"
     r"in one piece|together|apart|separated?|"
-    r"hidden|underneath|propped)\b"
+    r"hidden|underneath|propped|away from|point\w* (?:up|down|upwards|downwards))\b"
 )
 # ... and the words that make a sentence about how far inside it is after all
 PARTLY_IN = re.compile(
     r"\b(sticks? out|sticking out|poke\w*|partly|partial\w*|overhang\w*|hang\w* over|"
-    r"all the way in\w*|(?:fully|completely|entirely|half|mostly) in\w*|outside|rim|edge)\b"
+    r"all the way in\w*|(?:fully|completely|entirely|half|mostly) in\w*|outside|"
+    # touching the rim is how it lies, not how far in it is
+    r"(?<!touching the )(?<!touches the )(?<!touch the )(?:rim|edge))\b"
 )
 _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
 

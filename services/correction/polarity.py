@@ -157,6 +157,8 @@ def containment_polarity(text: str) -> Polarity | None:
         neg = _negated(low, m.start())
         if re.match(r" as (?:a )?(?:fail|failure|reject)", low[m.end() :]):
             continue  # "count it as a failure": the verdict word decides, voted above
+        if re.search(r"\bwhat\s+$", low[: m.start()]):
+            continue  # "be stricter about what counts as in": the rule's subject, no permission
         if m.group(0) == "mind":  # "I don't mind": acceptance; "mind the rim": nothing
             if neg:
                 votes.append("relax")
@@ -177,6 +179,9 @@ def containment_polarity(text: str) -> Polarity | None:
             if _negated(low, m.start()) and _REJECT.search(_clause_before(low, m.start())):
                 continue  # "fail anything that is not completely in": what fails, voted above
             votes.append("relax" if _negated(low, m.start()) else "tighten")
+            continue
+        if re.search(r"\b(?:only|just|merely)\s+$", low[: m.start()]):
+            votes.append("relax")  # "it only has to be resting in the basket": the least asked
             continue
         votes.append("relax" if _negated(low, m.start()) else "tighten")
     if not votes and _PARTIAL_STATE.search(low):  # no other word says which way
@@ -218,7 +223,9 @@ DepthPolarity = Literal["deeper", "higher"]
 
 _GRIP_FIRM = re.compile(
     r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
-    r"more (?:force|pressure|grip)|solid(?:ly)?|hang on to|hold on to|hold onto)\b"
+    r"more (?:force|pressure|grip)|solid(?:ly)?|hang on to|hold on to|hold onto|"
+    r"(?:close|shut)\w*\s+(?:the\s+|your\s+)?(?:fingers|jaws|gripper)\s+"
+    r"(?:all the way|fully|completely))\b"
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
 _GRIP_GENTLE = re.compile(

@@ -2435,3 +2435,109 @@ meanings:
     phrasings:
       - "lol nice one robot"
       - "brb coffee"
+  # ---------------------------------------------------------------- tune, seventeenth batch:
+  # written after the sixteenth batch's fixes: the verifier's criteria in words of the check
+  # itself (picky, forgiving, loosen, outline), sorting said as separation, resets as emptying
+  - id: t17_relax_check_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - the inside check is too picky about overhang
+      - make the basket check more forgiving, a bit over the edge should pass
+      - loosen up the verification, mostly in is a success
+      - as long as more than half of it is in the basket, it passes
+      - overhang over the rim doesn't matter to me
+      - it only has to be resting in the basket, not fully enclosed
+  - id: t17_tighten_check_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - tighten up the basket check, no part of it may be outside
+      - the whole object has to be within the basket outline to pass
+      - anything poking over the rim should be a fail
+      - be stricter about what counts as in the basket
+      - it only counts if nothing hangs over the edge
+  - id: t17_sort_separate
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {chili: vegetable_basket}}]}
+    phrasings:
+      - put the chili with the vegetables
+      - wrong basket for the chili, it's a veg
+      - the chili doesn't go with the fruit
+  - id: t17_sort_grape_bin
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {grape: fruit_basket}}]}
+    phrasings:
+      - the grapes go in the fruit bin, not the veg bin
+      - grapes belong with the other fruit
+  - id: t17_reset_empty
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - the reset is done as soon as the basket is empty
+      - no need to be precise when resetting, just empty the basket
+      - randomize where things land when you reset, only the basket has to be empty
+  - id: t17_reset_exact_layout
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - when you reset, every object goes back precisely to where it started
+      - the reset should restore the starting layout, each thing in its own spot
+  - id: t17_reset_one_out
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: any_outside}]}
+    phrasings:
+      - for the reset it's enough to take one object out
+      - one item out of the basket is a good enough reset
+  - id: t17_note_relations
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the banana should not end up on top of the grapes
+      - the plate goes in face up
+      - keep the chili away from the plate in the basket
+      - make sure the avocado isn't touching the rim
+      - the pepper's stem should point up when it's in the basket
+  - id: t17_grip_firm_hold
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [plate]}]}
+    phrasings:
+      - the plate slides out between the fingers, close them harder
+      - put more pressure on the plate when you pick it
+      - you need a more secure hold on the plate
+  - id: t17_grip_gentle_hold
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [avocado]}]}
+    phrasings:
+      - the avocado is ripe, don't close the fingers all the way
+      - use less pressure on the avocado
+      - a lighter hold on the avocado please, it's leaving marks
+  - id: t17_skip_plain
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}]}
+    phrasings:
+      - take the gourd off the task list
+      - don't try the gourd any more, move on to the others
+      - the gourd is out of scope, ignore it from now on
+  - id: t17_priority_last
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [plate]}]}
+    phrasings:
+      - save the plate for the end
+      - the plate should be the final thing you pick
+      - everything else before the plate
+  - id: t17_retry_more
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 4}]}
+    phrasings:
+      - give it four goes before you call me
+      - up to 4 attempts per step, then raise an alert
+  - id: t17_depth_from_alert
+    split: tune
+    context: {phase: collect, objects: [pepper], reasons: ['the pepper slipped out during lift']}
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [pepper]}]}
+    phrasings:
+      - grab the pepper further down its body
+      - the pepper needs a deeper grasp

@@ -341,6 +341,36 @@ def test_how_an_object_must_lie_is_a_note_not_a_containment_rule(parser: Embedde
     assert adj.note == "The pepper must stand upright in the basket at the end"
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "make sure the avocado isn't touching the rim",
+        "the pepper's stem should point up when it's in the basket",
+        "keep the grape away from the plate in the basket",
+    ],
+)
+def test_where_an_object_lies_in_the_basket_is_a_note(parser: EmbeddedParser, text: str) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, CriterionEdit)
+    assert adj.containment is None
+    assert adj.note is not None
+
+
+def test_the_rest_before_an_object_puts_it_last(parser: EmbeddedParser) -> None:
+    last = stored(parser, "everything else before the plate")
+    assert isinstance(last, Priority)
+    assert last.rank > 0
+    first = stored(parser, "the plate before everything else")
+    assert isinstance(first, Priority)
+    assert first.rank == 0
+
+
+def test_fingers_not_closed_all_the_way_is_a_gentler_grip(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "the avocado is ripe, don't close the fingers all the way")
+    assert isinstance(adj, Grip)
+    assert adj.grip == "gentle"
+
+
 def test_an_object_squashed_under_the_others_is_a_note_not_a_grip(parser: EmbeddedParser) -> None:
     adj = stored(parser, "don't let the grapes get squashed under the other stuff")
     assert isinstance(adj, CriterionEdit)
@@ -502,3 +532,7 @@ def test_a_sorting_rule_names_its_objects_by_kind_or_by_clause(parser: EmbeddedP
     }
     # no basket named: the basket of the object's kind, never the first one listed
     assert sorting("the chili ended up in the wrong basket") == {"chili": "vegetable_basket"}
+    assert sorting("wrong basket for the chili, it's a veg") == {"chili": "vegetable_basket"}
+    # the basket named is refused: the other one
+    assert sorting("the chili doesn't go with the fruit") == {"chili": "vegetable_basket"}
+    assert sorting("don't put the gourd in the fruit basket") == {"gourd": "vegetable_basket"}

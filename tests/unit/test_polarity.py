@@ -309,6 +309,9 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         (containment_polarity, "you passed that but half of it was hanging out", "tighten"),
         (containment_polarity, "it approved the banana but the end was outside", "tighten"),
         (containment_polarity, "you failed the banana but only the tip was out", "relax"),
+        # the least asked, and the rule's subject: no obligation, no permission
+        (containment_polarity, "it only has to be resting in the basket, not fully in", "relax"),
+        (containment_polarity, "be stricter about what counts as in the basket", "tighten"),
     ],
 )
 def test_a_sense_said_by_degree_place_or_about_the_rule_is_kept(
