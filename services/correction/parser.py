@@ -877,8 +877,9 @@ QUESTION = re.compile(
     r"(?!.*\b(?:should|must)\b)"
     # "when/where/which" open a question only with an auxiliary after them or a question mark:
     # "when resetting, just ..." and "where the basket is, go slower" are instructions
+    # ... and not a condition before the main clause ("when something is out, it fails")
     r"|^\s*(?:when|where|which)\b(?:\s+\w+)?\s+(?:will|would|did|does|do|is|are|was|were|"
-    r"can|could|has|have)\b(?!.*\b(?:should|must)\b)"
+    r"can|could|has|have)\b(?!.*\b(?:should|must)\b)(?![^?]*,[^?]*$)"
     r"|^\s*(?:when|where|which)\b.*\?\s*$"
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
 )
@@ -1186,7 +1187,8 @@ SEGMENT_PHRASE = (
     r"\b(?:prompt|describe)\w* (?:the \w+ )?(?:to the \w+ )?(?:with |as )(?:the |a |an )?(.+?)"
     + _DESC_END,
     r"\buse ['\"]?(.+?)['\"]? as the (?:prompt|description)\b",
-    r"\b(?:look|search|check)(?:ing)? for (?:the |a |an )?\w+ as (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\b(?:look|search|check)(?:ing)? (?:for )?(?:the |a |an )?\w+ (?:as|like) "
+    r"(?:the |a |an )?(.+?)" + _DESC_END,
     r"\bsegment(?:ing)? (?:the |a |an )?\w+ as (?:the |a |an )?(.+?)" + _DESC_END,
     r"\b(?:look|search)(?:ing)? for (?:the |a |an )?(.+?)" + _DESC_END,
     r"\bcall(?:ed)? (?:the |a |an )?\w+ (?:as )?(?:the |a |an )?(.+?)" + _DESC_END,
@@ -1228,7 +1230,8 @@ NOTE_STATE = re.compile(
     r"right side up|stack\w*|piled?|on top of|touch\w*|lean\w*|tilt\w*|f[ae]ll over|tipped|"
     r"squash\w* (?:under|beneath|below|by|between)|spread out|in one bunch|scatter\w*|"
     r"in one piece|together|apart|separated?|"
-    r"hidden|underneath|propped|away from|point\w* (?:up|down|upwards|downwards))\b"
+    r"hidden|underneath|propped|away from|(?:lay|lays|laying|lie|lies|lying) (?:over|across)|"
+    r"point\w* (?:up|down|upwards|downwards))\b"
 )
 # ... and the words that make a sentence about how far inside it is after all
 PARTLY_IN = re.compile(
@@ -1294,7 +1297,8 @@ CUES = {
         r"^(?:the )?\w+\s*=|\bprompt\b|\bsegment\w*\b|\bdescribe\b"
     ),
     "depth_offset": re.compile(
-        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise)\b|" + DEPTH_WORDS.pattern
+        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|go(?:es)? down)\b|"
+        + DEPTH_WORDS.pattern
     ),
     "grip": re.compile(_GRIP_SAID.pattern + "|" + GRIP_TROUBLE.pattern),
     "arm_selection": re.compile(

@@ -197,6 +197,7 @@ def containment_polarity(text: str) -> Polarity | None:
 # a state between in and out, and a sentence saying whether it is in
 _PARTIAL_STATE = re.compile(
     r"\b(on the (?:rim|edge)|over the (?:rim|edge|side)|half|partly|partially|part of it|"
+    r"(?:one|a|some) part|"
     r"sticking out|sticks out|overhang\w*|hanging over|halfway|hang\w* out|mostly)\b"
 )
 _IS_IN = re.compile(
@@ -223,7 +224,7 @@ DepthPolarity = Literal["deeper", "higher"]
 
 _GRIP_FIRM = re.compile(
     r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
-    r"more (?:force|pressure|grip)|solid(?:ly)?|hang on to|hold on to|hold onto|"
+    r"more (?:force|pressure|grip|strength|power)|solid(?:ly)?|hang on to|hold on to|hold onto|"
     r"(?:close|shut)\w*\s+(?:the\s+|your\s+)?(?:fingers|jaws|gripper)\s+"
     r"(?:all the way|fully|completely))\b"
 )
@@ -231,7 +232,7 @@ _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squee
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
-    r"less (?:force|pressure|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*)\b"
+    r"less (?:force|pressure|strength|power|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*)\b"
 )
 _GRIP_AMOUNT = re.compile(
     r"\b(?:squeez\w*|grip\w*|press\w*|clamp\w*|pinch\w*)(?:\s+(?!than\b)\w+){0,3}?\s+(less|more)\b"
@@ -255,11 +256,12 @@ _DEPTH_HIGHER = re.compile(
     r"rais(?:e|ed|ing))\b"
 )
 _DEPTH_TOO_DEEP = re.compile(
-    _TOO + r"(deep|low|far down)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b|\bbelow where\b|"
+    _TOO
+    + r"(deep|low|far down|much down)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b|\bbelow where\b|"
     r"\bless low\b"
 )
 _DEPTH_TOO_HIGH = re.compile(
-    _TOO + r"(shallow|high|far up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
+    _TOO + r"(shallow|high|far up|much up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
     # the fingers close on the air over it: too high
     r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b|"
     r"\b(?:is|are|'re|stays?|ends? up)\s+(?:\w+\s+)?above\b|\babove where\b|\bless high\b"
@@ -325,11 +327,16 @@ def depth_polarity(text: str) -> DepthPolarity | None:
     low = _PHRASAL_UP.sub(" ", _norm(text))  # "picks it up": no direction
     low = re.sub(r"\b(high|far) up\b", r"\1", low)  # "too high up": one complaint
     votes: list[DepthPolarity] = []
+    too = [m.span() for p in (_DEPTH_TOO_DEEP, _DEPTH_TOO_HIGH) for m in p.finditer(low)]
     votes += ["higher" for _ in _DEPTH_TOO_DEEP.finditer(low)]
     votes += ["deeper" for _ in _DEPTH_TOO_HIGH.finditer(low)]
-    for m in _DEPTH_DEEPER.finditer(low):
+
+    def free(m: re.Match[str]) -> bool:  # not the direction word of a complaint ("too much down")
+        return not any(a <= m.start() < b for a, b in too)
+
+    for m in filter(free, _DEPTH_DEEPER.finditer(low)):
         votes.append("higher" if _negated(low, m.start()) else "deeper")
-    for m in _DEPTH_HIGHER.finditer(low):
+    for m in filter(free, _DEPTH_HIGHER.finditer(low)):
         votes.append("deeper" if _negated(low, m.start()) else "higher")
     if not votes:
         if re.search(r"\bless\b", low):

@@ -2541,3 +2541,110 @@ meanings:
     phrasings:
       - grab the pepper further down its body
       - the pepper needs a deeper grasp
+  # ---------------------------------------------------------------- tune, eighteenth batch:
+  # written after the seventeenth batch's fixes: an operator writing in a second language
+  # (articles dropped, word order of another language, literal idioms)
+  - id: t18_relax_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - is okay when banana is half in basket, please accept
+      - also when one part is outside, for me it is inside
+      - the fruit is not need to be complete in the basket
+  - id: t18_tighten_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - object must be complete in the basket, else is fail
+      - when something is going out of basket, this is not success
+  - id: t18_reset_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - at reset please bring every thing on his first place
+      - by the reset all objects must come back to the same position like in beginning
+  - id: t18_sort_l2
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {pepper: vegetable_basket}}]}
+    phrasings:
+      - pepper is vegetable, it must go in basket of vegetables
+      - the pepper please to the vegetable basket and not to fruits
+  - id: t18_note_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - plate must lay with the face to the top
+      - please the banana not lay over the grapes
+  - id: t18_depth_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.02, objects: [gourd]}]}
+    phrasings:
+      - take the gourd 2 centimeter more deep
+      - for gourd go down two centimeter more before closing
+  - id: t18_depth_higher_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [banana]}]}
+    phrasings:
+      - the banana you take too much down, take more up
+      - for banana please less deep
+  - id: t18_grip_firm_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [carambola]}]}
+    phrasings:
+      - the star fruit you must take with more strength
+      - carambola is falling, hold with more power
+  - id: t18_grip_gentle_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - please not so strong with the grape, it is breaking
+      - grapes need to take with less strength
+  - id: t18_arm_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [gourd]}]}
+    phrasings:
+      - gourd please take with the right arm always
+      - for the gourd is better the right hand
+  - id: t18_skip_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [pepper]}]}
+    phrasings:
+      - the pepper you can let, not take it anymore
+      - no more pepper please, let it stay there
+  - id: t18_priority_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [banana]}]}
+    phrasings:
+      - as first thing take the banana
+      - banana please in first place, then the others
+  - id: t18_retry_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 3}]}
+    phrasings:
+      - try maximum three times, after call me
+      - not more of 3 tries please
+  - id: t18_settle_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 3}]}
+    phrasings:
+      - wait three seconds after you open the hand, then control
+      - before to check, stay 3 seconds
+  - id: t18_seg_l2
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [avocado], words: [dark]}]}
+    phrasings:
+      - the avocado is the dark green one with the bumpy skin
+      - search the avocado like a dark green egg
+  - id: t18_physical_l2
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - i have put the things back with my hand, you can continue
+      - i made the reset by myself, go on
+  - id: t18_chatter_l2
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - very good work today, thank you
+      - i am going for lunch now

@@ -381,6 +381,22 @@ def test_an_object_squashed_under_the_others_is_a_note_not_a_grip(parser: Embedd
     assert grip.grip == "gentle"
 
 
+def test_a_second_language_operator_is_understood(parser: EmbeddedParser) -> None:
+    prompt = stored(parser, "search the avocado like a dark green egg")
+    assert isinstance(prompt, SegmentationPrompt)
+    assert "dark green egg" in prompt.prompt
+    depth = stored(parser, "for grape go down two centimeter more before closing")
+    assert isinstance(depth, DepthOffset)
+    assert depth.offset_m == pytest.approx(0.02)
+    note = stored(parser, "please the banana not lay over the grapes")
+    assert isinstance(note, CriterionEdit)
+    assert note.note is not None
+    # a condition opening with "when", then the main clause: an instruction, not a question
+    rule = stored(parser, "when something is going out of basket, this is not success")
+    assert isinstance(rule, CriterionEdit)
+    assert rule.containment is Containment.fully
+
+
 def test_an_instruction_opening_with_when_is_not_a_question(parser: EmbeddedParser) -> None:
     adj = stored(parser, "when resetting just get everything out of the basket, any spot is fine")
     assert isinstance(adj, CriterionEdit)

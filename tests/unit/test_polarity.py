@@ -312,6 +312,11 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         # the least asked, and the rule's subject: no obligation, no permission
         (containment_polarity, "it only has to be resting in the basket, not fully in", "relax"),
         (containment_polarity, "be stricter about what counts as in the basket", "tighten"),
+        # in a second language: literal words for strength, amount and part
+        (grip_polarity, "the star fruit you must take with more strength", "firm"),
+        (grip_polarity, "grapes need to take with less strength", "gentle"),
+        (depth_polarity, "the banana you take too much down, take more up", "higher"),
+        (containment_polarity, "also when one part is outside, for me it is inside", "relax"),
     ],
 )
 def test_a_sense_said_by_degree_place_or_about_the_rule_is_kept(
