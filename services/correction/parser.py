@@ -109,14 +109,16 @@ _NUM = (
     r"((?:\d+|an?|" + _WORDS + r") and a half|\d+/\d+|"
     r"\d+(?:[.,]\d+)?|half an?|half|a couple of|a couple|couple of|a few|an?|(?:" + _WORDS + "))"
 )
+# a unit of one letter only after a digit ("2 m", "3s"; "I am" is no metre, "was" no second)
 _LEN = re.compile(
-    _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|m|met(?:er|re)s?)\b"
+    r"\b" + _NUM + r"\s*-?\s*(mm|millimet(?:er|re)s?|cm|centimet(?:er|re)s?|inch(?:es)?|"
+    r"(?<=\d)\s*m|(?<=\d)\s*-\s*m|met(?:er|re)s?)\b"
 )
 _COUNT = re.compile(
-    _NUM + r"\s+(?:(?:single|failed|more|bad|unsuccessful|extra)\s+)?"
+    r"\b" + _NUM + r"\s+(?:(?:single|failed|more|bad|unsuccessful|extra)\s+)?"
     r"(?:times|attempts?|tries|try|retries|retry|shots?|goes|failures?|fails)\b"
 )
-_SECONDS = re.compile(_NUM + r"\s*(?:s|sec|secs|seconds?)\b")
+_SECONDS = re.compile(r"\b" + _NUM + r"(?:\s*(?:sec|secs|seconds?)\b|(?<=\d)\s*s\b)")
 ONE_SHOT = re.compile(
     r"\b(this time|just this once|this once|only now|for now|right now|just now|"
     r"this (?:attempt|try|round|pick|grasp) only|(?:on |for )?this (?:attempt|try|round)|"
@@ -234,7 +236,7 @@ _ARM_NAMED = re.compile(
 )
 # said right after the arm: it should not be used ("the right arm shouldn't pick the chili")
 _ARM_REFUSED = re.compile(
-    r"\s+(?:should ?n'?t|should not|must ?n'?t|must not|can ?n'?t|cannot|can not|may not|"
+    r"\s+(?:should ?n'?t|should not|must ?n'?t|must not|can'?t|cannot|can not|may not|"
     r"is not|isn'?t|won'?t|never|keeps? (?:missing|failing))\b"
 )
 
@@ -336,7 +338,30 @@ class EmbeddedParser:
                     confidence=min(p.confidence for p in parts),
                     intent="+".join(p.intent for p in parts),
                 )
-        return self._parse_one(utt, req)
+        out = self._parse_one(utt, req)
+        if out.kind is CorrectionKind.not_understood:
+            return self._the_request_among(utt, req) or out
+        return out
+
+    def _the_request_among(self, utt: str, req: ParseRequest) -> Correction | None:
+        """ "The plate is too flat to pick. Don't try it any more.": of a message of several
+        sentences the one that is a correction, when the others say nothing to act on; "it" is
+        the object an earlier sentence named."""
+        sentences = [x for x in _SENTENCE.split(utt) if x.strip()]
+        if len(sentences) < 2:
+            return None
+        known = req.context.objects
+        said: list[str] = []
+        readings = []
+        for x in sentences:
+            if said and not _objects(x, known) and _PRONOUN.search(x.lower()):
+                x = f"{x.rstrip(' .!')} for the {' and the '.join(said)}"
+            said = _objects(x, known) or said
+            readings.append(self._parse_one(x, req))
+        acting = [r for r in readings if r.kind is not CorrectionKind.not_understood]
+        if not acting or any(_said(r) != _said(acting[0]) for r in acting):
+            return None  # nothing to act on, or two different requests: as refused before
+        return acting[0]
 
     def _parse_one(self, utt: str, req: ParseRequest) -> Correction:
         ranked = self.ranked(utt)
@@ -481,7 +506,8 @@ class EmbeddedParser:
         low = utt.lower()
         ctx = req.context
         objs = _objects(utt, ctx.objects) or _referred(low, ctx)
-        # the one object the ALERT is about: what a sentence naming none may mean (asked back)
+        # the one object the ALERT is about: what a sentence naming none means ("grip harder"
+        # in answer to "the banana slipped out")
         named = _in_reasons(ctx)
         alert = named if len(named) == 1 else []
         one_shot = bool(ONE_SHOT.search(low))
@@ -577,6 +603,7 @@ class EmbeddedParser:
                     f"sorting: {assign}",
                 )
             case "segmentation_prompt":
+                objs = objs or alert  # "it's the yellow one", answering an ALERT about it
                 said = [
                     found.group(1).strip()
                     for pattern in SEGMENT_PHRASE
@@ -651,7 +678,9 @@ class EmbeddedParser:
                         "which object?"
                     )
                 attrs = [a for a in _attributes(low) if a in ("soft", "deformable")] or []
-                guessed = not objs and not attrs  # the ALERT's object, or soft objects
+                guessed = not objs and not attrs and not alert  # no object said: soft ones
+                if guessed and how == "firm":  # soft objects want no firmer grasp: ask which
+                    raise _Refused("Nothing was changed. Which object should be held firmer?")
                 if not objs and not attrs:
                     objs, attrs = (alert, []) if alert else ([], ["soft"])
                 out = persistent(
@@ -680,8 +709,7 @@ class EmbeddedParser:
                     ),
                     None,
                 ) or _there(low, ctx)
-                guessed = not objs and near is None and bool(alert)
-                if guessed:
+                if not objs and near is None:
                     objs = alert
                 if not objs and near is None:
                     raise _Refused("For which objects should that arm be used?")
@@ -691,27 +719,21 @@ class EmbeddedParser:
                         one_shot=[ArmChoice(arm=arm)],
                         message=f"This round only: the {arm.value} arm.",
                     )
-                out = persistent(
+                return persistent(
                     Trigger(objects=objs, near=near),
                     ArmChoice(arm=arm),
                     "arm selection",
                     f"the {arm.value} arm for {objs or 'objects near the ' + str(near)}",
                 )
-                if guessed:
-                    raise _Guessed(out)
-                return out
             case "skip_object":
                 if not objs and not alert:
                     raise _Refused("Which object should I skip?")
-                out = persistent(
+                return persistent(
                     Trigger(objects=objs or alert),
                     Skip(),
                     "collection and reset",
                     f"skip the {', '.join(objs or alert)}",
                 )
-                if not objs:
-                    raise _Guessed(out)
-                return out
             case "priority":
                 if not objs and not alert:
                     raise _Refused("Which object, and first or last?")
@@ -729,17 +751,25 @@ class EmbeddedParser:
                     rank = 0
                 else:
                     raise _Refused("Should that object be picked first or last?")
-                out = persistent(
+                return persistent(
                     Trigger(objects=objs or alert),
                     Priority(rank=rank),
                     "task order",
                     f"the {', '.join(objs or alert)} {'last' if rank else 'first'}",
                 )
-                if not objs:
-                    raise _Guessed(out)
-                return out
             case "retry_limit":
-                m = _COUNT.search(low)
+                # "three attempts is too few ... allow five": the number refused is not the limit
+                low = re.sub(
+                    _COUNT.pattern + r"\s+(?:is|are|was|were)\s+(?:too (?:few|many|much|little)|"
+                    r"not enough|(?:way )?too low|(?:way )?too high)\b",
+                    " ",
+                    low,
+                )
+                m = _COUNT.search(low) or re.search(
+                    r"\b(?:allow|give it|make it|set it to|up to|max(?:imum)?)\s+" + _NUM + r"\b"
+                    r"(?!\s*(?:cm|mm|s|sec\w*|centimet\w*|millimet\w*|%))",
+                    low,
+                )
                 n = (
                     _number(m.group(1))
                     if m
@@ -1103,6 +1133,19 @@ def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:
     return out
 
 
+# the end of a sentence ("1.5 cm" is none)
+_SENTENCE = re.compile(r"(?<=[.!?])\s+(?=[A-Za-z\"'])")
+
+
+def _said(c: Correction) -> tuple[object, ...]:
+    """What a reading would do, for comparing two readings."""
+    return (
+        c.kind,
+        tuple(e.model_dump_json(include={"trigger", "correction"}) for e in c.entries),
+        tuple(a.model_dump_json() for a in c.one_shot),
+    )
+
+
 def _and_clauses(utt: str) -> list[str]:
     return [c.strip(" .") for c in _AND.split(utt) if c and c.strip(" .")]
 
@@ -1195,7 +1238,8 @@ SEGMENT_PHRASE = (
     r"\b(?:refers? to|is called) (?:the |a |an )?(.+?)" + _DESC_END,
     r"\blooks? like (?:the |a |an )?(.+?)" + _DESC_END,
     # "the gourd is the long green one", not "the banana is long" (a property, not a look)
-    r"\b(?:is|are) (?:the|a|an|that|this|those|these) (.+?)" + _DESC_END,
+    r"(?:\b(?:is|are)|(?<=\bit)'s|(?<=\bthat)'s) (?:the|a|an|that|this|those|these) (.+?)"
+    + _DESC_END,
 )
 # a segmentation prompt describes how the object looks: a colour, shape, size or likeness
 VISUAL = re.compile(
@@ -1286,7 +1330,9 @@ def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
 CUE_BONUS = 0.15
 CUES = {
     "relax_collection": re.compile(
-        r"\b(part|partly|partial\w*|piece|sticks? out|half|all the way|poke\w*|pokes out|"
+        # "half", not of an amount ("one and a half seconds", "half a centimetre")
+        r"\b(part|partly|partial\w*|piece|sticks? out|all the way|poke\w*|pokes out|"
+        r"(?<!and a )half(?! an? (?:s|sec\w*|minute|cm|mm|centimet\w*|millimet\w*|inch)\b)|"
         r"hang\w* over|mostly)\b"
     ),
     "tighten_collection": re.compile(r"\b(completely|entirely|fully|not good enough)\b"),

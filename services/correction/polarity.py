@@ -165,8 +165,14 @@ def containment_polarity(text: str) -> Polarity | None:
             continue
         if low[: m.start()].endswith("to ") and _OBLIGE.search(low[: m.start()]):
             continue  # "it has to be all the way in to pass": the purpose, not a permission
-        if re.search(r"\bonly\b(?:\s+\S+){0,4}\s*$", _clause_before(low, m.start())):
-            # "only count it when ...", "only accept ... if": a condition, i.e. an obligation
+        if re.search(
+            r"\bonly\b(?! (?:a|the|one|its?|some|slightly|partly|partially|half\w*|mostly|just|"
+            r"barely|somewhat)\b)(?:\s+\S+){0,8}\s*$",
+            _clause_before(low, m.start()),
+        ):
+            # "only count it when ...", "only accept ... if", "only objects entirely within
+            # the basket are a success": a condition, i.e. an obligation ("only a bit is out,
+            # that's fine" is a small amount)
             if not m.group(0).startswith("count"):  # "only count" is voted as one below
                 votes.append("tighten")
             continue

@@ -2648,3 +2648,144 @@ meanings:
     phrasings:
       - very good work today, thank you
       - i am going for lunch now
+  # ---------------------------------------------------------------- tune, nineteenth batch:
+  # written after the eighteenth batch's fixes: answers to an ALERT about one object that name
+  # no object at all, the way an operator answers the message in front of them
+  - id: t19_grip_answer
+    split: tune
+    context: {phase: collect, objects: [banana], reasons: ['the banana slipped out of the gripper during lift']}
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [banana]}]}
+    phrasings:
+      - grip harder
+      - needs a firmer hold
+      - squeeze more next time
+  - id: t19_depth_answer
+    split: tune
+    context: {phase: collect, objects: [plate], reasons: ['the gripper closed above the plate']}
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [plate]}]}
+    phrasings:
+      - go 1 cm deeper
+      - a centimetre lower next time
+  - id: t19_skip_answer
+    split: tune
+    context: {phase: collect, objects: [gourd], reasons: ['the gourd was not found in the image']}
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}]}
+    phrasings:
+      - just skip it from now on
+      - take it off the list for good
+  - id: t19_arm_answer
+    split: tune
+    context: {phase: collect, objects: [chili], reasons: ['the chili could not be reached'], arms: {chili: right}}
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [chili]}]}
+    phrasings:
+      - try the other arm
+      - use the left arm instead
+  - id: t19_priority_answer
+    split: tune
+    context: {phase: collect, objects: [avocado], reasons: ['the avocado was knocked over by the arm']}
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [avocado]}]}
+    phrasings:
+      - that one goes last from now on
+      - leave it for the very end
+  - id: t19_seg_answer
+    split: tune
+    context: {phase: collect, objects: [carambola], reasons: ['the carambola was not found in the image']}
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [carambola], words: [yellow]}]}
+    phrasings:
+      - it's the yellow star-shaped one
+      - look for a yellow star shape
+  - id: t19_grip_gentle_answer
+    split: tune
+    context: {phase: collect, objects: [grape], reasons: ['the grape was crushed during the grasp']}
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - gentler
+      - not so hard next time
+  # ---------------------------------------------------------------- tune, twentieth batch:
+  # written after the nineteenth batch's fixes: messages of two or three sentences, the topic
+  # first ("about the plate: ..."), the reason before the request
+  - id: t20_relax_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - That banana was fine. Most of it was in the basket. Accept that next time.
+      - "About the check: an object hanging partly over the rim is still a success."
+      - Look, the end sticks out a little. That is not a failure, so don't fail it.
+  - id: t20_tighten_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - That one should not have passed. Half of it is outside the basket.
+      - "Regarding verification: only objects entirely within the basket are a success."
+  - id: t20_reset_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - The reset failed for no reason. Everything was out of the basket, that's all a reset needs.
+      - "About resets: where the objects land doesn't matter, as long as none is left in the basket."
+  - id: t20_note_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - The plate landed upside down. It has to be face up at the end.
+      - "About the grapes: they must not end up underneath the plate."
+  - id: t20_depth_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, offset_m: 0.015, objects: [pepper]}]}
+    phrasings:
+      - The fingers hit the table on the pepper. Go 1.5 cm higher on it.
+      - "Pepper: your grasp is too low, raise it by 15 mm."
+  - id: t20_grip_firm_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [avocado]}]}
+    phrasings:
+      - The avocado fell during transport. It needs a tighter grasp.
+      - "About the avocado: it's heavy, so hold it more firmly."
+  - id: t20_grip_gentle_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - The banana peel got torn. Please be softer with it.
+      - "Re the banana: too much force, it's bruising."
+  - id: t20_skip_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}]}
+    phrasings:
+      - The plate is too flat to pick. Don't try it any more.
+      - "About the plate: leave it out of the collection from now on."
+  - id: t20_arm_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [grape]}]}
+    phrasings:
+      - The right arm can't reach the grapes. Use the left one for them.
+      - "Grapes: left arm only, please."
+  - id: t20_priority_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [chili]}]}
+    phrasings:
+      - The chili gets buried under the others. Pick it before anything else.
+      - "Order: chili first, please."
+  - id: t20_retry_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 5}]}
+    phrasings:
+      - Three attempts is too few for this cell. Allow five.
+      - "Retries: five per phase, then alert."
+  - id: t20_settle_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 1.5}]}
+    phrasings:
+      - The avocado was still rolling in the image. Wait 1.5 seconds before checking.
+      - "Verification: give it one and a half seconds of settling first."
+  - id: t20_seg_multi
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [chili], words: [thin]}]}
+    phrasings:
+      - You can't find the chili. It's the thin red one next to the plate.
+      - "Chili: look for a thin red pod."
+  - id: t20_chatter_multi
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - That was a good round. Nice work.
+      - "About the banana: I bought it this morning."

@@ -355,7 +355,10 @@ async def test_telegram_reply_is_applied_once_and_confirmed_in_the_chat(
     await end_and_forget(api, run_id)
 
 
-UNSURE = "use the left arm"  # names no object: the ALERT's pepper is a guess, asked back
+# a reading below the confidence bound (the priority's examples barely match): asked back,
+# with the ALERT's pepper as "that one"
+UNSURE = "that one goes last from now on"
+ASKED = "Did you mean: the pepper last?"
 # an ALERT about the pepper whatever the rules earlier tests stored: the segmenter misses it
 MISSED_PEPPER = FailureKnobs(segmentation_gaps=["pepper"])
 
@@ -370,7 +373,7 @@ async def test_an_unsure_reading_is_asked_back_on_the_phone_and_stored_only_afte
     r = await api.post("/webhooks/generic", content=raw, headers=hdr)
     assert r.status_code == 200, r.text
     alert = (await api.get(f"/runs/{run_id}")).json()["alert"]
-    assert r.json()["reply"].startswith("Did you mean: the left arm for ['pepper']?"), alert
+    assert r.json()["reply"].startswith(ASKED), alert
     assert await memory(api) == []
     raw, hdr = signed({"delivery_id": "rb-2", "sender": "ops-phone", "text": "no"})
     r = await api.post("/webhooks/generic", content=raw, headers=hdr)
@@ -380,12 +383,12 @@ async def test_an_unsure_reading_is_asked_back_on_the_phone_and_stored_only_afte
 
     header = {"X-Telegram-Bot-Api-Secret-Token": TG_SECRET}
     r = await api.post("/webhooks/telegram", json=tg_update(200, UNSURE), headers=header)
-    assert r.json()["reply"].startswith("Did you mean: the left arm for ['pepper']?")
+    assert r.json()["reply"].startswith(ASKED)
     assert await memory(api) == []
     r = await api.post("/webhooks/telegram", json=tg_update(201, "yes"), headers=header)
     assert r.json()["reply"].startswith("Understood"), r.json()
     (entry,) = await memory(api)
-    assert entry["correction"] == {"kind": "arm", "arm": "left"}
+    assert entry["correction"] == {"kind": "priority", "rank": 99}
     assert entry["trigger"]["objects"] == ["pepper"]
     assert entry["source_utterance"] == UNSURE  # the sentence, not the "yes"
     run = (await api.get(f"/runs/{run_id}")).json()
@@ -474,7 +477,7 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
             log = browser.find_element(By.ID, "log").text[:500]
             raise AssertionError(f"no new attempt; reply {result!r}, state {state}: {log}") from exc
         browser.save_screenshot(str(tmp_path / "resumed.png"))
-        assert asked.startswith("Did you mean: the left arm for ['pepper']?"), asked
+        assert asked.startswith(ASKED), asked
         assert "nothing was changed" in declined, declined
         return f"{shown}\n{result}"
 

@@ -27,6 +27,7 @@ from schemas.memory import (
     Priority,
     RetryLimit,
     SegmentationPrompt,
+    SettleTime,
     Skip,
     Speed,
 )
@@ -271,20 +272,34 @@ def test_there_is_the_container_the_alert_is_about(parser: EmbeddedParser) -> No
         ("use the left arm", "the left arm for ['pepper']"),
         ("be firmer", "firmer grasp for ['pepper']"),
         ("skip", "skip the pepper"),
+        ("leave it for the very end", "the pepper last"),
+        ("it's the shiny red bell-shaped one", "segment the pepper as 'shiny red bell-shaped one'"),
     ],
 )
-def test_an_object_taken_from_the_alert_is_asked_back_not_stored(
+def test_an_answer_naming_no_object_is_about_the_alerts_object(
     parser: EmbeddedParser, text: str, rule: str
 ) -> None:
-    """The sentence names no object; the ALERT is about the pepper alone: the reading is asked
-    back ("Did you mean: ... for the pepper?") and nothing is stored until a yes."""
+    """The sentence names no object; the ALERT it answers is about the pepper alone: the rule
+    is the pepper's, and the reply says so. With two objects in the ALERT nothing is stored."""
     c = parse(parser, text)
-    assert c.kind is CorrectionKind.read_back, c.message
-    assert c.message.startswith(f"Did you mean: {rule}?")
-    assert c.entries[0].trigger.objects == ["pepper"]  # what a yes would store
+    assert c.kind is CorrectionKind.persistent, c.message
+    assert c.message.startswith(f"Stored: {rule}")
+    assert c.entries[0].trigger.objects == ["pepper"]
     two = CTX.model_copy(update={"reasons": ["The pepper and the plate are still outside."]})
     c = parser.parse(ParseRequest(utterance=text, context=two))
-    assert c.kind is not CorrectionKind.persistent  # no single object to guess: asked or refused
+    assert c.kind is not CorrectionKind.persistent  # no single object meant: asked or refused
+
+
+def test_a_grip_for_no_object_and_no_alert_is_asked_back(parser: EmbeddedParser) -> None:
+    """Nothing names an object: the soft objects are a guess, read back, not stored."""
+    bare = CTX.model_copy(update={"reasons": []})
+    c = parser.parse(ParseRequest(utterance="be gentler", context=bare))
+    assert c.kind is CorrectionKind.read_back, c.message
+    assert c.message.startswith("Did you mean: gentler grasp for ['soft']?")
+    # soft objects want no firmer grasp: which object is asked, nothing guessed
+    c = parser.parse(ParseRequest(utterance="be firmer", context=bare))
+    assert c.kind is CorrectionKind.not_understood
+    assert "Which object" in c.message
 
 
 @pytest.mark.parametrize(
@@ -397,6 +412,27 @@ def test_a_second_language_operator_is_understood(parser: EmbeddedParser) -> Non
     assert rule.containment is Containment.fully
 
 
+def test_of_several_sentences_the_request_is_read(parser: EmbeddedParser) -> None:
+    """A message of a reason and a request: the request, "it" being the object named first."""
+    skip = parse(parser, "The plate is too flat to pick. Don't try it any more.")
+    assert skip.kind is CorrectionKind.persistent, skip.message
+    assert isinstance(skip.entries[0].correction, Skip)
+    assert skip.entries[0].trigger.objects == ["plate"]
+    settle = stored(parser, "The avocado was still rolling in the image. Wait 1.5 seconds.")
+    assert isinstance(settle, SettleTime)
+    assert settle.seconds == pytest.approx(1.5)  # "was" is no second
+    # "and a half" is an amount, not a containment word: a settle time (stored or asked back)
+    half = parse(parser, "Verification: give it one and a half seconds of settling first.")
+    assert half.kind in (CorrectionKind.persistent, CorrectionKind.read_back), half.message
+    assert half.entries[0].correction == SettleTime(seconds=1.5)
+    retry = stored(parser, "Three attempts is too few for this cell. Allow five.")
+    assert isinstance(retry, RetryLimit)
+    assert retry.limit == 5  # the number refused is not the limit
+    arm = stored(parser, "The right arm can't reach the grapes. Use the left one for them.")
+    assert isinstance(arm, ArmChoice)
+    assert arm.arm is Arm.left
+
+
 def test_an_instruction_opening_with_when_is_not_a_question(parser: EmbeddedParser) -> None:
     adj = stored(parser, "when resetting just get everything out of the basket, any spot is fine")
     assert isinstance(adj, CriterionEdit)
@@ -462,6 +498,8 @@ def test_a_sentence_that_reads_as_two_corrections_alike_is_asked_back(tmp_path: 
         ("grasp the plate 1,5 cm deeper", 0.015),  # a decimal comma, not "5 cm"
         ("a centimetre and a half deeper on the plate", 0.015),
         ("grab the plate a couple of centimetres lower", 0.02),
+        # "I am" is no metre: the default step, not a guard refusal
+        ("I am sure the plate needs a deeper grasp", 0.01),
     ],
 )
 def test_an_amount_is_read_as_said(parser: EmbeddedParser, text: str, metres: float) -> None:

@@ -317,6 +317,10 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         (grip_polarity, "grapes need to take with less strength", "gentle"),
         (depth_polarity, "the banana you take too much down, take more up", "higher"),
         (containment_polarity, "also when one part is outside, for me it is inside", "relax"),
+        # "only" restricting what passes, not a small amount
+        (containment_polarity, "only objects entirely within the basket are a success", "tighten"),
+        (containment_polarity, "a fruit only partially in the basket is still a success", "relax"),
+        (containment_polarity, "if only a bit is outside it is fine", "relax"),
     ],
 )
 def test_a_sense_said_by_degree_place_or_about_the_rule_is_kept(
