@@ -56,7 +56,10 @@ _REJECT = re.compile(r"\b(fail(?:s|ed|ing|ure)?|reject(?:s|ed|ing)?|wrong)\b")
 _DISPUTED = re.compile(
     r"\b(?:you|u|it|the (?:robot|check|verifier|system))\s+(?:just\s+)?"
     r"(passed|accepted|counted|approved|failed|rejected)\s+(?:it|that|this|them|the \w+)\b"
-    r"[^.!?]*?\bbut\b"
+    r"[^.!?]*?\b(?:but|though|although|even though|even if|while)\b"
+    # ... or complained of as a habit: "you keep failing the banana", "it keeps passing ..."
+    r"|\b(?:you|u|it|the (?:robot|check|verifier|system))\s+(?:keeps?|kept)\s+"
+    r"(passing|accepting|counting|approving|failing|rejecting)\b"
 )
 # failing an object, itself called a mistake
 _WRONG_TO_FAIL = re.compile(
@@ -128,9 +131,10 @@ def containment_polarity(text: str) -> Polarity | None:
     """``relax``, ``tighten``, or None when the words point both ways or nowhere."""
     low = " ".join(text.lower().replace("\u2019", "'").split())  # a typographic apostrophe
     votes: list[Polarity] = []
-    disputed = [m.span(1) for m in _DISPUTED.finditer(low)]
+    disputed = [m.span(m.lastindex or 1) for m in _DISPUTED.finditer(low)]
     for m in _DISPUTED.finditer(low):  # "you passed it, but it was hanging out": the verdict
-        votes.append("relax" if m.group(1) in ("failed", "rejected") else "tighten")
+        verdict = m.group(m.lastindex or 1)
+        votes.append("relax" if verdict.startswith(("fail", "reject")) else "tighten")
 
     def said(m: re.Match[str]) -> bool:  # a verdict word not disputed in the same sentence
         return m.span() not in disputed
@@ -270,7 +274,9 @@ _DEPTH_TOO_HIGH = re.compile(
     _TOO + r"(shallow|high|far up|much up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
     # the fingers close on the air over it: too high
     r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b|"
-    r"\b(?:is|are|'re|stays?|ends? up)\s+(?:\w+\s+)?above\b|\babove where\b|\bless high\b"
+    r"\b(?:is|are|'re|stays?|ends? up)\s+(?:\w+\s+)?above\b|\babove where\b|\bless high\b|"
+    # "keeps closing on the very top of the gourd": a habit of catching its top
+    r"\b(?:keeps?|kept|always|only)\s+(?:\w+\s+){0,2}?(?:on |at )?the (?:very )?(?:top|tip)\b"
 )
 _PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise|eas)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
 _EASY_VERBS = ("take it", "go easy", "ease", "easy")  # phrases, not an adjective "too" can take

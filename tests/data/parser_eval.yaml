@@ -2789,3 +2789,82 @@ meanings:
     phrasings:
       - That was a good round. Nice work.
       - "About the banana: I bought it this morning."
+  # ---------------------------------------------------------------- tune, twenty-first batch:
+  # written after the twentieth batch's fixes: requests asked as questions, conditions
+  # ("if it slips, ..."), hedges, and complaints that only describe what went wrong
+  - id: t21_grip_firm_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [banana]}]}
+    phrasings:
+      - could you grip the banana a bit harder?
+      - if the banana slips again, squeeze it harder
+      - the banana keeps sliding out of the fingers
+  - id: t21_grip_gentle_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - would you mind holding the grapes more softly?
+      - the grapes are getting squished every time
+      - maybe a softer grip on the grapes?
+  - id: t21_depth_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [gourd]}]}
+    phrasings:
+      - can you go a bit deeper on the gourd?
+      - the gripper keeps closing on the very top of the gourd
+      - I think the gourd needs a deeper grasp
+  - id: t21_depth_higher_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, offset_m: 0.005, objects: [avocado]}]}
+    phrasings:
+      - could you grab the avocado half a centimetre higher?
+      - whenever it's the avocado, go 5 mm higher
+  - id: t21_skip_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - can we just skip the carambola?
+      - perhaps leave the star fruit out for now and from now on
+  - id: t21_relax_complaint
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - you keep failing the banana even though it's basically in
+      - could you accept objects that stick out a little?
+      - maybe count it when it's mostly inside?
+  - id: t21_tighten_complaint
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - you keep passing objects that are half outside
+      - can you only count objects that are completely in?
+  - id: t21_reset_complaint
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - the reset keeps failing just because things aren't in their old spots
+      - could the reset just check that nothing is left in the basket?
+  - id: t21_arm_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [pepper]}]}
+    phrasings:
+      - can the right arm do the pepper from now on?
+      - maybe the right hand should take the pepper
+  - id: t21_priority_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [grape]}]}
+    phrasings:
+      - could you leave the grapes until the end?
+      - I'd rather you pick the grapes last
+  - id: t21_retry_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 2}]}
+    phrasings:
+      - could you stop retrying after two attempts?
+      - maybe only two tries before asking me
+  - id: t21_note_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - could you make sure the grapes don't end up under the plate?
+      - the banana keeps landing on top of the avocado, that shouldn't happen

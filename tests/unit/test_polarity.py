@@ -309,6 +309,13 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         (containment_polarity, "you passed that but half of it was hanging out", "tighten"),
         (containment_polarity, "it approved the banana but the end was outside", "tighten"),
         (containment_polarity, "you failed the banana but only the tip was out", "relax"),
+        (
+            containment_polarity,
+            "you keep failing the banana even though it's basically in",
+            "relax",
+        ),
+        (containment_polarity, "you keep passing objects that are half outside", "tighten"),
+        (depth_polarity, "the gripper keeps closing on the very top of the gourd", "deeper"),
         # the least asked, and the rule's subject: no obligation, no permission
         (containment_polarity, "it only has to be resting in the basket, not fully in", "relax"),
         (containment_polarity, "be stricter about what counts as in the basket", "tighten"),
