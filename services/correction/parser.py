@@ -481,16 +481,13 @@ class EmbeddedParser:
         if intent in ("", "chatter"):
             return False
         low = utt.lower()
-        if (
-            best == "sorting_rule"
-            and intent in CONTAINMENT_INTENTS
-            and _CONTAINER_NAMES.search(low)
-            and containment_polarity(utt) is None
-        ):
-            return False  # "gourd -> veg basket": a basket named, nothing of how far in
         mine, theirs = CUES.get(best), CUES.get(intent)
-        if mine and mine.search(low) and not (theirs and theirs.search(low)):
-            return False  # the words favour the best reading ("so high" is a depth word)
+        if (theirs is not None and not theirs.search(low)) or (
+            theirs is None and mine is not None and mine.search(low)
+        ):
+            # the sentence has none of the other reading's words ("gourd -> veg basket" says
+            # nothing of how far in), or only the best one's ("so high" is a depth word)
+            return False
         try:
             out = self._build(intent, utt, req)
         except _Guessed:
@@ -1236,7 +1233,9 @@ SEGMENT_PHRASE = (
     r"\b(?:look|search)(?:ing)? for (?:the |a |an )?(.+?)" + _DESC_END,
     r"\bcall(?:ed)? (?:the |a |an )?\w+ (?:as )?(?:the |a |an )?(.+?)" + _DESC_END,
     r"\b(?:refers? to|is called) (?:the |a |an )?(.+?)" + _DESC_END,
-    r"\blooks? like (?:the |a |an )?(.+?)" + _DESC_END,
+    r"\blooks? (?:a lot |a bit |quite |kind of |sort of |just |very much |more )?like "
+    r"(?:the |a |an )?(.+?)" + _DESC_END,
+    r"\bthink of (?:the |a |an )?[\w-]+ as (?:the |a |an )?(.+?)" + _DESC_END,
     # "the gourd is the long green one", not "the banana is long" (a property, not a look)
     r"(?:\b(?:is|are)|(?<=\bit)'s|(?<=\bthat)'s) (?:the|a|an|that|this|those|these) (.+?)"
     + _DESC_END,
@@ -1275,14 +1274,15 @@ NOTE_STATE = re.compile(
     r"squash\w* (?:under|beneath|below|by|between)|spread out|in one bunch|scatter\w*|"
     r"in one piece|together|apart|separated?|"
     r"hidden|underneath|propped|away from|(?:lay|lays|laying|lie|lies|lying) (?:over|across)|"
-    r"point\w* (?:up|down|upwards|downwards))\b"
+    r"point\w* (?:up|down|upwards|downwards)|in the (?:middle|centre|center)|cent(?:er|re)d|"
+    r"against the (?:wall|side|rim|edge))\b"
 )
 # ... and the words that make a sentence about how far inside it is after all
 PARTLY_IN = re.compile(
     r"\b(sticks? out|sticking out|poke\w*|partly|partial\w*|overhang\w*|hang\w* over|"
     r"all the way in\w*|(?:fully|completely|entirely|half|mostly) in\w*|outside|"
     # touching the rim is how it lies, not how far in it is
-    r"(?<!touching the )(?<!touches the )(?<!touch the )(?:rim|edge))\b"
+    r"(?<!touching the )(?<!touches the )(?<!touch the )(?<!against the )(?:rim|edge))\b"
 )
 _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
 
@@ -1343,8 +1343,8 @@ CUES = {
         r"^(?:the )?\w+\s*=|\bprompt\b|\bsegment\w*\b|\bdescribe\b"
     ),
     "depth_offset": re.compile(
-        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|go(?:es)? down)\b|"
-        + DEPTH_WORDS.pattern
+        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|go(?:es)? down|"
+        r"(?:right|all the way) down|down to the table)\b|" + DEPTH_WORDS.pattern
     ),
     "grip": re.compile(_GRIP_SAID.pattern + "|" + GRIP_TROUBLE.pattern),
     "arm_selection": re.compile(

@@ -236,13 +236,18 @@ _GRIP_FIRM = re.compile(
     r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
     r"more (?:force|pressure|grip|strength|power)|solid(?:ly)?|hang on to|hold on to|hold onto|"
     r"(?:close|shut)\w*\s+(?:the\s+|your\s+)?(?:fingers|jaws|gripper)\s+"
-    r"(?:all the way|fully|completely))\b"
+    r"(?:all the way|fully|completely)|"
+    # a grip of the kind the object asks for ("a proper grip", "like you mean it"); "it's
+    # heavy" alone is a reason, for skipping it as well as for gripping it harder
+    r"(?:proper|good|real|solid|decent) (?:grip|hold|grasp)|like you mean it)\b"
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
-    r"less (?:force|pressure|strength|power|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*)\b"
+    r"less (?:force|pressure|strength|power|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|"
+    # the object's nature or an analogy ("it's fragile", "like an egg", "as if made of glass")
+    r"fragile|breakable|bruises easily|like an egg|(?:made )?of glass)\b"
 )
 _GRIP_AMOUNT = re.compile(
     r"\b(?:squeez\w*|grip\w*|press\w*|clamp\w*|pinch\w*)(?:\s+(?!than\b)\w+){0,3}?\s+(less|more)\b"
@@ -255,7 +260,7 @@ _GRIP_HARM_FIRM = re.compile(
 _GRIP_HARM_GENTLE = re.compile(
     r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
     r"(?:too|so|that|way too) much (?:force|pressure|squeez\w*)|"
-    r"hurt\w*)\b"
+    r"hurt\w*|heavy[- ]handed)\b"
 )
 _DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below(?! where)|"

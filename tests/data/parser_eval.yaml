@@ -2868,3 +2868,50 @@ meanings:
     phrasings:
       - could you make sure the grapes don't end up under the plate?
       - the banana keeps landing on top of the avocado, that shouldn't happen
+  # ---------------------------------------------------------------- tune, twenty-second batch:
+  # written after the twenty-first batch's fixes: grips said through the object's nature or an
+  # analogy, skips said as giving up, descriptions said as comparisons
+  - id: t22_grip_gentle_nature
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [avocado]}]}
+    phrasings:
+      - the avocado is fragile, treat it like an egg
+      - handle the avocado as if it were made of glass
+      - the avocado bruises easily
+      - the avocado is delicate
+  - id: t22_grip_firm_nature
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [gourd]}]}
+    phrasings:
+      - the gourd is heavy and slippery, don't let it drop
+      - the gourd weighs a lot, you need a proper grip on it
+      - the gourd keeps falling out of the hand
+      - grip the gourd like you mean it
+  - id: t22_skip_give_up
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - give up on the grapes
+      - the grapes are hopeless, stop trying
+      - no point trying the grapes again, move on without them
+      - exclude the grapes from the run
+  - id: t22_seg_compare
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [gourd], words: [cucumber]}]}
+    phrasings:
+      - the gourd looks a lot like a cucumber
+      - think of the gourd as a pale cucumber
+      - search for something cucumber-shaped, that's the gourd
+  - id: t22_depth_nature
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [plate]}]}
+    phrasings:
+      - the plate is so flat that you need to get right down to the table
+      - get the fingers under the plate rim, lower
+  - id: t22_note_vs_containment
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the avocado has to sit in the middle of the basket, not against the wall
+      - the chili should lie flat on the bottom of the basket
+      - nothing may be stacked on the plate

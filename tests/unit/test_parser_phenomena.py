@@ -433,6 +433,29 @@ def test_of_several_sentences_the_request_is_read(parser: EmbeddedParser) -> Non
     assert arm.arm is Arm.left
 
 
+CTX_GOURD = CTX.model_copy(update={"objects": [*CTX.objects, "gourd"]})
+
+
+def test_a_comparison_describes_the_object(parser: EmbeddedParser) -> None:
+    for text in ("the gourd looks a lot like a cucumber", "think of the gourd as a pale cucumber"):
+        c = parser.parse(ParseRequest(utterance=text, context=CTX_GOURD))
+        assert c.kind is CorrectionKind.persistent, (text, c.message)
+        (entry,) = c.entries
+        assert isinstance(entry.correction, SegmentationPrompt), text
+        assert "cucumber" in entry.correction.prompt
+
+
+def test_a_note_is_not_asked_back_as_the_rule_it_only_resembles(parser: EmbeddedParser) -> None:
+    """Where an object sits is a note; a containment reading, whose words the sentence lacks,
+    is no second reading to ask about."""
+    adj = stored(parser, "the avocado has to sit in the middle of the basket, not against the wall")
+    assert isinstance(adj, CriterionEdit)
+    assert adj.note is not None
+    depth = stored(parser, "the plate is so flat that you need to get right down to the table")
+    assert isinstance(depth, DepthOffset)
+    assert depth.offset_m > 0
+
+
 def test_an_instruction_opening_with_when_is_not_a_question(parser: EmbeddedParser) -> None:
     adj = stored(parser, "when resetting just get everything out of the basket, any spot is fine")
     assert isinstance(adj, CriterionEdit)

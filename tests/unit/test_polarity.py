@@ -316,6 +316,11 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         ),
         (containment_polarity, "you keep passing objects that are half outside", "tighten"),
         (depth_polarity, "the gripper keeps closing on the very top of the gourd", "deeper"),
+        # the object's nature or an analogy says the grip
+        (grip_polarity, "the avocado is fragile, treat it like an egg", "gentle"),
+        (grip_polarity, "handle the avocado as if it were made of glass", "gentle"),
+        (grip_polarity, "you need a proper grip on the gourd", "firm"),
+        (grip_polarity, "don't be heavy-handed with the plate", "gentle"),
         # the least asked, and the rule's subject: no obligation, no permission
         (containment_polarity, "it only has to be resting in the basket, not fully in", "relax"),
         (containment_polarity, "be stricter about what counts as in the basket", "tighten"),
