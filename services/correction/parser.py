@@ -45,6 +45,7 @@ from schemas.sim import Arm
 from schemas.workspace import GUARDS
 from services.correction.polarity import (
     DEPTH_WORDS,
+    FORCE,
     GRIP_TROUBLE,
     GRIP_WORDS,
     containment_polarity,
@@ -1343,7 +1344,8 @@ CUES = {
         r"^(?:the )?\w+\s*=|\bprompt\b|\bsegment\w*\b|\bdescribe\b"
     ),
     "depth_offset": re.compile(
-        r"\b(deeper|lower|further down|shallow\w*|below|higher|raise|go(?:es)? down|"
+        r"\b(deeper|lower(?!" + FORCE + r")|further down|shallow\w*|below|higher|"
+        r"raise(?!" + FORCE + r")|go(?:es)? down|"
         r"(?:right|all the way) down|down to the table)\b|" + DEPTH_WORDS.pattern
     ),
     "grip": re.compile(_GRIP_SAID.pattern + "|" + GRIP_TROUBLE.pattern),

@@ -242,6 +242,10 @@ _GRIP_FIRM = re.compile(
     r"(?:proper|good|real|solid|decent) (?:grip|hold|grasp)|like you mean it)\b"
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
+# the grip's force turned up or down ("increase the clamping force", "lower the grip strength")
+FORCE = r"(?:\s+(?:the|its|your))?(?:\s+\w+)?\s+(?:force|pressure|strength|power|grip)\b"
+_GRIP_MORE = re.compile(r"\b(?:increase|raise|crank up|turn up|boost|more)" + FORCE)
+_GRIP_LESS = re.compile(r"\b(?:reduce|lower|decrease|dial down|turn down|less)" + FORCE)
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
@@ -254,13 +258,17 @@ _GRIP_AMOUNT = re.compile(
     r"(?!\s+(?:gently|softly|lightly|firmly|tightly))"
 )
 _GRIP_HARM_FIRM = re.compile(
-    r"\b(slip\w*|drop\w*|fall\w* out|falls?|slid\w* out|lost (?:it|the)|loses? (?:it|the)|"
+    # "drop the avocado" opening a sentence lets it go (a skip), "don't drop it" is a harm
+    r"\b(slip\w*|dropp\w*|(?<=\w )(?<!please )drops?|(?<=\w' )drops?|fall\w* out|falls?|"
+    r"slid\w* out|lost (?:it|the)|loses? (?:it|the)|"
     r"barely (?:hold|grip|grab|touch)\w*|(?:too|so|way too) soft)\b"
 )
 _GRIP_HARM_GENTLE = re.compile(
     r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
     r"(?:too|so|that|way too) much (?:force|pressure|squeez\w*)|"
-    r"hurt\w*|heavy[- ]handed)\b"
+    r"hurt\w*|heavy[- ]handed|"
+    r"(?:squeez|pinch|clamp|press|grip)\w*\s+(?:\w+\s+)?(?:too|so|way too) "
+    r"(?:much|hard|tight\w*))\b"
 )
 _DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below(?! where)|"
@@ -286,7 +294,9 @@ _DEPTH_TOO_HIGH = re.compile(
 _PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise|eas)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
 _EASY_VERBS = ("take it", "go easy", "ease", "easy")  # phrases, not an adjective "too" can take
 # the words of a grip's strength, and of what a grip gets wrong ("it slipped", "crushed")
-GRIP_WORDS = re.compile("|".join(p.pattern for p in (_GRIP_FIRM, _GRIP_GENTLE, _GRIP_SQUEEZE)))
+GRIP_WORDS = re.compile(
+    "|".join(p.pattern for p in (_GRIP_FIRM, _GRIP_GENTLE, _GRIP_SQUEEZE, _GRIP_MORE, _GRIP_LESS))
+)
 # a complaint about a grasp's depth, either way ("so high", "too deep", "not low enough"); a
 # bare "up" or "down" is not one ("upside down", "end up")
 DEPTH_WORDS = re.compile("|".join(p.pattern for p in (_DEPTH_TOO_DEEP, _DEPTH_TOO_HIGH)))
@@ -329,6 +339,8 @@ def grip_polarity(text: str) -> GripPolarity | None:
             votes.append("firm" if _negated(low, m.start()) else "gentle")
     for m in _GRIP_AMOUNT.finditer(low):  # "squeeze the grapes less", "grip it more"
         votes.append("gentle" if m.group(1) == "less" else "firm")
+    votes += ["firm" for _ in _GRIP_MORE.finditer(low)]
+    votes += ["gentle" for _ in _GRIP_LESS.finditer(low)]
     votes += ["firm" for _ in _GRIP_HARM_FIRM.finditer(low)]
     votes += ["gentle" for _ in _GRIP_HARM_GENTLE.finditer(low)]
     if not votes:  # "don't squeeze it", "squeeze it": only when no adverb says how
@@ -342,6 +354,7 @@ def grip_polarity(text: str) -> GripPolarity | None:
 def depth_polarity(text: str) -> DepthPolarity | None:
     """``deeper`` (further along the approach), ``higher``, or None when unclear."""
     low = _PHRASAL_UP.sub(" ", _norm(text))  # "picks it up": no direction
+    low = _GRIP_LESS.sub(" ", _GRIP_MORE.sub(" ", low))  # "lower the grip force": no depth
     low = re.sub(r"\b(high|far) up\b", r"\1", low)  # "too high up": one complaint
     votes: list[DepthPolarity] = []
     too = [m.span() for p in (_DEPTH_TOO_DEEP, _DEPTH_TOO_HIGH) for m in p.finditer(low)]

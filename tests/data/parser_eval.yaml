@@ -2915,3 +2915,36 @@ meanings:
       - the avocado has to sit in the middle of the basket, not against the wall
       - the chili should lie flat on the bottom of the basket
       - nothing may be stacked on the plate
+  # ---------------------------------------------------------------- tune, twenty-third batch:
+  # written after the twenty-second batch's fixes: grips and skips in plain workshop words
+  # (grip amounts, clamp force, fingers, "hang on"), skips as removals from the plan
+  - id: t23_grip_firm_amounts
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [chili]}]}
+    phrasings:
+      - more grip on the chili
+      - increase the clamping force on the chili
+      - crank up the grip force for the chili
+      - the fingers need to close tighter around the chili
+      - hang on to the chili, it keeps escaping
+      - the chili wiggles loose mid-air
+  - id: t23_grip_gentle_amounts
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - less grip on the banana
+      - reduce the gripping force for the banana
+      - dial down the force on the banana
+      - lower the grip strength for the banana
+      - the banana gets pinched too much
+      - ease off on the banana
+  - id: t23_skip_plan
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [avocado]}]}
+    phrasings:
+      - remove the avocado from the plan
+      - drop the avocado, we don't need it
+      - the avocado is not part of this job any more
+      - cross the avocado off
+      - we're done with the avocado, don't pick it again
+      - stop picking the avocado

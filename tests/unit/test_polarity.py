@@ -321,6 +321,13 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         (grip_polarity, "handle the avocado as if it were made of glass", "gentle"),
         (grip_polarity, "you need a proper grip on the gourd", "firm"),
         (grip_polarity, "don't be heavy-handed with the plate", "gentle"),
+        # the force turned up or down, and squeezed too much
+        (grip_polarity, "increase the clamping force on the chili", "firm"),
+        (grip_polarity, "lower the grip strength for the banana", "gentle"),
+        (grip_polarity, "less grip on the banana", "gentle"),
+        (grip_polarity, "the banana gets pinched too much", "gentle"),
+        (depth_polarity, "lower the grip strength for the banana", None),
+        (grip_polarity, "drop the avocado, we don't need it", None),  # a skip, no harm
         # the least asked, and the rule's subject: no obligation, no permission
         (containment_polarity, "it only has to be resting in the basket, not fully in", "relax"),
         (containment_polarity, "be stricter about what counts as in the basket", "tighten"),
