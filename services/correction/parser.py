@@ -676,16 +676,21 @@ class EmbeddedParser:
                         "which object?"
                     )
                 attrs = [a for a in _attributes(low) if a in ("soft", "deformable")] or []
-                guessed = not objs and not attrs and not alert  # no object said: soft ones
-                if guessed and how == "firm":  # soft objects want no firmer grasp: ask which
-                    raise _Refused("Nothing was changed. Which object should be held firmer?")
-                if not objs and not attrs:
-                    objs, attrs = (alert, []) if alert else ([], ["soft"])
+                if not objs and not attrs:  # "grip the long ones harder": objects of a kind
+                    attrs = sorted({m.group(1) for m in _OF_A_KIND.finditer(low)} & ATTRIBUTES)
+                every = not objs and not attrs and bool(_EVERYTHING.search(low))
+                # no object said, none in the ALERT: soft ones for a gentler grip, every one
+                # for a firmer (soft objects want no firmer grasp); a guess, asked back
+                guessed = not objs and not attrs and not alert and not every
+                if not objs and not attrs and not every:
+                    objs = alert
+                    attrs = [] if alert or how == "firm" else ["soft"]
+                whom = objs or attrs or "every object"
                 out = persistent(
                     Trigger(objects=objs, attributes=attrs),
                     Grip(grip=how),
                     "grasp phase",
-                    f"{'gentler' if how == 'gentle' else 'firmer'} grasp for {objs or attrs}",
+                    f"{'gentler' if how == 'gentle' else 'firmer'} grasp for {whom}",
                 )
                 if guessed:
                     raise _Guessed(out)
@@ -1013,6 +1018,12 @@ def _speed_scale(low: str) -> float | None:
     return None
 
 
+# every object, said outright ("grip everything harder"), and objects of a kind ("long ones")
+_EVERYTHING = re.compile(
+    r"\b(?:everything|all (?:the )?(?:objects|things|items|of them)|every (?:object|thing|item)|"
+    r"any object|in general|across the board|for all)\b"
+)
+_OF_A_KIND = re.compile(r"\b([a-z]+) (?:ones|objects?|things|items|stuff)\b")
 # the other objects, as a whole ("everything else before the plate")
 _THE_REST = r"\b(?:everything else|all the others|all the other \w+|the rest|anything else)"
 _EXACT_WORDS = re.compile(

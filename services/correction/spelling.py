@@ -114,9 +114,11 @@ class Speller:
         # among equally near words, the likeliest slip: a dropped letter ("lowr": lower, not
         # low; "lft": left, not let), then the longest shared beginning ("thre": three)
         ranked = sorted(near, key=lambda k: _slip_rank(word, k))
-        if len(ranked) > 1 and _slip_rank(word, ranked[0]) == _slip_rank(word, ranked[1]):
-            return word
-        return ranked[0]
+        tied = [k for k in ranked if _slip_rank(word, k) == _slip_rank(word, ranked[0])]
+        stem = min(tied, key=len)
+        if all(k == stem or (k[len(stem) :] in _SUFFIXES and k.startswith(stem)) for k in tied):
+            return stem  # "avocadoe": avocado or avocados, one word either way
+        return word
 
     def correct(self, text: str) -> str:
         """Each word corrected on its own; a contraction ("needn't") is left as it is."""

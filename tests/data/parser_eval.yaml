@@ -2948,3 +2948,44 @@ meanings:
       - cross the avocado off
       - we're done with the avocado, don't pick it again
       - stop picking the avocado
+  # ---------------------------------------------------------------- tune, twenty-fourth batch:
+  # written after the twenty-third batch's fixes: objects misspelt or named by what they look
+  # like, and grips for every object
+  - id: t24_grip_misspelt_objects
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [avocado]}]}
+    phrasings:
+      - hold the avacado tighter
+      - grip the avocdo harder
+      - the avocadoe slips, firmer grip
+  - id: t24_grip_misspelt_banana
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - gentler with the bananna
+      - softer grip on the banan please
+  - id: t24_depth_misspelt
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [carambola]}]}
+    phrasings:
+      - go deeper on the carambula
+      - grab the starfriut lower
+  - id: t24_skip_misspelt
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - skip the grpes
+      - ignore the graps
+  - id: t24_grip_all
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm}]}
+    phrasings:
+      - grip everything a bit harder
+      - all the objects need a firmer hold
+      - in general, squeeze harder
+  - id: t24_grip_kind
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle}]}
+    phrasings:
+      - be gentle with the soft ones
+      - soft fruit needs a lighter touch

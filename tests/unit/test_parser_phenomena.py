@@ -163,6 +163,8 @@ def test_typing_slips_are_read_as_the_word_meant(parser: EmbeddedParser) -> None
     assert edit_distance("teh", "the") == 1
     speller = Speller(["skip", "slide", "avocado"])
     assert speller.correct("skp the avacado") == "skip the avocado"
+    # as near to a name as to its plural: the name, one object either way
+    assert Speller(["avocado", "avocados"]).correct("the avocadoe") == "the avocado"
     assert speller.correct("the side wall") == "the side wall"  # an English word stays
     assert speller.correct("it needn't be, dont worry") == "it needn't be, dont worry"
     assert isinstance(stored(parser, "skp the plate"), Skip)
@@ -291,15 +293,26 @@ def test_an_answer_naming_no_object_is_about_the_alerts_object(
 
 
 def test_a_grip_for_no_object_and_no_alert_is_asked_back(parser: EmbeddedParser) -> None:
-    """Nothing names an object: the soft objects are a guess, read back, not stored."""
+    """Nothing names an object: soft ones for a gentler grip, every one for a firmer grip
+    (soft objects want no firmer grasp), read back, not stored; said outright, stored."""
     bare = CTX.model_copy(update={"reasons": []})
-    c = parser.parse(ParseRequest(utterance="be gentler", context=bare))
+
+    def read(text: str) -> Correction:
+        return parser.parse(ParseRequest(utterance=text, context=bare))
+
+    c = read("be gentler")
     assert c.kind is CorrectionKind.read_back, c.message
     assert c.message.startswith("Did you mean: gentler grasp for ['soft']?")
-    # soft objects want no firmer grasp: which object is asked, nothing guessed
-    c = parser.parse(ParseRequest(utterance="be firmer", context=bare))
-    assert c.kind is CorrectionKind.not_understood
-    assert "Which object" in c.message
+    c = read("be firmer")
+    assert c.kind is CorrectionKind.read_back, c.message
+    assert c.message.startswith("Did you mean: firmer grasp for every object?")
+    every = read("grip everything a bit harder")
+    assert every.kind is CorrectionKind.persistent, every.message
+    assert every.entries[0].trigger.objects == []
+    assert every.entries[0].trigger.attributes == []
+    kind = read("hold the long ones more firmly")
+    assert kind.kind is CorrectionKind.persistent, kind.message
+    assert kind.entries[0].trigger.attributes == ["long"]
 
 
 @pytest.mark.parametrize(
