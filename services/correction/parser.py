@@ -731,6 +731,8 @@ class EmbeddedParser:
             case "skip_object":
                 if not objs and not alert:
                     raise _Refused("Which object should I skip?")
+                if re.search(r"\b(?:for|until|till) (?:later|the end|last)\b", low):
+                    raise _Refused("Should that object be picked last, or not at all?")
                 return persistent(
                     Trigger(objects=objs or alert),
                     Skip(),
@@ -746,7 +748,11 @@ class EmbeddedParser:
                 rest = re.search(_THE_REST + r"\s+(?:\w+\s+)?(before|ahead of|after)\b", low)
                 if rest:  # "everything else before the plate": the plate last
                     rank = 0 if rest.group(1) == "after" else 99
-                elif re.search(r"\b(last|end|after|final\w*|later)\b", low):
+                elif re.search(
+                    r"\b(last|end|after|final\w*|later|can wait|hold off|"
+                    r"until (?:the others|everything else|the rest|all the others))\b",
+                    low,
+                ):
                     rank = 99
                 elif re.search(
                     r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*)\b", low
@@ -994,7 +1000,7 @@ REQUIREMENT = re.compile(
 
 
 _CLAUSE = re.compile(
-    r",\s*(?:and\s+|but\s+)?(?:then\s+)?|;\s*|\s+but\s+|"
+    r",\s*(?:and\s+|but\s+)?(?:then\s+)?|;\s*|\s+but\s+|\s+while\s+|,?\s+plus\s+|"
     r"\s+and\s+(?=(?:the|for|use|grasp|grab|grip|hold|squeeze|go|pick|also|be|skip|leave|"
     r"do|start|allow|give|wait|let|don'?t|never|always|retry|move|slow|put|make|try)\b)"
 )
@@ -1296,10 +1302,12 @@ PARTLY_IN = re.compile(
     # touching the rim is how it lies, not how far in it is
     r"(?<!touching the )(?<!touches the )(?<!touch the )(?<!against the )(?:rim|edge))\b"
 )
+_MUST = re.compile(r"\b(?:must|has to|have to|had to|needs? to)\b")
 _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
 
 
-_GRIP_SAID = re.compile(r"\b(?:hold|grip\w*)\b|" + GRIP_WORDS.pattern)
+# "hold off on the pepper" waits, "hold on" is no grip unless it holds on to something
+_GRIP_SAID = re.compile(r"\b(?:hold(?! off\b| on\b(?! to\b))|grip\w*)\b|" + GRIP_WORDS.pattern)
 
 
 def _a_note_after_all(intent: str, utt: str) -> bool:
@@ -1330,7 +1338,14 @@ def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
             return None
     pol = containment_polarity(utt)
     if intent in CONTAINMENT_INTENTS:
-        if pol is None:
+        if pol is None or not (
+            mentions_containment(utt)
+            or PARTLY_IN.search(low)
+            or re.search(r"\b(?:fully|completely|entirely|wholly|all the way|whole)\b", low)
+            or containment_polarity(_MUST.sub(" ", low)) is not None
+        ):
+            # both ways, or only a "needs to" with no word of how far in ("the plate needs to
+            # go in early"): ask
             return READ_BACK
         return "relax_collection" if pol == "relax" else "tighten_collection"
     mistaken = intent in _MISTAKEN_FOR_CONTAINMENT or not understood
@@ -1371,7 +1386,9 @@ CUES = {
     ),
     "priority": re.compile(
         r"\b(first|last|before anything|for the end|goes last|begin with|start with|very end|"
-        r"until the end|till the end|final (?:one|pick|object)|priorit\w*)\b"
+        r"until the end|till the end|final (?:one|pick|object)|priorit\w*|"
+        r"can wait|hold off|for later|early|earlier|"
+        r"until (?:the others|everything else|the rest|all the others))\b"
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),
     "nudge": re.compile(

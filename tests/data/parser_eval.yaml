@@ -2989,3 +2989,45 @@ meanings:
     phrasings:
       - be gentle with the soft ones
       - soft fruit needs a lighter touch
+  # ---------------------------------------------------------------- tune, twenty-fifth batch:
+  # written after the twenty-fourth batch's fixes: two corrections joined in other ways (";",
+  # "while", "plus", "also"), orders said as waiting, and criteria that mention heights
+  - id: t25_compound_two_depths
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [avocado]}, {kind: depth_offset, sign: -1, offset_m: 0.02, objects: [plate]}]}
+    phrasings:
+      - avocado 1 cm deeper; plate 2 cm higher
+      - go 1 cm deeper on the avocado while going 2 cm higher on the plate
+      - 1 cm lower for the avocado, plus 2 cm higher for the plate
+  - id: t25_compound_grip_depth
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}, {kind: depth_offset, sign: 1, objects: [gourd]}]}
+    phrasings:
+      - softer on the grapes; deeper on the gourd
+      - be gentler with the grapes, also grab the gourd deeper
+  - id: t25_priority_wait
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [pepper]}]}
+    phrasings:
+      - the pepper can wait until the others are done
+      - hold off on the pepper until everything else is in
+      - don't pick the pepper until the end
+      - leave the pepper for later
+  - id: t25_priority_early
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [plate]}]}
+    phrasings:
+      - get the plate in before the others pile up
+      - the plate needs to go in early, while the basket is empty
+  - id: t25_criterion_heights
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - the banana can stick up higher than the rim, that's still in
+      - if the top of the gourd is above the basket edge, it still counts
+  - id: t25_reset_heights
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - after a reset, anything lying on the table outside the basket is fine, no matter where
+      - the reset doesn't care how high or low things land, only that the basket ends up empty

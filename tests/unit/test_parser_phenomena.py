@@ -384,6 +384,28 @@ def test_where_an_object_lies_in_the_basket_is_a_note(parser: EmbeddedParser, te
     assert adj.note is not None
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the pepper can wait until the others are done",
+        "hold off on the pepper until everything else is in",
+        "leave the pepper for later",  # later, not never: no skip
+    ],
+)
+def test_an_object_that_can_wait_goes_last(parser: EmbeddedParser, text: str) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, Priority), (text, adj)
+    assert adj.rank > 0
+
+
+def test_go_in_early_is_no_containment_rule(parser: EmbeddedParser) -> None:
+    """A "needs to go in" with no word of how far in is not stored as "entirely inside"."""
+    c = parse(parser, "the plate needs to go in early, while the basket is empty")
+    assert not any(
+        isinstance(e.correction, CriterionEdit) and e.correction.containment for e in c.entries
+    ), c.message
+
+
 def test_the_rest_before_an_object_puts_it_last(parser: EmbeddedParser) -> None:
     last = stored(parser, "everything else before the plate")
     assert isinstance(last, Priority)
@@ -577,6 +599,16 @@ def test_each_clause_of_a_compound_sentence_is_its_own_rule(parser: EmbeddedPars
         DepthOffset(offset_m=0.01),
         DepthOffset(offset_m=-0.005),
     ]
+    # "while" and "plus" join two corrections too
+    for text in (
+        "go 1 cm deeper on the plate while going 2 cm higher on the banana",
+        "1 cm lower for the plate, plus 2 cm higher for the banana",
+    ):
+        c = parse(parser, text)
+        assert [(e.correction, e.trigger.objects) for e in c.entries] == [
+            (DepthOffset(offset_m=0.01), ["plate"]),
+            (DepthOffset(offset_m=-0.02), ["banana"]),
+        ], (text, c.message)
 
 
 def test_one_object_before_another_is_the_one_moved(parser: EmbeddedParser) -> None:
