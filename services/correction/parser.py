@@ -312,12 +312,24 @@ class EmbeddedParser:
                 "deeper'.",
             )
         clauses = _clauses(utt)
+        if len(clauses) == 1:  # "gourd: 2 cm deeper. banana: 1 cm deeper."
+            clauses = [c.strip(" .") for c in _SENTENCE.split(utt) if c.strip(" .")]
         if len(clauses) == 1:  # "a centimetre lower on the chili and half a centimetre higher
             # on the plate": each "and" a clause, kept only if each is a correction of its own
             clauses = _and_clauses(utt)
         if len(clauses) > 1:
             clauses = _carry_objects(clauses, req.context.objects)
             parts = [self._parse_one(c, req) for c in clauses]
+            for i in range(1, len(clauses)):
+                # "2 cm deeper for the gourd, 1 for the banana": the verb, the unit or the
+                # direction left out is the clause before's
+                alone = parts[i].kind is CorrectionKind.persistent and _said_outright(
+                    parts[i].intent, clauses[i]
+                )
+                if not alone and (
+                    whole := _completed(clauses[i - 1], clauses[i], req.context.objects)
+                ):
+                    clauses[i], parts[i] = whole, self._parse_one(whole, req)
             # each clause its own correction: the ones about objects name their own, and no
             # two clauses set the same setting of the whole cell
             named = [tuple(_objects(c, req.context.objects)) for c in clauses]
@@ -1150,6 +1162,60 @@ def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:
 
 # the end of a sentence ("1.5 cm" is none)
 _SENTENCE = re.compile(r"(?<=[.!?])\s+(?=[A-Za-z\"'])")
+
+
+_BARE_AMOUNT = re.compile(r"\b(\d+(?:[.,]\d+)?|half|" + _WORDS + r")\b")
+_OPPOSITE = re.compile(r"\b(?:the )?(?:opposite|other way(?: round)?|reverse)\b")
+_FLIP = {
+    "deeper": "higher",
+    "lower": "higher",
+    "higher": "deeper",
+    "firmer": "gentler",
+    "harder": "softer",
+    "tighter": "looser",
+    "gentler": "firmer",
+    "softer": "harder",
+    "looser": "tighter",
+}
+
+
+def _names(obj: str) -> str:
+    """The words for an object: its name and its aliases, longest first."""
+    words = sorted([obj, *(a for a, n in ALIASES.items() if n == obj)], key=len, reverse=True)
+    return "|".join(re.escape(w) for w in words)
+
+
+def _completed(before: str, clause: str, known: list[str]) -> str | None:
+    """ "1 for the banana" after "2 cm deeper for the gourd": "1 cm deeper for the banana";
+    "the opposite for the avocado" after "deeper for the chili": "higher for the avocado".
+    None when the clause names no object of its own or the one before names none."""
+    mine, theirs = _objects(clause, known), _objects(before, known)
+    if not mine or not theirs or set(mine) & set(theirs):
+        return None
+    low = clause.lower()
+    text = before
+    for o in theirs:  # the object before, with its article and preposition, taken out
+        text = re.sub(
+            rf"(?:\b(?:for|on|of|with)\s+)?(?:\bthe\s+)?\b(?:{_names(o)})\b:?",
+            " ",
+            text,
+            flags=re.I,
+        )
+    said = _LEN.search(low) or _BARE_AMOUNT.search(_OF_OBJECT.sub(" ", low))
+    old = _LEN.search(text.lower())
+    if said is not None and old is not None:
+        amount = said.group(0) if said.re is _LEN else f"{said.group(1)} {old.group(2)}"
+        text = text[: old.start()] + amount + text[old.end() :]
+    elif said is not None:
+        return None  # an amount the clause before has none of: not an ellipsis of it
+    if _OPPOSITE.search(low):
+        text = re.sub(
+            r"\b(" + "|".join(_FLIP) + r")\b", lambda m: _FLIP[m.group(1).lower()], text, flags=re.I
+        )
+    return f"{' '.join(text.split())} for the {' and the '.join(mine)}"
+
+
+_OF_OBJECT = re.compile(r"\b(?:for|on|of|with)?\s*(?:the\s+)?[a-z]+$")
 
 
 def _said(c: Correction) -> tuple[object, ...]:

@@ -333,8 +333,8 @@ def grip_polarity(text: str) -> GripPolarity | None:
             votes.append("gentle")  # "not gentle enough"
         elif m.group(0).startswith(_EASY_VERBS):
             votes.append("firm" if _negated(low, m.start()) else "gentle")  # "so take it easy"
-        elif re.search(_TOO + r"$", low[: m.start()]) or m.group(0).startswith("loose"):
-            votes.append("firm")  # "too gentle", "the grip is loose"
+        elif re.search(_TOO + r"$", low[: m.start()]) or m.group(0) == "loose":
+            votes.append("firm")  # "too gentle", "the grip is loose"; "looser" is a directive
         else:
             votes.append("firm" if _negated(low, m.start()) else "gentle")
     for m in _GRIP_AMOUNT.finditer(low):  # "squeeze the grapes less", "grip it more"

@@ -3031,3 +3031,27 @@ meanings:
     phrasings:
       - after a reset, anything lying on the table outside the basket is fine, no matter where
       - the reset doesn't care how high or low things land, only that the basket ends up empty
+  # ---------------------------------------------------------------- tune, twenty-sixth batch:
+  # written after the twenty-fifth batch's fixes: elliptical compounds, where the second
+  # correction leaves out the verb, the unit or the direction of the first
+  - id: t26_ellipsis_two_depths
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.02, objects: [gourd]}, {kind: depth_offset, sign: 1, offset_m: 0.01, objects: [banana]}]}
+    phrasings:
+      - 2 cm deeper for the gourd, 1 for the banana
+      - deeper on the gourd by 2 cm and on the banana by 1 cm
+      - the gourd 2 cm deeper and the banana just 1 cm
+      - "gourd: 2 cm deeper. banana: 1 cm deeper."
+  - id: t26_ellipsis_two_grips
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [pepper]}, {kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - firmer on the pepper, gentler on the grapes
+      - grip the pepper harder and the grapes more softly
+      - tighter for the pepper but looser for the grapes
+  - id: t26_ellipsis_depth_directions
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [chili]}, {kind: depth_offset, sign: -1, objects: [avocado]}]}
+    phrasings:
+      - lower on the chili, higher on the avocado
+      - deeper for the chili and the opposite for the avocado

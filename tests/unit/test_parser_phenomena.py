@@ -599,6 +599,18 @@ def test_each_clause_of_a_compound_sentence_is_its_own_rule(parser: EmbeddedPars
         DepthOffset(offset_m=0.01),
         DepthOffset(offset_m=-0.005),
     ]
+    # a second clause leaving out the verb, the unit or the direction takes the first one's
+    for text, second in (
+        ("2 cm deeper for the plate, 1 for the banana", 0.01),
+        ("deeper on the plate by 2 cm and on the banana by 1 cm", 0.01),
+        ("plate: 2 cm deeper. banana: 1 cm deeper.", 0.01),
+        ("2 cm deeper for the plate and the opposite for the banana", -0.02),
+    ):
+        c = parse(parser, text)
+        assert [(e.correction, e.trigger.objects) for e in c.entries] == [
+            (DepthOffset(offset_m=0.02), ["plate"]),
+            (DepthOffset(offset_m=second), ["banana"]),
+        ], (text, c.message)
     # "while" and "plus" join two corrections too
     for text in (
         "go 1 cm deeper on the plate while going 2 cm higher on the banana",

@@ -325,6 +325,7 @@ def test_wait_before_the_check_is_a_settle_time_rule_the_round_applies(
         (grip_polarity, "increase the clamping force on the chili", "firm"),
         (grip_polarity, "lower the grip strength for the banana", "gentle"),
         (grip_polarity, "less grip on the banana", "gentle"),
+        (grip_polarity, "looser for the grapes", "gentle"),  # a directive; "it's loose": firmer
         (grip_polarity, "the banana gets pinched too much", "gentle"),
         (depth_polarity, "lower the grip strength for the banana", None),
         (grip_polarity, "drop the avocado, we don't need it", None),  # a skip, no harm
