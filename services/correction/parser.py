@@ -360,17 +360,10 @@ class EmbeddedParser:
         """ "The plate is too flat to pick. Don't try it any more.": of a message of several
         sentences the one that is a correction, when the others say nothing to act on; "it" is
         the object an earlier sentence named."""
-        sentences = [x for x in _SENTENCE.split(utt) if x.strip()]
+        sentences = [x.strip(" .!") for x in _SENTENCE.split(utt) if x.strip(" .!")]
         if len(sentences) < 2:
             return None
-        known = req.context.objects
-        said: list[str] = []
-        readings = []
-        for x in sentences:
-            if said and not _objects(x, known) and _PRONOUN.search(x.lower()):
-                x = f"{x.rstrip(' .!')} for the {' and the '.join(said)}"
-            said = _objects(x, known) or said
-            readings.append(self._parse_one(x, req))
+        readings = [self._parse_one(x, req) for x in _carry_objects(sentences, req.context.objects)]
         acting = [r for r in readings if r.kind is not CorrectionKind.not_understood]
         if not acting or any(_said(r) != _said(acting[0]) for r in acting):
             return None  # nothing to act on, or two different requests: as refused before
@@ -1149,13 +1142,14 @@ def _one_sorting(entries: list[NewEntry]) -> list[NewEntry]:
 
 
 def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:
-    """ "the grape 1 cm deeper, and hold it more gently": "it" in a later clause is the object
-    of the clause before."""
+    """ "the grape 1 cm deeper, and hold it more gently": "it" in a later clause (or sentence)
+    is the object an earlier one named last."""
     out: list[str] = []
+    said: list[str] = []
     for c in clauses:
-        prev = _objects(out[-1], known) if out else []
-        if prev and not _objects(c, known) and _PRONOUN.search(c.lower()):
-            c = f"{c} for the {' and the '.join(prev)}"
+        if said and not _objects(c, known) and _PRONOUN.search(c.lower()):
+            c = f"{c} for the {' and the '.join(said)}"
+        said = _objects(c, known) or said
         out.append(c)
     return out
 

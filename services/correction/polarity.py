@@ -234,7 +234,7 @@ DepthPolarity = Literal["deeper", "higher"]
 
 _GRIP_FIRM = re.compile(
     r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
-    r"more (?:force|pressure|grip|strength|power)|solid(?:ly)?|hang on to|hold on to|hold onto|"
+    r"solid(?:ly)?|hang on to|hold on to|hold onto|"
     r"(?:close|shut)\w*\s+(?:the\s+|your\s+)?(?:fingers|jaws|gripper)\s+"
     r"(?:all the way|fully|completely)|"
     # a grip of the kind the object asks for ("a proper grip", "like you mean it"); "it's
@@ -242,14 +242,15 @@ _GRIP_FIRM = re.compile(
     r"(?:proper|good|real|solid|decent) (?:grip|hold|grasp)|like you mean it)\b"
 )
 _GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
-# the grip's force turned up or down ("increase the clamping force", "lower the grip strength")
+# the grip's force turned up or down ("more force", "increase the clamping force", "lower the
+# grip strength")
 FORCE = r"(?:\s+(?:the|its|your))?(?:\s+\w+)?\s+(?:force|pressure|strength|power|grip)\b"
 _GRIP_MORE = re.compile(r"\b(?:increase|raise|crank up|turn up|boost|more)" + FORCE)
 _GRIP_LESS = re.compile(r"\b(?:reduce|lower|decrease|dial down|turn down|less)" + FORCE)
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
     r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
-    r"less (?:force|pressure|strength|power|tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|"
+    r"less (?:tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|"
     # the object's nature or an analogy ("it's fragile", "like an egg", "as if made of glass")
     r"fragile|breakable|bruises easily|like an egg|(?:made )?of glass)\b"
 )
