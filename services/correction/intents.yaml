@@ -157,6 +157,8 @@ skip_object:
   - stop picking up the avocado
   - take the carambola off the list
   - the pepper can stay on the table, don't pick it
+  - we have plenty of bananas already, leave them
+  - don't waste any more time on the plate, do the rest
 priority:
   - do the banana first
   - pick the grape last
@@ -172,6 +174,8 @@ priority:
   - leave the gourd as the final pick
   - go for the pepper first every round
   - the carambola after everything else
+  - the first thing to pick is the banana
+  - get the plate in before anything else
 retry_limit:
   - retry up to five times before asking me
   - allow 4 attempts per phase

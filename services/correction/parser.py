@@ -48,6 +48,7 @@ from services.correction.polarity import (
     FORCE,
     GRIP_TROUBLE,
     GRIP_WORDS,
+    UNDER,
     containment_polarity,
     depth_polarity,
     grip_polarity,
@@ -371,6 +372,13 @@ class EmbeddedParser:
 
     def _parse_one(self, utt: str, req: ParseRequest) -> Correction:
         ranked = self.ranked(utt)
+        if any(UNSEEN.search(r.lower()) for r in req.context.reasons) and VISUAL.search(
+            utt.lower()
+        ):  # "it's red and thin", answering "the chili was not found": how it looks
+            ranked = sorted(
+                ((k, v + CUE_BONUS if k == "segmentation_prompt" else v) for k, v in ranked),
+                key=lambda kv: -kv[1],
+            )
         intent, conf = ranked[0]
         other, other_conf = ranked[1] if len(ranked) > 1 else ("", -1.0)
         close_call = conf - other_conf < CLOSE_CALL_MARGIN
@@ -631,6 +639,8 @@ class EmbeddedParser:
                         "Nothing was changed. To help find an object, describe how it looks, "
                         "e.g. 'the carambola is the yellow star fruit'."
                     )
+                if _LOOKS_ONLY.match(phrase):  # "green and bumpy": looks of the object named
+                    phrase = f"{phrase} {objs[0]}"
                 return persistent(
                     Trigger(objects=[objs[0]]),
                     SegmentationPrompt(prompt=phrase),
@@ -1294,9 +1304,33 @@ def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
     return Arm.right if used.pop() is Arm.left else Arm.left
 
 
+# a segmentation prompt describes how the object looks: a colour, shape, size or likeness
+_COLOUR = r"red|green|yellow|purple|violet|white|orange|brown|black|dark|light|pale|bright|pink"
+_LOOK_ADJ = (  # how it looks, said of a thing: "green and bumpy"
+    _COLOUR + r"|round\w*|long|thin|skinny|slim|flat|curv\w*|bent|oval|small|big|large|little|"
+    r"tiny|tall|short|shiny|ribbed|ridged|bumpy|knobbly|smooth|wrinkl\w*|cylind\w*|spher\w*|"
+    r"glossy|matte"
+)
+_LOOK_WORDS = (  # ... and the things it looks like: "a yellow star", "a green bottle"
+    _LOOK_ADJ + r"|star|ball|balls|disc|disk|dish|bunch|cluster|pod|bottle|shaped?|like|"
+    r"crescent|egg|berr\w*|sphere|pear|cucumber|fruit|vegetable|plate|bowl|saucer|bell|stem|"
+    r"skin|ceramic|plastic"
+)
+VISUAL = re.compile(r"\b(" + _LOOK_WORDS + r")\b")
+# "small, thin and red": a comma inside a list of looks does not end the description
+_DESC_END = (
+    r"(?:,(?!\s*(?:" + _LOOK_WORDS + r")(?:\s+and\b|\s+or\b|,|$))"
+    r"| when | while | if | so | because |$)"
+)
+# "the gourd is green and bumpy", "it's red and thin": a colour, and looks after it
+_LOOKS_ONLY = re.compile(r"^(?:(?:" + _LOOK_ADJ + r")(?:,\s*|\s+and\s+|\s+or\s+|\s+|$))+$")
+# an ALERT whose object the camera did not find: a description answering it is a look
+UNSEEN = re.compile(
+    r"\b(?:not (?:found|detected|seen|visible|segmented)|found nothing|no mask|"
+    r"could(?:n't| not) (?:find|see|detect|segment)|missing from the (?:image|view|picture))\b"
+)
 # where a segmentation prompt's description starts: "the gourd means the green bottle ...",
 # "call the gourd a green bottle gourd when you search for it", "the carambola is the ..."
-_DESC_END = r"(?:,| when | while | if | so | because |$)"
 SEGMENT_PHRASE = (
     r"\bi mean (?:the |a |an |that )?(.+?)" + _DESC_END,
     r"\bmeans? (?:the |a |an )?(.+?)" + _DESC_END,
@@ -1317,14 +1351,7 @@ SEGMENT_PHRASE = (
     # "the gourd is the long green one", not "the banana is long" (a property, not a look)
     r"(?:\b(?:is|are)|(?<=\bit)'s|(?<=\bthat)'s) (?:the|a|an|that|this|those|these) (.+?)"
     + _DESC_END,
-)
-# a segmentation prompt describes how the object looks: a colour, shape, size or likeness
-VISUAL = re.compile(
-    r"\b(red|green|yellow|purple|violet|white|orange|brown|black|dark|light|pale|bright|pink|"
-    r"round\w*|long|thin|skinny|slim|flat|curv\w*|bent|oval|star|ball|balls|disc|disk|dish|bunch|"
-    r"cluster|pod|bottle|small|big|large|little|tiny|tall|short|shiny|ribbed|ridged|bumpy|"
-    r"smooth|wrinkl\w*|shaped?|like|cylind\w*|crescent|egg|berr\w*|sphere|spher\w*|pear|"
-    r"cucumber|fruit|vegetable|plate|bowl|saucer|bell|stem|skin|glossy|matte|ceramic|plastic)\b"
+    r"(?:\b(?:is|are)|(?<=\bit)'s|(?<=\bthey)'re) ((?:" + _COLOUR + r")\b.*?)" + _DESC_END,
 )
 
 
@@ -1432,7 +1459,10 @@ CUES = {
     "depth_offset": re.compile(
         r"\b(deeper|lower(?!" + FORCE + r")|further down|shallow\w*|below|higher|"
         r"raise(?!" + FORCE + r")|go(?:es)? down|"
-        r"(?:right|all the way) down|down to the table)\b|" + DEPTH_WORDS.pattern
+        r"(?:right|all the way) down|down to the table)\b|"
+        + DEPTH_WORDS.pattern
+        + "|"
+        + UNDER.pattern
     ),
     "grip": re.compile(_GRIP_SAID.pattern + "|" + GRIP_TROUBLE.pattern),
     "arm_selection": re.compile(
@@ -1442,7 +1472,9 @@ CUES = {
     "skip_object": re.compile(
         r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on|no more|off the list|"
         r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be|where)|"
-        r"stays? where (?:it|they) (?:is|are))\b"
+        r"stays? where (?:it|they) (?:is|are)|give up on|(?:have|got) enough of|"
+        r"out of the (?:rotation|mix|list|line-?up|running|task)|"
+        r"(?:stop|quit) (?:wasting time|bothering) (?:on|with))\b"
     ),
     "priority": re.compile(
         r"\b(first|last|before anything|for the end|goes last|begin with|start with|very end|"

@@ -123,8 +123,14 @@ def _clause_before(low: str, start: int) -> str:
 def _negated(low: str, start: int) -> bool:
     """A negation among the few words before position ``start`` (or fused: "isn't", "don't"),
     within its clause: "no partial credit, fully in or fail" does not negate "fully"."""
-    before = _clause_before(low, start).split()[-_WINDOW:]
-    return bool(re.search(_NEG, " ".join(before)))
+    before = " ".join(_clause_before(low, start).split()[-_WINDOW:])
+    for m in re.finditer(_NEG, before):
+        if m.group(0) in ("stop", "quit"):  # "stop going deeper", not "stop a bit higher"
+            after = (before[m.end() :] + " " + low[start:]).split()[:2]
+            if not any(w.endswith("ing") for w in after):
+                continue
+        return True
+    return False
 
 
 def containment_polarity(text: str) -> Polarity | None:
@@ -271,9 +277,11 @@ _GRIP_HARM_GENTLE = re.compile(
     r"(?:squeez|pinch|clamp|press|grip)\w*\s+(?:\w+\s+)?(?:too|so|way too) "
     r"(?:much|hard|tight\w*))\b"
 )
+# "get further under the avocado": the fingers go below it, deeper
+UNDER = re.compile(r"\b(?:further|farther|more|well|get|go|reach|slide|come) under(?:neath)?\b")
 _DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below(?! where)|"
-    r"more depth)\b"
+    r"more depth)\b|" + UNDER.pattern
 )
 _DEPTH_HIGHER = re.compile(
     r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|less low|"

@@ -3055,3 +3055,87 @@ meanings:
     phrasings:
       - lower on the chili, higher on the avocado
       - deeper for the chili and the opposite for the avocado
+  # ---------------------------------------------------------------- tune, twenty-seventh batch:
+  # written after the twenty-sixth batch's fixes: skipping said as moving on or giving up,
+  # ordering said as waiting, looks asked as questions, grips and depths answering an ALERT
+  - id: t27_skip_move_on
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}]}
+    phrasings:
+      - move on without the gourd, it's not worth it
+      - just let the gourd be and carry on with the rest
+      - give up on the gourd for this dataset
+      - no more attempts on the gourd please
+  - id: t27_skip_answer
+    split: tune
+    context: {phase: collect, objects: [carambola], reasons: ['the carambola slipped out of the gripper']}
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - forget that one, we have enough of it
+      - take it out of the rotation
+      - stop wasting time on it and do the others
+  - id: t27_priority_wait
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [grape]}]}
+    phrasings:
+      - the grapes can wait until everything else is in
+      - don't start with the grapes, do them at the end
+      - grapes after all the other stuff
+  - id: t27_priority_first_answer
+    split: tune
+    context: {phase: collect, objects: [plate], reasons: ['the plate could not be placed, the basket was full']}
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [plate]}]}
+    phrasings:
+      - put that in before anything else next time
+      - that should be the first thing you pick
+  - id: t27_seg_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [gourd], words: [green]}]}
+    phrasings:
+      - can't you see the gourd? it's the green bumpy thing on the left
+      - the gourd is that knobbly green thing, why do you keep missing it?
+      - look again, the gourd is green and bumpy
+  - id: t27_seg_answer_color
+    split: tune
+    context: {phase: collect, objects: [chili], reasons: ['the chili was not found in the image']}
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [chili], words: [red]}]}
+    phrasings:
+      - it's red and thin, like a little finger
+      - look for something small, thin and red
+  - id: t27_grip_answer_slip
+    split: tune
+    context: {phase: collect, objects: [plate], reasons: ['the plate slipped out of the gripper']}
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [plate]}]}
+    phrasings:
+      - squeeze harder
+      - you need a stronger hold on it
+      - it keeps sliding out, grab it tighter
+  - id: t27_depth_under
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [avocado]}]}
+    phrasings:
+      - get further under the avocado before you close
+      - reach lower on the avocado, you're only catching the top
+      - the avocado grasp is too shallow
+  - id: t27_depth_answer_higher
+    split: tune
+    context: {phase: collect, objects: [plate], reasons: ['the gripper hit the table under the plate']}
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [plate]}]}
+    phrasings:
+      - not so deep, you're hitting the table
+      - stop a bit higher
+      - come in higher on it
+  - id: t27_criterion_partly_hedged
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - I guess it's fine if the fruit isn't fully in, as long as most of it is
+      - let's say mostly inside is inside
+      - I'd accept anything that's more in than out
+  - id: t27_criterion_fully_hedged
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - actually I think we need them completely in, half in isn't good enough
+      - let's be strict, nothing hanging over the edge
+      - from now on only count it if the whole thing is in the basket

@@ -670,3 +670,31 @@ def test_a_sorting_rule_names_its_objects_by_kind_or_by_clause(parser: EmbeddedP
     # the basket named is refused: the other one
     assert sorting("the chili doesn't go with the fruit") == {"chili": "vegetable_basket"}
     assert sorting("don't put the gourd in the fruit basket") == {"gourd": "vegetable_basket"}
+
+
+def test_stop_at_a_height_is_no_negation(parser: EmbeddedParser) -> None:
+    assert depth_polarity("stop a bit higher") == "higher"
+    assert depth_polarity("stop going so high") == "deeper"  # a habit stopped: the other way
+    assert depth_polarity("get further under it before you close") == "deeper"
+    adj = stored(parser, "get further under the avocado before you close")
+    assert isinstance(adj, DepthOffset)
+    assert adj.offset_m > 0
+
+
+def test_a_look_answering_an_unseen_object_is_its_prompt(parser: EmbeddedParser) -> None:
+    unseen = CTX.model_copy(update={"reasons": ["the banana was not found in the image"]})
+    c = parser.parse(ParseRequest(utterance="it's yellow and curved", context=unseen))
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.trigger.objects == ["banana"]
+    assert isinstance(entry.correction, SegmentationPrompt)
+    assert entry.correction.prompt == "yellow and curved banana"
+    # a list of looks is one description, not cut at its first comma
+    prompt = stored(parser, "look for the avocado as something small, dark and round")
+    assert isinstance(prompt, SegmentationPrompt)
+    assert prompt.prompt == "something small, dark and round"
+
+
+def test_giving_up_on_an_object_skips_it(parser: EmbeddedParser) -> None:
+    for text in ("give up on the plate for this dataset", "take the plate out of the rotation"):
+        assert isinstance(stored(parser, text), Skip), text
