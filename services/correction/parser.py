@@ -381,6 +381,10 @@ class EmbeddedParser:
             )
         intent, conf = ranked[0]
         other, other_conf = ranked[1] if len(ranked) > 1 else ("", -1.0)
+        if _overrules_partly_out(utt.lower(), req.context):  # "that counts", to "partly out"
+            out = self._build("relax_collection", utt, req)
+            out.confidence, out.intent = max(conf, self.threshold), "relax_collection"
+            return _as_edits(out, req.memory)
         close_call = conf - other_conf < CLOSE_CALL_MARGIN
         if _undoes(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
             intent, conf, close_call = "undo", max(conf, self.threshold), False
@@ -557,7 +561,7 @@ class EmbeddedParser:
                     mode = ResetMode.any_outside
                 elif way == "exact":
                     mode = ResetMode.exact_positions
-                elif way == "loose" or not _EXACT_WORDS.search(low):
+                elif way == "loose" or (not _EXACT_WORDS.search(low) and _EMPTIED.search(low)):
                     mode = ResetMode.all_outside
                 else:
                     raise _Refused(
@@ -1050,6 +1054,11 @@ _THE_REST = r"\b(?:everything else|all the others|all the other \w+|the rest|any
 _EXACT_WORDS = re.compile(
     r"\b(exact\w*|precise\w*|original|initial|same (?:spot|place|position)|recreat\w*|restor\w*)"
 )
+# a reset said as the container emptied: "just get everything out of the basket"
+_EMPTIED = re.compile(
+    r"\b(out(?:side)?|empt\w*|clear\w*|anywhere|away from|off the|on the table|back on|"
+    r"left in|fail\w*)\b"  # ... or a complaint: "the reset keeps failing because ..."
+)
 _CONTAINER_WORDS = {"vegetable": r"veg\w*", "fruit": r"fruits?"}
 _CONTAINER_NAMES = re.compile(
     r"\b(?:veg\w*|fruits?) (?:basket|box|bin|container|one|side)s?\b|\bthe other (?:basket|one)\b"
@@ -1408,6 +1417,33 @@ def _a_note_after_all(intent: str, utt: str) -> bool:
         and bool(NOTE_STATE.search(low) and REQUIREMENT.search(low))
         and not PARTLY_IN.search(low)
         and not (cue is not None and cue.search(low))
+    )
+
+
+# the verifier's reason: an object partly in, failed for it
+_PARTLY_OUT = re.compile(
+    r"\b(partly|partially|half|not (?:entirely|fully|completely|all the way)|sticks? out|"
+    r"sticking out|hang\w* over|over the (?:rim|edge))\b"
+)
+# the operator's verdict on it, against the verifier's: "that's fine, it's in", "come on, that
+# counts", "accept it" (not "count it as a fail", not "it's in the wrong basket")
+_OVERRULED = re.compile(
+    r"^(?:(?:come on|oh|no|nah|look|honestly|but|well|hey|dude)\W+)*(?:that|it|this)"
+    r"(?:'s| is| was) (?:fine|ok|okay|in|inside|good|good enough|a pass|a success|in enough|"
+    r"close enough|enough)\b(?!\s+(?:the|a|an|of)\b)|"
+    r"\b(?:that|it|this) (?:counts|passes|should (?:count|pass))\b|"
+    r"\b(?:accept|pass|count) (?:it|that|this)\b(?! as)"
+)
+
+
+def _overrules_partly_out(low: str, ctx: CorrectionContext) -> bool:
+    """The sentence overrules an ALERT that failed an object for being partly in."""
+    return (
+        ctx.phase == "collect"
+        and any(_PARTLY_OUT.search(r.lower()) for r in ctx.reasons)
+        and bool(_OVERRULED.search(low))
+        and (not mentions_containment(low) or containment_polarity(low) == "relax")
+        and not any(c.search(low) for k, c in CUES.items() if k not in CONTAINMENT_INTENTS)
     )
 
 

@@ -76,7 +76,10 @@ _PROHIBIT = re.compile(
     + _STICK_OUT
     + "|"
     r"\b(?:nothing|no part|no object|none of (?:it|them)) (?:may|must|should|can|is allowed to) "
-    r"(?:\w+ )?" + _STICK_OUT
+    r"(?:\w+ )?" + _STICK_OUT + "|"
+    # "nothing perched on the edge": no object left partly in
+    r"\bnothing (?:\w+ )?(?:perched|balanced|resting|sitting|lying|left) (?:on|over|across) "
+    r"the (?:rim|edge|side)"
 )
 # a permission to stick out: "it can stick out", "may hang over the rim", "is allowed to poke"
 _PERMIT = re.compile(
@@ -85,8 +88,8 @@ _PERMIT = re.compile(
 )
 _OBLIGE = re.compile(
     r"\b(must|has to|have to|had to|needs? to|need for|required?|requires?|insist\w*|"
-    r"only counts?|want every|whole object|completely|entirely|fully|wholly|perfectly|"
-    r"all the way)\b"
+    r"only counts?|want every(?:thing)?|whole object|completely|entirely|fully|wholly|perfectly|"
+    r"all the way|deep (?:inside|in)|right inside)\b"
 )
 _RELAX_STRICT = re.compile(
     r"\b(too strict|so strict|that strict|this strict|less strict|picky|"
@@ -394,7 +397,9 @@ _EXACT = re.compile(
     r"(?:original|initial|starting|start|first) (?:spot|place|position|location|layout|"
     r"arrangement|setup|configuration|scene)s?|recreat\w*|restor\w*|"
     r"same (?:spot|place|position|location)s?|where (?:it|they|each \w+|every\w*|\w+) "
-    r"(?:was|were|started|began|came from|stood))\b"
+    r"(?:was|were|started|began|came from|stood)|(?:on|to) (?:their|its|the) marks?|"
+    r"(?:layout|arrangement|scene|setup) (?:matches|is the same as|looks like) the start\w*|"
+    r"(?:how|as) (?:it|they) (?:was|were) (?:at the start|before|originally))\b"
 )
 _LOOSE = re.compile(
     r"\b(anywhere|any ?where|any (?:spot|place|position)|roughly|approximately|as long as|"

@@ -3139,3 +3139,64 @@ meanings:
       - actually I think we need them completely in, half in isn't good enough
       - let's be strict, nothing hanging over the edge
       - from now on only count it if the whole thing is in the basket
+  # ---------------------------------------------------------------- tune, twenty-eighth batch:
+  # written after the twenty-seventh batch's fixes: containment said with the words of depth
+  # ("all the way in", "down in the basket"), resets said loosely, notes about how things lie
+  - id: t28_fully_all_the_way
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - it only counts when it's all the way down in the basket
+      - the fruit has to sit right inside the basket, not balanced on the edge
+      - if it's sitting up on the rim, it isn't in
+      - I want everything deep inside, nothing perched on the edge
+  - id: t28_partly_all_the_way
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - it doesn't have to go all the way in
+      - lying across the rim is good enough
+      - no need for it to be fully down in the basket, partly in is a pass
+  - id: t28_partly_answer
+    split: tune
+    context: {phase: collect, objects: [banana], reasons: ['the banana is partly outside the basket']}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - that's fine, it's in
+      - come on, that counts
+      - it's in enough, accept it
+  - id: t28_reset_all_outside
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - for the reset, just get everything out of the basket, anywhere on the table
+      - resetting means emptying the basket, that's all
+      - the reset is done once the basket is empty
+  - id: t28_reset_exact
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - after each reset the objects have to be back on their marks
+      - put every object back in its starting spot when you reset
+      - the reset only passes if the layout matches the start
+  - id: t28_note_upright
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the avocado should end up lying on its side, not standing
+      - check that the grapes aren't squashed under anything
+      - make sure nothing is propped against the side of the basket
+  - id: t28_note_answer
+    split: tune
+    context: {phase: collect, objects: [plate], reasons: ['the plate is inside the basket']}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - it's in, but it's upside down, it must land face up
+      - the plate has to lie flat, it's standing on its edge
+  - id: t28_sorting_kind
+    split: tune
+    context: {containers: [fruit_basket, vegetable_basket]}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, assignments: {chili: vegetable_basket}}]}
+    phrasings:
+      - the chili is a vegetable, it belongs with the vegetables
+      - chili goes in the veg basket, not with the fruit

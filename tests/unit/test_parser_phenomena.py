@@ -698,3 +698,33 @@ def test_a_look_answering_an_unseen_object_is_its_prompt(parser: EmbeddedParser)
 def test_giving_up_on_an_object_skips_it(parser: EmbeddedParser) -> None:
     for text in ("give up on the plate for this dataset", "take the plate out of the rotation"):
         assert isinstance(stored(parser, text), Skip), text
+
+
+def test_a_verdict_overruling_a_partly_in_alert_relaxes_containment(
+    parser: EmbeddedParser,
+) -> None:
+    partly = CTX.model_copy(update={"reasons": ["the banana is partly outside the basket"]})
+    for text in ("that's fine, it's in", "come on, that counts"):
+        c = parser.parse(ParseRequest(utterance=text, context=partly))
+        assert c.kind is CorrectionKind.persistent, (text, c.message)
+        (entry,) = c.entries
+        assert isinstance(entry.correction, CriterionEdit)
+        assert entry.correction.containment is Containment.partly
+    # the same words answering another failure say nothing of containment
+    c = parser.parse(ParseRequest(utterance="that's fine, it's in", context=CTX))
+    assert c.kind is CorrectionKind.not_understood
+
+
+def test_a_reset_rule_with_no_word_of_the_basket_is_not_taken_as_loose(
+    parser: EmbeddedParser,
+) -> None:
+    for text in (
+        "after each reset the objects have to be back on their marks",
+        "the reset only passes if the layout matches the start",
+    ):
+        adj = stored(parser, text)
+        assert isinstance(adj, CriterionEdit)
+        assert adj.reset_mode is ResetMode.exact_positions, text
+    adj = stored(parser, "the reset is done once the basket is empty")
+    assert isinstance(adj, CriterionEdit)
+    assert adj.reset_mode is ResetMode.all_outside
