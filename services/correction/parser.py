@@ -305,7 +305,12 @@ class EmbeddedParser:
         gives one entry per clause, each with its own slots, when every clause is a
         persistent correction about its own object."""
         utt = _self_corrected(self.speller.correct(req.utterance.strip()), req.context.objects)
-        if QUESTION.search(utt.lower()):
+        # "why not go deeper?", "why don't you use the right arm": the suggestion itself (its
+        # "not" negates nothing)
+        utt = _SUGGESTION.sub("", utt)
+        if all(QUESTION.search(x) for x in _SENTENCE.split(utt.lower()) if x.strip()):
+            # every sentence a question ("why do you keep missing the gourd? it's the long
+            # green one" asks, then says)
             return Correction(
                 kind=CorrectionKind.not_understood,
                 message="That reads as a question, so nothing was changed. To change what the "
@@ -353,7 +358,8 @@ class EmbeddedParser:
                     intent="+".join(p.intent for p in parts),
                 )
         out = self._parse_one(utt, req)
-        if out.kind is CorrectionKind.not_understood:
+        if out.kind is CorrectionKind.not_understood and out.intent not in CONTAINMENT_INTENTS:
+            # (a containment sentence that points both ways is asked about as a whole)
             return self._the_request_among(utt, req) or out
         return out
 
@@ -362,6 +368,9 @@ class EmbeddedParser:
         sentences the one that is a correction, when the others say nothing to act on; "it" is
         the object an earlier sentence named."""
         sentences = [x.strip(" .!") for x in _SENTENCE.split(utt) if x.strip(" .!")]
+        if len(sentences) < 2:  # "I've been thinking, the plate just won't work, so let's not
+            # do it at all": of the clauses of one sentence, likewise
+            sentences = _clauses(utt)
         if len(sentences) < 2:
             return None
         readings = [self._parse_one(x, req) for x in _carry_objects(sentences, req.context.objects)]
@@ -768,7 +777,7 @@ class EmbeddedParser:
                 if rest:  # "everything else before the plate": the plate last
                     rank = 0 if rest.group(1) == "after" else 99
                 elif re.search(
-                    r"\b(last|end|after|final\w*|later|can wait|hold off|"
+                    r"\b(" + _LAST + r"|end|after|final\w*|later|can wait|hold off|"
                     r"until (?:the others|everything else|the rest|all the others))\b",
                     low,
                 ):
@@ -819,6 +828,12 @@ class EmbeddedParser:
                     )
                 ):
                     n = _number(m.group(1))
+                if n is None and (
+                    m := re.search(
+                        r"\b(second|third|fourth|fifth|sixth) (?:attempt|try|go|shot)\b", low
+                    )
+                ):  # "allow a second attempt, no more": that many in all
+                    n = ["second", "third", "fourth", "fifth", "sixth"].index(m.group(1)) + 2
                 if n is None and re.search(
                     r"\b(?:no|without|zero) retr\w*|\b(?:don'?t|do not|never) retry\b", low
                 ):
@@ -931,7 +946,9 @@ class EmbeddedParser:
 # a question about what happened, not an instruction ("why did it fail?"); "how about ..."
 # and "can you ..." are requests
 QUESTION = re.compile(
-    r"^\s*(?:why|what(?! about| if| a | an )|how come|who(?! cares))\b"
+    # "why not ...", "why don't you ...": a suggestion, not a question
+    r"^\s*(?:why(?! not\b| don'?t (?:you|we)\b)|what(?! about| if| a | an )|how come|"
+    r"who(?! cares))\b"
     r"(?!.*\b(?:should|must)\b)"
     # "when/where/which" open a question only with an auxiliary after them or a question mark:
     # "when resetting, just ..." and "where the basket is, go slower" are instructions
@@ -940,6 +957,11 @@ QUESTION = re.compile(
     r"can|could|has|have)\b(?!.*\b(?:should|must)\b)(?![^?]*,[^?]*$)"
     r"|^\s*(?:when|where|which)\b.*\?\s*$"
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
+)
+_SUGGESTION = re.compile(
+    r"(?:^|(?<=[.!?;,]\s))\s*(?:why not|why don'?t (?:you|we)|how about you)\s+"
+    r"(?=(?!(?:be|have|do|did|is|are)\b)[a-z])",
+    re.IGNORECASE,
 )
 BY_HAND = re.compile(
     r"^(?:ok\w*,? |all good,? |done,? |right,? )?(?:i|i've|i have|i just|i've just)\b(?!.*\?)"
@@ -1166,13 +1188,20 @@ def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:
     out: list[str] = []
     said: list[str] = []
     for c in clauses:
-        if said and not _objects(c, known) and _PRONOUN.search(c.lower()):
+        if said and not _objects(c, known) and (m := _SUBJECT.match(c)):
+            # "it's the yellow star", "which is the yellow star": the object is the subject
+            c = f"the {' and the '.join(said)} {'are' if len(said) > 1 else 'is'} {c[m.end() :]}"
+        elif said and not _objects(c, known) and _PRONOUN.search(c.lower()):
             c = f"{c} for the {' and the '.join(said)}"
         said = _objects(c, known) or said
         out.append(c)
     return out
 
 
+# a clause whose subject is the object an earlier one named
+_SUBJECT = re.compile(
+    r"^(?:it|they|which|that|this)(?:'s|'re| is| are)\s+(?=(?:the|a|an)\b)", re.IGNORECASE
+)
 # the end of a sentence ("1.5 cm" is none)
 _SENTENCE = re.compile(r"(?<=[.!?])\s+(?=[A-Za-z\"'])")
 
@@ -1250,6 +1279,8 @@ _AND = re.compile(r"\s+and\s+(?!a half\b)")
 def _clauses(utt: str) -> list[str]:
     out: list[str] = []
     for c in (c.strip(" .") for c in _CLAUSE.split(utt) if c and c.strip(" .")):
+        if _FILLER.match(c):  # "...; also, sticking out a bit is fine": no clause of its own
+            continue
         if out and _CONTRAST.match(c):  # "in one piece, not scattered": one requirement
             out[-1] = f"{out[-1]}, {c}"
         else:
@@ -1257,6 +1288,11 @@ def _clauses(utt: str) -> list[str]:
     return out
 
 
+_FILLER = re.compile(
+    r"^(?:also|and|plus|oh|ok|okay|so|then|too|as well|btw|by the way|anyway|oh and|and also)"
+    r"[\s,.!]*$",
+    re.IGNORECASE,
+)
 _CONTRAST = re.compile(r"(?:not|no|never|rather than|instead of|or)\b(?!\s*,)", re.IGNORECASE)
 
 
@@ -1345,7 +1381,7 @@ SEGMENT_PHRASE = (
     r"\bmeans? (?:the |a |an )?(.+?)" + _DESC_END,
     r"^(?:the |a |an )?[\w-]+\s*(?:=|:)\s*(?:the |a |an |that )?(.+?)" + _DESC_END,
     r"\b(?:look|search|check)(?:ing)? for (?:the |a |an )?(.+?) when(?:ever)? i say\b",
-    r"\b(?:prompt|describe)\w* (?:the \w+ )?(?:to the \w+ )?(?:with |as )(?:the |a |an )?(.+?)"
+    r"\b(?:prompt|describ)\w* (?:the \w+ )?(?:to the \w+ )?(?:with |as )(?:the |a |an )?(.+?)"
     + _DESC_END,
     r"\buse ['\"]?(.+?)['\"]? as the (?:prompt|description)\b",
     r"\b(?:look|search|check)(?:ing)? (?:for )?(?:the |a |an )?\w+ (?:as|like) "
@@ -1403,7 +1439,10 @@ _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verificatio
 
 
 # "hold off on the pepper" waits, "hold on" is no grip unless it holds on to something
-_GRIP_SAID = re.compile(r"\b(?:hold(?! off\b| on\b(?! to\b))|grip\w*)\b|" + GRIP_WORDS.pattern)
+# ("the gripper" is the hand, not how hard it holds)
+_GRIP_SAID = re.compile(
+    r"\b(?:hold(?! off\b| on\b(?! to\b))|grip(?!pers?\b)\w*)\b|" + GRIP_WORDS.pattern
+)
 
 
 def _a_note_after_all(intent: str, utt: str) -> bool:
@@ -1478,6 +1517,12 @@ def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
 
 
 CUE_BONUS = 0.15
+# "last" of the order, not of time ("the last few rounds", "last time")
+_LAST = (
+    r"(?<!\bat )last(?! (?:few|couple|several|\d+|two|three|four|five)\b)"
+    r"(?! (?:time|times|round|rounds|episode|episodes|run|runs|attempt|attempts|try|tries|night|"
+    r"week|hour|one (?:was|were|went)|go)\b)"
+)
 CUES = {
     "relax_collection": re.compile(
         # "half", not of an amount ("one and a half seconds", "half a centimetre")
@@ -1490,6 +1535,7 @@ CUES = {
     "segmentation_prompt": re.compile(
         r"\b(is|are) the \w+|looks? like|\bcall(ed)? the\b|\bmeans\b|\brefers? to\b|"
         r"\bwhen you (search|look)|\b(?:look|search) for an? \w+|\bwhen i say\b|"
+        r"\b(?:look|search)(?:ing)? for (?:the |an? )?\w+ (?:as|like)\b|"
         r"^(?:the )?\w+\s*=|\bprompt\b|\bsegment\w*\b|\bdescribe\b"
     ),
     "depth_offset": re.compile(
@@ -1510,10 +1556,13 @@ CUES = {
         r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be|where)|"
         r"stays? where (?:it|they) (?:is|are)|give up on|(?:have|got) enough of|"
         r"out of the (?:rotation|mix|list|line-?up|running|task)|"
-        r"(?:stop|quit) (?:wasting time|bothering) (?:on|with))\b"
+        r"(?:stop|quit) (?:wasting time|bothering) (?:on|with)|(?:stop|quit) (?:picking|trying)|"
+        r"not (?:do|pick|try) (?:it|them|that|this|the \w+) at all|hopeless)\b"
     ),
     "priority": re.compile(
-        r"\b(first|last|before anything|for the end|goes last|begin with|start with|very end|"
+        r"\b(first|"
+        + _LAST
+        + r"|before anything|for the end|goes last|begin with|start with|very end|"
         r"until the end|till the end|final (?:one|pick|object)|priorit\w*|"
         r"can wait|hold off|for later|early|earlier|"
         r"until (?:the others|everything else|the rest|all the others))\b"

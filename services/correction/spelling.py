@@ -101,14 +101,20 @@ class Speller:
     def whole_word(self, word: str) -> bool:
         return word in self.keywords or word in self.english or word in _FUSED
 
-    def correct_word(self, word: str) -> str:
+    def correct_word(self, word: str, verb: bool = False) -> str:
+        """``verb``: the word stands before an article or a pronoun ("grap the banana"), where
+        no object's name goes."""
         if len(word) < 3 or not word.isalpha() or self.whole_word(word):
             return word
         if self.known(word):  # a stem and a suffix: only a slip of an object's name
             name = [n for n in self.names if edit_distance(word, n, 1) <= 1]
             return name[0] if len(name) == 1 else word
         limit = 2 if len(word) >= 7 else 1
-        near = [k for k in self.keywords if edit_distance(word, k, limit) <= limit]
+        near = [
+            k
+            for k in self.keywords
+            if edit_distance(word, k, limit) <= limit and not (verb and k in self.names)
+        ]
         if not near:
             return word
         # among equally near words, the likeliest slip: a dropped letter ("lowr": lower, not
@@ -122,11 +128,16 @@ class Speller:
 
     def correct(self, text: str) -> str:
         """Each word corrected on its own; a contraction ("needn't") is left as it is."""
-        return re.sub(r"[A-Za-z]+(?:['\u2019][A-Za-z]+)?", lambda m: self._fix(m.group(0)), text)
+        return re.sub(r"[A-Za-z]+(?:['\u2019][A-Za-z]+)?", self._fix, text)
 
-    def _fix(self, word: str) -> str:
-        return word if not word.isalpha() else self._keep_case(word)
-
-    def _keep_case(self, word: str) -> str:
-        fixed = self.correct_word(word.lower())
+    def _fix(self, m: re.Match[str]) -> str:
+        word = m.group(0)
+        if not word.isalpha():
+            return word
+        verb = bool(_BEFORE_OBJECT.match(m.string, m.end()))
+        fixed = self.correct_word(word.lower(), verb)
         return word if fixed == word.lower() else fixed
+
+
+# what follows a verb, never a name: "grap the banana" is grab, not grape
+_BEFORE_OBJECT = re.compile(r"\s+(?:the|a|an|it|them|this|that|those|these|my|your)\b", re.I)

@@ -3200,3 +3200,176 @@ meanings:
     phrasings:
       - the chili is a vegetable, it belongs with the vegetables
       - chili goes in the veg basket, not with the fruit
+  # ---------------------------------------------------------------- tune, twenty-ninth batch:
+  # written after the twenty-eighth batch's fixes: the cell's numbers (tries, waits), arms,
+  # one-off shifts and hand resets, said tersely, with slips, or in passing
+  - id: t29_retry_terse
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 2}]}
+    phrasings:
+      - max 2 tries
+      - two goes and then stop and ask me
+      - two attempts at most, then alert
+      - allow a second attempt, no more than that
+  - id: t29_retry_more
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 6}]}
+    phrasings:
+      - give it up to six attempts before you call me
+      - let it try 6 times, it usually gets there
+      - don't ping me until it has failed six times
+  - id: t29_settle_longer
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 3}]}
+    phrasings:
+      - give it 3 seconds to stop rolling before checking
+      - hold on three seconds after letting go, then look
+      - wait 3s after the drop before you verify
+  - id: t29_arm_left_object
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [pepper]}]}
+    phrasings:
+      - pepper with the left one please
+      - the left gripper should take the pepper
+      - grab the pepper using your left arm from now on
+  - id: t29_arm_other_answer
+    split: tune
+    context: {phase: collect, objects: [banana], reasons: ['the banana could not be reached'], arms: {banana: left}}
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [banana]}]}
+    phrasings:
+      - switch arms for that one
+      - the other hand is closer to it
+      - use the arm on the other side
+  - id: t29_nudge_toward
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dx: -1}]}
+    phrasings:
+      - just this once, grab it a touch closer to you
+      - this try only, come a bit nearer the robot
+  - id: t29_nudge_right
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dy: -1}]}
+    phrasings:
+      - this time aim a little more to the right
+      - shift right a bit, only for this attempt
+  - id: t29_hand_reset
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - ok I put the plate back by hand, carry on
+      - I've tidied the table myself, go ahead
+      - fixed it manually, you can continue
+  - id: t29_chatter
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - how many episodes have we got so far?
+      - brb, getting coffee
+      - nice one, that was smooth
+      - is the left camera still working
+  # ---------------------------------------------------------------- tune, thirtieth batch:
+  # written after the twenty-ninth batch's fixes: rambling messages, heavy slips, two
+  # corrections of different kinds in one message
+  - id: t30_ramble_grip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - ok so I watched the last few rounds and honestly the grapes are getting mashed every time, can you be way gentler with them
+      - hmm. the grapes. you're squeezing them to death. less force please
+  - id: t30_ramble_skip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}]}
+    phrasings:
+      - I've been thinking, the plate just isn't going to work with these grippers, so let's not do it at all anymore
+      - the plate is hopeless with this gripper, stop picking it
+  - id: t30_typos_depth
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, offset_m: 0.01, objects: [banana]}]}
+    phrasings:
+      - grap the bananna 1cm deepr
+      - 1 cm lowr on the banan pls
+  - id: t30_typos_arm
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [avocado]}]}
+    phrasings:
+      - use teh rigth arm for the avacado
+      - avocdo with the rght hand
+  - id: t30_typos_criterion
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - its fine if its partialy insde
+      - partly in teh baskt is ok
+  - id: t30_two_kinds_skip_retry
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [chili]}, {kind: retry_limit, limit: 4}]}
+    phrasings:
+      - skip the chili, and allow four attempts for everything else
+      - leave the chili out and give each phase 4 tries
+  - id: t30_two_kinds_arm_grip
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [gourd]}, {kind: grip, grip: firm, objects: [gourd]}]}
+    phrasings:
+      - take the gourd with the left arm and hold it tighter
+      - left arm for the gourd, and a firmer grip on it
+  - id: t30_two_kinds_settle_partly
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 2}, {kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - wait 2 seconds before checking, and partly inside counts as in
+      - give it two seconds to settle; also, sticking out a bit is fine
+  - id: t30_two_kinds_priority_seg
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [carambola]}, {kind: segmentation_prompt, objects: [carambola], words: [yellow]}]}
+    phrasings:
+      - do the carambola first; it's the yellow star-shaped fruit
+      - start with the carambola, which is the yellow star
+  # ---------------------------------------------------------------- tune, thirty-first batch:
+  # written after the thirtieth batch's fixes: requests put as questions ("why not ...?",
+  # "could you ...?"), a complaint asked as a question before the request, and real questions
+  - id: t31_seg_why_not
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [avocado], words: [dark]}]}
+    phrasings:
+      - why don't you look for the avocado as a dark green oval?
+      - why not search for the avocado as a dark oval fruit
+      - how about describing the avocado as a dark bumpy egg?
+  - id: t31_seg_after_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [gourd], words: [green]}]}
+    phrasings:
+      - why do you keep missing the gourd? it's the long green one
+      - what are you even looking at? the gourd is the green bottle-shaped thing
+  - id: t31_grip_could_you
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - could you hold the grapes a bit more gently?
+      - can you please not squeeze the grapes so hard?
+      - why are you crushing the grapes? go softer on them
+  - id: t31_depth_why_not
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [pepper]}]}
+    phrasings:
+      - why not go a little deeper on the pepper?
+      - would it help to grasp the pepper lower? do that
+  - id: t31_skip_question
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [avocado]}]}
+    phrasings:
+      - why are we still trying the avocado? just skip it
+      - can we drop the avocado from the task?
+  - id: t31_arm_why_not
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [chili]}]}
+    phrasings:
+      - why not use the right arm for the chili?
+      - could the right arm take the chili instead?
+  - id: t31_real_questions
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - why did the left arm stop?
+      - what is the gourd's success rate so far?
+      - is the grip force logged anywhere?
+      - how long has this run been going?

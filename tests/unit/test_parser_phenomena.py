@@ -728,3 +728,43 @@ def test_a_reset_rule_with_no_word_of_the_basket_is_not_taken_as_loose(
     adj = stored(parser, "the reset is done once the basket is empty")
     assert isinstance(adj, CriterionEdit)
     assert adj.reset_mode is ResetMode.all_outside
+
+
+def test_a_suggestion_put_as_a_question_is_the_suggestion(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "why not go a little deeper on the pepper?")
+    assert isinstance(adj, DepthOffset)
+    assert adj.offset_m > 0  # its "not" negates nothing
+    arm = stored(parser, "why don't you use the right arm for the avocado?")
+    assert isinstance(arm, ArmChoice)
+    assert arm.arm is Arm.right
+    # a complaint asked, then the request said
+    prompt = stored(parser, "why do you keep missing the avocado? it's the dark green oval one")
+    assert isinstance(prompt, SegmentationPrompt)
+    assert "dark green oval" in prompt.prompt
+    assert parse(parser, "why did the left arm stop?").kind is CorrectionKind.not_understood
+
+
+def test_the_last_rounds_are_a_time_not_an_order(parser: EmbeddedParser) -> None:
+    c = parse(
+        parser, "I watched the last few rounds and the grapes get mashed, be gentler with them"
+    )
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert isinstance(entry.correction, Grip)
+
+
+def test_clauses_join_up_around_fillers_and_relative_pronouns(parser: EmbeddedParser) -> None:
+    c = parse(parser, "start with the banana, which is the long yellow one")
+    assert c.kind is CorrectionKind.persistent, c.message
+    kinds = {type(e.correction).__name__ for e in c.entries}
+    assert kinds == {"Priority", "SegmentationPrompt"}
+    prompt = next(e.correction for e in c.entries if isinstance(e.correction, SegmentationPrompt))
+    assert prompt.prompt == "long yellow one"
+    c = parse(parser, "give it two seconds to settle; also, sticking out a bit is fine")
+    assert {type(e.correction).__name__ for e in c.entries} == {"SettleTime", "CriterionEdit"}
+
+
+def test_a_slip_before_an_article_is_a_verb_not_a_name() -> None:
+    speller = Speller(["grab", "grape", "banana"], english=frozenset({"the"}), names=["grape"])
+    assert speller.correct("grap the banana") == "grab the banana"
+    assert speller.correct("the grap is crushed") == "the grape is crushed"
