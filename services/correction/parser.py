@@ -408,6 +408,17 @@ class EmbeddedParser:
                 "it as what the robot should do differently, e.g. 'grasp the plate 1 cm deeper'.",
             )
         steered = _steer_containment(intent, conf >= self.threshold, utt)
+        if (
+            steered is READ_BACK
+            and not mentions_containment(utt)
+            and not PARTLY_IN.search(utt.lower())
+            and (alt := self._runner_up(ranked, True, utt, req)) is not None
+            and alt[0] not in ("verification_note", "sorting_rule", *CONTAINMENT_INTENTS)
+        ):  # "don't pick the banana until the basket is nearly full": no word of how far in,
+            # and the words of another reading close behind
+            intent, out = alt
+            out.confidence, out.intent = conf, intent
+            return _as_edits(out, req.memory)
         if steered is READ_BACK:
             return Correction(
                 kind=CorrectionKind.not_understood,
@@ -759,7 +770,11 @@ class EmbeddedParser:
             case "skip_object":
                 if not objs and not alert:
                     raise _Refused("Which object should I skip?")
-                if re.search(r"\b(?:for|until|till) (?:later|the end|last)\b", low):
+                if re.search(
+                    r"\b(?:for|until|till) (?:later|the end|last)\b|\byet\b|"
+                    r"\b(?:once|until|till|after) (?:everything|the rest|the others|all)\b",
+                    low,
+                ):
                     raise _Refused("Should that object be picked last, or not at all?")
                 return persistent(
                     Trigger(objects=objs or alert),
@@ -777,13 +792,17 @@ class EmbeddedParser:
                 if rest:  # "everything else before the plate": the plate last
                     rank = 0 if rest.group(1) == "after" else 99
                 elif re.search(
-                    r"\b(" + _LAST + r"|end|after|final\w*|later|can wait|hold off|"
+                    r"\b(" + _LAST + r"|end|after|final\w*|later|can wait|hold off|yet|"
+                    r"back of the \w+|once (?:everything|the rest|the others|all)|"
+                    r"(?:don't|dont|do not|never) \w+ (?:the \w+|it|them) (?:until|till)|"
                     r"until (?:the others|everything else|the rest|all the others))\b",
                     low,
                 ):
                     rank = 99
                 elif re.search(
-                    r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*)\b", low
+                    r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*|"
+                    r"front of the \w+|head of the \w+|jumps? the queue)\b",
+                    low,
                 ):
                     rank = 0
                 else:
@@ -1554,7 +1573,7 @@ CUES = {
     "skip_object": re.compile(
         r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on|no more|off the list|"
         r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be|where)|"
-        r"stays? where (?:it|they) (?:is|are)|give up on|(?:have|got) enough of|"
+        r"stays? where (?:it|they) (?:is|are)|stays? put|give up on|(?:have|got) enough of|"
         r"out of the (?:rotation|mix|list|line-?up|running|task)|"
         r"(?:stop|quit) (?:wasting time|bothering) (?:on|with)|(?:stop|quit) (?:picking|trying)|"
         r"not (?:do|pick|try) (?:it|them|that|this|the \w+) at all|hopeless)\b"
@@ -1565,7 +1584,10 @@ CUES = {
         + r"|before anything|for the end|goes last|begin with|start with|very end|"
         r"until the end|till the end|final (?:one|pick|object)|priorit\w*|"
         r"can wait|hold off|for later|early|earlier|"
-        r"until (?:the others|everything else|the rest|all the others))\b"
+        r"until (?:the others|everything else|the rest|all the others)|"
+        r"once (?:everything else|the rest|the others|all the others)|"
+        r"(?:back|front|head|end) of the (?:queue|line|order|list)|jumps? the queue|"
+        r"(?:don't|do not|never) (?:pick|grab|take|start|touch|do) (?:the \w+|it|them) until)\b"
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),
     "nudge": re.compile(

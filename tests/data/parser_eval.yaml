@@ -3373,3 +3373,49 @@ meanings:
       - what is the gourd's success rate so far?
       - is the grip force logged anywhere?
       - how long has this run been going?
+  # ---------------------------------------------------------------- tune, thirty-second batch:
+  # written after the thirty-first batch's fixes: an order said with the words of skipping
+  # ("leave", "not yet", "don't pick ... until"), and skipping said with the words of motion
+  # or of going back
+  - id: t32_priority_leave_until
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [banana]}]}
+    phrasings:
+      - don't pick the banana until the basket is nearly full
+      - leave the banana till the very end of each round
+      - push the banana to the back of the queue
+      - deal with the banana after the rest
+  - id: t32_priority_not_yet
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [plate]}]}
+    phrasings:
+      - not the plate yet, do it once everything else is done
+      - the plate should be the very last thing you put in
+  - id: t32_priority_first_queue
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [chili]}]}
+    phrasings:
+      - the chili jumps the queue, do it before the rest
+      - move the chili to the front of the order
+      - chili goes first, always
+  - id: t32_skip_motion_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [pepper]}]}
+    phrasings:
+      - pass on the pepper from now on
+      - go past the pepper and move on to the next thing
+      - the pepper stays put, don't move it at all
+  - id: t32_skip_back_words
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - put the grapes back on the table and leave them there for good
+      - the grapes are out of the task, don't come back to them
+  - id: t32_skip_answer_short
+    split: tune
+    context: {phase: collect, objects: [gourd], reasons: ['the gourd slipped out of the gripper']}
+    expect: {kind: persistent, entries: [{kind: skip, objects: [gourd]}]}
+    phrasings:
+      - skip
+      - leave it, next
+      - drop that one from the list

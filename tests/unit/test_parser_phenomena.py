@@ -768,3 +768,21 @@ def test_a_slip_before_an_article_is_a_verb_not_a_name() -> None:
     speller = Speller(["grab", "grape", "banana"], english=frozenset({"the"}), names=["grape"])
     assert speller.correct("grap the banana") == "grab the banana"
     assert speller.correct("the grap is crushed") == "the grape is crushed"
+
+
+@pytest.mark.parametrize(
+    ("text", "rank"),
+    [
+        ("don't pick the banana until the basket is nearly full", 99),
+        ("push the banana to the back of the queue", 99),
+        ("not the plate yet, do it once everything else is done", 99),
+        ("move the avocado to the front of the order", 0),
+        ("do the banana first, until I say otherwise", 0),
+    ],
+)
+def test_an_order_said_with_waiting_words_is_an_order_not_a_skip(
+    parser: EmbeddedParser, text: str, rank: int
+) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, Priority), text
+    assert adj.rank == rank
