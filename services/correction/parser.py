@@ -44,6 +44,7 @@ from schemas.memory import (
 from schemas.sim import Arm
 from schemas.workspace import GUARDS
 from services.correction.polarity import (
+    DEPTH_PLACE,
     DEPTH_WORDS,
     FORCE,
     GRIP_TROUBLE,
@@ -865,6 +866,7 @@ class EmbeddedParser:
                     Trigger(), RetryLimit(limit=int(n)), "every phase", f"retry limit {int(n)}"
                 )
             case "nudge":
+                low = DEPTH_PLACE.sub(" ", low)  # "nearer the bottom of it": a depth, no shift
                 d = extract_length_m(low) or 0.01
                 if d > GUARDS.depth_offset_abs_max_m:
                     raise _Refused(
@@ -966,7 +968,8 @@ class EmbeddedParser:
 # and "can you ..." are requests
 QUESTION = re.compile(
     # "why not ...", "why don't you ...": a suggestion, not a question
-    r"^\s*(?:why(?! not\b| don'?t (?:you|we)\b)|what(?! about| if| a | an )|how come|"
+    r"^\s*(?:why(?! not\b| don'?t (?:you|we)\b)|"
+    r"what(?! about| if| a | an | matters| counts| i (?:care about|want|need|mean))|how come|"
     r"who(?! cares))\b"
     r"(?!.*\b(?:should|must)\b)"
     # "when/where/which" open a question only with an auxiliary after them or a question mark:
@@ -1564,6 +1567,8 @@ CUES = {
         + DEPTH_WORDS.pattern
         + "|"
         + UNDER.pattern
+        + "|"
+        + DEPTH_PLACE.pattern
     ),
     "grip": re.compile(_GRIP_SAID.pattern + "|" + GRIP_TROUBLE.pattern),
     "arm_selection": re.compile(
@@ -1573,7 +1578,8 @@ CUES = {
     "skip_object": re.compile(
         r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on|no more|off the list|"
         r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be|where)|"
-        r"stays? where (?:it|they) (?:is|are)|stays? put|give up on|(?:have|got) enough of|"
+        r"stays? where (?:it|they) (?:is|are)|stays? put|give up on|"
+        r"(?:carry|go|move|keep) (?:on|going) without|(?:have|got) enough of|"
         r"out of the (?:rotation|mix|list|line-?up|running|task)|"
         r"(?:stop|quit) (?:wasting time|bothering) (?:on|with)|(?:stop|quit) (?:picking|trying)|"
         r"not (?:do|pick|try) (?:it|them|that|this|the \w+) at all|hopeless)\b"

@@ -70,7 +70,10 @@ _NO_MATTER = re.compile(
     r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b|"
     r"\b(?:does|do)(?:n't|nt| not) matter\b|\bdon'?t care\b"
 )
-_STICK_OUT = r"(?:stick|poke|hang|be outside|overhang|dangl\w*|jut|protrude|spill)"
+_STICK_OUT = (
+    r"(?:stick|poke|hang|be outside|overhang|dangl\w*|jut|protrude|spill|"
+    r"be (?:past|over|beyond) the (?:rim|edge|side))"
+)
 _PROHIBIT = re.compile(
     r"\b(?:(?:may|must|should|can)(?:n't| not|nt)|can't|cannot|won't|mustn't) (?:\w+ )?"
     + _STICK_OUT
@@ -83,7 +86,8 @@ _PROHIBIT = re.compile(
 )
 # a permission to stick out: "it can stick out", "may hang over the rim", "is allowed to poke"
 _PERMIT = re.compile(
-    r"(?<!nothing )(?<!no part )\b(?:can|may|could|is allowed to|are allowed to|gets? to) "
+    r"(?<!nothing )(?<!no part )(?<!none of it )(?<!none of them )"
+    r"\b(?:can|may|could|is allowed to|are allowed to|gets? to) "
     r"(?:\w+ )?" + _STICK_OUT
 )
 _OBLIGE = re.compile(
@@ -282,13 +286,20 @@ _GRIP_HARM_GENTLE = re.compile(
 )
 # "get further under the avocado": the fingers go below it, deeper
 UNDER = re.compile(r"\b(?:further|farther|more|well|get|go|reach|slide|come) under(?:neath)?\b")
+# where on the object the fingers close: its bottom is deeper, its top higher
+_NEAR = r"(?:closer|nearer)(?: to)? (?:the|its)"
+DEPTH_PLACE = re.compile(
+    r"\b(?:" + _NEAR + r" (?:table|bottom|base|top)|(?:bottom|underside|base) of|underside|"
+    r"(?:further|farther) from the table|sink (?:in|down)|dig in)\b"
+)
 _DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below(?! where)|"
-    r"more depth)\b|" + UNDER.pattern
+    r"more depth|" + _NEAR + r" (?:table|bottom|base)|(?:bottom|underside|base) of|underside|"
+    r"sink (?:in|down)|dig in)\b|" + UNDER.pattern
 )
 _DEPTH_HIGHER = re.compile(
     r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|less low|"
-    r"rais(?:e|ed|ing))\b"
+    r"rais(?:e|ed|ing)|(?:further|farther) from the table|" + _NEAR + r" top)\b"
 )
 _DEPTH_TOO_DEEP = re.compile(
     _TOO
@@ -366,6 +377,7 @@ def grip_polarity(text: str) -> GripPolarity | None:
 def depth_polarity(text: str) -> DepthPolarity | None:
     """``deeper`` (further along the approach), ``higher``, or None when unclear."""
     low = _PHRASAL_UP.sub(" ", _norm(text))  # "picks it up": no direction
+    low = re.sub(r"\bend(?:s|ed|ing)? up\b(?!\s+(?:\w+\s+)?above)", " ", low)  # "end up": nor
     low = _GRIP_LESS.sub(" ", _GRIP_MORE.sub(" ", low))  # "lower the grip force": no depth
     low = re.sub(r"\b(high|far) up\b", r"\1", low)  # "too high up": one complaint
     votes: list[DepthPolarity] = []

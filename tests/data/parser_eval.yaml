@@ -3419,3 +3419,49 @@ meanings:
       - skip
       - leave it, next
       - drop that one from the list
+  # ---------------------------------------------------------------- tune, thirty-third batch:
+  # written after the thirty-second batch's fixes: depths said by where the fingers end up,
+  # containment said by what the check should look at, skips said as the object's fate
+  - id: t33_depth_where_fingers
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [plate]}]}
+    phrasings:
+      - the fingers need to end up closer to the table when you grab the plate
+      - close the gripper nearer the bottom of the plate
+      - aim for the underside of the plate, not its top
+      - you're barely catching the rim of the plate, sink in more
+  - id: t33_depth_where_higher
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [gourd]}]}
+    phrasings:
+      - grab the gourd nearer its top
+      - the fingers should close further from the table on the gourd
+      - don't dig so far into the gourd, stay up by the neck
+  - id: t33_criterion_look_at
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - just check whether it's touching the inside of the basket
+      - if any of it is over the basket floor, count it
+      - what matters is that it's resting in the basket, not that all of it is
+  - id: t33_criterion_fully_look_at
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - look at the whole outline, every bit of it must be within the basket walls
+      - if even the tip is outside, it's a fail
+      - none of it may be past the rim
+  - id: t33_skip_fate
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - the carambola is staying on the table for the rest of the run
+      - the carambola is retired, no more picks
+      - consider the carambola done, it's not part of this anymore
+  - id: t33_skip_answer_fate
+    split: tune
+    context: {phase: collect, objects: [avocado], reasons: ['the avocado rolled off the table']}
+    expect: {kind: persistent, entries: [{kind: skip, objects: [avocado]}]}
+    phrasings:
+      - that one's out, carry on without it
+      - it's gone, just do the rest from now on

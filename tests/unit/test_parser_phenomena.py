@@ -786,3 +786,30 @@ def test_an_order_said_with_waiting_words_is_an_order_not_a_skip(
     adj = stored(parser, text)
     assert isinstance(adj, Priority), text
     assert adj.rank == rank
+
+
+@pytest.mark.parametrize(
+    ("text", "way"),
+    [
+        ("the fingers need to end up closer to the table", "deeper"),
+        ("close the gripper nearer the bottom of it", "deeper"),
+        ("aim for the underside, not its top", "deeper"),
+        ("grab it nearer its top", "higher"),
+        ("the fingers should close further from the table", "higher"),
+        ("it ends up above the banana", "deeper"),
+    ],
+)
+def test_where_the_fingers_close_is_a_depth(text: str, way: str) -> None:
+    assert depth_polarity(text) == way
+
+
+def test_a_place_on_the_object_is_a_depth_not_a_shift(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "close the gripper nearer the bottom of the plate")
+    assert isinstance(adj, DepthOffset)
+    assert adj.offset_m > 0
+
+
+def test_none_of_it_may_be_past_the_rim_is_strict(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "none of it may be past the rim")
+    assert isinstance(adj, CriterionEdit)
+    assert adj.containment is Containment.fully
