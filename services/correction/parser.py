@@ -542,6 +542,10 @@ class EmbeddedParser:
         low = utt.lower()
         ctx = req.context
         objs = _objects(utt, ctx.objects) or _referred(low, ctx)
+        # "hold the grapes the way you hold the plate but softer", "a lighter touch than the
+        # gourd": the object compared with is not the one the rule is for
+        compared = {o for m in _COMPARED.finditer(low) for o in _objects(m.group(1), objs)}
+        objs = [o for o in objs if o not in compared] or objs
         # the one object the ALERT is about: what a sentence naming none means ("grip harder"
         # in answer to "the banana slipped out")
         named = _in_reasons(ctx)
@@ -623,8 +627,6 @@ class EmbeddedParser:
                     }
                 elif objs and containers:
                     assign = dict.fromkeys(objs, containers[0])
-                elif objs and len(ctx.containers) == 1:
-                    assign = dict.fromkeys(objs, ctx.containers[0])
                 elif objs and all(sorting_basket(o) in ctx.containers for o in objs):
                     # "the carambola is in the wrong basket": the basket of its kind
                     assign = {o: sorting_basket(o) for o in objs}
@@ -1220,6 +1222,10 @@ def _carry_objects(clauses: list[str], known: list[str]) -> list[str]:
     return out
 
 
+_COMPARED = re.compile(
+    r"\b(?:than|the way you \w+|like you (?:do|did) (?:with )?|as you (?:do|did) (?:with )?)\s+"
+    r"((?:(?:on|for|with) )?(?:the |your )?[\w-]+)"
+)
 # a clause whose subject is the object an earlier one named
 _SUBJECT = re.compile(
     r"^(?:it|they|which|that|this)(?:'s|'re| is| are)\s+(?=(?:the|a|an)\b)", re.IGNORECASE
@@ -1463,7 +1469,8 @@ _MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verificatio
 # "hold off on the pepper" waits, "hold on" is no grip unless it holds on to something
 # ("the gripper" is the hand, not how hard it holds)
 _GRIP_SAID = re.compile(
-    r"\b(?:hold(?! off\b| on\b(?! to\b))|grip(?!pers?\b)\w*)\b|" + GRIP_WORDS.pattern
+    r"\b(?:hold(?! off\b| on\b(?! to\b))|grip(?!pers?\b)\w*|"
+    r"clos\w* (?:more|less|tighter|harder|softer|gentler|firmer))\b|" + GRIP_WORDS.pattern
 )
 
 

@@ -289,12 +289,12 @@ UNDER = re.compile(r"\b(?:further|farther|more|well|get|go|reach|slide|come) und
 # where on the object the fingers close: its bottom is deeper, its top higher
 _NEAR = r"(?:closer|nearer)(?: to)? (?:the|its)"
 DEPTH_PLACE = re.compile(
-    r"\b(?:" + _NEAR + r" (?:table|bottom|base|top)|(?:bottom|underside|base) of|underside|"
+    r"\b(?:" + _NEAR + r" (?:table|bottom|top)|(?:bottom|underside|base) of|underside|"
     r"(?:further|farther) from the table|sink (?:in|down)|dig in)\b"
 )
 _DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below(?! where)|"
-    r"more depth|" + _NEAR + r" (?:table|bottom|base)|(?:bottom|underside|base) of|underside|"
+    r"more depth|" + _NEAR + r" (?:table|bottom)|(?:bottom|underside|base) of|underside|"
     r"sink (?:in|down)|dig in)\b|" + UNDER.pattern
 )
 _DEPTH_HIGHER = re.compile(

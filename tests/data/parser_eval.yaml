@@ -3465,3 +3465,33 @@ meanings:
     phrasings:
       - that one's out, carry on without it
       - it's gone, just do the rest from now on
+  # ---------------------------------------------------------------- tune, thirty-fourth batch:
+  # written after the thirty-third batch's fixes: grips said by what happens to the object or
+  # by comparison with another, and requirements on the result that are no grip
+  - id: t34_grip_by_effect
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [avocado]}]}
+    phrasings:
+      - the avocado keeps spinning in the fingers, clamp down on it
+      - the avocado wobbles loose halfway up, hold it like you mean it
+      - more squeeze on the avocado
+  - id: t34_grip_by_effect_gentle
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [banana]}]}
+    phrasings:
+      - you're leaving dents in the banana
+      - the banana skin is splitting when you grab it, ease off
+      - treat the banana like it's made of glass
+  - id: t34_grip_compared
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - hold the grapes the way you hold the plate but softer
+      - grapes need a much lighter touch than the gourd
+  - id: t34_note_result
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the banana should not be touching the grapes in the basket
+      - keep the plate from covering the other fruit
+      - make sure the pepper's stem points up at the end

@@ -813,3 +813,23 @@ def test_none_of_it_may_be_past_the_rim_is_strict(parser: EmbeddedParser) -> Non
     adj = stored(parser, "none of it may be past the rim")
     assert isinstance(adj, CriterionEdit)
     assert adj.containment is Containment.fully
+
+
+def test_the_object_compared_with_gets_no_rule(parser: EmbeddedParser) -> None:
+    for text in (
+        "hold the grapes the way you hold the plate but softer",
+        "grapes need a much lighter touch than the banana",
+    ):
+        c = parse(parser, text)
+        assert c.kind is CorrectionKind.persistent, (text, c.message)
+        (entry,) = c.entries
+        assert entry.trigger.objects == ["grape"], text
+        assert isinstance(entry.correction, Grip)
+        assert entry.correction.grip == "gentle"
+
+
+def test_one_container_is_no_sorting_rule(parser: EmbeddedParser) -> None:
+    c = parse(parser, "keep the plate from covering the other fruit")
+    assert not any(
+        isinstance(e.correction, CriterionEdit) and e.correction.assignments for e in c.entries
+    )
