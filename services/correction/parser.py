@@ -795,10 +795,7 @@ class EmbeddedParser:
                 if rest:  # "everything else before the plate": the plate last
                     rank = 0 if rest.group(1) == "after" else 99
                 elif re.search(
-                    r"\b(" + _LAST + r"|end|after|final\w*|later|can wait|hold off|yet|"
-                    r"back of the \w+|once (?:everything|the rest|the others|all)|"
-                    r"(?:don't|dont|do not|never) \w+ (?:the \w+|it|them) (?:until|till)|"
-                    r"until (?:the others|everything else|the rest|all the others))\b",
+                    r"\b(" + _LAST + r"|end|after|final\w*|later|yet|" + _LATER + r")\b",
                     low,
                 ):
                     rank = 99
@@ -1546,6 +1543,12 @@ def _steer_containment(intent: str, understood: bool, utt: str) -> str | None:
 
 
 CUE_BONUS = 0.15
+# an object put off until the others are done: "can wait", "don't pick it until ..."
+_LATER = (
+    r"can wait|hold off|for later|until (?:the others|everything else|the rest|all the others)|"
+    r"once (?:everything|the rest|the others|all)|back of the (?:queue|line|order|list)|"
+    r"(?:don't|dont|do not|never) \w+ (?:the \w+|it|them) (?:until|till)"
+)
 # "last" of the order, not of time ("the last few rounds", "last time")
 _LAST = (
     r"(?<!\bat )last(?! (?:few|couple|several|\d+|two|three|four|five)\b)"
@@ -1596,11 +1599,9 @@ CUES = {
         + _LAST
         + r"|before anything|for the end|goes last|begin with|start with|very end|"
         r"until the end|till the end|final (?:one|pick|object)|priorit\w*|"
-        r"can wait|hold off|for later|early|earlier|"
-        r"until (?:the others|everything else|the rest|all the others)|"
-        r"once (?:everything else|the rest|the others|all the others)|"
-        r"(?:back|front|head|end) of the (?:queue|line|order|list)|jumps? the queue|"
-        r"(?:don't|do not|never) (?:pick|grab|take|start|touch|do) (?:the \w+|it|them) until)\b"
+        r"early|earlier|"
+        + _LATER
+        + r"|(?:front|head|end) of the (?:queue|line|order|list)|jumps? the queue)\b"
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),
     "nudge": re.compile(
