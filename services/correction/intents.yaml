@@ -159,6 +159,7 @@ skip_object:
   - the pepper can stay on the table, don't pick it
   - we have plenty of bananas already, leave them
   - don't waste any more time on the plate, do the rest
+  - don't bother with the gourd any more
 priority:
   - do the banana first
   - pick the grape last

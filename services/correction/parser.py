@@ -548,7 +548,7 @@ class EmbeddedParser:
         objs = [o for o in objs if o not in compared] or objs
         # the one object the ALERT is about: what a sentence naming none means ("grip harder"
         # in answer to "the banana slipped out")
-        named = _in_reasons(ctx)
+        named = _about(ctx)
         alert = named if len(named) == 1 else []
         one_shot = bool(ONE_SHOT.search(low))
         group = GROUPS.get(intent, "")
@@ -690,8 +690,14 @@ class EmbeddedParser:
                     )
                 attrs = _attributes(low)
                 if not objs and not attrs:
-                    objs = [o for o in ctx.objects if any(o in r for r in ctx.reasons)]
+                    objs = [o for o in ctx.objects if any(o in r for r in ctx.reasons)] or alert
                 adj = DepthOffset(offset_m=d)
+                if not one_shot and not objs and not attrs and _OF_AN_OBJECT.search(low):
+                    # "go lower on it" with no one object the ALERT is about: which one?
+                    raise _Refused(
+                        "Nothing was changed. Which object should the grasp go "
+                        f"{depth_way} on? Please name it."
+                    )
                 if one_shot or (not objs and not attrs):
                     return Correction(
                         kind=CorrectionKind.one_shot,
@@ -1323,6 +1329,11 @@ _CONTRAST = re.compile(r"(?:not|no|never|rather than|instead of|or)\b(?!\s*,)", 
 
 # words that point at what the ALERT was about instead of naming it
 _PRONOUN = re.compile(r"\b(it|its|that one|this one|that object|this object|the object|them)\b")
+# "on it", "grab that one": a pronoun standing for an object (not "make it 2 cm deeper")
+_OF_AN_OBJECT = re.compile(
+    r"\b(?:on|of|for|into|under|around|grab|grasp|grip|pick|hold|take) (?:it|that one|this one|"
+    r"them)\b"
+)
 _OTHER_ARM = re.compile(
     r"\b(other|opposite|another|second) (arm|hand|one|side)\b|\b(?:switch|swap|change) arms\b|"
     r"\bthe other\b\s*[.!]*$"
@@ -1336,11 +1347,22 @@ def _in_reasons(ctx: CorrectionContext) -> list[str]:
     return sorted(named, key=lambda o: text.find(o))
 
 
+def _about(ctx: CorrectionContext) -> list[str]:
+    """The objects the ALERT is about: those its reasons name, or, when they name none, the one
+    task of the phase being answered ("the grasp came up empty" after a phase that only picked
+    the chili)."""
+    named = _in_reasons(ctx)
+    if named or not ctx.reasons:  # no reasons: no ALERT being answered
+        return named
+    tasks = [o for o in ctx.arms if o in ctx.objects]
+    return tasks if len(tasks) == 1 else []
+
+
 def _referred(low: str, ctx: CorrectionContext) -> list[str]:
     """ "it" / "that one" / "them": the object(s) the ALERT is about; "it" must be one object."""
     if not _PRONOUN.search(low):
         return []
-    named = _in_reasons(ctx)
+    named = _about(ctx)
     if re.search(r"\bthem\b", low):
         return named
     return named if len(named) == 1 else []
@@ -1368,7 +1390,7 @@ def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
     """ "the other arm": the opposite of the arm the task of the object used."""
     if not _OTHER_ARM.search(low):
         return None
-    used = {ctx.arms[o] for o in (objs or _in_reasons(ctx)) if o in ctx.arms}
+    used = {ctx.arms[o] for o in (objs or _about(ctx)) if o in ctx.arms}
     if len(used) != 1:
         return None
     return Arm.right if used.pop() is Arm.left else Arm.left

@@ -3495,3 +3495,56 @@ meanings:
       - the banana should not be touching the grapes in the basket
       - keep the plate from covering the other fruit
       - make sure the pepper's stem points up at the end
+  # ---------------------------------------------------------------- tune, thirty-fifth batch:
+  # written after the thirty-fourth batch's fixes: answers to an ALERT whose reasons name no
+  # object, where "it" is the one task of the phase being answered (and, with two tasks, is not)
+  - id: t35_grip_phase_task
+    split: tune
+    context: {phase: collect, arms: {chili: left}, reasons: ['the grasp came up empty', 'nothing in the basket after placing']}
+    expect: {kind: persistent, entries: [{kind: grip, grip: firm, objects: [chili]}]}
+    phrasings:
+      - squeeze it harder next time
+      - it slid right out, hold on tighter
+      - more grip please
+  - id: t35_gentle_phase_task
+    split: tune
+    context: {phase: collect, arms: {plate: right}, reasons: ['the object moved during the grasp']}
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [plate]}]}
+    phrasings:
+      - you're crushing it, go easier
+      - less force on that one
+  - id: t35_depth_phase_task
+    split: tune
+    context: {phase: collect, arms: {gourd: left}, reasons: ['the fingers closed on nothing']}
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [gourd]}]}
+    phrasings:
+      - go lower on it
+      - you grabbed above it, reach further down
+  - id: t35_skip_phase_task
+    split: tune
+    context: {phase: collect, arms: {carambola: right}, reasons: ['the grasp failed three times']}
+    expect: {kind: persistent, entries: [{kind: skip, objects: [carambola]}]}
+    phrasings:
+      - forget about it, leave it on the table
+      - don't bother with that one any more
+  - id: t35_arm_phase_task
+    split: tune
+    context: {phase: collect, arms: {avocado: left}, reasons: ['no reachable grasp was found']}
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [avocado]}]}
+    phrasings:
+      - let the other arm take it
+      - that's a job for the other hand
+  - id: t35_prompt_phase_task
+    split: tune
+    context: {phase: collect, arms: {banana: right}, reasons: ['no mask matched the prompt']}
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [banana], words: [yellow]}]}
+    phrasings:
+      - it's the long yellow thing on the right
+      - look for something yellow and curved
+  - id: t35_two_tasks_ambiguous
+    split: tune
+    context: {phase: collect, arms: {chili: left, plate: right}, reasons: ['the grasp came up empty']}
+    expect: {kind: not_understood}
+    phrasings:
+      - squeeze it harder
+      - you need to go lower on it

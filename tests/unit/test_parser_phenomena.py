@@ -833,3 +833,32 @@ def test_one_container_is_no_sorting_rule(parser: EmbeddedParser) -> None:
     assert not any(
         isinstance(e.correction, CriterionEdit) and e.correction.assignments for e in c.entries
     )
+
+
+def _answering(reasons: list[str], arms: dict[str, Arm]) -> CorrectionContext:
+    return CTX.model_copy(update={"reasons": reasons, "arms": arms})
+
+
+@pytest.mark.parametrize(
+    ("text", "kind"),
+    [
+        ("squeeze it harder next time", Grip),
+        ("go lower on it", DepthOffset),
+        ("forget about it, leave it on the table", Skip),
+        ("let the other arm take it", ArmChoice),
+    ],
+)
+def test_it_is_the_one_task_of_the_phase(parser: EmbeddedParser, text: str, kind: type) -> None:
+    """An ALERT whose reasons name no object, after a phase with one task: "it" is that task's
+    object; with two tasks it is neither, and nothing is stored."""
+    one = _answering(["the grasp came up empty"], {"avocado": Arm.left})
+    c = parser.parse(ParseRequest(utterance=text, context=one))
+    assert c.kind is CorrectionKind.persistent, (text, c.message)
+    (entry,) = c.entries
+    assert isinstance(entry.correction, kind)
+    assert entry.trigger.objects == ["avocado"]
+    if isinstance(entry.correction, ArmChoice):
+        assert entry.correction.arm is Arm.right
+    two = _answering(["the grasp came up empty"], {"avocado": Arm.left, "plate": Arm.right})
+    c = parser.parse(ParseRequest(utterance=text, context=two))
+    assert c.kind is not CorrectionKind.persistent, (text, c.entries)
