@@ -666,6 +666,15 @@ class EmbeddedParser:
                         "Nothing was changed. To help find an object, describe how it looks, "
                         "e.g. 'the carambola is the yellow star fruit'."
                     )
+                if _ADMIRED.search(phrase) and not any(
+                    UNSEEN.search(r.lower()) for r in ctx.reasons
+                ):
+                    # "the plate is a nice shade of white": a remark, not help to find it
+                    raise _Refused(
+                        "Nothing was changed: that did not read as a correction. To help find "
+                        "an object, say how to tell it apart, e.g. 'the plate is the flat white "
+                        "disc'."
+                    )
                 if _LOOKS_ONLY.match(phrase):  # "green and bumpy": looks of the object named
                     phrase = f"{phrase} {objs[0]}"
                 return persistent(
@@ -716,6 +725,9 @@ class EmbeddedParser:
             case "grip" if not CUES["grip"].search(low) and grip_polarity(low) is None:
                 # no word about the grip: a requirement on the result, not a grasp setting
                 return self._note(utt, req)
+            case "grip" if grip_polarity(low, bare_verbs=False) is None and depth_polarity(low):
+                # "you keep pinching air above the grape": where the fingers close, no strength
+                return self._build("depth_offset", utt, req)
             case "grip":
                 how = grip_polarity(low)
                 if how is None:
@@ -1396,6 +1408,8 @@ def _other_arm(low: str, objs: list[str], ctx: CorrectionContext) -> Arm | None:
     return Arm.right if used.pop() is Arm.left else Arm.left
 
 
+# a look admired ("a lovely yellow") is a remark, unless the ALERT says the object was not found
+_ADMIRED = re.compile(r"\b(?:nice|lovely|pretty|beautiful|gorgeous|cute|ugly|fun|cool)\b")
 # a segmentation prompt describes how the object looks: a colour, shape, size or likeness
 _COLOUR = r"red|green|yellow|purple|violet|white|orange|brown|black|dark|light|pale|bright|pink"
 _LOOK_ADJ = (  # how it looks, said of a thing: "green and bumpy"

@@ -330,8 +330,10 @@ def _norm(text: str) -> str:
     return " ".join(text.lower().replace("\u2019", "'").split())
 
 
-def grip_polarity(text: str) -> GripPolarity | None:
-    """``firm``, ``gentle``, or None when the words point both ways or nowhere."""
+def grip_polarity(text: str, bare_verbs: bool = True) -> GripPolarity | None:
+    """``firm``, ``gentle``, or None when the words point both ways or nowhere; with
+    ``bare_verbs`` False a squeeze verb that no word says how of ("you keep pinching air") is
+    no vote."""
     low = _norm(text)
     votes: list[GripPolarity] = []
     # "you're not squeezing it enough": a complaint that there is too little, not a negation
@@ -366,7 +368,7 @@ def grip_polarity(text: str) -> GripPolarity | None:
     votes += ["gentle" for _ in _GRIP_LESS.finditer(low)]
     votes += ["firm" for _ in _GRIP_HARM_FIRM.finditer(low)]
     votes += ["gentle" for _ in _GRIP_HARM_GENTLE.finditer(low)]
-    if not votes:  # "don't squeeze it", "squeeze it": only when no adverb says how
+    if not votes and bare_verbs:  # "don't squeeze it", "squeeze it": when no adverb says how
         for m in _GRIP_SQUEEZE.finditer(low):
             votes.append("gentle" if _negated(low, m.start()) and not short else "firm")
     if not votes or any(v != votes[0] for v in votes):
@@ -380,6 +382,7 @@ def depth_polarity(text: str) -> DepthPolarity | None:
     low = re.sub(r"\bend(?:s|ed|ing)? up\b(?!\s+(?:\w+\s+)?above)", " ", low)  # "end up": nor
     low = _GRIP_LESS.sub(" ", _GRIP_MORE.sub(" ", low))  # "lower the grip force": no depth
     low = re.sub(r"\b(high|far) up\b", r"\1", low)  # "too high up": one complaint
+    low = re.sub(r"\bclamp\w* down\b", " ", low)  # "clamp down on it": a grip, no depth
     votes: list[DepthPolarity] = []
     too = [m.span() for p in (_DEPTH_TOO_DEEP, _DEPTH_TOO_HIGH) for m in p.finditer(low)]
     votes += ["higher" for _ in _DEPTH_TOO_DEEP.finditer(low)]

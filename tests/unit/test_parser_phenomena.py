@@ -862,3 +862,22 @@ def test_it_is_the_one_task_of_the_phase(parser: EmbeddedParser, text: str, kind
     two = _answering(["the grasp came up empty"], {"avocado": Arm.left, "plate": Arm.right})
     c = parser.parse(ParseRequest(utterance=text, context=two))
     assert c.kind is not CorrectionKind.persistent, (text, c.entries)
+
+
+def test_where_the_fingers_close_is_no_grip(parser: EmbeddedParser) -> None:
+    """A squeeze verb saying where the fingers close is a depth; "clamp down" is a grip."""
+    adj = stored(parser, "you keep pinching air above the grape")
+    assert isinstance(adj, DepthOffset)
+    assert adj.offset_m > 0
+    adj = stored(parser, "the avocado keeps spinning in the fingers, clamp down on it")
+    assert isinstance(adj, Grip)
+    assert adj.grip == "firm"
+
+
+def test_a_look_admired_is_a_remark(parser: EmbeddedParser) -> None:
+    bare = CTX.model_copy(update={"reasons": []})
+    c = parser.parse(ParseRequest(utterance="the plate is a nice shade of white", context=bare))
+    assert c.kind is CorrectionKind.not_understood, c.message
+    adj = stored(parser, "the plate is the flat white disc")
+    assert isinstance(adj, SegmentationPrompt)
+    assert "white" in adj.prompt
