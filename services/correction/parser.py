@@ -304,7 +304,16 @@ class EmbeddedParser:
     def parse(self, req: ParseRequest) -> Correction:
         """One sentence; a compound one ("the chili 2 cm deeper, and the plate 1 cm deeper")
         gives one entry per clause, each with its own slots, when every clause is a
-        persistent correction about its own object."""
+        persistent correction about its own object. A message that only muses ("I wonder if
+        the gourd needs a deeper grasp") is read back, not acted on."""
+        out = self._parse_message(req)
+        if out.kind in (CorrectionKind.persistent, CorrectionKind.one_shot) and _MUSING.search(
+            req.utterance.lower()
+        ):
+            return _read_back(out, out.confidence, out.intent)
+        return out
+
+    def _parse_message(self, req: ParseRequest) -> Correction:
         utt = _self_corrected(self.speller.correct(req.utterance.strip()), req.context.objects)
         # "why not go deeper?", "why don't you use the right arm": the suggestion itself (its
         # "not" negates nothing)
@@ -318,6 +327,15 @@ class EmbeddedParser:
                 "robot does, please rephrase it as an instruction, e.g. 'grasp the plate 1 cm "
                 "deeper'.",
             )
+        kept = _without_praise(utt)
+        if not kept:  # "the grip on the plate was perfect that time": nothing to change
+            return Correction(
+                kind=CorrectionKind.not_understood,
+                intent="chatter",
+                message="Nothing was changed: that reads as approval, so everything stays as "
+                "it is. To change what the robot does, say what it should do differently.",
+            )
+        utt = kept
         clauses = _clauses(utt)
         if len(clauses) == 1:  # "gourd: 2 cm deeper. banana: 1 cm deeper."
             clauses = [c.strip(" .") for c in _SENTENCE.split(utt) if c.strip(" .")]
@@ -1331,6 +1349,70 @@ def _clauses(utt: str) -> list[str]:
     return out
 
 
+# approval of what was done: "the plate was perfect", "good on the plate", "nice work overall",
+# "the banana height is great"; said of a setting ("anywhere on the table is good", "a lighter
+# grip is good") it is a rule, not approval
+_GOOD = r"(?:great|good|nice|excellent|fine|perfect(?:ly)?|well|right|nicely|spot on|fantastic)"
+_PRAISE = re.compile(
+    r"\b(?:(?:was|were|looked|seemed|went|worked|did)\b(?:\s+\w+){0,3}?\s+" + _GOOD + r"|"
+    r"(?:looks?|looking|is|are|'s)\s+(?:\w+\s+)?" + _GOOD + r"\s+now|looks? " + _GOOD + r"$|"
+    r"(?:height|depth|grip|grasp|hold|placement|pick|approach|job)\s+(?:\w+\s+){0,3}?"
+    r"(?:is|are|'s)\s+(?:\w+\s+)?" + _GOOD + r"$|"
+    r"(?:good|great|nice|excellent) (?:job|work)|well done|nailed it|bravo|good on the \w+|"
+    r"just right|(?:that|this|it) worked|worked (?:for|on))\b"
+    r"|^(?:nice|great|perfect|good|cool|awesome|lovely|excellent|yay)[\s!.]*$"
+)
+# thinking aloud, not asking: "I wonder if ...", "we might have to ..., let's see"
+_MUSING = re.compile(
+    r"\bi wonder (?:if|whether)\b|\b(?:might|may) (?:have|need) to\b|\blet'?s see\b|"
+    r"\bwe'?ll see\b|\bi'?ll (?:let you know|tell you)\b|\bnot sure (?:if|whether)\b|"
+    r"\bmaybe later\b"
+)
+# "it's fine as it is, don't change it": nothing to change
+_AS_IT_IS = re.compile(
+    r"\b(?:fine|good|ok|okay|right) (?:as it is|the way it is)\b|"
+    r"\b(?:don'?t|do not) change (?:it|that|this|anything|a thing|the \w+)\b|"
+    r"\b(?:keep|leave) (?:it|that|this|the \w+(?: \w+)?) (?:as it is|the way it is|unchanged)\b|"
+    r"\bno changes? (?:needed|necessary)\b"
+)
+# "that's exactly how hard it should be": approval, whatever words of a setting it has
+_JUST_SO = re.compile(
+    r"\b(?:that|this|it)(?:'s| is| was) (?:exactly|just|precisely) (?:how|right)\b"
+)
+# words that ask for a change or say a setting, which approval in the same clause does not
+# cancel
+_DIRECTIVE = re.compile(
+    r"\b(?:should|need\w*|must|has to|have to|please|try|make sure|but|though|more|less|"
+    r"(?:deep|high|low|soft|firm|tight|loose|light|gentl|hard|strong|slow|fast|quick|clos|far|"
+    r"short|long)er|further|farther|instead|next time|from now on|again|keep|stop|if|"
+    r"anywhere|tries|attempts|seconds?|times)\b|n't\b|\bnot\b|\d"
+)
+# a clause pointing back at another ("do the same for the gourd"): the other is no approval
+_BACK = re.compile(r"\b(?:the same|likewise|similarly|like that|as before|what worked|go back)\b")
+
+
+def _praise_only(piece: str) -> bool:
+    low = piece.lower().strip(" .!,")
+    if _AS_IT_IS.search(low):
+        return True
+    if mentions_containment(low):
+        return False
+    if _JUST_SO.search(low):
+        return not re.search(r"\b(?:not|never|no)\b|n't\b", low)
+    return bool(_PRAISE.search(low)) and not _DIRECTIVE.search(low)
+
+
+def _without_praise(utt: str) -> str:
+    """The message with its clauses of approval left out ("the plate was perfect, but the
+    grapes need a softer touch": the grapes' rule alone); "" when approval is all it says."""
+    sentences = [x for x in _SENTENCE.split(utt) if x.strip(" .!")]
+    pieces = [[c for c in _CLAUSE.split(x) if c.strip(" .!,")] for x in sentences]
+    if not any(_praise_only(c) for cs in pieces for c in cs) or _BACK.search(utt.lower()):
+        return utt
+    kept = [", ".join(c.strip() for c in cs if not _praise_only(c)) for cs in pieces]
+    return ". ".join(k for k in kept if k.strip(" .!,"))
+
+
 _FILLER = re.compile(
     r"^(?:also|and|plus|oh|ok|okay|so|then|too|as well|btw|by the way|anyway|oh and|and also)"
     r"[\s,.!]*$",
@@ -1609,7 +1691,8 @@ CUES = {
     "depth_offset": re.compile(
         r"\b(deeper|lower(?!" + FORCE + r")|further down|shallow\w*|below|higher|"
         r"raise(?!" + FORCE + r")|go(?:es)? down|"
-        r"(?:right|all the way) down|down to the table)\b|"
+        r"(?:right|all the way) down|down to the table|"
+        r"(?:come|go|move|aim)\w* (?:a (?:little|bit|touch) )?up)\b|"
         + DEPTH_WORDS.pattern
         + "|"
         + UNDER.pattern

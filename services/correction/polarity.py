@@ -262,7 +262,8 @@ _GRIP_MORE = re.compile(r"\b(?:increase|raise|crank up|turn up|boost|more)" + FO
 _GRIP_LESS = re.compile(r"\b(?:reduce|lower|decrease|dial down|turn down|less)" + FORCE)
 _GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
-    r"weak(?:er|ly)?|take it easy|go easy|easy on|ease (?:up|off)|softer touch|with care|"
+    r"weak(?:er|ly)?|take it easy|go easy|easy on|(?:go|take it) easier|easier on|"
+    r"ease (?:up|off)|softer touch|with care|"
     r"less (?:tight\w*|hard\w*)|loose(?:n|r|ly)?|relax\w*|"
     # the object's nature or an analogy ("it's fragile", "like an egg", "as if made of glass")
     r"fragile|breakable|bruises easily|like an egg|(?:made )?of glass)\b"

@@ -3548,3 +3548,50 @@ meanings:
     phrasings:
       - squeeze it harder
       - you need to go lower on it
+  # ---------------------------------------------------------------- tune, thirty-sixth batch:
+  # written after the thirty-fifth batch's fixes: praise and "leave it as it is", which change
+  # nothing, beside the same topics said as a change
+  - id: t36_praise_grip
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - the grip on the plate was perfect that time
+      - nice, you held the grapes just right
+      - that's exactly how hard the avocado should be squeezed
+  - id: t36_praise_depth
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - the depth on the gourd looks good now
+      - great, that height worked for the banana
+  - id: t36_praise_arm
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - the left arm did a great job with the chili
+      - good choice of arm there
+  - id: t36_no_change_check
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - the basket check is fine as it is, don't change it
+      - keep the verification the way it is
+  - id: t36_hypothetical
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - if the banana slips again I'll let you know
+      - we might have to skip the plate later, let's see
+      - I wonder if the gourd needs a deeper grasp
+  - id: t36_change_after_praise
+    split: tune
+    expect: {kind: persistent, entries: [{kind: grip, grip: gentle, objects: [grape]}]}
+    phrasings:
+      - the plate was perfect, but the grapes need a softer touch
+      - good on the plate; go easier on the grapes though
+  - id: t36_depth_after_praise
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [gourd]}]}
+    phrasings:
+      - the banana height is great, the gourd should be grabbed a bit higher
+      - nice work overall, just come up a little on the gourd

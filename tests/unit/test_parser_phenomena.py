@@ -881,3 +881,35 @@ def test_a_look_admired_is_a_remark(parser: EmbeddedParser) -> None:
     adj = stored(parser, "the plate is the flat white disc")
     assert isinstance(adj, SegmentationPrompt)
     assert "white" in adj.prompt
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the grip on the plate was perfect that time",
+        "the left arm did a great job with the chili",
+        "the basket check is fine as it is, don't change it",
+    ],
+)
+def test_approval_changes_nothing(parser: EmbeddedParser, text: str) -> None:
+    c = parse(parser, text)
+    assert c.kind is CorrectionKind.not_understood, (text, c.entries)
+    assert "Nothing was changed" in c.message
+
+
+def test_approval_beside_a_request_leaves_the_request(parser: EmbeddedParser) -> None:
+    c = parse(parser, "the plate was perfect, but the grapes need a softer touch")
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.trigger.objects == ["grape"]  # not the plate too
+    assert isinstance(entry.correction, Grip)
+    assert entry.correction.grip == "gentle"
+    # said of a setting, "good" is a rule: "anywhere on the table is good" is no approval
+    assert stored(parser, "a lighter grip on the grapes is good") == Grip(grip="gentle")
+
+
+def test_thinking_aloud_is_read_back(parser: EmbeddedParser) -> None:
+    for text in ("I wonder if the gourd needs a deeper grasp", "we might have to skip the plate"):
+        c = parse(parser, text)
+        assert c.kind is CorrectionKind.read_back, (text, c.message)
+        assert c.message.startswith("Did you mean:")
