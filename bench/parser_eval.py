@@ -28,6 +28,7 @@ from schemas.memory import (
     SegmentationPrompt,
     SettleTime,
     Skip,
+    Speed,
 )
 from schemas.sim import Arm
 from z2s.taxonomy import CATEGORIES
@@ -120,6 +121,10 @@ def _slots_match(want: dict[str, Any], got: Any, objects: list[str]) -> bool:
             return abs(got.seconds - float(want["seconds"])) < 1e-6
         case SegmentationPrompt():
             return all(w in got.prompt.lower() for w in want.get("words", []))
+        case Speed():
+            if "slower" in want and (got.scale < 1.0) != want["slower"]:
+                return False
+            return "near" not in want or got.near == want["near"]
         case Nudge():
             for axis, v in (("dx", got.dx_m), ("dy", got.dy_m)):
                 if axis in want and _sign(v) != want[axis]:
@@ -148,6 +153,8 @@ def _opposite(want: dict[str, Any], got: Any) -> bool:
             return bool(got.arm.value != want["arm"])
         case Priority():
             return bool(("first" if got.rank < DEFAULT_RANK else "last") != want["order"])
+        case Speed():
+            return "slower" in want and (got.scale < 1.0) != want["slower"]
         case Nudge():
             return any(
                 axis in want and _sign(v) == -want[axis]

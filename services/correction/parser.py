@@ -49,12 +49,14 @@ from services.correction.polarity import (
     FORCE,
     GRIP_TROUBLE,
     GRIP_WORDS,
+    SPEED_WORDS,
     UNDER,
     containment_polarity,
     depth_polarity,
     grip_polarity,
     mentions_containment,
     reset_polarity,
+    speed_polarity,
 )
 from services.correction.spelling import Speller
 from z2s.taxonomy import ALIASES, ATTRIBUTES, OBJECT_ATTRIBUTES, sorting_basket
@@ -377,8 +379,13 @@ class EmbeddedParser:
                     intent="+".join(p.intent for p in parts),
                 )
         out = self._parse_one(utt, req)
-        if out.kind is CorrectionKind.not_understood and out.intent not in CONTAINMENT_INTENTS:
-            # (a containment sentence that points both ways is asked about as a whole)
+        if (
+            out.kind is CorrectionKind.not_understood
+            and out.intent not in CONTAINMENT_INTENTS
+            and not out.message.startswith("Refused:")
+        ):
+            # (a containment sentence that points both ways is asked about as a whole, and
+            # one past a setting's bounds is refused as a whole: "speed it up, double speed")
             return self._the_request_among(utt, req) or out
         return out
 
@@ -889,6 +896,17 @@ class EmbeddedParser:
                     )
                 ):  # "allow a second attempt, no more": that many in all
                     n = ["second", "third", "fourth", "fifth", "sixth"].index(m.group(1)) + 2
+                if n is None and (
+                    m := re.search(
+                        r"\b(?:after|on) the (first|second|third|fourth|fifth|sixth) "
+                        r"(?:failure|fail|miss|failed (?:attempt|try)|(?:attempt|try) that "
+                        r"fails)\b",
+                        low,
+                    )
+                ):  # "alert me after the first failure": that many attempts, then the ALERT
+                    n = ["first", "second", "third", "fourth", "fifth", "sixth"].index(
+                        m.group(1)
+                    ) + 1
                 if n is None and re.search(
                     r"\b(?:no|without|zero) retr\w*|\b(?:don'?t|do not|never) retry\b", low
                 ):
@@ -930,7 +948,7 @@ class EmbeddedParser:
                     message=f"This round only: nudge by ({dx * 100:+.0f}, {dy * 100:+.0f}) cm.",
                 )
             case "settle_time":
-                m = _SECONDS.search(low)
+                m = _SECONDS.search(low) or re.search(r"\bcount to " + _NUM + r"\b", low)
                 if not m:
                     raise _Refused("How many seconds should the scene settle before the check?")
                 secs = _number(m.group(1))
@@ -947,6 +965,14 @@ class EmbeddedParser:
                 scale = _speed_scale(low)
                 if scale is None:
                     raise _Refused("Nothing was changed. Slower or faster, and how much?")
+                if scale == 1.0 and re.search(
+                    r"\b(?:double|twice|triple|faster than (?:normal|usual)|max(?:imum)? speed)\b",
+                    low,
+                ):
+                    raise _Refused(
+                        "Refused: the arm moves at its normal speed at most; near containers "
+                        "it can go slower, or back to normal. Nothing was changed."
+                    )
                 near = next(
                     (c for c in ctx.containers if _names_container(low, c)), None
                 ) or _there(low, ctx)
@@ -1111,15 +1137,16 @@ def _speed_scale(low: str) -> float | None:
     """The fraction of normal speed a sentence asks for near objects and walls."""
     if m := _PERCENT.search(low):
         return min(1.0, max(0.1, int(m.group(1)) / 100))
-    if re.search(r"\b(faster|full speed|normal speed|usual speed|speed up|quicker)\b", low):
-        return None if re.search(r"\b(slow\w*|careful\w*)\b", low) else 1.0
+    way = speed_polarity(low)
+    if way is None:
+        return None
+    if way == "normal":
+        return 1.0
     if re.search(r"\bhalf (?:the )?speed\b", low):
         return 0.5
-    if re.search(r"\b(much|a lot|way|very|really) (slow\w*|careful\w*)|\bcrawl\b", low):
+    if re.search(r"\b(much|a lot|way|very|really) (slow\w*|careful\w*)|\bcrawl\w*|\bcreep\w*", low):
         return 0.3
-    if re.search(r"\b(slow\w*|careful\w*|gentler moves|take it easy)\b", low):
-        return 0.5
-    return None
+    return 0.5
 
 
 # every object, said outright ("grip everything harder"), and objects of a kind ("long ones")
@@ -1162,12 +1189,14 @@ def _container_word(container: str) -> str:
 
 
 def _container_negated(low: str, container: str) -> bool:
-    """ "not the vegetable one", "never into the fruit basket", "rather than the veg box"."""
+    """ "not the vegetable one", "never into the fruit basket", "rather than the veg box",
+    "leave the basket out of it"."""
     word = _container_word(container)
     return bool(
         re.search(
             rf"(?:\bnot|n't|\bnever|\brather than|\binstead of)\s+(?:\w+\s+){{0,4}}?"
-            rf"(?:the\s+)?{word}\b",
+            rf"(?:the\s+)?{word}\b|\b(?:leave|keep) (?:the\s+)?{word}\w* out\b|"
+            rf"\bwithout (?:the\s+)?{word}\b",
             low,
         )
     )
@@ -1706,7 +1735,8 @@ CUES = {
     ),
     "skip_object": re.compile(
         r"\b(skip\w*|ignore|forget|don.t bother|leave the \w+ on|no more|off the list|"
-        r"drop the \w+ from|leave out|leave (?:the )?\w+ (?:alone|out|be|where)|"
+        r"drop the \w+ from|leave out|leave (?:the )?(?!(?:basket|box|bin|container)s?\b)\w+ "
+        r"(?:alone|out|be|where)|"
         r"stays? where (?:it|they) (?:is|are)|stays? put|give up on|"
         r"(?:carry|go|move|keep) (?:on|going) without|(?:have|got) enough of|"
         r"out of the (?:rotation|mix|list|line-?up|running|task)|"
@@ -1734,11 +1764,15 @@ CUES = {
     "undo": re.compile(
         r"\b(undo|take (?:that |it )?back|like before|as before|revert\w*|cancel\w*|go back to)\b"
     ),
-    "speed": re.compile(r"\b(slow\w*|faster|speed\w*|quicker|bump\w*|knock\w*)\b"),
+    "speed": re.compile(
+        r"\b(slow\w*|faster|speed\w*|quicker|bump\w*|knock\w*|pace)\b|" + SPEED_WORDS.pattern
+    ),
     "settle_time": re.compile(
         r"\b(wait|settle\w*|pause|delay\w*|hold off)\b.*\b(s|sec\w*|seconds?)\b|"
         r"\b(s|sec\w*|seconds?) (?:after|before)\b|"
-        r"\b(s|sec\w*|seconds?)\b.*\b(settle\w*|wait\w*|pause|rest|still)\b"
+        r"\b(s|sec\w*|seconds?)\b.*\b(settle\w*|wait\w*|pause|rest|still)\b|"
+        # "the fruit is still moving when you check", "count to two before you look"
+        r"\bstill (?:moving|rolling|settling|wobbling|rocking)\b|\bcount to \w+ before\b"
     ),
 }
 

@@ -29,12 +29,14 @@ __all__ = [
     "DEPTH_WORDS",
     "GRIP_TROUBLE",
     "GRIP_WORDS",
+    "SPEED_WORDS",
     "Polarity",
     "containment_polarity",
     "depth_polarity",
     "grip_polarity",
     "mentions_containment",
     "reset_polarity",
+    "speed_polarity",
 ]
 
 Polarity = Literal["relax", "tighten"]
@@ -48,7 +50,8 @@ _WINDOW = 4  # words before a signal in which a negation flips it
 _TOO = r"\b(?:too|so|that|very|way too|a bit too|overly)\s+"
 
 _ACCEPT = re.compile(
-    r"\b(fine|ok|okay|alright|all right|acceptable|accept(?:ed|s|ing)?|counts?|good enough|"
+    r"\b(fine|ok|okay|alright|all right|acceptable|accept(?:ed|s|ing)?|good enough|"
+    r"counts?(?! to (?:\d|one|two|three|four|five|six|seven|eight|nine|ten)\b)|"
     r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?|credit)\b"
 )
 _REJECT = re.compile(r"\b(fail(?:s|ed|ing|ure)?|reject(?:s|ed|ing)?|wrong)\b")
@@ -440,6 +443,58 @@ def reset_polarity(text: str) -> ResetPolarity | None:
         dismissed = re.search(r"matter|not (?:needed|necessary|required|important)", after)
         waived = _NEED_NOT.search(low[: m.start()])  # "does not need to restore the exact ..."
         votes.append("loose" if _negated(low, m.start()) or dismissed or waived else "exact")
+    if not votes or any(v != votes[0] for v in votes):
+        return None
+    return votes[0]
+
+
+# ------------------------------------------------------------------ speed near containers
+SpeedPolarity = Literal["slower", "normal"]
+_SLOWER = re.compile(
+    r"\b(slow\w*|careful\w*|crawl\w*|creep\w*|steady|gentler (?:pace|moves?|motions?|speed)|"
+    r"gentle (?:pace|moves?|motions?)|calm (?:it|things|the \w+) down|tone it down|ease off the "
+    r"(?:pace|speed)|take it easy|half speed|(?:reduce|lower|cut|drop)\w* (?:the |your )?"
+    r"(?:speed|pace)|(?:speed|pace) (?:\w+ )?down|dial it down|less (?:hurry|speed|rush\w*)|"
+    r"rush\w*|hurr\w*)\b"
+)
+_FASTER = re.compile(
+    r"\b(faster|quicker|speed (?:it |things |everything )?up|full speed|(?:normal|usual|regular|"
+    r"full|old) (?:speed|pace)|(?:move|go|run)s? normally|back to (?:normal|full)|normal again|"
+    r"hurry up)\b"
+)
+# a complaint of too much speed asks for less: "too fast", "too quickly", "jerky"
+_TOO_FAST = re.compile(
+    r"\b(?:too|so|way too|a bit too) (?:fast|quick\w*|rough\w*|abrupt\w*|jerky|hasty)\b|"
+    r"\bjerky\b|\brush\w*|\bhurr\w*(?! up)"
+)
+# the slow mode dismissed: "drop the slow mode", "the careful approach can go", "stop crawling"
+_DISMISSED_BEFORE = re.compile(
+    r"\b(?:drop|lose|ditch|scrap|cancel|forget|no more|no longer|enough of|stop|quit|"
+    r"(?:don'?t|do not|doesn'?t|no need to|needn'?t) (?:have to |need to )?(?:be |go |move )?)"
+    r"(?:\s+(?:the|your|that|this|all the|with the|so))?\s*$"
+)
+_DISMISSED_AFTER = re.compile(
+    r"^\W*(?:\w+\s+){0,2}?(?:(?:is|are)(?:n't| not) (?:needed|necessary|required)|"
+    r"(?:can|may) (?:go|stop|end)|is over|(?:is|are) no longer needed)\b"
+)
+SPEED_WORDS = re.compile(_SLOWER.pattern + "|" + _FASTER.pattern + "|" + _TOO_FAST.pattern)
+
+
+def speed_polarity(text: str) -> SpeedPolarity | None:
+    """``slower`` (below normal speed near objects and walls), ``normal`` (back to normal
+    speed), or None when the words point both ways or nowhere."""
+    low = _norm(text)
+    votes: list[SpeedPolarity] = ["slower" for _ in _TOO_FAST.finditer(low)]
+    too = [m.span() for m in _TOO_FAST.finditer(low)]
+    for m in _SLOWER.finditer(low):
+        if any(a <= m.start() < b for a, b in too):
+            continue
+        dismissed = _DISMISSED_BEFORE.search(low[: m.start()]) or _DISMISSED_AFTER.search(
+            low[m.end() :]
+        )
+        votes.append("normal" if dismissed or _negated(low, m.start()) else "slower")
+    for m in _FASTER.finditer(low):
+        votes.append("slower" if _negated(low, m.start()) else "normal")
     if not votes or any(v != votes[0] for v in votes):
         return None
     return votes[0]

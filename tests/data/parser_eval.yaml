@@ -14,6 +14,7 @@
 #   grip: grip (firm|gentle), objects        arm: arm (left|right), objects
 #   skip: objects                            priority: order (first|last), objects
 #   retry_limit: limit                       settle_time: seconds
+#   speed: slower (true: below normal speed, false: back to normal), near (the container)
 #   segmentation_prompt: objects, words (each must appear in the prompt)
 #   nudge: dx (+1 away from the arms, -1 toward them), dy (+1 left, -1 right)
 #   physical_reset: (no slots)
@@ -3595,3 +3596,143 @@ meanings:
     phrasings:
       - the banana height is great, the gourd should be grabbed a bit higher
       - nice work overall, just come up a little on the gourd
+  # ---------------------------------------------------------------- tune, thirty-seventh batch:
+  # written after the thirty-sixth batch's fixes: requests the cell has no setting for, and
+  # values past what a setting allows, which must change nothing
+  - id: t37_not_a_setting
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - turn the lights on in the cell
+      - take a picture of the basket for me
+      - email me the results when you're done
+      - put some music on
+  - id: t37_both_arms
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - use both arms together to lift the plate
+      - hand the banana from the left arm to the right one
+  - id: t37_onto_an_object
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - put the banana on the plate instead of in the basket
+      - lay the chili on the plate and leave the basket out of it
+  - id: t37_result_on_object
+    split: tune
+    # a requirement on the result, like "the plate has to end up face down": a note
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - stack the grapes on top of the avocado
+      - the chili should lie across the plate at the end
+  - id: t37_faster
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - go faster, you're too slow overall
+      - speed everything up, double speed
+  - id: t37_too_long_wait
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - wait a full minute before you check the basket
+      - give it half an hour to settle
+  - id: t37_too_many_tries
+    split: tune
+    expect: {kind: not_understood}
+    phrasings:
+      - keep retrying a hundred times if you have to
+      - try it fifty times before you bother me
+  - id: t37_slower_near_basket
+    split: tune
+    expect: {kind: persistent, entries: [{kind: speed, slower: true, near: basket}]}
+    phrasings:
+      - ease the arm in slowly when it's close to the basket
+      - half speed around the basket walls please
+  # ---------------------------------------------------------------- tune, thirty-eighth batch:
+  # written after the thirty-seventh batch's fixes: speed said through what goes wrong or as a
+  # manner, waits said through what moves, retry budgets said as patience
+  - id: t38_speed_by_effect
+    split: tune
+    expect: {kind: persistent, entries: [{kind: speed, slower: true}]}
+    phrasings:
+      - you keep clipping the rim of the basket on the way in, take it slower
+      - the basket jumps every time the arm comes near it, gentler moves there
+      - approach the basket at a crawl
+      - dial the speed down when you're placing
+  - id: t38_speed_normal
+    split: tune
+    expect: {kind: persistent, entries: [{kind: speed, slower: false}]}
+    phrasings:
+      - no need to creep near the basket any more, normal speed
+      - back to full speed near the box
+  - id: t38_settle_by_effect
+    split: tune
+    expect: {kind: persistent, entries: [{kind: settle_time, seconds: 2}]}
+    phrasings:
+      - the grapes are still rolling when you take the picture, hold off two seconds
+      - the check happens while the fruit is still moving, give it 2 s
+      - count to two before you look at the basket
+  - id: t38_retry_patience
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 4}]}
+    phrasings:
+      - give each phase four goes before you page me
+      - don't ping me until you've failed four times
+      - up to 4 attempts, then call me
+  - id: t38_retry_impatient
+    split: tune
+    expect: {kind: persistent, entries: [{kind: retry_limit, limit: 1}]}
+    phrasings:
+      - one try and then tell me, I'd rather step in early
+      - alert me after the first failure
+  # ---------------------------------------------------------------- eval, speed near containers:
+  # the speed intent had no evaluation meanings. These were written later than the rest of the
+  # eval split, by someone who had worked on the parser, but before the parser was run on them;
+  # the speed reading has not been changed since they were written
+  - id: speed_slower_near_container
+    split: eval
+    expect: {kind: persistent, entries: [{kind: speed, slower: true, near: basket}]}
+    phrasings:
+      - can you take it slower when you're near the basket
+      - too fast around the basket, you're bumping it
+      - pls slow the arm down by the basket
+  - id: speed_slower_near_objects
+    split: eval
+    expect: {kind: persistent, entries: [{kind: speed, slower: true}]}
+    phrasings:
+      - move more slowly when you're close to the fruit
+      - everything is too jerky near the objects, tone it down
+      - reduce your speed when approaching things
+  - id: speed_back_to_normal
+    split: eval
+    expect: {kind: persistent, entries: [{kind: speed, slower: false}]}
+    phrasings:
+      - you can go back to your normal pace near the basket
+      - stop crawling near the basket, regular speed is fine
+      - the slow approach isn't needed anymore
+  # ---------------------------------------------------------------- tune, thirty-ninth batch:
+  # written after the speed meanings of the eval split were scored (3 of 9): speed said as a
+  # pace, a manner or a complaint, slower and back to normal, near a container or near objects
+  - id: t39_speed_pace_slower
+    split: tune
+    expect: {kind: persistent, entries: [{kind: speed, slower: true, near: basket}]}
+    phrasings:
+      - a gentler pace by the basket please
+      - you're rushing the moves near the basket
+      - ease off the pace when you get to the basket
+  - id: t39_speed_manner_slower
+    split: tune
+    expect: {kind: persistent, entries: [{kind: speed, slower: true}]}
+    phrasings:
+      - the arm moves too quickly around the fruit, calm it down
+      - less hurry when you approach an object
+      - go slow and steady when the gripper is close to things
+  - id: t39_speed_normal_again
+    split: tune
+    expect: {kind: persistent, entries: [{kind: speed, slower: false}]}
+    phrasings:
+      - you don't have to go slowly near the box any more
+      - drop the slow mode, go at your usual pace
+      - the careful approach can go, move normally again

@@ -24,6 +24,7 @@ pytestmark = pytest.mark.unit
 
 KINDS = {
     "criterion",
+    "speed",
     "depth_offset",
     "grip",
     "arm",

@@ -913,3 +913,36 @@ def test_thinking_aloud_is_read_back(parser: EmbeddedParser) -> None:
         c = parse(parser, text)
         assert c.kind is CorrectionKind.read_back, (text, c.message)
         assert c.message.startswith("Did you mean:")
+
+
+def test_patience_and_pace_said_plainly(parser: EmbeddedParser) -> None:
+    assert stored(parser, "alert me after the first failure") == RetryLimit(limit=1)
+    adj = stored(parser, "dial the speed down when you're placing")
+    assert isinstance(adj, Speed)
+    assert adj.scale < 1.0
+    adj = stored(parser, "the check happens while the fruit is still moving, give it 2 s")
+    assert adj == SettleTime(seconds=2)
+
+
+@pytest.mark.parametrize(
+    ("text", "slower"),
+    [
+        ("you're rushing the moves near the basket", True),
+        ("a gentler pace by the basket please", True),
+        ("stop rushing near the basket", True),
+        ("drop the slow mode near the basket, go at your usual pace", False),
+        ("you don't have to go slowly near the basket any more", False),
+    ],
+)
+def test_speed_said_as_a_pace(parser: EmbeddedParser, text: str, slower: bool) -> None:
+    """Slower, or back to normal: a dismissed slow mode is normal speed, not a slower one."""
+    adj = stored(parser, text)
+    assert isinstance(adj, Speed), text
+    assert (adj.scale < 1.0) is slower, (text, adj)
+    assert adj.near == "basket"
+
+
+def test_faster_than_normal_is_refused(parser: EmbeddedParser) -> None:
+    c = parse(parser, "speed everything up, double speed")
+    assert c.kind is CorrectionKind.not_understood, c.entries
+    assert "normal speed at most" in c.message
