@@ -418,6 +418,7 @@ _EXACT = re.compile(
     r"same (?:spot|place|position|location)s?|where (?:it|they|each \w+|every\w*|\w+) "
     r"(?:was|were|started|began|came from|stood)|(?:on|to) (?:their|its|the) marks?|"
     r"(?:layout|arrangement|scene|setup) (?:matches|is the same as|looks like) the start\w*|"
+    r"(?:first|original|initial|starting|start) (?:photo|picture|image|snapshot|frame)s?|"
     r"(?:how|as) (?:it|they) (?:was|were) (?:at the start|before|originally))\b"
 )
 _LOOSE = re.compile(

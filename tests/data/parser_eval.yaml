@@ -3736,3 +3736,29 @@ meanings:
       - you don't have to go slowly near the box any more
       - drop the slow mode, go at your usual pace
       - the careful approach can go, move normally again
+  # ---------------------------------------------------------------- tune, fortieth batch:
+  # written after the thirty-ninth batch's fixes: reset checks said by what the reset must
+  # leave behind, in answer to a reset ALERT and without one
+  - id: t40_reset_any_out
+    split: tune
+    context: {phase: reset, reasons: ['the reset check failed: objects are still in the basket']}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: any_outside}]}
+    phrasings:
+      - one thing out of the basket is enough for the reset to pass
+      - as long as a single fruit made it out, call the reset good
+      - the reset only needs to take one item out
+  - id: t40_reset_all_out
+    split: tune
+    context: {phase: reset, reasons: ['the reset check failed: the banana is not at its start pose']}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: all_outside}]}
+    phrasings:
+      - the reset doesn't need start poses, an empty basket is the goal
+      - who cares where the banana lands after the reset, just get everything out of the basket
+      - for resetting, out of the basket anywhere on the table is good
+  - id: t40_reset_exact
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, reset_mode: exact_positions}]}
+    phrasings:
+      - after a reset the table should look like the first photo again
+      - the reset is only done when every piece sits where it began
+      - reset means back to the starting spots, not just out of the basket
