@@ -844,7 +844,7 @@ class EmbeddedParser:
                     rank = 99
                 elif re.search(
                     r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*|"
-                    r"front of the \w+|head of the \w+|jumps? the queue)\b",
+                    r"front of the \w+|head of the \w+|jumps? the queue|" + _SOONER + r")\b",
                     low,
                 ):
                     rank = 0
@@ -1694,7 +1694,15 @@ CUE_BONUS = 0.15
 _LATER = (
     r"can wait|hold off|for later|until (?:the others|everything else|the rest|all the others)|"
     r"once (?:everything|the rest|the others|all)|back of the (?:queue|line|order|list)|"
-    r"(?:don't|dont|do not|never) \w+ (?:the \w+|it|them) (?:until|till)"
+    r"(?:don't|dont|do not|never) \w+ (?:the \w+|it|them) (?:until|till)|"
+    # ... or as the order's close: "wrap up with the avocado", "the avocado is the closer"
+    r"wrap\w* up with|finish\w* (?:\w+ ){0,2}?(?:with|on)|(?:the|as the) closer|"
+    r"close (?:out )?(?:with|on)"
+)
+# words that put an object at the order's start: "lead with the gourd", "the opener"
+_SOONER = (
+    r"lead\w* (?:off )?with|kick\w* off (?:\w+ ){0,2}?with|(?:the|as the) opener|"
+    r"open (?:\w+ ){0,2}?with"
 )
 # "last" of the order, not of time ("the last few rounds", "last time")
 _LAST = (
@@ -1750,6 +1758,8 @@ CUES = {
         r"until the end|till the end|final (?:one|pick|object)|priorit\w*|"
         r"early|earlier|"
         + _LATER
+        + "|"
+        + _SOONER
         + r"|(?:front|head|end) of the (?:queue|line|order|list)|jumps? the queue)\b"
     ),
     "retry_limit": re.compile(r"\b(times|attempts?|tries|retr\w+|goes|failures)\b"),

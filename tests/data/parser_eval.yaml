@@ -3762,3 +3762,34 @@ meanings:
       - after a reset the table should look like the first photo again
       - the reset is only done when every piece sits where it began
       - reset means back to the starting spots, not just out of the basket
+  # ---------------------------------------------------------------- tune, forty-first batch:
+  # written after the fortieth batch's fixes: skips and orders in shorthand and idiom
+  - id: t41_skip_shorthand
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [plate]}]}
+    phrasings:
+      - "plate: skip"
+      - nvm the plate, it's a lost cause
+      - scratch the plate off the task
+      - the plate is not worth it, pass on it from now on
+  - id: t41_skip_someone_else
+    split: tune
+    expect: {kind: persistent, entries: [{kind: skip, objects: [grape]}]}
+    phrasings:
+      - leave the grapes for a human to deal with
+      - the grapes aren't your job anymore
+  - id: t41_priority_lead
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: first, objects: [gourd]}]}
+    phrasings:
+      - lead with the gourd
+      - kick off each round with the gourd
+      - the gourd should be the opener
+  - id: t41_priority_close
+    split: tune
+    expect: {kind: persistent, entries: [{kind: priority, order: last, objects: [avocado]}]}
+    phrasings:
+      - wrap up with the avocado
+      - finish each round on the avocado
+      - save the avocado for the end
+      - the avocado is the closer

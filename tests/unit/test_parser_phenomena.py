@@ -946,3 +946,20 @@ def test_faster_than_normal_is_refused(parser: EmbeddedParser) -> None:
     c = parse(parser, "speed everything up, double speed")
     assert c.kind is CorrectionKind.not_understood, c.entries
     assert "normal speed at most" in c.message
+
+
+@pytest.mark.parametrize(
+    ("text", "first"),
+    [
+        ("lead with the banana", True),
+        ("the banana should be the opener", True),
+        ("wrap up with the banana", False),
+        ("the banana is the closer", False),
+    ],
+)
+def test_an_order_said_as_opening_or_closing(
+    parser: EmbeddedParser, text: str, first: bool
+) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, Priority), text
+    assert (adj.rank == 0) is first, (text, adj)
