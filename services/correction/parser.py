@@ -1569,6 +1569,8 @@ SEGMENT_PHRASE = (
     r"(?:\b(?:is|are)|(?<=\bit)'s|(?<=\bthat)'s) (?:the|a|an|that|this|those|these) (.+?)"
     + _DESC_END,
     r"(?:\b(?:is|are)|(?<=\bit)'s|(?<=\bthey)'re) ((?:" + _COLOUR + r")\b.*?)" + _DESC_END,
+    # "it has dark bumpy skin": what it has, when that begins with a look
+    r"\b(?:has|have|'s got|got) (?:a |an )?((?:" + _LOOK_ADJ + r")\b.*?)" + _DESC_END,
 )
 
 

@@ -308,7 +308,10 @@ _DEPTH_HIGHER = re.compile(
 _DEPTH_TOO_DEEP = re.compile(
     _TOO
     + r"(deep|low|far down|much down)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?high enough\b|\bbelow where\b|"
-    r"\bless low\b"
+    r"\bless low\b|"
+    # how much of the object the fingers take: "don't grab so much of them", "less of it"
+    r"\b(?:so|too|way too) much of (?:it|them|the \w+)\b|\bless of (?:it|them|the \w+)\b|"
+    r"\b(?:just|only) the (?:top|tip) (?:of (?:it|them|the \w+) )?is enough\b"
 )
 _DEPTH_TOO_HIGH = re.compile(
     _TOO + r"(shallow|high|far up|much up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
@@ -316,7 +319,13 @@ _DEPTH_TOO_HIGH = re.compile(
     r"\b(?:clos\w*|pinch\w*|grab\w*|grasp\w*|catch\w*|clip\w*)\s+(?:\w+\s+){0,2}?above\b|"
     r"\b(?:is|are|'re|stays?|ends? up)\s+(?:\w+\s+)?above\b|\babove where\b|\bless high\b|"
     # "keeps closing on the very top of the gourd": a habit of catching its top
-    r"\b(?:keeps?|kept|always|only)\s+(?:\w+\s+){0,2}?(?:on |at )?the (?:very )?(?:top|tip)\b"
+    r"\b(?:keeps?|kept|always|only)\s+(?:\w+\s+){0,2}?(?:on |at )?the (?:very )?(?:top|tip)\b|"
+    # too little of it between the fingers: "only catching the edge", "fingertips only", "take
+    # more of the banana", "a fuller bite"
+    r"\b(?:only|just|barely) (?:catch|grabb|gett|hold|touch|pinch)ing the "
+    r"(?:edge|tip|top|end|rim)\b|"
+    r"\bfingertips only\b|\b(?:take|get|grab|hold) more of (?:it|them|the \w+)\b|"
+    r"\bfuller (?:bite|grip|grasp|hold)\b"
 )
 _PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise|eas)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
 _EASY_VERBS = ("take it", "go easy", "ease", "easy")  # phrases, not an adjective "too" can take

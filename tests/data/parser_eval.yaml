@@ -3793,3 +3793,38 @@ meanings:
       - finish each round on the avocado
       - save the avocado for the end
       - the avocado is the closer
+  # ---------------------------------------------------------------- tune, forty-second batch:
+  # written after the forty-first batch's fixes: looks said by material, likeness or texture;
+  # depths said by how much of the object the fingers take
+  - id: t42_prompt_material
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [plate], words: [ceramic]}]}
+    phrasings:
+      - the plate is the shiny ceramic disc
+      - "for the plate, look for a glossy ceramic circle"
+  - id: t42_prompt_likeness
+    split: tune
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [gourd], words: [pumpkin]}]}
+    phrasings:
+      - the gourd looks like a tiny stretched pumpkin
+      - think of the gourd as a small pale pumpkin
+  - id: t42_prompt_texture
+    split: tune
+    context: {phase: collect, reasons: ['the avocado was not found in the image']}
+    expect: {kind: persistent, entries: [{kind: segmentation_prompt, objects: [avocado], words: [bumpy]}]}
+    phrasings:
+      - it has dark bumpy skin
+      - search for the dark bumpy oval
+  - id: t42_depth_how_much
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: 1, objects: [banana]}]}
+    phrasings:
+      - take more of the banana between the fingers
+      - you're only catching the edge of the banana, get a fuller bite
+      - fingertips only on the banana, get the whole pad on it
+  - id: t42_depth_how_much_less
+    split: tune
+    expect: {kind: persistent, entries: [{kind: depth_offset, sign: -1, objects: [grape]}]}
+    phrasings:
+      - you're swallowing the whole grape bunch and hitting the table, take less of it
+      - just the top of the grapes is enough, don't grab so much of them

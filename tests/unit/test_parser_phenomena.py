@@ -963,3 +963,27 @@ def test_an_order_said_as_opening_or_closing(
     adj = stored(parser, text)
     assert isinstance(adj, Priority), text
     assert (adj.rank == 0) is first, (text, adj)
+
+
+@pytest.mark.parametrize(
+    ("text", "deeper"),
+    [
+        ("take more of the banana between the fingers", True),
+        ("you're only catching the edge of the banana, get a fuller bite", True),
+        ("just the top of the banana is enough, don't grab so much of it", False),
+    ],
+)
+def test_how_much_of_the_object_is_a_depth(parser: EmbeddedParser, text: str, deeper: bool) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, DepthOffset), text
+    assert (adj.offset_m > 0) is deeper, (text, adj)
+
+
+def test_what_it_has_is_its_look(parser: EmbeddedParser) -> None:
+    unseen = CTX.model_copy(update={"reasons": ["the avocado was not found in the image"]})
+    c = parser.parse(ParseRequest(utterance="it has dark bumpy skin", context=unseen))
+    assert c.kind is CorrectionKind.persistent, c.message
+    (entry,) = c.entries
+    assert entry.trigger.objects == ["avocado"]
+    assert isinstance(entry.correction, SegmentationPrompt)
+    assert "bumpy" in entry.correction.prompt
