@@ -50,7 +50,8 @@ _WINDOW = 4  # words before a signal in which a negation flips it
 _TOO = r"\b(?:too|so|that|very|way too|a bit too|overly)\s+"
 
 _ACCEPT = re.compile(
-    r"\b(fine|ok|okay|alright|all right|acceptable|accept(?:ed|s|ing)?|good enough|"
+    r"\b(fine|ok|okay|alright|all right|acceptable|accept(?:ed|s|ing)?|good enough|plenty|"
+    r"(?<=is )enough|(?<='s )enough|will do|suffices|"
     r"counts?(?! to (?:\d|one|two|three|four|five|six|seven|eight|nine|ten)\b)|"
     r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?|credit)\b"
 )
@@ -67,7 +68,10 @@ _DISPUTED = re.compile(
 # failing an object, itself called a mistake
 _WRONG_TO_FAIL = re.compile(
     r"\b(?:fail\w*|reject\w*|marking (?:it|them) (?:as )?(?:failed|a fail\w*))\b.*\b(?:is|was|are)"
-    r" (?:wrong|a mistake|silly|unfair|not right|too harsh|overkill)\b"
+    r" (?:wrong|a mistake|silly|unfair|not right|too harsh|overkill)\b|"
+    # "you failed that for nothing"
+    r"\b(?:fail|reject)\w* (?:that|this|it|them|the \w+) (?:for nothing|for no reason|unfairly|"
+    r"wrongly|by mistake)\b"
 )
 _NO_MATTER = re.compile(
     r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b|"
@@ -213,6 +217,7 @@ def containment_polarity(text: str) -> Polarity | None:
     if not votes and _PARTIAL_STATE.search(low):  # no other word says which way
         for m in _IS_IN.finditer(low):  # "resting on the rim is not in the basket"
             votes.append("tighten" if m.group(1) or m.group(2) else "relax")
+        votes += ["tighten" for _ in _IS_OUT.finditer(low)]
     if not votes:
         return None
     if all(v == votes[0] for v in votes):
@@ -224,13 +229,20 @@ def containment_polarity(text: str) -> Polarity | None:
 _PARTIAL_STATE = re.compile(
     r"\b(on the (?:rim|edge)|over the (?:rim|edge|side)|half|partly|partially|part of it|"
     r"(?:one|a|some) part|"
-    r"sticking out|sticks out|overhang\w*|hanging over|halfway|hang\w* out|mostly)\b"
+    r"sticking out|sticks out|overhang\w*|hanging over|halfway|hang\w* out|mostly|most of it|"
+    r"majority|basically|pretty much|practically|essentially|more or less|as good as)\b"
 )
 _IS_IN = re.compile(
     r"(?:(?:\b(?:is|are)|'s|'re|\bcounts? as|\bstill counts? as|\bcall (?:it|that|them|this))"
-    r"( not|n't|nt)?(?: still)?|="
+    r"( not|n't|nt)?(?: still| basically| pretty much| practically| essentially| more or less|"
+    r" as good as)?|="
     r"( not)?) "
     r"(?:in|inside)\b(?! (?:order|case)\b)"
+)
+# ... or that it is out: "mostly in is still out as far as I'm concerned"
+_IS_OUT = re.compile(
+    r"(?:\b(?:is|are)|'s|'re|\bcounts? as|\bstill counts? as)(?: still)? "
+    r"(?:out|outside|a fail\w*)\b"
 )
 # a concession: whatever sticks out, it is in ("even if the tip sticks out", "even with a bit
 # hanging over the side")

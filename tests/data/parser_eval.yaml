@@ -3828,3 +3828,39 @@ meanings:
     phrasings:
       - you're swallowing the whole grape bunch and hitting the table, take less of it
       - just the top of the grapes is enough, don't grab so much of them
+  # ---------------------------------------------------------------- tune, forty-third batch:
+  # written after the forty-second batch's fixes: containment said by proportion, by where the
+  # object rests, and as a verdict on the last check
+  - id: t43_partly_proportion
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - if most of it is in the basket that's a pass
+      - majority inside is plenty
+      - 80 percent in should count as in
+  - id: t43_fully_proportion
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - half in isn't good enough, the whole thing has to be inside
+      - mostly in is still out as far as I'm concerned
+      - 100 percent inside or it fails
+  - id: t43_partly_resting
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - leaning on the rim with its bottom in the basket still counts
+      - a fruit propped against the basket wall with one end inside is fine by me
+  - id: t43_verdict_too_harsh
+    split: tune
+    context: {phase: collect, reasons: ['the banana is partly outside the basket']}
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: partly}]}
+    phrasings:
+      - you failed that for nothing, it's basically in
+      - come on, that's in, stop being so picky
+  - id: t43_verdict_too_soft
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, containment: fully}]}
+    phrasings:
+      - you passed the banana while half of it hung over the edge, that shouldn't pass
+      - calling that one in was too generous, it has to be all the way inside

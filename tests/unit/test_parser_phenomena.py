@@ -987,3 +987,19 @@ def test_what_it_has_is_its_look(parser: EmbeddedParser) -> None:
     assert entry.trigger.objects == ["avocado"]
     assert isinstance(entry.correction, SegmentationPrompt)
     assert "bumpy" in entry.correction.prompt
+
+
+@pytest.mark.parametrize(
+    ("text", "way"),
+    [
+        ("majority inside is plenty", Containment.partly),
+        ("you failed that for nothing, it's basically in", Containment.partly),
+        ("mostly in is still out as far as I'm concerned", Containment.fully),
+    ],
+)
+def test_containment_said_by_proportion_or_verdict(
+    parser: EmbeddedParser, text: str, way: Containment
+) -> None:
+    adj = stored(parser, text)
+    assert isinstance(adj, CriterionEdit), text
+    assert adj.containment is way, (text, adj)
