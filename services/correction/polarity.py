@@ -241,8 +241,8 @@ _IS_IN = re.compile(
 )
 # ... or that it is out: "mostly in is still out as far as I'm concerned"
 _IS_OUT = re.compile(
-    r"(?:\b(?:is|are)|'s|'re|\bcounts? as|\bstill counts? as)(?: still)? "
-    r"(?:out|outside|a fail\w*)\b"
+    r"\b(?:partly|partially|half|halfway|mostly|most of it|majority|almost|nearly) (?:in|inside) "
+    r"(?:is|counts as|=) (?:still )?(?:out|outside|a fail\w*)\b"
 )
 # a concession: whatever sticks out, it is in ("even if the tip sticks out", "even with a bit
 # hanging over the side")
