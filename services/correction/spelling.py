@@ -106,9 +106,19 @@ class Speller:
         no object's name goes."""
         if len(word) < 3 or not word.isalpha() or self.whole_word(word):
             return word
-        if self.known(word):  # a stem and a suffix: only a slip of an object's name
+        if self.known(word):  # a stem and a suffix: only a slip of an object's name ...
             name = [n for n in self.names if edit_distance(word, n, 1) <= 1]
-            return name[0] if len(name) == 1 else word
+            if len(name) == 1:
+                return name[0]
+            # ... or of a key word with the same stem and a letter more ("manualy": manually)
+            longer = [
+                k
+                for k in self.keywords
+                if len(k) == len(word) + 1
+                and k.startswith(word[:-1])
+                and edit_distance(word, k, 1) == 1
+            ]
+            return longer[0] if len(longer) == 1 else word
         limit = 2 if len(word) >= 7 else 1
         near = [
             k

@@ -3864,3 +3864,61 @@ meanings:
     phrasings:
       - you passed the banana while half of it hung over the edge, that shouldn't pass
       - calling that one in was too generous, it has to be all the way inside
+  # ---------------------------------------------------------------- tune, forty-fourth batch:
+  # written after the forty-third batch's fixes: two corrections of different kinds in one
+  # message, among them the settings added last (speed, settle time)
+  - id: t44_speed_and_grip
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: speed, slower: true, near: basket}, {kind: grip, grip: gentle, objects: [grape]}]
+    phrasings:
+      - slow down near the basket and go easier on the grapes
+      - grapes need a lighter touch, also take it slower by the basket
+  - id: t44_settle_and_containment
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: settle_time, seconds: 3}, {kind: criterion, phase: collect, containment: partly}]
+    phrasings:
+      - wait 3 seconds before checking, and partly inside is fine
+      - give it 3 s to settle; a bit sticking out still counts as in
+  - id: t44_skip_and_priority
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: skip, objects: [chili]}, {kind: priority, order: first, objects: [plate]}]
+    phrasings:
+      - forget the chili and start with the plate
+      - plate first from now on, and leave the chili alone
+  - id: t44_retry_and_arm
+    split: tune
+    expect:
+      kind: persistent
+      entries: [{kind: retry_limit, limit: 2}, {kind: arm, arm: left, objects: [pepper]}]
+    phrasings:
+      - two attempts max, and use the left arm for the pepper
+      - left hand for the pepper; retry only twice
+  # ---------------------------------------------------------------- tune, forty-fifth batch:
+  # written after the forty-fourth batch's fixes: resets done by hand, one-off shifts and
+  # taking a rule back, said tersely and with slips
+  - id: t45_by_hand
+    split: tune
+    context: {phase: reset, reasons: ['the reset could not move the plate out of the basket']}
+    expect: {kind: one_shot, entries: [{kind: physical_reset}]}
+    phrasings:
+      - i took everything out myself, go on
+      - done by hand, table's clear, continue
+      - sorted it manualy, carry on
+  - id: t45_nudge_terse
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dy: 1}]}
+    phrasings:
+      - shift a couple cm left this once
+      - this time aim 2cm more to the left
+  - id: t45_nudge_away
+    split: tune
+    expect: {kind: one_shot, entries: [{kind: nudge, dx: 1}]}
+    phrasings:
+      - just this once reach a bit further away from yourself
+      - this try only, aim 1 cm farther out

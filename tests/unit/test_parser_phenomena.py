@@ -1003,3 +1003,10 @@ def test_containment_said_by_proportion_or_verdict(
     adj = stored(parser, text)
     assert isinstance(adj, CriterionEdit), text
     assert adj.containment is way, (text, adj)
+
+
+def test_a_slip_that_reads_as_a_stem_and_suffix_is_the_key_word() -> None:
+    """ "manualy" is "manual" + "y" to a suffix rule, but one letter short of "manually"."""
+    speller = Speller(["manually"], english=frozenset({"manual", "sorted", "it"}))
+    assert speller.correct("sorted it manualy") == "sorted it manually"
+    assert speller.correct("the manual way") == "the manual way"
