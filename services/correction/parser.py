@@ -237,12 +237,13 @@ def _attributes(text: str) -> list[str]:
 
 # "the left arm", "the right one", "use the left" (at a clause's end)
 _ARM_NAMED = re.compile(
-    r"\b(left|right)(?: (?:arm|hand|one|gripper|side arm)\b|(?=\s*(?:[,;.!?]|$)))"
+    r"\b(?:(?:arm|hand|gripper) on the (left|right)\b|(left|right)(?:-hand(?:ed)?)?"
+    r"(?: (?:arm|hand|one|gripper|side arm|side)\b|(?=\s*(?:[,;.!?]|$))))"
 )
 # said right after the arm: it should not be used ("the right arm shouldn't pick the chili")
 _ARM_REFUSED = re.compile(
     r"\s+(?:should ?n'?t|should not|must ?n'?t|must not|can'?t|cannot|can not|may not|"
-    r"is not|isn'?t|won'?t|never|keeps? (?:missing|failing))\b"
+    r"is not|isn'?t|won'?t|never|keeps? (?:missing|failing|fumbling|dropping|botching))\b"
 )
 
 
@@ -252,10 +253,11 @@ def _arm(text: str) -> Arm | None:
     t = text.lower().replace("\u2019", "'")
     said: set[Arm] = set()
     for m in _ARM_NAMED.finditer(t):
-        arm = Arm(m.group(1))
+        arm = Arm(m.group(1) or m.group(2))
         clause = re.split(r"[,;.!?]|\bbut\b|\bso\b", t[: m.start()])[-1]
         negated = re.search(
-            r"\b(not|never|don'?t|do not|no|avoid|instead of|rather than|stop)\b", clause
+            r"\b(not|never|don'?t|do not|no|avoid|instead of|rather than|stop|away from)\b",
+            clause,
         ) or _ARM_REFUSED.match(t, m.end())
         said.add((Arm.right if arm is Arm.left else Arm.left) if negated else arm)
     return said.pop() if len(said) == 1 else None

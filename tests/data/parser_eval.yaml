@@ -3922,3 +3922,26 @@ meanings:
     phrasings:
       - just this once reach a bit further away from yourself
       - this try only, aim 1 cm farther out
+  # ---------------------------------------------------------------- tune, forty-sixth batch:
+  # written after the forty-fifth batch's fixes: arms said by side or by role, and arm
+  # answers to an ALERT
+  - id: t46_arm_side
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: right, objects: [banana]}]}
+    phrasings:
+      - the right side should handle the banana
+      - bananas go to the right-hand arm from now on
+      - let the arm on the right do the banana
+  - id: t46_arm_negated
+    split: tune
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [gourd]}]}
+    phrasings:
+      - the right arm keeps fumbling the gourd, it's not its job anymore
+      - take the gourd away from the right arm
+  - id: t46_arm_answer_there
+    split: tune
+    context: {phase: collect, arms: {plate: right}, reasons: ['the plate could not be reached by the right arm']}
+    expect: {kind: persistent, entries: [{kind: arm, arm: left, objects: [plate]}]}
+    phrasings:
+      - the left one can reach it from there
+      - try it from the other side

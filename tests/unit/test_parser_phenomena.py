@@ -1010,3 +1010,18 @@ def test_a_slip_that_reads_as_a_stem_and_suffix_is_the_key_word() -> None:
     speller = Speller(["manually"], english=frozenset({"manual", "sorted", "it"}))
     assert speller.correct("sorted it manualy") == "sorted it manually"
     assert speller.correct("the manual way") == "the manual way"
+
+
+@pytest.mark.parametrize(
+    ("text", "arm"),
+    [
+        ("the right side should handle the banana", Arm.right),
+        ("let the arm on the right do the banana", Arm.right),
+        ("bananas go to the right-hand arm from now on", Arm.right),
+        ("take the banana away from the right arm", Arm.left),
+        ("the right arm keeps fumbling the banana, it's not its job anymore", Arm.left),
+    ],
+)
+def test_an_arm_said_by_side_or_taken_away(parser: EmbeddedParser, text: str, arm: Arm) -> None:
+    adj = stored(parser, text)
+    assert adj == ArmChoice(arm=arm), text
