@@ -603,6 +603,12 @@ class EmbeddedParser:
                     "collection verification",
                     "objects must be entirely inside",
                 )
+            case "relax_reset" if (
+                reset_polarity(low) is None and NOTE_STATE.search(low) and REQUIREMENT.search(low)
+            ):
+                # "after the reset the chili should be lying flat": how the objects lie, no
+                # word of where they go back to: a note for the reset check
+                return self._note(utt, req)
             case "relax_reset":
                 way = reset_polarity(low)
                 if re.search(

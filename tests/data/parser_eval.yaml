@@ -3945,3 +3945,19 @@ meanings:
     phrasings:
       - the left one can reach it from there
       - try it from the other side
+  # ---------------------------------------------------------------- tune, forty-seventh batch:
+  # written after the forty-sixth batch's fixes: requirements on the result that no setting
+  # holds, for the collection and for the reset
+  - id: t47_note_collect
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: collect, note: true}]}
+    phrasings:
+      - the grapes have to lie flat on the basket floor, not wedged on their side
+      - make sure nothing ends up on top of the banana in the basket
+      - the plate must not be upside down in the basket
+  - id: t47_note_reset
+    split: tune
+    expect: {kind: persistent, entries: [{kind: criterion, phase: reset, note: true}]}
+    phrasings:
+      - after the reset the chili should be lying flat, not propped on the pepper
+      - during resets the objects must not end up touching each other on the table

@@ -1025,3 +1025,12 @@ def test_a_slip_that_reads_as_a_stem_and_suffix_is_the_key_word() -> None:
 def test_an_arm_said_by_side_or_taken_away(parser: EmbeddedParser, text: str, arm: Arm) -> None:
     adj = stored(parser, text)
     assert adj == ArmChoice(arm=arm), text
+
+
+def test_how_objects_lie_after_a_reset_is_a_reset_note(parser: EmbeddedParser) -> None:
+    adj = stored(
+        parser, "after the reset the chili should be lying flat, not propped on the pepper"
+    )
+    assert isinstance(adj, CriterionEdit)
+    assert adj.phase == "reset"
+    assert adj.note and adj.reset_mode is None
