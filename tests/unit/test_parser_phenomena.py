@@ -1033,4 +1033,5 @@ def test_how_objects_lie_after_a_reset_is_a_reset_note(parser: EmbeddedParser) -
     )
     assert isinstance(adj, CriterionEdit)
     assert adj.phase == "reset"
-    assert adj.note and adj.reset_mode is None
+    assert adj.note
+    assert adj.reset_mode is None
