@@ -1613,6 +1613,8 @@ NOTE_STATE = re.compile(
 PARTLY_IN = re.compile(
     r"\b(sticks? out|sticking out|poke\w*|partly|partial\w*|overhang\w*|hang\w* over|"
     r"all the way in\w*|(?:fully|completely|entirely|half|mostly) in\w*|outside|"
+    # contact with the inside is enough: "as long as it's touching the floor of the basket"
+    r"(?:touch\w*|in contact with) the (?:inside|floor|bottom|base) of|"
     # touching the rim is how it lies, not how far in it is
     r"(?<!touching the )(?<!touches the )(?<!touch the )(?<!against the )(?:rim|edge))\b"
 )

@@ -97,6 +97,10 @@ _PERMIT = re.compile(
     r"\b(?:can|may|could|is allowed to|are allowed to|gets? to) "
     r"(?:\w+ )?" + _STICK_OUT
 )
+_CONTACT = re.compile(
+    r"\b(?:touch\w*|in contact with) the (?:inside|floor|bottom|base) of the "
+    r"(?:basket|box|container|bin)\b"
+)
 _OBLIGE = re.compile(
     r"\b(must|has to|have to|had to|needs? to|need for|required?|requires?|insist\w*|"
     r"only counts?|want every(?:thing)?|whole object|completely|entirely|fully|wholly|perfectly|"
@@ -172,6 +176,8 @@ def containment_polarity(text: str) -> Polarity | None:
         votes.append("tighten" if _negated(low, m.start()) else "relax")
     for _ in _PROHIBIT.finditer(low):
         votes.append("tighten")
+    for m in _CONTACT.finditer(low):  # touching the inside of it is enough: partly in counts
+        votes.append("tighten" if _negated(low, m.start()) else "relax")
     for m in _PERMIT.finditer(low):
         if not _negated(low, m.start()):
             votes.append("relax")

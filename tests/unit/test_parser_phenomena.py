@@ -1035,3 +1035,10 @@ def test_how_objects_lie_after_a_reset_is_a_reset_note(parser: EmbeddedParser) -
     assert adj.phase == "reset"
     assert adj.note
     assert adj.reset_mode is None
+
+
+def test_touching_the_inside_is_enough_relaxes(parser: EmbeddedParser) -> None:
+    adj = stored(parser, "just check whether it's touching the inside of the basket")
+    assert isinstance(adj, CriterionEdit)
+    assert adj.containment is Containment.partly
+    assert not adj.note
