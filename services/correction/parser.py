@@ -1786,9 +1786,8 @@ CUES = {
     "undo": re.compile(
         r"\b(undo|take (?:that |it )?back|like before|as before|revert\w*|cancel\w*|go back to)\b"
     ),
-    "speed": re.compile(
-        r"\b(slow\w*|faster|speed\w*|quicker|bump\w*|knock\w*|pace)\b|" + SPEED_WORDS.pattern
-    ),
+    # the speed's own words (SPEED_WORDS: slower, faster, rushing ...) and its troubles
+    "speed": re.compile(r"\b(speed\w*|bump\w*|knock\w*|pace)\b|" + SPEED_WORDS.pattern),
     "settle_time": re.compile(
         r"\b(wait|settle\w*|pause|delay\w*|hold off)\b.*\b(s|sec\w*|seconds?)\b|"
         r"\b(s|sec\w*|seconds?) (?:after|before)\b|"
