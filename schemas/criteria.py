@@ -3,7 +3,7 @@
 The plan's collection and reset criteria, as corrected during a run, are the single source of
 what "success" means: the VLM gets :func:`render_prompt` of the criterion in force, and the
 embedded scene judge evaluates the very same object. Corrections edit fields (``containment``,
-``mode``) or append operator ``notes``; the prompt follows.
+``containment_by_object``, ``mode``) or append operator ``notes``; the prompt follows.
 """
 
 from __future__ import annotations
@@ -38,12 +38,17 @@ class CollectionCriterion(Wire):
     objects: list[str] = Field(min_length=1)
     container: str
     containment: Containment = Containment.fully
+    # one object's own containment (overrides ``containment``): "the pepper may hang over"
+    containment_by_object: dict[str, Containment] = Field(default_factory=dict)
     # category-wise sorting: object -> its own container (overrides ``container``)
     assignments: dict[str, str] = Field(default_factory=dict)
     notes: list[str] = Field(default_factory=list)
 
     def container_of(self, obj: str) -> str:
         return self.assignments.get(obj, self.container)
+
+    def containment_of(self, obj: str) -> Containment:
+        return self.containment_by_object.get(obj, self.containment)
 
 
 class ResetMode(StrEnum):
@@ -73,6 +78,10 @@ def _names(objects: list[str]) -> str:
     return "the " + ", the ".join(items[:-1]) + f" and the {items[-1]}"
 
 
+def _cap(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
 def render_prompt(c: CollectionCriterion | ResetCriterion) -> str:
     """The verification prompt of a criterion; ends with the YES/NO instruction."""
     if isinstance(c, CollectionCriterion):
@@ -82,11 +91,20 @@ def render_prompt(c: CollectionCriterion | ResetCriterion) -> str:
         where = "; ".join(
             f"{_names(objs)} inside the {cont.replace('_', ' ')}" for cont, objs in groups.items()
         )
-        if c.containment is Containment.fully:
+        partly = [o for o in c.objects if c.containment_of(o) is Containment.partly]
+        fully = [o for o in c.objects if o not in partly]
+        if not partly:
             rule = "An object counts as inside only if it is entirely within the container."
             ask = f"Are all of these objects fully placed: {where}?"
-        else:
+        elif not fully:
             rule = "An object counts as inside the container if any part of it is inside."
+            ask = f"Are all of these objects placed: {where}?"
+        else:
+            rule = (
+                f"{_cap(_names(partly))} may be partly inside: any part inside its "
+                f"container counts. {_cap(_names(fully))} must be fully inside, "
+                "entirely within its container."
+            )
             ask = f"Are all of these objects placed: {where}?"
     else:
         cont = c.container.replace("_", " ")

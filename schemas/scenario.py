@@ -35,6 +35,8 @@ class HumanCriterion(Wire):
 
     container: str
     containment: Containment = Containment.fully
+    # one object's own containment (overrides ``containment``), as in a collection criterion
+    containment_by_object: dict[str, Containment] = Field(default_factory=dict)
     assignments: dict[str, str] = Field(default_factory=dict)  # object -> its container
     fully_fraction: float = Field(default=0.97, gt=0, le=1)  # "fully" means at least this
     partly_fraction: float = Field(default=0.05, ge=0, lt=1)  # "partly" means more than this
@@ -42,13 +44,16 @@ class HumanCriterion(Wire):
     def container_of(self, obj: str) -> str:
         return self.assignments.get(obj, self.container)
 
+    def containment_of(self, obj: str) -> Containment:
+        return self.containment_by_object.get(obj, self.containment)
+
     def success(self, truth: GroundTruth, objects: list[str]) -> bool:
         states = {o.name: o for o in truth.objects}
         for name in objects:
             o = states.get(name)
             if o is None or o.container != self.container_of(name):
                 return False
-            if self.containment is Containment.fully:
+            if self.containment_of(name) is Containment.fully:
                 if o.fraction_inside < self.fully_fraction:
                     return False
             elif o.fraction_inside <= self.partly_fraction:

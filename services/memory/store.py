@@ -15,6 +15,9 @@ trigger and correction are JSON on their line)::
     - created: 2026-12-14T05:20:00Z
     - active: true
 
+A trigger naming objects (``- trigger: {"objects": ["pepper"], "phase": "collect"}``) bounds a
+containment correction to those objects: the pepper may hang over the edge, the others not.
+
 Writes are atomic (temp file + rename) under an exclusive lock, so concurrent writers lose
 nothing; every change is appended to ``<file>.history.jsonl`` for audit. A hand edit is picked
 up on the next read (mtime); one that does not parse is reported with its line number and the

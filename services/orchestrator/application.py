@@ -5,7 +5,8 @@ one-shot adjustments to the round's tasks and criteria, plus the ids of the entr
 Per task: segmentation prompts substituted, depth offsets and grip per matching object, arm
 choice overridden (place coordinates re-expressed in the new arm's base frame), skipped
 objects dropped (from the tasks and from the criteria), order by priority. Criterion entries
-rewrite the criterion the verifier is asked with; a retry-limit entry sets N.
+rewrite the criterion the verifier is asked with (a containment entry whose trigger names
+objects, or their attributes, sets those objects' containment only); a retry-limit entry sets N.
 """
 
 from __future__ import annotations
@@ -74,6 +75,17 @@ def _task_near(plan: Plan, t: PickPlaceTask, obj: str) -> list[str]:
             if np.hypot(x - cx, y - cy) < NEAR_M and c not in near
         ]
     return near
+
+
+def _triggered(plan: Plan, e: MemoryEntry, objects: list[str]) -> list[str]:
+    """The criterion's objects an entry's trigger names or describes (by attributes)."""
+    return [
+        o
+        for o in objects
+        if matches(
+            e.trigger, Situation(object=o, phase="collect", scene=plan.scene, near=_near(plan, o))
+        )
+    ]
 
 
 def _switch_arm(plan: Plan, t: PickPlaceTask, arm: Arm) -> PickPlaceTask:
@@ -149,8 +161,20 @@ def apply_memory(
         if isinstance(c, CriterionEdit):
             upd: dict[str, object] = {}
             if c.phase == "collect":
-                if c.containment is not None:
+                named = bool(e.trigger.objects or e.trigger.attributes)
+                mine = _triggered(plan, e, collection.objects) if named else []
+                if named and not mine:
+                    continue  # about objects this run does not have: it does not apply
+                if c.containment is not None and named:
+                    # "the pepper may hang over the edge": that object's containment only
+                    upd["containment_by_object"] = {
+                        **collection.containment_by_object,
+                        **dict.fromkeys(mine, c.containment),
+                    }
+                elif c.containment is not None:
+                    # a rule for every object: later than any one object's, so it replaces them
                     upd["containment"] = c.containment
+                    upd["containment_by_object"] = {}
                 if c.assignments:
                     upd["assignments"] = {**collection.assignments, **c.assignments}
                 if c.note:

@@ -1,9 +1,12 @@
 """Offline re-judging: episodes' final observations through the live verification service.
 
-    python -m services.recording.rejudge var/runs/<run> [--containment partly] [--prompt TEXT]
+    python -m services.recording.rejudge var/runs/<run> [--containment partly]
+        [--containment-of pepper=partly ...] [--prompt TEXT]
 
 The criterion defaults to the run's collection criterion as the operator left it (the
-journal's last correction); ``--containment`` / ``--prompt`` override it. Each episode's
+journal's last correction, one object's own containment included); ``--containment`` sets
+every object's, ``--containment-of`` one object's, ``--prompt`` replaces the rendered prompt
+(see :func:`override`). Each episode's
 ``result.json`` gets a :class:`schemas.run.Relabel` recording which criterion produced which
 outcome, and its ``outcome_label`` follows the new verdict.
 """
@@ -27,7 +30,7 @@ from services.bus import Bus, BusSettings, RpcError, load_settings
 from services.recording.episode import write_atomic
 from z2s.journal import Journal, replay
 
-__all__ = ["final_criterion", "main", "rejudge_episode"]
+__all__ = ["final_criterion", "main", "override", "rejudge_episode"]
 
 _OUTCOME = {
     VerdictValue.yes: OutcomeLabel.success,
@@ -41,6 +44,27 @@ def final_criterion(run_dir: Path) -> CollectionCriterion:
     if rec.collection_criterion is None:
         raise ValueError(f"{run_dir}: the run never confirmed a plan")
     return rec.collection_criterion
+
+
+def override(
+    criterion: CollectionCriterion, containment: str | None, per_object: list[str]
+) -> CollectionCriterion:
+    """The criterion with the command line's containment: ``containment`` for every object
+    (one object's own rule dropped), then each ``OBJECT=fully|partly`` for that object."""
+    if containment:
+        criterion = criterion.model_copy(
+            update={"containment": Containment(containment), "containment_by_object": {}}
+        )
+    own = dict(criterion.containment_by_object)
+    for item in per_object:
+        obj, _, way = item.partition("=")
+        if obj not in criterion.objects or way not in {c.value for c in Containment}:
+            raise ValueError(
+                f"--containment-of {item!r}: expected OBJECT=fully|partly with OBJECT one of "
+                f"{', '.join(criterion.objects)}"
+            )
+        own[obj] = Containment(way)
+    return criterion.model_copy(update={"containment_by_object": own})
 
 
 def label_criterion(ep: EpisodeResult) -> CollectionCriterion:
@@ -82,9 +106,11 @@ async def rejudge_episode(
 
 async def _main(args: argparse.Namespace) -> int:
     run_dir = Path(args.run)
-    criterion = final_criterion(run_dir)
-    if args.containment:
-        criterion = criterion.model_copy(update={"containment": Containment(args.containment)})
+    try:
+        criterion = override(final_criterion(run_dir), args.containment, args.containment_of)
+    except ValueError as exc:
+        print(exc, file=sys.stderr)
+        return 2
     async with Bus(load_settings(BusSettings), "rejudge", declare_alive=False) as bus:
         if await bus.watch_alive().wait_for({"verification"}, 15):
             print("the verification service is not running", file=sys.stderr)
@@ -112,6 +138,13 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="z2s rejudge")
     p.add_argument("run", help="a run folder, var/runs/<run_id>")
     p.add_argument("--containment", choices=[c.value for c in Containment])
+    p.add_argument(
+        "--containment-of",
+        action="append",
+        default=[],
+        metavar="OBJECT=WAY",
+        help="one object's containment (fully or partly); repeat for more objects",
+    )
     p.add_argument("--prompt", help="override the prompt rendered from the criterion")
     return asyncio.run(_main(p.parse_args(argv)))
 

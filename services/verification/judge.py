@@ -3,12 +3,13 @@ the simulator's state, with the ambiguity a camera has.
 
 It evaluates exactly the criterion object the VLM prompt is rendered from (never a scenario's
 hidden human criterion): "fully inside" rejects an object that is half in, "any part inside
-counts" accepts it. Like a camera, it sees containment with noise (borderline objects can go
-either way; an object deep in a container can look out of it from above), and positions to a
-few millimetres. It answers "YES. <sentence>" / "NO. <sentence>", so the same parser reads
-both backends. A criterion carrying operator notes (requirements in plain words, e.g. "the
-plate has to end up face down") that the judge cannot evaluate is answered "I cannot tell"
-(UNKNOWN) where it would otherwise pass.
+counts" accepts it, object by object (``containment_of``: a rule may relax the pepper alone).
+Like a camera, it sees containment with noise (borderline objects can go either way; an object
+deep in a container can look out of it from above), and positions to a few millimetres. It
+answers "YES. <sentence>" / "NO. <sentence>", so the same parser reads both backends. A
+criterion carrying operator notes (requirements in plain words, e.g. "the plate has to end up
+face down") that the judge cannot evaluate is answered "I cannot tell" (UNKNOWN) where it
+would otherwise pass.
 """
 
 from __future__ import annotations
@@ -67,8 +68,8 @@ def _cannot_see(names: list[str]) -> str:
     return f"I cannot see the {_and(names)} on the table or in any container"
 
 
-def _and(names: list[str]) -> str:
-    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or the " + names[-1]
+def _and(names: list[str], word: str = "or") -> str:
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + f" {word} the " + names[-1]
 
 
 def _collection(
@@ -89,12 +90,19 @@ def _collection(
                 if where and where != cont
                 else f"the {name} is not in the {label}"
             )
-        elif c.containment is Containment.fully and f < FULLY_INSIDE:
+        elif c.containment_of(name) is Containment.fully and f < FULLY_INSIDE:
             problems.append(f"the {name} is only partly inside the {label} (about {f:.0%})")
     if problems:
         return "NO. " + _sentence(problems)
-    how = "fully " if c.containment is Containment.fully else ""
-    return f"YES. All {len(c.objects)} objects are {how}inside their containers."
+    fully = [n for n in c.objects if c.containment_of(n) is Containment.fully]
+    if len(fully) == len(c.objects):
+        return f"YES. All {len(c.objects)} objects are fully inside their containers."
+    if not fully:
+        return f"YES. All {len(c.objects)} objects are inside their containers."
+    return (
+        f"YES. All {len(c.objects)} objects are inside their containers, "
+        f"the {_and(fully, 'and')} fully."
+    )
 
 
 def _reset(c: ResetCriterion, states: dict[str, ObjectState], rng: np.random.Generator) -> str:

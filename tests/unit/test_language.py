@@ -13,7 +13,13 @@ import numpy as np
 import pytest
 import yaml
 
-from schemas.criteria import CollectionCriterion, Containment, ResetCriterion, ResetMode
+from schemas.criteria import (
+    CollectionCriterion,
+    Containment,
+    ResetCriterion,
+    ResetMode,
+    render_prompt,
+)
 from schemas.manipulation import PickPlaceTask
 from schemas.memory import (
     ArmChoice,
@@ -37,7 +43,7 @@ from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser, extract_length_m
 from services.correction.service import check_bounds
 from services.memory.store import CorrectiveMemory
-from services.orchestrator.application import apply_memory
+from services.orchestrator.application import Round, apply_memory
 from tests.chat_server import ChatServer, chat_server
 from tests.conftest import REPO
 
@@ -423,3 +429,105 @@ def test_round_applies_memory_and_a_one_shot_only_where_given(tmp_path: Path) ->
         plan, PhaseKind.collect, plan.collection_criterion, plan.reset_criterion, mem.entries, []
     )
     assert {t.object: t for t in r2.tasks}["plate"].nudge_xy_m == (0.0, 0.0)
+
+
+def _two_object_plan() -> Plan:
+    """The banana and the pepper, to go into the basket."""
+    plan = _plan()
+    objects = ["banana", "pepper"]
+    tasks = [
+        t.model_copy(update={"object": o, "text_prompt": o})
+        for t, o in zip(plan.collection, objects, strict=False)
+    ]
+    start = {"banana": (0.3, 0.25), "pepper": (0.35, 0.1)}
+    return plan.model_copy(
+        update={
+            "objects": objects,
+            "collection": tasks,
+            "reset": tasks,
+            "collection_criterion": CollectionCriterion(objects=objects, container="basket"),
+            "reset_criterion": ResetCriterion(
+                objects=objects, container="basket", original_xy_m=start
+            ),
+        }
+    )
+
+
+def _criteria_round(plan: Plan, mem: CorrectiveMemory) -> Round:
+    return apply_memory(
+        plan, PhaseKind.collect, plan.collection_criterion, plan.reset_criterion, mem.entries
+    )
+
+
+def _store(tmp_path: Path, *rules: tuple[Trigger, CriterionEdit]) -> CorrectiveMemory:
+    mem = CorrectiveMemory(tmp_path / "corrective_memory.md")
+    new = [NewEntry(group="verification_prompts", trigger=t, correction=c) for t, c in rules]
+    mem.change(new, "test", [], [])
+    return mem
+
+
+def test_a_containment_rule_for_one_object_relaxes_that_object_only(tmp_path: Path) -> None:
+    # "the pepper may hang over the edge"
+    mem = _store(
+        tmp_path,
+        (
+            Trigger(objects=["pepper"], phase="collect"),
+            CriterionEdit(containment=Containment.partly),
+        ),
+    )
+    rnd = _criteria_round(_two_object_plan(), mem)
+    assert rnd.collection.containment_of("pepper") is Containment.partly
+    assert rnd.collection.containment_of("banana") is Containment.fully
+    assert rnd.applied == [mem.entries[0].id]
+    # the operator reading the memory file sees which object the rule is for
+    (line,) = [ln for ln in mem.path.read_text().splitlines() if ln.startswith("- trigger:")]
+    assert '"objects": ["pepper"]' in line
+
+
+def test_a_containment_rule_by_attributes_relaxes_the_objects_that_have_them(
+    tmp_path: Path,
+) -> None:
+    # "tall things may stick out": the pepper is tall, the banana is not
+    mem = _store(
+        tmp_path, (Trigger(attributes=["tall"]), CriterionEdit(containment=Containment.partly))
+    )
+    rnd = _criteria_round(_two_object_plan(), mem)
+    assert rnd.collection.containment_of("pepper") is Containment.partly
+    assert rnd.collection.containment_of("banana") is Containment.fully
+
+
+def test_a_containment_rule_for_an_object_the_run_lacks_changes_nothing(tmp_path: Path) -> None:
+    mem = _store(
+        tmp_path, (Trigger(objects=["plate"]), CriterionEdit(containment=Containment.partly))
+    )
+    rnd = _criteria_round(_two_object_plan(), mem)
+    assert rnd.collection == _two_object_plan().collection_criterion
+    assert rnd.applied == []
+
+
+def test_the_later_containment_rule_wins_for_the_objects_it_covers(tmp_path: Path) -> None:
+    pepper_partly = (Trigger(objects=["pepper"]), CriterionEdit(containment=Containment.partly))
+    all_fully = (Trigger(phase="collect"), CriterionEdit(containment=Containment.fully))
+    rnd = _criteria_round(_two_object_plan(), _store(tmp_path / "a", pepper_partly, all_fully))
+    assert rnd.collection.containment_of("pepper") is Containment.fully
+    all_partly = (Trigger(phase="collect"), CriterionEdit(containment=Containment.partly))
+    banana_fully = (Trigger(objects=["banana"]), CriterionEdit(containment=Containment.fully))
+    rnd = _criteria_round(_two_object_plan(), _store(tmp_path / "b", all_partly, banana_fully))
+    assert rnd.collection.containment_of("pepper") is Containment.partly
+    assert rnd.collection.containment_of("banana") is Containment.fully
+
+
+def test_reset_rules_set_the_reset_criterion_only(tmp_path: Path) -> None:
+    mem = _store(
+        tmp_path,
+        (Trigger(phase="reset"), CriterionEdit(phase="reset", reset_mode=ResetMode.any_outside)),
+        (Trigger(phase="reset"), CriterionEdit(phase="reset", note="the pepper lies on its side")),
+    )
+    plan = _two_object_plan()
+    rnd = apply_memory(
+        plan, PhaseKind.reset, plan.collection_criterion, plan.reset_criterion, mem.entries
+    )
+    assert rnd.reset.mode is ResetMode.any_outside
+    assert rnd.reset.notes == ["the pepper lies on its side"]
+    assert rnd.collection == plan.collection_criterion
+    assert "at least one of the banana and the pepper out of the basket" in render_prompt(rnd.reset)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import base64
 from collections.abc import Iterator
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,12 +18,16 @@ from schemas.criteria import (
     ResetMode,
     render_prompt,
 )
-from schemas.sim import GroundTruth, ObjectState
+from schemas.run import RunCreate
+from schemas.sim import Arm, GroundTruth, ObjectState
 from schemas.verification import VerdictValue
+from services.orchestrator.planner import Observation, embedded_plan
+from services.recording.rejudge import final_criterion, override
 from services.verification.judge import judge
 from services.verification.verdict import PREAMBLE, parse_verdict
 from services.verification.vlm import VLMClient
 from tests.chat_server import ChatServer, chat_server
+from z2s.journal import Journal
 
 pytestmark = pytest.mark.unit
 
@@ -120,6 +125,85 @@ def test_prompt_follows_the_criterion() -> None:
     )
     assert "any part of it is inside" in relaxed
     assert "A small offset still counts." in relaxed
+
+
+PEPPER_MAY_HANG_OVER = CollectionCriterion(
+    objects=["banana", "pepper"],
+    container="basket",
+    containment_by_object={"pepper": Containment.partly},
+)
+
+
+def test_prompt_says_which_object_may_be_partly_inside() -> None:
+    prompt = render_prompt(PEPPER_MAY_HANG_OVER)
+    assert "The pepper may be partly inside" in prompt
+    assert "The banana must be fully inside, entirely within its container" in prompt
+    assert "banana may" not in prompt
+    assert "fully placed" not in prompt  # not every object has to be fully in
+    assert prompt.endswith(ANSWER_INSTRUCTION)
+
+
+def test_judge_relaxes_containment_for_the_named_object_only() -> None:
+    pepper_half_in = _truth(banana=1.0, pepper=0.5)
+    banana_half_in = _truth(banana=0.5, pepper=1.0)
+    for seed in range(10):  # half in is never fully in, however the camera sees it
+        assert judge(PEPPER_MAY_HANG_OVER, banana_half_in, seed).startswith(
+            "NO. The banana is only partly inside the basket"
+        )
+    assert judge(PEPPER_MAY_HANG_OVER, pepper_half_in, 0) == (
+        "YES. All 2 objects are inside their containers, the banana fully."
+    )
+
+
+def test_judge_and_prompt_of_an_any_outside_reset() -> None:
+    c = ResetCriterion(objects=["banana", "pepper"], container="basket", mode=ResetMode.any_outside)
+    assert render_prompt(c).startswith(
+        "Is at least one of the banana and the pepper out of the basket and on the table?"
+    )
+    assert judge(c, _truth(banana=1.0, pepper=0.0), 0) == (
+        "YES. The pepper is out of the basket on the table."
+    )
+    assert judge(c, _truth(banana=1.0, pepper=1.0), 0) == "NO. Every object is still in the basket."
+    noted = c.model_copy(update={"notes": ["the pepper lies on its side"]})
+    assert "The pepper lies on its side." not in render_prompt(c)
+    assert "the pepper lies on its side." in render_prompt(noted)
+
+
+def test_rejudge_keeps_one_objects_containment_unless_overridden(tmp_path: Path) -> None:
+    T = {}
+    for arm, y in ((Arm.left, 0.3), (Arm.right, -0.3)):
+        m = np.eye(4)
+        m[:3, 3] = (0, y, 0.15)
+        T[arm] = m
+    start = {"banana": (0.3, 0.2), "pepper": (0.35, -0.2)}
+    obs = Observation("basket", ["banana", "pepper"], start, {"basket": (0.3, 0.0)}, T)
+    plan = embedded_plan("tidy up", obs)
+    journal = Journal(tmp_path / "journal.jsonl")
+    journal.append("run_created", t_ns=1, run_id="r1", create=RunCreate().model_dump(mode="json"))
+    journal.append("plan_confirmed", t_ns=2, plan=plan.model_dump(mode="json"))
+    # the round's criterion, memory applied: "the pepper may hang over the edge"
+    relaxed = plan.collection_criterion.model_copy(
+        update={"containment_by_object": {"pepper": Containment.partly}}
+    )
+    journal.append(
+        "attempt_started",
+        t_ns=3,
+        phase="collect",
+        k=0,
+        attempt=1,
+        collection=relaxed.model_dump(mode="json"),
+    )
+    criterion = final_criterion(tmp_path)
+    pepper_half_in = _truth(banana=1.0, pepper=0.5)
+    banana_half_in = _truth(banana=0.5, pepper=1.0)
+    assert judge(override(criterion, None, []), pepper_half_in, 0).startswith("YES")
+    assert judge(override(criterion, None, []), banana_half_in, 0).startswith("NO")
+    assert judge(override(criterion, "fully", []), pepper_half_in, 0).startswith(
+        "NO. The pepper is only partly inside"
+    )
+    assert judge(override(criterion, None, ["banana=partly"]), banana_half_in, 0).startswith("YES")
+    with pytest.raises(ValueError, match="--containment-of 'plate=partly'"):
+        override(criterion, None, ["plate=partly"])
 
 
 @pytest.fixture(scope="module")
