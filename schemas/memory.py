@@ -16,6 +16,7 @@ from pydantic import Field
 from schemas.base import Wire
 from schemas.criteria import Containment, ResetMode
 from schemas.sim import Arm
+from schemas.workspace import GUARDS
 
 __all__ = [
     "Adjustment",
@@ -33,6 +34,7 @@ __all__ = [
     "MemoryQuery",
     "NewEntry",
     "Nudge",
+    "OffsetM",
     "OneShot",
     "ParseRequest",
     "PhysicalIntervention",
@@ -44,6 +46,14 @@ __all__ = [
     "Skip",
     "Speed",
     "Trigger",
+]
+
+
+# an operator's shift of a grasp (deeper, higher) or of where it grasps (a nudge), in metres:
+# the workspace guard bounds it here, the one place; beyond it a reading is refused, never
+# clipped (the correction service says so)
+OffsetM = Annotated[
+    float, Field(ge=-GUARDS.depth_offset_abs_max_m, le=GUARDS.depth_offset_abs_max_m)
 ]
 
 
@@ -75,7 +85,7 @@ class SegmentationPrompt(Wire):
 
 class DepthOffset(Wire):
     kind: Literal["depth_offset"] = "depth_offset"
-    offset_m: float  # deeper along the approach; bounded by the workspace guards
+    offset_m: OffsetM  # deeper along the approach
 
 
 class Grip(Wire):
@@ -135,8 +145,8 @@ Adjustment = Annotated[
 
 class Nudge(Wire):
     kind: Literal["nudge"] = "nudge"
-    dx_m: float = 0.0  # world frame: +x away from the arms, +y to the left
-    dy_m: float = 0.0
+    dx_m: OffsetM = 0.0  # world frame: +x away from the arms, +y to the left
+    dy_m: OffsetM = 0.0
     objects: list[str] = Field(default_factory=list)
 
 

@@ -1,17 +1,21 @@
 """Any OpenAI-compatible LLM as the correction parser, with the ``Correction`` JSON schema as
 its response format, and the ALERT's context and the current memory in the request. The reply
 is validated by pydantic; an invalid one is re-asked once with the validation error. A reply
-that is still invalid, a timeout or an HTTP error raises :class:`LLMFailed`: the correction
-service then reads the sentence with the embedded parser, never with a guess.
+with a number beyond its bound (a depth offset past the workspace guard) is refused at once,
+not re-asked: asked again, a model would clip it. A reply that is still invalid, a timeout or an
+HTTP error raises :class:`LLMFailed`: the correction service then reads the sentence with the
+embedded parser, never with a guess.
 """
 
 from __future__ import annotations
 
 import json
+from typing import Any
 
 from pydantic import ValidationError
 
 from schemas.memory import Correction, ParseRequest
+from services.correction.bounds import refusal
 from z2s.chat import ChatClient, ChatError, ChatTimeout
 
 __all__ = ["SYSTEM_PROMPT", "LLMFailed", "LLMParser"]
@@ -31,8 +35,30 @@ SYSTEM_PROMPT = (
     "opposite of the sentence. 'state' is the ALERT being answered (its phase, reasons, "
     "objects, containers and the arm each object's task used): resolve 'it', 'that one' and "
     "'the other arm' from it. 'memory' holds the rules in force; a rule contradicting one of "
-    "them replaces it. Lengths are in metres. Reply with JSON only, matching the schema."
+    "them replaces it. A containment rule for some objects only names them in its trigger's "
+    "objects. Lengths are in metres; give every number as the operator said it, never clipped "
+    "to a limit (one beyond its limit is refused). Reply with JSON only, matching the schema."
 )
+
+
+_BOUNDS = frozenset({"minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"})
+
+
+def _unbounded(schema: dict[str, Any]) -> dict[str, Any]:
+    """The response schema without numeric bounds: a server that constrains decoding to the
+    schema would otherwise clip "8 cm deeper" to the guard; the reply is validated (and such a
+    number refused) against the full schema."""
+
+    def strip(node: Any) -> Any:
+        if isinstance(node, dict):
+            number = node.get("type") in ("number", "integer")
+            return {k: strip(v) for k, v in node.items() if not (number and k in _BOUNDS)}
+        if isinstance(node, list):
+            return [strip(v) for v in node]
+        return node
+
+    out: dict[str, Any] = strip(schema)
+    return out
 
 
 class LLMParser:
@@ -55,7 +81,9 @@ class LLMParser:
                 ),
             },
         ]
-        fmt = ChatClient.json_schema_format("Correction", Correction.model_json_schema())
+        fmt = ChatClient.json_schema_format(
+            "Correction", _unbounded(Correction.model_json_schema())
+        )
         for attempt in range(2):
             try:
                 text = await self.chat.complete(messages, response_format=fmt)
@@ -66,6 +94,9 @@ class LLMParser:
             try:
                 return Correction.model_validate_json(text)
             except ValidationError as exc:
+                refused = refusal(exc)
+                if refused is not None:
+                    return refused
                 if attempt == 0:
                     messages += [
                         {"role": "assistant", "content": text},

@@ -1,7 +1,8 @@
 """The correction service: ``correction/rpc/parse`` (ParseRequest -> Correction).
 
-Whatever the backend says, numbers are checked against the workspace guards here, so an
-out-of-range value from either backend is refused with a message, never clipped.
+Whatever the backend says, its numbers are held to their schema's bounds (the workspace guards
+among them, :mod:`schemas.memory`): a reading with a value beyond one, from either backend, is
+refused with a message (:mod:`services.correction.bounds`), never clipped, and never a crash.
 """
 
 from __future__ import annotations
@@ -9,34 +10,19 @@ from __future__ import annotations
 import asyncio
 import logging
 
+from pydantic import ValidationError
+
 from schemas import endpoints as ep
-from schemas.memory import Correction, CorrectionKind, DepthOffset, Nudge, ParseRequest
-from schemas.workspace import GUARDS
+from schemas.memory import Correction, ParseRequest
 from services.bus import Bus
+from services.correction.bounds import check_bounds, refusal
 from services.correction.config import CorrectionSettings
 from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser
 
-__all__ = ["CorrectionService", "check_bounds"]
+__all__ = ["CorrectionService"]
 
 log = logging.getLogger("z2s.correction")
-
-
-def check_bounds(c: Correction) -> Correction:
-    limit = GUARDS.depth_offset_abs_max_m
-    for adj in [e.correction for e in c.entries] + list(c.one_shot):
-        if isinstance(adj, DepthOffset) and abs(adj.offset_m) > limit:
-            return Correction(
-                kind=CorrectionKind.not_understood,
-                message=(
-                    f"Refused: depth offset {adj.offset_m:.3f} m exceeds |offset| <= {limit} m."
-                ),
-            )
-        if isinstance(adj, Nudge) and max(abs(adj.dx_m), abs(adj.dy_m)) > limit:
-            return Correction(
-                kind=CorrectionKind.not_understood, message=(f"Refused: a nudge beyond {limit} m.")
-            )
-    return c
 
 
 class CorrectionService:
@@ -64,13 +50,22 @@ class CorrectionService:
         await asyncio.Event().wait()
 
     async def parse(self, req: ParseRequest) -> Correction:
-        assert self.embedded is not None
         if self.llm is not None:
             try:
                 return check_bounds(await self.llm.parse(req))
             except LLMFailed as exc:
                 log.warning("%s; the embedded parser reads the sentence", exc)
-                c = await asyncio.to_thread(self.embedded.parse, req)
+                c = await self._embedded(req)
                 note = f" ({exc}; read by the embedded parser)"
                 return check_bounds(c.model_copy(update={"message": c.message + note}))
-        return check_bounds(await asyncio.to_thread(self.embedded.parse, req))
+        return check_bounds(await self._embedded(req))
+
+    async def _embedded(self, req: ParseRequest) -> Correction:
+        assert self.embedded is not None
+        try:
+            return await asyncio.to_thread(self.embedded.parse, req)
+        except ValidationError as exc:  # a number it read beyond its bound: refused, not a crash
+            refused = refusal(exc)
+            if refused is None:
+                raise
+            return refused

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from pydantic import ValidationError
 
 from schemas.criteria import (
     CollectionCriterion,
@@ -23,6 +24,7 @@ from schemas.criteria import (
 from schemas.manipulation import PickPlaceTask
 from schemas.memory import (
     ArmChoice,
+    Correction,
     CorrectionContext,
     CorrectionKind,
     CriterionEdit,
@@ -39,9 +41,10 @@ from schemas.memory import (
 )
 from schemas.run import PhaseKind, Plan
 from schemas.sim import Arm
+from schemas.workspace import GUARDS
+from services.correction.bounds import check_bounds, refusal
 from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser, extract_length_m
-from services.correction.service import check_bounds
 from services.memory.store import CorrectiveMemory
 from services.orchestrator.application import Round, apply_memory
 from tests.chat_server import ChatServer, chat_server
@@ -268,14 +271,66 @@ async def test_a_failing_llm_falls_back_to_the_embedded_parser_never_a_guess(
         await service.llm.aclose()
 
 
-def test_bounds_apply_to_llm_output_too() -> None:
-    from schemas.memory import Correction
-
-    bad = Correction(
-        kind=CorrectionKind.persistent,
-        entries=[NewEntry(group="grasp_policies", correction=DepthOffset(offset_m=0.2))],
+def test_a_number_beyond_its_bound_is_refused_never_clipped() -> None:
+    limit = GUARDS.depth_offset_abs_max_m  # the schema's bound is the workspace guard
+    assert DepthOffset(offset_m=-limit).offset_m == -limit
+    with pytest.raises(ValidationError) as deep:
+        DepthOffset(offset_m=0.08)
+    refused = refusal(deep.value)
+    assert refused is not None
+    assert refused.kind is CorrectionKind.not_understood
+    assert refused.message == f"Refused: depth offset 0.080 m exceeds |offset| <= {limit} m."
+    with pytest.raises(ValidationError) as far:
+        Nudge(dy_m=-0.2)
+    assert refusal(far.value) == Correction(
+        kind=CorrectionKind.not_understood,
+        message=f"Refused: a nudge of -0.200 m exceeds |nudge| <= {limit} m.",
     )
+    # a reading built without validation (an edited copy) is held to the schema once more
+    ok = Correction(
+        kind=CorrectionKind.persistent,
+        entries=[NewEntry(group="grasp_policies", correction=DepthOffset(offset_m=0.02))],
+    )
+    assert check_bounds(ok) is ok
+    edited = ok.entries[0].model_copy(
+        update={"correction": DepthOffset.model_construct(offset_m=0.2)}
+    )
+    bad = ok.model_copy(update={"entries": [edited]})
     assert check_bounds(bad).kind is CorrectionKind.not_understood
+    assert check_bounds(bad).message.startswith("Refused: depth offset 0.200 m exceeds")
+
+
+async def test_an_llm_reply_beyond_a_bound_is_refused_not_asked_again(server: ChatServer) -> None:
+    def reply(offset_m: float) -> str:
+        correction = {"kind": "depth_offset", "offset_m": offset_m}
+        entry = {
+            "group": "grasp_policies",
+            "trigger": {"objects": ["plate"]},
+            "correction": correction,
+        }
+        return json.dumps({"kind": "persistent", "entries": [entry], "message": "ok"})
+
+    server.script[:] = [reply(0.08), reply(0.05)]  # asked again, it would clip
+    n = len(server.requests)
+    llm = LLMParser(server.url("script"), "test-llm")
+    c = await llm.parse(ParseRequest(utterance="grasp the plate 8 cm deeper"))
+    await llm.aclose()
+    assert c.kind is CorrectionKind.not_understood
+    assert c.message.startswith("Refused: depth offset 0.080 m exceeds")
+    assert len(server.requests) - n == 1
+    # the schema the model answers in has no limit to clip a number to
+    assert "maximum" not in json.dumps(server.requests[n]["response_format"])
+
+
+def test_a_hand_edited_depth_offset_beyond_the_guard_is_reported(tmp_path: Path) -> None:
+    mem = CorrectiveMemory(tmp_path / "m.md")
+    mem.change(
+        [NewEntry(group="grasp_policies", correction=DepthOffset(offset_m=0.01))], "deeper", [], []
+    )
+    text = mem.path.read_text()
+    mem.path.write_text(text.replace('"offset_m": 0.01', '"offset_m": 0.3'))
+    assert mem.entries[0].correction == DepthOffset(offset_m=0.01)  # the last good one
+    assert "less than or equal to 0.05" in (mem.error or "")
 
 
 def test_hand_edit_is_picked_up_and_a_broken_one_reported_with_its_line(tmp_path: Path) -> None:
