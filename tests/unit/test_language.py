@@ -12,11 +12,19 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from pydantic import ValidationError
 
-from schemas.criteria import CollectionCriterion, Containment, ResetCriterion, ResetMode
+from schemas.criteria import (
+    CollectionCriterion,
+    Containment,
+    ResetCriterion,
+    ResetMode,
+    render_prompt,
+)
 from schemas.manipulation import PickPlaceTask
 from schemas.memory import (
     ArmChoice,
+    Correction,
     CorrectionContext,
     CorrectionKind,
     CriterionEdit,
@@ -33,11 +41,12 @@ from schemas.memory import (
 )
 from schemas.run import PhaseKind, Plan
 from schemas.sim import Arm
+from schemas.workspace import GUARDS
+from services.correction.bounds import check_bounds, refusal
 from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser, extract_length_m
-from services.correction.service import check_bounds
 from services.memory.store import CorrectiveMemory
-from services.orchestrator.application import apply_memory
+from services.orchestrator.application import Round, apply_memory
 from tests.chat_server import ChatServer, chat_server
 from tests.conftest import REPO
 
@@ -262,14 +271,66 @@ async def test_a_failing_llm_falls_back_to_the_embedded_parser_never_a_guess(
         await service.llm.aclose()
 
 
-def test_bounds_apply_to_llm_output_too() -> None:
-    from schemas.memory import Correction
-
-    bad = Correction(
-        kind=CorrectionKind.persistent,
-        entries=[NewEntry(group="grasp_policies", correction=DepthOffset(offset_m=0.2))],
+def test_a_number_beyond_its_bound_is_refused_never_clipped() -> None:
+    limit = GUARDS.depth_offset_abs_max_m  # the schema's bound is the workspace guard
+    assert DepthOffset(offset_m=-limit).offset_m == -limit
+    with pytest.raises(ValidationError) as deep:
+        DepthOffset(offset_m=0.08)
+    refused = refusal(deep.value)
+    assert refused is not None
+    assert refused.kind is CorrectionKind.not_understood
+    assert refused.message == f"Refused: depth offset 0.080 m exceeds |offset| <= {limit} m."
+    with pytest.raises(ValidationError) as far:
+        Nudge(dy_m=-0.2)
+    assert refusal(far.value) == Correction(
+        kind=CorrectionKind.not_understood,
+        message=f"Refused: a nudge of -0.200 m exceeds |nudge| <= {limit} m.",
     )
+    # a reading built without validation (an edited copy) is held to the schema once more
+    ok = Correction(
+        kind=CorrectionKind.persistent,
+        entries=[NewEntry(group="grasp_policies", correction=DepthOffset(offset_m=0.02))],
+    )
+    assert check_bounds(ok) is ok
+    edited = ok.entries[0].model_copy(
+        update={"correction": DepthOffset.model_construct(offset_m=0.2)}
+    )
+    bad = ok.model_copy(update={"entries": [edited]})
     assert check_bounds(bad).kind is CorrectionKind.not_understood
+    assert check_bounds(bad).message.startswith("Refused: depth offset 0.200 m exceeds")
+
+
+async def test_an_llm_reply_beyond_a_bound_is_refused_not_asked_again(server: ChatServer) -> None:
+    def reply(offset_m: float) -> str:
+        correction = {"kind": "depth_offset", "offset_m": offset_m}
+        entry = {
+            "group": "grasp_policies",
+            "trigger": {"objects": ["plate"]},
+            "correction": correction,
+        }
+        return json.dumps({"kind": "persistent", "entries": [entry], "message": "ok"})
+
+    server.script[:] = [reply(0.08), reply(0.05)]  # asked again, it would clip
+    n = len(server.requests)
+    llm = LLMParser(server.url("script"), "test-llm")
+    c = await llm.parse(ParseRequest(utterance="grasp the plate 8 cm deeper"))
+    await llm.aclose()
+    assert c.kind is CorrectionKind.not_understood
+    assert c.message.startswith("Refused: depth offset 0.080 m exceeds")
+    assert len(server.requests) - n == 1
+    # the schema the model answers in has no limit to clip a number to
+    assert "maximum" not in json.dumps(server.requests[n]["response_format"])
+
+
+def test_a_hand_edited_depth_offset_beyond_the_guard_is_reported(tmp_path: Path) -> None:
+    mem = CorrectiveMemory(tmp_path / "m.md")
+    mem.change(
+        [NewEntry(group="grasp_policies", correction=DepthOffset(offset_m=0.01))], "deeper", [], []
+    )
+    text = mem.path.read_text()
+    mem.path.write_text(text.replace('"offset_m": 0.01', '"offset_m": 0.3'))
+    assert mem.entries[0].correction == DepthOffset(offset_m=0.01)  # the last good one
+    assert "less than or equal to 0.05" in (mem.error or "")
 
 
 def test_hand_edit_is_picked_up_and_a_broken_one_reported_with_its_line(tmp_path: Path) -> None:
@@ -423,3 +484,105 @@ def test_round_applies_memory_and_a_one_shot_only_where_given(tmp_path: Path) ->
         plan, PhaseKind.collect, plan.collection_criterion, plan.reset_criterion, mem.entries, []
     )
     assert {t.object: t for t in r2.tasks}["plate"].nudge_xy_m == (0.0, 0.0)
+
+
+def _two_object_plan() -> Plan:
+    """The banana and the pepper, to go into the basket."""
+    plan = _plan()
+    objects = ["banana", "pepper"]
+    tasks = [
+        t.model_copy(update={"object": o, "text_prompt": o})
+        for t, o in zip(plan.collection, objects, strict=False)
+    ]
+    start = {"banana": (0.3, 0.25), "pepper": (0.35, 0.1)}
+    return plan.model_copy(
+        update={
+            "objects": objects,
+            "collection": tasks,
+            "reset": tasks,
+            "collection_criterion": CollectionCriterion(objects=objects, container="basket"),
+            "reset_criterion": ResetCriterion(
+                objects=objects, container="basket", original_xy_m=start
+            ),
+        }
+    )
+
+
+def _criteria_round(plan: Plan, mem: CorrectiveMemory) -> Round:
+    return apply_memory(
+        plan, PhaseKind.collect, plan.collection_criterion, plan.reset_criterion, mem.entries
+    )
+
+
+def _store(tmp_path: Path, *rules: tuple[Trigger, CriterionEdit]) -> CorrectiveMemory:
+    mem = CorrectiveMemory(tmp_path / "corrective_memory.md")
+    new = [NewEntry(group="verification_prompts", trigger=t, correction=c) for t, c in rules]
+    mem.change(new, "test", [], [])
+    return mem
+
+
+def test_a_containment_rule_for_one_object_relaxes_that_object_only(tmp_path: Path) -> None:
+    # "the pepper may hang over the edge"
+    mem = _store(
+        tmp_path,
+        (
+            Trigger(objects=["pepper"], phase="collect"),
+            CriterionEdit(containment=Containment.partly),
+        ),
+    )
+    rnd = _criteria_round(_two_object_plan(), mem)
+    assert rnd.collection.containment_of("pepper") is Containment.partly
+    assert rnd.collection.containment_of("banana") is Containment.fully
+    assert rnd.applied == [mem.entries[0].id]
+    # the operator reading the memory file sees which object the rule is for
+    (line,) = [ln for ln in mem.path.read_text().splitlines() if ln.startswith("- trigger:")]
+    assert '"objects": ["pepper"]' in line
+
+
+def test_a_containment_rule_by_attributes_relaxes_the_objects_that_have_them(
+    tmp_path: Path,
+) -> None:
+    # "tall things may stick out": the pepper is tall, the banana is not
+    mem = _store(
+        tmp_path, (Trigger(attributes=["tall"]), CriterionEdit(containment=Containment.partly))
+    )
+    rnd = _criteria_round(_two_object_plan(), mem)
+    assert rnd.collection.containment_of("pepper") is Containment.partly
+    assert rnd.collection.containment_of("banana") is Containment.fully
+
+
+def test_a_containment_rule_for_an_object_the_run_lacks_changes_nothing(tmp_path: Path) -> None:
+    mem = _store(
+        tmp_path, (Trigger(objects=["plate"]), CriterionEdit(containment=Containment.partly))
+    )
+    rnd = _criteria_round(_two_object_plan(), mem)
+    assert rnd.collection == _two_object_plan().collection_criterion
+    assert rnd.applied == []
+
+
+def test_the_later_containment_rule_wins_for_the_objects_it_covers(tmp_path: Path) -> None:
+    pepper_partly = (Trigger(objects=["pepper"]), CriterionEdit(containment=Containment.partly))
+    all_fully = (Trigger(phase="collect"), CriterionEdit(containment=Containment.fully))
+    rnd = _criteria_round(_two_object_plan(), _store(tmp_path / "a", pepper_partly, all_fully))
+    assert rnd.collection.containment_of("pepper") is Containment.fully
+    all_partly = (Trigger(phase="collect"), CriterionEdit(containment=Containment.partly))
+    banana_fully = (Trigger(objects=["banana"]), CriterionEdit(containment=Containment.fully))
+    rnd = _criteria_round(_two_object_plan(), _store(tmp_path / "b", all_partly, banana_fully))
+    assert rnd.collection.containment_of("pepper") is Containment.partly
+    assert rnd.collection.containment_of("banana") is Containment.fully
+
+
+def test_reset_rules_set_the_reset_criterion_only(tmp_path: Path) -> None:
+    mem = _store(
+        tmp_path,
+        (Trigger(phase="reset"), CriterionEdit(phase="reset", reset_mode=ResetMode.any_outside)),
+        (Trigger(phase="reset"), CriterionEdit(phase="reset", note="the pepper lies on its side")),
+    )
+    plan = _two_object_plan()
+    rnd = apply_memory(
+        plan, PhaseKind.reset, plan.collection_criterion, plan.reset_criterion, mem.entries
+    )
+    assert rnd.reset.mode is ResetMode.any_outside
+    assert rnd.reset.notes == ["the pepper lies on its side"]
+    assert rnd.collection == plan.collection_criterion
+    assert "at least one of the banana and the pepper out of the basket" in render_prompt(rnd.reset)
