@@ -11,10 +11,11 @@ import numpy as np
 import yaml
 
 from bench.harness import REPO, print_table
-from bench.parser_eval import score
+from bench.parser_eval import Outcome, Parses, load_corpus, load_meanings, score
 from schemas.criteria import Containment
 from schemas.memory import CorrectionContext, CorrectionKind, CriterionEdit, ParseRequest
 from services.correction.parser import EmbeddedParser
+from services.correction.reader import LearnedReader
 
 CTX = CorrectionContext(
     objects=["banana", "grape", "pepper", "chili", "avocado", "gourd", "carambola", "plate"],
@@ -22,8 +23,65 @@ CTX = CorrectionContext(
 )
 
 
+def _row(name: str, split: str, part: list[Outcome]) -> list[object]:
+    n = len(part) or 1
+    wrong = sum(o.stored_wrong for o in part)
+    return [
+        name,
+        split,
+        len(part),
+        len({o.meaning for o in part}),
+        f"{sum(o.intent_ok for o in part) / n:.1%}",
+        f"{sum(o.slots_ok for o in part) / n:.1%}",
+        sum(o.read_back for o in part),
+        sum(o.inverted for o in part),
+        f"{wrong} ({wrong / n:.1%})",
+    ]
+
+
+def corpus_tables(readers: dict[str, Parses]) -> None:
+    """The meaning-disjoint evaluation: the corpus's eval meanings (never trained or tuned on)
+    and the older file's eval meanings, for the learned reader and the rule parser alike."""
+    corpus = [m for m in load_corpus() if m["split"] == "eval"]
+    old = [m for m in load_meanings() if m["split"] == "eval"]
+    rows = []
+    kinds: dict[str, dict[str, list[bool]]] = {}
+    for name, reader in readers.items():
+        for split, meanings in (("corpus eval", corpus), ("parser_eval eval", old)):
+            outcomes = score(reader, meanings)
+            rows.append(_row(name, split, outcomes))
+            if split == "corpus eval":
+                for o in outcomes:
+                    kinds.setdefault(o.expected, {}).setdefault(name, []).append(o.slots_ok)
+    print_table(
+        "Operator sentences of meanings never trained or tuned on (tests/data/corpus, split by"
+        " meaning; tests/data/parser_eval.yaml's eval split)",
+        [
+            "reader",
+            "split",
+            "sentences",
+            "meanings",
+            "intent",
+            "intent + slots (target >= 90 %)",
+            "read back",
+            "inversions (target 0)",
+            "wrong rule stored (target <= 1 %)",
+        ],
+        rows,
+    )
+    print_table(
+        "Corpus eval split by expected reading (intent + slots)",
+        ["expected", *readers],
+        [
+            [k, *(f"{sum(v.get(r, []))}/{len(v.get(r, []))}" for r in readers)]
+            for k, v in sorted(kinds.items())
+        ],
+    )
+
+
 def main() -> None:
     parser = EmbeddedParser()
+    corpus_tables({"learned reader": LearnedReader(), "rule parser (baseline)": parser})
     rows = []
     for name in ("held_out_phrasings.yaml", "held_out_phrasings_v2.yaml"):
         data = yaml.safe_load(Path(REPO, "tests", "data", name).read_text())

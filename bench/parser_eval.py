@@ -14,6 +14,7 @@ from typing import Any, Protocol
 import yaml
 
 from schemas.memory import (
+    Adjustment,
     ArmChoice,
     Correction,
     CorrectionContext,
@@ -21,6 +22,7 @@ from schemas.memory import (
     CriterionEdit,
     DepthOffset,
     Grip,
+    MemoryEntry,
     Nudge,
     ParseRequest,
     Priority,
@@ -29,11 +31,21 @@ from schemas.memory import (
     SettleTime,
     Skip,
     Speed,
+    Trigger,
 )
 from schemas.sim import Arm
 from z2s.taxonomy import CATEGORIES
 
-__all__ = ["EVAL_PATH", "Outcome", "Parses", "load_meanings", "score", "score_sentence"]
+__all__ = [
+    "EVAL_PATH",
+    "Outcome",
+    "Parses",
+    "load_corpus",
+    "load_meanings",
+    "memory_entries",
+    "score",
+    "score_sentence",
+]
 
 EVAL_PATH = Path(__file__).resolve().parents[1] / "tests" / "data" / "parser_eval.yaml"
 DEFAULT_RANK = 50
@@ -57,17 +69,34 @@ class Outcome:
     stored_wrong: bool  # a persistent rule stored that the sentence did not mean
 
 
+CORPUS_PATH = EVAL_PATH.parent / "corpus"
+
+
 def load_meanings(path: Path = EVAL_PATH) -> list[dict[str, Any]]:
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
     return list(data["meanings"])
 
 
-def _context(ctx: dict[str, Any] | None) -> CorrectionContext:
+def load_corpus(path: Path = CORPUS_PATH) -> list[dict[str, Any]]:
+    """The correction corpus's meanings, each with its split from ``split.yaml``."""
+    splits = yaml.safe_load((path / "split.yaml").read_text(encoding="utf-8"))["splits"]
+    split_of = {i: name for name, ids in splits.items() for i in ids}
+    out: list[dict[str, Any]] = []
+    for f in sorted(path.glob("*.yaml")):
+        if f.name != "split.yaml":
+            for m in yaml.safe_load(f.read_text(encoding="utf-8"))["meanings"]:
+                out.append({**m, "split": split_of.get(m["id"], "unsplit"), "corpus": True})
+    return out
+
+
+def _context(ctx: dict[str, Any] | None, scene: bool = False) -> CorrectionContext:
+    """The ALERT of a meaning; the older file's ALERTs name no scene (every category is in it),
+    the corpus's name the objects of the phase's tasks (``scene``)."""
     ctx = ctx or {}
     return CorrectionContext(
         phase=ctx.get("phase"),
         reasons=list(ctx.get("reasons", [])),
-        objects=list(CATEGORIES),
+        objects=list(ctx.get("objects") or CATEGORIES) if scene else list(CATEGORIES),
         containers=list(ctx.get("containers", ["basket"])),
         arms={k: Arm(v) for k, v in ctx.get("arms", {}).items()},
     )
@@ -118,7 +147,7 @@ def _slots_match(want: dict[str, Any], got: Any, objects: list[str]) -> bool:
         case RetryLimit():
             return bool(got.limit == want["limit"])
         case SettleTime():
-            return abs(got.seconds - float(want["seconds"])) < 1e-6
+            return "seconds" not in want or abs(got.seconds - float(want["seconds"])) < 1e-6
         case SegmentationPrompt():
             return all(w in got.prompt.lower() for w in want.get("words", []))
         case Speed():
@@ -163,6 +192,50 @@ def _opposite(want: dict[str, Any], got: Any) -> bool:
     return False
 
 
+def memory_entries(memory: list[dict[str, Any]]) -> list[MemoryEntry]:
+    """The active rules a meaning lists under ``memory``, as Corrective Memory holds them."""
+    return [_memory_entry(m) for m in memory]
+
+
+def _memory_entry(m: dict[str, Any]) -> MemoryEntry:
+    kind = m["kind"]
+    adj: Adjustment
+    if kind == "criterion":
+        adj = CriterionEdit(
+            phase=m.get("phase", "collect"),
+            containment=m.get("containment"),
+            reset_mode=m.get("reset_mode"),
+            assignments=m.get("assignments", {}),
+            note="a note" if m.get("note") else None,
+        )
+    else:
+        make: dict[str, Any] = {
+            "depth_offset": lambda: DepthOffset(
+                offset_m=float(m.get("offset_m", 0.01)) * (1 if int(m.get("sign", 1)) > 0 else -1)
+            ),
+            "grip": lambda: Grip(grip=m["grip"]),
+            "arm": lambda: ArmChoice(arm=Arm(m["arm"])),
+            "skip": Skip,
+            "priority": lambda: Priority(rank=0 if m.get("order") == "first" else 99),
+            "retry_limit": lambda: RetryLimit(limit=int(m.get("limit", 3))),
+            "settle_time": lambda: SettleTime(seconds=float(m.get("seconds", 2.0))),
+            "speed": lambda: Speed(scale=0.5 if m.get("slower", True) else 1.0, near=m.get("near")),
+            "segmentation_prompt": lambda: SegmentationPrompt(
+                prompt=" ".join(m.get("words", ["object"]))
+            ),
+        }
+        adj = make[kind]()
+    return MemoryEntry(
+        id=m["id"],
+        group="",
+        trigger=Trigger(objects=list(m.get("objects", []))),
+        correction=adj,
+        scope="",
+        source_utterance=f"(rule {m['id']})",
+        created="2026-01-01T00:00:00Z",
+    )
+
+
 def _intent(kind: str, entries: Sequence[str]) -> str:
     return kind if not entries else f"{kind}:{'+'.join(sorted(entries))}"
 
@@ -170,7 +243,12 @@ def _intent(kind: str, entries: Sequence[str]) -> str:
 def score_sentence(parser: Parses, meaning: dict[str, Any], sentence: str) -> Outcome:
     expect = meaning["expect"]
     want_entries: list[dict[str, Any]] = list(expect.get("entries", []))
-    c = parser.parse(ParseRequest(utterance=sentence, context=_context(meaning.get("context"))))
+    memory = memory_entries(meaning.get("memory") or [])
+    ctx = _context(meaning.get("context"), scene=meaning.get("corpus", False))
+    req = ParseRequest(utterance=sentence, context=ctx, memory=memory)
+    c = parser.parse(req)
+    if expect["kind"] == "take_back":
+        return _score_take_back(meaning, sentence, c)
     got = _got(c)
     expected = _intent(expect["kind"], [w["kind"] for w in want_entries])
     got_intent = _intent(c.kind.value, [g.kind for g, _ in got])
@@ -206,6 +284,33 @@ def score_sentence(parser: Parses, meaning: dict[str, Any], sentence: str) -> Ou
         read_back=c.kind is CorrectionKind.read_back,
         inverted=inverted,
         stored_wrong=stored and not slots_ok,
+    )
+
+
+def _score_take_back(meaning: dict[str, Any], sentence: str, c: Correction) -> Outcome:
+    """Taking a rule back: exactly the meant entries deactivated and nothing added; or, where
+    two match, nothing changed (the reader asks)."""
+    expect = meaning["expect"]
+    gone = sorted(e.id for e in c.edits if e.active is False)
+    changed = bool(c.entries or c.one_shot or c.edits) and c.kind in (
+        CorrectionKind.persistent,
+        CorrectionKind.one_shot,
+    )
+    if expect.get("ask"):
+        ok = not changed
+    else:
+        ok = changed and gone == sorted(expect.get("deactivates", [])) and not c.entries
+    return Outcome(
+        meaning=meaning["id"],
+        split=meaning.get("split", ""),
+        sentence=sentence,
+        expected="take_back",
+        got="take_back" if c.edits else c.kind.value,
+        intent_ok=ok or (bool(c.edits) and not c.entries),
+        slots_ok=ok,
+        read_back=c.kind is CorrectionKind.read_back,
+        inverted=False,
+        stored_wrong=changed and not ok,
     )
 
 

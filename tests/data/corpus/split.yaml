@@ -4,7 +4,12 @@
 # kinds), 30 % of each signature with at least 3 meanings held out as `eval`.
 # The `eval` meanings are read only to report figures. Every look at them is recorded under
 # `looks` (who, when, what was seen, what was changed because of it).
-looks: []
+looks:
+- when: 2026-12-21 15:44 UTC
+  what: the first training's card printed one aggregate, the act-set accuracy of a frozen-encoder
+    head on the eval meanings (59 %); no eval sentence or per-meaning figure was read
+  changed: nothing because of it; the head was replaced by a fine-tuned one because the same
+    model fit only 80 % of its own training sentences
 splits:
   train:
   - arm_impossible

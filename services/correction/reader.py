@@ -1,0 +1,381 @@
+"""The learned reader: an operator sentence -> a Correction, with the decisions learned.
+
+Which acts a sentence makes, whether it is for this round only, and which named object each act
+is about come from the trained network (``model.py``); numbers, units, names and containers from
+the extractors; the ALERT being answered says what "it" is. A reading the network is unsure of
+is read back, never stored (``ReadingPolicy``), and a rule taken back is found among the active
+entries by the act it is and the objects it names; when two match, the reader asks which.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from schemas.criteria import Containment, ResetMode
+from schemas.memory import (
+    Adjustment,
+    ArmChoice,
+    Correction,
+    CorrectionContext,
+    CorrectionKind,
+    CriterionEdit,
+    DepthOffset,
+    EntryEdit,
+    Grip,
+    MemoryEntry,
+    NewEntry,
+    Nudge,
+    OneShot,
+    ParseRequest,
+    PhysicalIntervention,
+    Priority,
+    RetryLimit,
+    SegmentationPrompt,
+    SettleTime,
+    Skip,
+    Speed,
+    Trigger,
+)
+from schemas.sim import Arm
+from services.correction.acts import ACTS, NO_ACT, ONE_SHOT_ONLY, act_of
+from services.correction.corpus import model_text
+from services.correction.mentions import Mention, containers_named, object_mentions
+from services.correction.model import Reader, TokenEncoder, load_reader, token_encoder
+from services.correction.numbers import count_of, length_m, seconds_of, speed_scale
+from z2s.taxonomy import sorting_basket
+
+__all__ = ["LearnedReader", "ReadingPolicy"]
+
+PRONOUN = re.compile(r"\b(it|its|it's|that one|this one|them|they|those|these|that|this)\b")
+EVERY = re.compile(r"\b(everything|every\w*|all|anything|any object|each|whatever)\b")
+ONCE_KINDS = {"depth_offset", "arm", "nudge", "physical_reset"}
+DEFAULT_DEPTH_M = 0.01
+DEFAULT_NUDGE_M = 0.01
+DEFAULT_SETTLE_S = 2.0
+RANK = {"prio_first": 0, "prio_last": 99}
+
+
+@dataclass(frozen=True, slots=True)
+class ReadingPolicy:
+    """When a reading is acted on: an act is made at ``accept`` or above; any act between
+    ``doubt`` and ``sure`` (either way) makes the whole reading a read-back."""
+
+    accept: float = 0.5
+    doubt: float = 0.15
+    sure: float = 0.85
+
+    def unsure(self, probs: dict[str, float]) -> bool:
+        return any(self.doubt < p < self.sure for p in probs.values())
+
+
+class _Ask(Exception):  # noqa: N818 - a question back to the operator, not a failure
+    pass
+
+
+@dataclass(slots=True)
+class _Sentence:
+    text: str
+    ctx: CorrectionContext
+    memory: list[MemoryEntry]
+    mentions: list[Mention]
+    targets: dict[str, list[str]]  # act -> the objects tagged as its targets
+
+
+class LearnedReader:
+    """Reads a sentence with the trained network; the ``Parses`` protocol of the bench."""
+
+    def __init__(
+        self,
+        reader: Reader | None = None,
+        encoder: TokenEncoder | None = None,
+        policy: ReadingPolicy | None = None,
+    ) -> None:
+        self.reader = reader or load_reader()
+        self.encoder = encoder or token_encoder()
+        self.policy = policy or ReadingPolicy()
+
+    def parse(self, req: ParseRequest) -> Correction:
+        text = req.utterance.strip()
+        ctx = req.context
+        shown, shift = model_text(text, {"phase": ctx.phase})
+        enc = self.encoder.encode([shown])[0]
+        mentions = [m for m in object_mentions(text) if not ctx.objects or m.name in ctx.objects]
+        mentions = mentions or object_mentions(text)
+        r = self.reader.read(enc, [(m.start + shift, m.end + shift) for m in mentions])
+        acts = sorted((a for a, p in r.acts.items() if p >= self.policy.accept), key=_order)
+        targets: dict[str, list[str]] = {}
+        for m, tags in zip(mentions, r.tags, strict=True):
+            best = max(tags, key=lambda t: tags[t])
+            if best != NO_ACT and m.name not in targets.get(best, []):
+                targets.setdefault(best, []).append(m.name)
+        s = _Sentence(text, ctx, list(req.memory), mentions, targets)
+        try:
+            c = self._correction(s, acts, r.once >= self.policy.accept)
+        except _Ask as q:
+            return Correction(kind=CorrectionKind.not_understood, message=str(q), intent="ask")
+        confidence = min([r.acts[a] for a in acts] or [1 - max(r.acts.values())])
+        c = c.model_copy(update={"confidence": confidence, "intent": "+".join(acts)})
+        if c.kind is not CorrectionKind.not_understood and self.policy.unsure(r.acts):
+            return _read_back(c)
+        return c
+
+    def _correction(self, s: _Sentence, acts: list[str], once: bool) -> Correction:
+        if "take_back" in acts:
+            return _take_back(s, [a for a in acts if a != "take_back"])
+        if not acts:
+            return Correction(
+                kind=CorrectionKind.not_understood,
+                message="Nothing was changed: that did not read as a correction. "
+                "Please say what the cell should do differently.",
+            )
+        entries: list[NewEntry] = []
+        fixes: list[OneShot] = []
+        nudges = [a for a in acts if ACTS[a].kind == "nudge"]
+        for act in acts:
+            if act in nudges[1:]:
+                continue
+            if act in nudges:
+                fixes.append(_nudge(s, nudges))
+            elif act == "physical_reset":
+                fixes.append(PhysicalIntervention())
+            elif once and ACTS[act].kind in ONCE_KINDS:
+                fixes.append(_once(s, act))
+            elif once:
+                raise _Ask(
+                    "Nothing was changed: that can only be kept as a rule from now on, not for "
+                    "this round alone. Say it again without 'this time' to store it."
+                )
+            else:
+                entries.append(_entry(s, act))
+        if entries and fixes:
+            raise _Ask("Nothing was changed: please send the rule and the one-off fix apart.")
+        if fixes:
+            return Correction(
+                kind=CorrectionKind.one_shot,
+                one_shot=fixes,
+                message="This round only: " + "; ".join(_said(f) for f in fixes) + ".",
+            )
+        return Correction(
+            kind=CorrectionKind.persistent,
+            entries=entries,
+            message="Stored: "
+            + "; ".join(_said(e.correction, e.trigger) for e in entries)
+            + " (applies from the next round on).",
+        )
+
+
+def _order(act: str) -> int:
+    return list(ACTS).index(act)
+
+
+def _about(ctx: CorrectionContext) -> list[str]:
+    """The objects the ALERT is about: those its reasons name, else the phase's tasks."""
+    named = [o for o in ctx.objects if any(o in r.lower() for r in ctx.reasons)]
+    return named or list(ctx.objects)
+
+
+def _objects_of(s: _Sentence, act: str) -> list[str]:
+    """The objects an act is about: those tagged for it; else, for a sentence that says "it"
+    (or an object rule that names none), the one object of the ALERT; else every object."""
+    if tagged := s.targets.get(act):
+        return tagged
+    low = s.text.lower()
+    spec = ACTS[act]
+    if spec.cell_wide and EVERY.search(low):
+        return []
+    if PRONOUN.search(low) or spec.takes_objects:
+        about = _about(s.ctx)
+        if len(about) == 1:
+            return about
+        if spec.takes_objects and not spec.cell_wide:
+            raise _Ask(f"Nothing was changed: which object is that about? ({_what(act)})")
+    return []
+
+
+def _entry(s: _Sentence, act: str) -> NewEntry:
+    objs = _objects_of(s, act)
+    adj, trigger = _adjustment(s, act, objs)
+    return NewEntry(group=ACTS[act].group, trigger=trigger, correction=adj, scope=_what(act))
+
+
+def _adjustment(s: _Sentence, act: str, objs: list[str]) -> tuple[Adjustment, Trigger]:
+    low = s.text.lower()
+    on = Trigger(objects=objs)
+    if act in ("crit_partly", "crit_fully"):
+        c = Containment.partly if act == "crit_partly" else Containment.fully
+        return CriterionEdit(phase="collect", containment=c), Trigger(objects=objs, phase="collect")
+    if act.startswith("reset_") and act != "reset_note":
+        mode = ResetMode(act.removeprefix("reset_"))
+        return CriterionEdit(phase="reset", reset_mode=mode), Trigger(phase="reset")
+    if act in ("note", "reset_note"):
+        phase = "reset" if act == "reset_note" else "collect"
+        return CriterionEdit(phase=phase, note=s.text), Trigger(objects=objs, phase=phase)
+    if act == "sorting":
+        return _sorting(s, objs), Trigger(phase="collect")
+    if act.startswith("depth_"):
+        d = length_m(low) or DEFAULT_DEPTH_M
+        return DepthOffset(offset_m=d if act == "depth_deeper" else -d), on
+    if act.startswith("grip_"):
+        return Grip(grip="firm" if act == "grip_firm" else "gentle"), on
+    if act.startswith("arm_"):
+        return ArmChoice(arm=_arm(s, act, objs)), on
+    if act == "skip":
+        return Skip(), on
+    if act in RANK:
+        return Priority(rank=RANK[act]), on
+    if act == "retry_limit":
+        n = count_of(low)
+        if n is None or not 1 <= n <= 20:
+            raise _Ask("Nothing was changed: how many attempts per phase (1 to 20)?")
+        return RetryLimit(limit=n), Trigger()
+    if act == "settle_time":
+        secs = seconds_of(low)
+        secs = DEFAULT_SETTLE_S if secs is None else secs
+        if not 0 <= secs <= 10:
+            raise _Ask(f"Refused: {secs:g} s of settling is outside 0..10 s. Nothing changed.")
+        return SettleTime(seconds=secs), Trigger(phase=s.ctx.phase or None)
+    if act.startswith("speed_"):
+        scale = (speed_scale(low) or 0.5) if act == "speed_slower" else 1.0
+        near = next(iter(containers_named(low, s.ctx.containers or ["basket"])), None)
+        return Speed(scale=min(scale, 1.0), near=near), Trigger()
+    if act == "seg_prompt":
+        if not objs:
+            raise _Ask("Nothing was changed: which object does that describe?")
+        return SegmentationPrompt(prompt=_prompt(s.text, objs[0])), Trigger(objects=objs[:1])
+    raise _Ask(f"Nothing was changed: I cannot store {act!r} as a rule.")
+
+
+def _sorting(s: _Sentence, objs: list[str]) -> CriterionEdit:
+    said = containers_named(s.text, s.ctx.containers)
+    if not objs:
+        raise _Ask("Nothing was changed: which object goes into which container?")
+    container = said[0] if said else None
+    assign = {o: container or sorting_basket(o) for o in objs}
+    return CriterionEdit(phase="collect", assignments=assign)
+
+
+def _arm(s: _Sentence, act: str, objs: list[str]) -> Arm:
+    if act == "arm_left":
+        return Arm.left
+    if act == "arm_right":
+        return Arm.right
+    used = {s.ctx.arms[o] for o in objs if o in s.ctx.arms}
+    if len(used) != 1:
+        raise _Ask("Nothing was changed: which arm, left or right?")
+    return Arm.right if used.pop() is Arm.left else Arm.left
+
+
+def _once(s: _Sentence, act: str) -> OneShot:
+    adj, _ = _adjustment(s, act, _objects_of(s, act))
+    assert isinstance(adj, DepthOffset | ArmChoice)
+    return adj
+
+
+def _nudge(s: _Sentence, acts: list[str]) -> Nudge:
+    d = length_m(s.text.lower()) or DEFAULT_NUDGE_M
+    dx = d if "nudge_away" in acts else -d if "nudge_toward" in acts else 0.0
+    dy = d if "nudge_left" in acts else -d if "nudge_right" in acts else 0.0
+    objs = sorted({o for a in acts for o in s.targets.get(a, [])}) or _about_one(s.ctx)
+    return Nudge(dx_m=dx, dy_m=dy, objects=objs)
+
+
+def _about_one(ctx: CorrectionContext) -> list[str]:
+    about = _about(ctx)
+    return about if len(about) == 1 else []
+
+
+_FILLER = re.compile(
+    r"\b(it'?s|it is|that'?s|that is|this is|is|are|looks? like|called|the one|one|just|"
+    r"please|pls|the|a|an|its|thing|object|you|missed|find|look for|try)\b"
+)
+
+
+def _prompt(text: str, obj: str) -> str:
+    """The description to segment by: the sentence without its filler words."""
+    words = _FILLER.sub(" ", re.sub(r"[^a-z\- ]", " ", text.lower()))
+    phrase = " ".join(words.split())
+    return phrase if obj.split("_")[0] in phrase else f"{phrase} {obj}".strip()
+
+
+def _take_back(s: _Sentence, acts: list[str]) -> Correction:
+    active = [e for e in s.memory if e.active]
+    candidates = [e for e in active if act_of(e.correction) in acts]
+    if not candidates and acts:  # the same kind of rule, said the other way round
+        kinds = {ACTS[a].kind for a in acts}
+        candidates = [e for e in active if e.correction.kind in kinds]
+    named = {o for objs in s.targets.values() for o in objs} | {m.name for m in s.mentions}
+    if named and len(candidates) > 1:
+        candidates = [e for e in candidates if named & set(e.trigger.objects)] or candidates
+    if not acts and not named:
+        candidates = active
+    if len(candidates) != 1:
+        listed = "; ".join(_said(e.correction, e.trigger) for e in candidates)
+        raise _Ask(
+            "Nothing was changed: which rule should I take back? "
+            + (f"These match: {listed}." if candidates else "No active rule matches that.")
+        )
+    (gone,) = candidates
+    return Correction(
+        kind=CorrectionKind.persistent,
+        edits=[EntryEdit(id=gone.id, active=False)],
+        message=f"Taken back: {_said(gone.correction, gone.trigger)} (\"{gone.source_utterance}\")"
+        " is no longer applied.",
+    )
+
+
+def _read_back(c: Correction) -> Correction:
+    said = c.message.removeprefix("Stored: ").removeprefix("This round only: ")
+    return c.model_copy(
+        update={
+            "kind": CorrectionKind.read_back,
+            "message": f"Did you mean: {said.rstrip('.')}? Answer yes, no, or rephrase.",
+        }
+    )
+
+
+def _what(act: str) -> str:
+    return act.replace("_", " ")
+
+
+def _whom(objs: list[str]) -> str:
+    return "the " + " and the ".join(objs) if objs else "every object"
+
+
+def _said(adj: Adjustment | OneShot, trigger: Trigger | None = None) -> str:
+    """A change in plain words, with the objects it is for."""
+    objs = list(trigger.objects) if trigger else list(getattr(adj, "objects", []) or [])
+    match adj:
+        case CriterionEdit(containment=c) if c is not None:
+            how = "partly inside counts" if c == "partly" else "must be fully inside"
+            return f"{_whom(objs) if objs else 'every object'} {how}"
+        case CriterionEdit(reset_mode=m) if m is not None:
+            return f"the reset succeeds with {str(m).replace('_', ' ')}"
+        case CriterionEdit(assignments=a) if a:
+            return "sorting " + ", ".join(f"the {o} into the {c.replace('_', ' ')}" for o, c in a.items())
+        case CriterionEdit(note=n, phase=p):
+            return f"a note for the {p} check: '{n}'"
+        case DepthOffset(offset_m=o):
+            return f"grasp {abs(o) * 100:.1f} cm {'deeper' if o > 0 else 'higher'} on {_whom(objs)}"
+        case Grip(grip=g):
+            return f"a {'firmer' if g == 'firm' else 'gentler'} grip on {_whom(objs)}"
+        case ArmChoice(arm=a):
+            return f"the {a.value} arm for {_whom(objs)}"
+        case Skip():
+            return f"skip {_whom(objs)}"
+        case Priority(rank=r):
+            return f"{_whom(objs)} {'first' if r < 50 else 'last'}"
+        case RetryLimit(limit=n):
+            return f"alert after {n} failed attempts"
+        case SettleTime(seconds=t):
+            return f"wait {t:g} s after the motion before the check looks"
+        case Speed(scale=sc, near=near):
+            where = f" near the {near.replace('_', ' ')}" if near else ""
+            return f"move at {sc:.0%} speed{where}"
+        case SegmentationPrompt(prompt=p):
+            return f"look for {_whom(objs)} as '{p}'"
+        case Nudge(dx_m=dx, dy_m=dy):
+            return f"shift the grasp of {_whom(objs)} by ({dx * 100:+.0f}, {dy * 100:+.0f}) cm"
+        case PhysicalIntervention():
+            return "you reset the scene by hand; resuming"
+    return str(adj.kind)
