@@ -40,8 +40,8 @@ processes:
              orchestrator/list, orchestrator/abort, orchestrator/pause, orchestrator/resume,
              orchestrator/episodes, orchestrator/rules]
     uses: [sim/scene_info, sim/settle, sim/ground_truth, sim/reset, sim/place, perception/perceive,
-           motion/run_tasks, policy/run_tasks, verification/verify, correction/parse, memory/list,
-           memory/change]
+           motion/run_tasks, policy/run_tasks, verification/verify, correction/parse, correction/answer,
+           memory/list, memory/change, memory/undo]
     publishes: [orchestrator/events]
     subscribes: [sim/joint_states, sim/camera/head, sim/camera/left_wrist, sim/camera/right_wrist,
                  recording/health]
@@ -54,16 +54,16 @@ processes:
                  sim/camera/right_wrist]
   correction:
     module: services.correction
-    serves: [correction/parse]
+    serves: [correction/parse, correction/answer]
   memory:
     module: services.memory
-    serves: [memory/list, memory/change]
+    serves: [memory/list, memory/change, memory/undo]
   gateway:
     module: services.gateway
     uses: [orchestrator/start, orchestrator/confirm, orchestrator/feedback, orchestrator/status,
            orchestrator/list, orchestrator/abort, orchestrator/pause, orchestrator/resume,
            orchestrator/episodes, orchestrator/rules, recording/report, memory/list,
-           memory/change]
+           memory/change, memory/undo]
     subscribes: [orchestrator/events, sim/camera/head]
   policy:
     module: services.policy

@@ -29,7 +29,17 @@ from schemas.manipulation import (
     TaskBatch,
     TaskBatchResult,
 )
-from schemas.memory import Correction, MemoryChange, MemoryList, MemoryQuery, ParseRequest
+from schemas.memory import (
+    Answer,
+    AnswerRequest,
+    Correction,
+    MemoryChange,
+    MemoryChanged,
+    MemoryList,
+    MemoryQuery,
+    MemoryUndo,
+    ParseRequest,
+)
 from schemas.policy import PolicyInfo, PolicyLoad
 from schemas.run import (
     EpisodeList,
@@ -170,8 +180,11 @@ POLICY_RUN_TASKS = Endpoint("policy", "run_tasks", TaskBatch, TaskBatchResult, t
 POLICY_LOAD = Endpoint("policy", "load", PolicyLoad, PolicyInfo, timeout_s=60.0)
 VERIFY = Endpoint("verification", "verify", VerifyRequest, Verdict, timeout_s=60.0)
 PARSE = Endpoint("correction", "parse", ParseRequest, Correction, timeout_s=60.0)
+# the operator's yes / no to a reading read back
+ANSWER = Endpoint("correction", "answer", AnswerRequest, Answer)
 MEMORY_LIST = Endpoint("memory", "list", MemoryQuery, MemoryList)
-MEMORY_CHANGE = Endpoint("memory", "change", MemoryChange, MemoryList)
+MEMORY_CHANGE = Endpoint("memory", "change", MemoryChange, MemoryChanged)
+MEMORY_UNDO = Endpoint("memory", "undo", MemoryUndo, MemoryChanged)
 REPORT = Endpoint("recording", "report", RunQuery, RunReport, timeout_s=120.0)
 STORAGE_HEALTH = Topic("recording", "health", StorageHealth)  # the recorder's disk, ~1 Hz
 
@@ -205,8 +218,10 @@ ENDPOINTS: tuple[Endpoint[Any, Any] | FrameEndpoint[Any, Any], ...] = (
     POLICY_LOAD,
     VERIFY,
     PARSE,
+    ANSWER,
     MEMORY_LIST,
     MEMORY_CHANGE,
+    MEMORY_UNDO,
     REPORT,
     RUN_START,
     RUN_CONFIRM,

@@ -18,19 +18,27 @@ from schemas.criteria import Containment, ResetMode
 from schemas.sim import Arm
 
 __all__ = [
+    "UNDO_WORD",
     "Adjustment",
+    "Answer",
+    "AnswerKind",
+    "AnswerRequest",
     "ArmChoice",
+    "ChangeRecord",
     "Correction",
     "CorrectionContext",
     "CorrectionKind",
     "CriterionEdit",
     "DepthOffset",
+    "EntryChange",
     "EntryEdit",
     "Grip",
     "MemoryChange",
+    "MemoryChanged",
     "MemoryEntry",
     "MemoryList",
     "MemoryQuery",
+    "MemoryUndo",
     "NewEntry",
     "Nudge",
     "OneShot",
@@ -44,6 +52,7 @@ __all__ = [
     "Skip",
     "Speed",
     "Trigger",
+    "asks_undo",
 ]
 
 
@@ -231,7 +240,77 @@ class MemoryList(Wire):
 
 
 class MemoryChange(Wire):
+    """One change, applied atomically by the memory service. Each entry in ``add`` is folded
+    into memory first: one that contradicts an active entry of the same group, trigger and
+    slot replaces it (the old one is deactivated in the same write), one that only refines it
+    edits it in place; then ``edits`` and ``delete`` apply. An edit that changes nothing
+    (deactivating an entry the fold already deactivated) is a no-op."""
+
     add: list[NewEntry] = Field(default_factory=list)
     source_utterance: str = ""
     edits: list[EntryEdit] = Field(default_factory=list)
     delete: list[str] = Field(default_factory=list)
+
+
+class EntryChange(Wire):
+    """One entry as a change found and left it: ``before`` is None for an entry the change
+    added, ``after`` None for one it deleted."""
+
+    id: str
+    before: MemoryEntry | None = None
+    after: MemoryEntry | None = None
+
+
+class ChangeRecord(Wire):
+    """One applied :class:`MemoryChange` in the memory service's change log (kept beside the
+    Markdown file, so it survives a restart): what it did to each entry, so it can be undone
+    exactly."""
+
+    id: str  # "c-" + hex, unique in the log
+    at: str  # ISO 8601, UTC
+    source_utterance: str = ""
+    entries: list[EntryChange] = Field(default_factory=list)
+    replaced: list[str] = Field(default_factory=list)  # ids a new, contradicting rule replaced
+    refined: list[str] = Field(default_factory=list)  # ids a new rule edited in place
+    text: str = ""  # what changed, in plain words: "Stored: grip gentle for the grape"
+    undone_at: str | None = None  # when it was undone; None while it stands
+
+
+class MemoryChanged(MemoryList):
+    """The memory after a change (``memory/rpc/change``) or an undo (``memory/rpc/undo``)."""
+
+    change: ChangeRecord
+    undone: bool = False  # this reply reverted ``change``
+    text: str  # what was done, in plain words: "Stored: ... (replaces: ...)" or "Undone: ..."
+
+
+UNDO_WORD = "undo"
+
+
+def asks_undo(utterance: str) -> bool:
+    """Whether an operator's reply is the one word that reverts the latest stored change
+    ("undo", "/undo", "Undo!"), on any channel."""
+    return utterance.strip().strip(".!").strip().lower().removeprefix("/") == UNDO_WORD
+
+
+class MemoryUndo(Wire):
+    """Revert one change: the latest one not yet undone, or the one named."""
+
+    change_id: str | None = Field(default=None, pattern=r"^c-[0-9a-f]{1,32}$")
+
+
+class AnswerKind(StrEnum):
+    yes = "yes"
+    no = "no"
+    other = "other"  # neither: a new sentence, read by the parser
+
+
+class AnswerRequest(Wire):
+    """The operator's reply to a yes/no question the cell asked (a reading read back)."""
+
+    utterance: str = Field(min_length=1, max_length=2000)
+    question: str = Field(default="", max_length=2000)
+
+
+class Answer(Wire):
+    kind: AnswerKind

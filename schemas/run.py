@@ -16,6 +16,7 @@ from pydantic import Field
 from schemas.base import Message, Wire
 from schemas.criteria import CollectionCriterion, ResetCriterion
 from schemas.manipulation import PickPlaceTask, ScheduleMode
+from schemas.memory import ChangeRecord
 from schemas.sim import SceneReset
 from schemas.verification import Verdict, VerdictValue
 
@@ -119,7 +120,9 @@ class PlanConfirm(Wire):
 
 
 class Feedback(Wire):
-    """The operator's answer to an ALERT: a sentence, optionally with structured edits."""
+    """The operator's answer to an ALERT: a sentence, optionally with structured edits. The one
+    word "undo" (``schemas.memory.asks_undo``) is taken in any state of the run: it reverts the
+    latest Corrective Memory change and answers no ALERT."""
 
     run_id: str
     utterance: str = Field(min_length=1, max_length=2000)
@@ -188,6 +191,10 @@ class RunPublic(Wire):
     message: str = ""
     # the parser was unsure: its reading, asked back; answer "yes" or "no" (nothing changed yet)
     read_back: str | None = None
+    # the Corrective Memory change this reply made ("Stored: ..."), or, when the reply was
+    # "undo" (``undo``), the change it reverted (None: nothing could be); ``message`` says it
+    memory_change: ChangeRecord | None = None
+    undo: bool = False
 
 
 class RunList(Wire):

@@ -1,4 +1,6 @@
-"""The correction service: ``correction/rpc/parse`` (ParseRequest -> Correction).
+"""The correction service: ``correction/rpc/parse`` (ParseRequest -> Correction) and
+``correction/rpc/answer`` (AnswerRequest -> Answer: the operator's yes or no to a reading read
+back, see ``answers``).
 
 Whatever the backend says, numbers are checked against the workspace guards here, so an
 out-of-range value from either backend is refused with a message, never clipped.
@@ -10,9 +12,18 @@ import asyncio
 import logging
 
 from schemas import endpoints as ep
-from schemas.memory import Correction, CorrectionKind, DepthOffset, Nudge, ParseRequest
+from schemas.memory import (
+    Answer,
+    AnswerRequest,
+    Correction,
+    CorrectionKind,
+    DepthOffset,
+    Nudge,
+    ParseRequest,
+)
 from schemas.workspace import GUARDS
 from services.bus import Bus
+from services.correction.answers import read_answer
 from services.correction.config import CorrectionSettings
 from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser
@@ -59,9 +70,13 @@ class CorrectionService:
         # embedding model before declaring ourselves alive
         self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
         self.bus.serve(ep.PARSE, self.parse)
+        self.bus.serve(ep.ANSWER, self.answer)
 
     async def run(self) -> None:
         await asyncio.Event().wait()
+
+    async def answer(self, req: AnswerRequest) -> Answer:
+        return read_answer(req)
 
     async def parse(self, req: ParseRequest) -> Correction:
         assert self.embedded is not None

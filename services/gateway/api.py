@@ -24,7 +24,7 @@ from sse_starlette.sse import EventSourceResponse
 from starlette.routing import Match
 
 from schemas.base import Wire
-from schemas.memory import EntryEdit, MemoryChange, MemoryList
+from schemas.memory import EntryEdit, MemoryChange, MemoryChanged, MemoryList, MemoryUndo
 from schemas.run import (
     EpisodeList,
     Feedback,
@@ -292,35 +292,45 @@ def create_app(
     async def memory(include_inactive: Annotated[bool, Query()] = True) -> MemoryList:
         return await cluster.memory(include_inactive)
 
-    async def _edit(entry_id: str, active: bool) -> MemoryList:
+    async def _edit(entry_id: str, active: bool) -> MemoryChanged:
         return await cluster.memory_change(
             MemoryChange(edits=[EntryEdit(id=entry_id, active=active)])
         )
 
     @app.post(
         "/memory/{entry_id}/deactivate",
-        response_model=MemoryList,
+        response_model=MemoryChanged,
         dependencies=auth,
         responses=ON_RUN,
     )
-    async def deactivate(entry_id: ENTRY_ID) -> MemoryList:
+    async def deactivate(entry_id: ENTRY_ID) -> MemoryChanged:
         """Keep the entry in the file but stop applying it."""
         return await _edit(entry_id, False)
 
     @app.post(
         "/memory/{entry_id}/activate",
-        response_model=MemoryList,
+        response_model=MemoryChanged,
         dependencies=auth,
         responses=ON_RUN,
     )
-    async def activate(entry_id: ENTRY_ID) -> MemoryList:
+    async def activate(entry_id: ENTRY_ID) -> MemoryChanged:
         return await _edit(entry_id, True)
 
     @app.delete(
-        "/memory/{entry_id}", response_model=MemoryList, dependencies=auth, responses=ON_RUN
+        "/memory/{entry_id}", response_model=MemoryChanged, dependencies=auth, responses=ON_RUN
     )
-    async def delete_entry(entry_id: ENTRY_ID) -> MemoryList:
+    async def delete_entry(entry_id: ENTRY_ID) -> MemoryChanged:
         return await cluster.memory_change(MemoryChange(delete=[entry_id]))
+
+    @app.post(
+        "/memory/changes/undo", response_model=MemoryChanged, dependencies=auth, responses=ON_RUN
+    )
+    async def undo(body: MemoryUndo | None = None) -> MemoryChanged:
+        """Revert the latest Corrective Memory change not yet undone (or ``change_id``): what
+        it added is removed, what it replaced or deactivated applies again. 404 when nothing
+        is left to undo, 409 when a later change touched the same entries. ``text`` says what
+        was undone. (Replying "undo" to the run on any channel does the same.)"""
+        return await cluster.memory_undo(body or MemoryUndo())
 
     # --- live events ---------------------------------------------------------------------
     @app.get(

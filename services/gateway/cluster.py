@@ -14,7 +14,7 @@ from pydantic import BaseModel
 
 from schemas import endpoints as ep
 from schemas.endpoints import Endpoint
-from schemas.memory import MemoryChange, MemoryList, MemoryQuery
+from schemas.memory import MemoryChange, MemoryChanged, MemoryList, MemoryQuery, MemoryUndo
 from schemas.rpc import RejectReason, RpcErrorKind
 from schemas.run import (
     EpisodeList,
@@ -107,5 +107,8 @@ class ClusterClient:
         q = MemoryQuery(include_inactive=include_inactive)
         return await self._call(ep.MEMORY_LIST, q)
 
-    async def memory_change(self, change: MemoryChange) -> MemoryList:
+    async def memory_change(self, change: MemoryChange) -> MemoryChanged:
         return await self._call(ep.MEMORY_CHANGE, change)
+
+    async def memory_undo(self, undo: MemoryUndo) -> MemoryChanged:
+        return await self._call(ep.MEMORY_UNDO, undo)

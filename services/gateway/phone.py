@@ -2,8 +2,10 @@
 
 Both end in :meth:`Operator.handle`: a sentence answering an ALERT becomes the run's feedback
 (through the orchestrator, which sends it to the correction service), and the operator is told
-what was understood, or asked to rephrase. Slash commands: ``/status``, ``/confirm``,
-``/pause``, ``/resume``, ``/abort``.
+what was understood and stored (with the rule it replaces), or asked to rephrase. The one word
+"undo" (or ``/undo``), at any time, reverts the latest Corrective Memory change and says what
+was undone. Slash commands: ``/status``, ``/confirm``, ``/pause``, ``/resume``, ``/abort``,
+``/undo``.
 
 Checks, in order, each refusing before anything changes:
 
@@ -132,7 +134,10 @@ class DeliveryLog:
             self._prune()
 
 
-HELP = "Commands: /status, /confirm, /pause, /resume, /abort; or answer an ALERT in a sentence."
+HELP = (
+    "Commands: /status, /confirm, /pause, /resume, /abort, /undo; or answer an ALERT in a "
+    'sentence ("undo" reverts the latest stored change).'
+)
 
 
 def _describe(run: RunPublic) -> str:
@@ -172,14 +177,20 @@ class Operator:
         ):
             run = await self.cluster.confirm(PlanConfirm(run_id=run.run_id))
             return f"plan confirmed: {_describe(run)}", run
-        if command:
+        if command and command != "/undo":
             return f"unknown command {command}. {HELP}", run
-        if run.state is not RunPhase.await_feedback:
+        try:  # the orchestrator says which replies its state takes ("undo": any)
+            said = "undo" if command == "/undo" else text
+            run = await self.cluster.feedback(Feedback(run_id=run.run_id, utterance=said))
+        except HTTPException as exc:
+            if exc.status_code != 409:
+                raise
             return (
                 f"no ALERT is waiting, nothing was changed ({_describe(run)}). {HELP}",
                 run,
             )
-        run = await self.cluster.feedback(Feedback(run_id=run.run_id, utterance=text))
+        if run.undo:
+            return run.message, run  # "Undone: ..." or "Nothing was undone: ..."
         if run.read_back is not None:
             return run.read_back, run  # "Did you mean: ...? Answer yes, no, or rephrase"
         if run.state is RunPhase.await_feedback:

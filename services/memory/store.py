@@ -16,7 +16,9 @@ trigger and correction are JSON on their line)::
     - active: true
 
 Writes are atomic (temp file + rename) under an exclusive lock, so concurrent writers lose
-nothing; every change is appended to ``<file>.history.jsonl`` for audit. A hand edit is picked
+nothing; every change is appended to ``<file>.history.jsonl`` for audit, and to
+``<file>.changes.jsonl`` with each entry before and after it, so the latest change (or a named
+one) can be undone, after a restart too. A hand edit is picked
 up on the next read (mtime); one that does not parse is reported with its line number and the
 last good version stays in force.
 """
@@ -27,6 +29,7 @@ import contextlib
 import datetime as dt
 import fcntl
 import json
+import logging
 import os
 import uuid
 from collections.abc import Iterator
@@ -34,16 +37,37 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from schemas.memory import EntryEdit, MemoryEntry, NewEntry, Situation
+from schemas.memory import (
+    ChangeRecord,
+    EntryChange,
+    EntryEdit,
+    MemoryEntry,
+    NewEntry,
+    Situation,
+)
+from services.memory.fold import fold
+from services.memory.words import describe, describe_change, describe_undo
 from z2s.rules import matches
 
-__all__ = ["CorrectiveMemory", "MemoryParseError", "parse_markdown", "render_markdown"]
+__all__ = [
+    "CorrectiveMemory",
+    "MemoryParseError",
+    "UndoConflict",
+    "parse_markdown",
+    "render_markdown",
+]
+
+log = logging.getLogger("z2s.memory")
 
 HEADER = (
     "# Corrective Memory\n\n"
     "Edit freely: one `###` block per entry; set `active: false` to switch one off.\n"
 )
 FIELDS = ("trigger", "correction", "scope", "source", "created", "active")
+
+
+class UndoConflict(Exception):
+    """A change that cannot be undone as asked: undone already, or overtaken by a later one."""
 
 
 class MemoryParseError(Exception):
@@ -146,6 +170,8 @@ class CorrectiveMemory:
     def __init__(self, path: Path) -> None:
         self.path = path
         self.history = path.with_name(path.name + ".history.jsonl")
+        # every change applied, with each entry before and after it, so it can be undone
+        self.changes_path = path.with_name(path.name + ".changes.jsonl")
         path.parent.mkdir(parents=True, exist_ok=True)
         self._entries: list[MemoryEntry] = []
         self._mtime: float | None = None
@@ -210,20 +236,21 @@ class CorrectiveMemory:
         os.replace(tmp, self.path)
         with self.history.open("a", encoding="utf-8") as h:
             h.write(json.dumps({"at": _now(), "action": action, **detail}) + "\n")
+        self._entries = entries
+        self._mtime = self.path.stat().st_mtime_ns
 
     def change(
         self, add: list[NewEntry], source: str, edits: list[EntryEdit], delete: list[str]
-    ) -> list[MemoryEntry]:
-        """Apply one change atomically; returns the added or edited entries."""
+    ) -> ChangeRecord:
+        """Apply one change atomically: fold each new entry into memory (see ``fold``), then
+        the edits and deletions; log it so it can be undone. Returns its record."""
         with self._lock():
-            self._mtime = None
-            self.reload()
-            if self.error:
-                raise MemoryParseError(0, self.error)
-            entries = list(self._entries)
-            touched: list[MemoryEntry] = []
+            entries = self._fresh()
+            before = {e.id: e for e in entries}
+            replaces: dict[str, str] = {}
+            refined: list[str] = []
             for new in add:
-                e = MemoryEntry(
+                made = MemoryEntry(
                     id=f"m-{uuid.uuid4().hex[:6]}",
                     group=new.group,
                     trigger=new.trigger,
@@ -233,8 +260,10 @@ class CorrectiveMemory:
                     created=_now(),
                     active=True,
                 )
-                entries.append(e)
-                touched.append(e)
+                folded = fold(entries, new, made)
+                entries = folded.entries
+                replaces |= folded.replaced
+                refined += folded.refined
             by_id = {e.id: i for i, e in enumerate(entries)}
             for ed in edits:
                 if ed.id not in by_id:
@@ -250,24 +279,114 @@ class CorrectiveMemory:
                     if v is not None
                 }
                 entries[i] = entries[i].model_copy(update=update)
-                touched.append(entries[i])
             for d in delete:
                 if d not in by_id:
                     raise KeyError(f"no memory entry {d!r}")
             entries = [e for e in entries if e.id not in set(delete)]
+            after = {e.id: e for e in entries}
+            rec = ChangeRecord(
+                id=f"c-{uuid.uuid4().hex[:12]}",
+                at=_now(),
+                source_utterance=source,
+                entries=[
+                    EntryChange(id=i, before=before.get(i), after=after.get(i))
+                    for i in [*before, *(i for i in after if i not in before)]
+                    if before.get(i) != after.get(i)
+                ],
+                replaced=list(replaces.values()),
+                refined=refined,
+            )
+            text = describe_change(rec, replaces)
+            same = [i for i in dict.fromkeys([*refined, *(ed.id for ed in edits)]) if i in after]
+            if not rec.entries and same:  # a rule said again
+                text = "Already stored: " + "; ".join(describe(after[i]) for i in same) + "."
+            rec = rec.model_copy(update={"text": text})
             self._write(
                 entries,
                 "change",
                 {
-                    "added": [e.id for e in touched if e.id not in {x.id for x in self._entries}],
+                    "change": rec.id,
+                    "added": [i for i in after if i not in before],
                     "edited": [ed.id for ed in edits],
+                    "replaced": rec.replaced,
+                    "refined": refined,
                     "deleted": delete,
                     "source": source,
                 },
             )
-            self._entries = entries
-            self._mtime = self.path.stat().st_mtime_ns
-            return touched
+            if rec.entries:
+                self._log_change({"change": rec.model_dump(mode="json")})
+            return rec
+
+    def changes(self) -> list[ChangeRecord]:
+        """The change log, oldest first, each with ``undone_at`` set once it was undone."""
+        records: dict[str, ChangeRecord] = {}
+        if not self.changes_path.exists():
+            return []
+        for n, line in enumerate(self.changes_path.read_text(encoding="utf-8").splitlines(), 1):
+            if not line.strip():
+                continue
+            try:
+                item = json.loads(line)
+                if "change" in item:
+                    rec = ChangeRecord.model_validate(item["change"])
+                    records[rec.id] = rec
+                elif item.get("undone") in records:
+                    i = item["undone"]
+                    records[i] = records[i].model_copy(update={"undone_at": item["at"]})
+            except (json.JSONDecodeError, ValidationError, KeyError, TypeError):
+                # a torn last line (a crash mid-append) or a bad hand edit: skip that line
+                log.warning("%s line %d is not a change record; skipped", self.changes_path, n)
+        return list(records.values())
+
+    def undo(self, change_id: str | None = None) -> ChangeRecord:
+        """Revert one change atomically: the latest one not yet undone, or ``change_id``.
+        Entries it added are removed, entries it deactivated, edited or deleted are put back
+        as they were. Refused (``UndoConflict``) where an entry it touched changed since."""
+        with self._lock():
+            entries = self._fresh()
+            records = self.changes()
+            if change_id is None:
+                standing = [r for r in records if r.undone_at is None]
+                if not standing:
+                    raise KeyError("nothing to undo: every stored change was undone already")
+                rec = standing[-1]
+            else:
+                found = [r for r in records if r.id == change_id]
+                if not found:
+                    raise KeyError(f"no memory change {change_id!r}")
+                rec = found[0]
+                if rec.undone_at is not None:
+                    raise UndoConflict(f"change {rec.id} was undone already ({rec.undone_at})")
+            now = {e.id: e for e in entries}
+            for ch in rec.entries:
+                if now.get(ch.id) != ch.after:
+                    raise UndoConflict(
+                        f"memory entry {ch.id} changed after change {rec.id} "
+                        "(undo the later change first)"
+                    )
+            restored = {ch.id: ch.before for ch in rec.entries}
+            out = [restored.get(e.id, e) for e in entries]
+            out += [b for i, b in restored.items() if b is not None and i not in now]
+            kept = [e for e in out if e is not None]
+            self._write(kept, "undo", {"change": rec.id, "source": rec.source_utterance})
+            at = _now()
+            self._log_change({"undone": rec.id, "at": at})
+            return rec.model_copy(update={"undone_at": at, "text": describe_undo(rec)})
+
+    def _fresh(self) -> list[MemoryEntry]:
+        """The file as it is now (under the lock); refused while a hand edit is broken."""
+        self._mtime = None
+        self.reload()
+        if self.error:
+            raise MemoryParseError(0, self.error)
+        return list(self._entries)
+
+    def _log_change(self, item: dict[str, object]) -> None:
+        with self.changes_path.open("a", encoding="utf-8") as f:
+            f.write(json.dumps(item) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
 
 
 def _now() -> str:

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import asyncio
 import logging
-import re
 import shutil
 import time
 import uuid
@@ -41,15 +40,20 @@ from schemas.manipulation import (
     TaskStatus,
 )
 from schemas.memory import (
+    AnswerKind,
+    AnswerRequest,
+    ChangeRecord,
     Correction,
     CorrectionContext,
     CorrectionKind,
     MemoryChange,
     MemoryEntry,
     MemoryQuery,
+    MemoryUndo,
     OneShot,
     ParseRequest,
     PhysicalIntervention,
+    asks_undo,
 )
 from schemas.rpc import RejectReason
 from schemas.run import (
@@ -110,10 +114,6 @@ from z2s.summary import summarize
 __all__ = ["OrchestratorService"]
 
 log = logging.getLogger("z2s.orchestrator")
-
-
-YES = re.compile(r"^\s*(yes|yeah|yep|yup|y|correct|right|exactly|that's right|sure)\b", re.I)
-NO = re.compile(r"^\s*(no|nope|n|wrong|not that)\b", re.I)
 
 
 def _confirmed_kind(c: Correction) -> CorrectionKind:
@@ -209,7 +209,13 @@ class OrchestratorService:
         run.task = self.bus.spawn(self._loop(run), name=f"run {run.rec.run_id}")
 
     # --- public view ---------------------------------------------------------------------
-    def public(self, rec: RunRecord, message: str = "") -> RunPublic:
+    def public(
+        self,
+        rec: RunRecord,
+        message: str = "",
+        change: ChangeRecord | None = None,
+        undo: bool = False,
+    ) -> RunPublic:
         run = self.active if self.active and self.active.rec is rec else None
         return RunPublic(
             run_id=rec.run_id,
@@ -227,6 +233,8 @@ class OrchestratorService:
             paused=rec.paused,
             message=message or (run.blocked if run and run.blocked else "") or rec.message,
             read_back=rec.read_back.message if rec.read_back is not None else None,
+            memory_change=change,
+            undo=undo,
         )
 
     def _emit(self, rec: RunRecord, kind: str, text: str = "", **data: Any) -> None:
@@ -312,16 +320,44 @@ class OrchestratorService:
         self._emit(run.rec, "state", "plan confirmed")
 
     async def give_feedback(self, req: Feedback) -> RunPublic:
+        structured = req.collection_criterion or req.reset_criterion or req.physical_reset
+        if asks_undo(req.utterance) and not structured:
+            return await self._undo(req)
         run = self._live(req.run_id)
         if run.rec.state is not RunPhase.await_feedback or run.rec.alert is None:
             raise _conflict(run.rec, "AWAIT_FEEDBACK")
-        message = await self._apply_feedback(
+        message, change = await self._apply_feedback(
             run, run.rec.alert.phase, run.rec.alert.episode_index, req
         )
         if run.rec.state is RunPhase.await_feedback:  # not understood: still waiting
-            return self.public(run.rec, message)
+            return self.public(run.rec, message, change)
         run.feedback.put_nowait(req)
-        return self.public(run.rec, message)
+        return self.public(run.rec, message, change)
+
+    async def _undo(self, req: Feedback) -> RunPublic:
+        """ "undo", in any state of the run: revert the latest Corrective Memory change (the
+        operator's or anyone's); an ALERT waiting stays waiting."""
+        rec = self._find(req.run_id)
+        live = self.active if self.active and self.active.rec is rec and not rec.finished else None
+        if live is not None:
+            model = rec.create.human_time
+            duration = req.duration_s if req.duration_s is not None else model.utterance_s
+            live.log("human", what="language", duration_s=duration)
+        try:
+            changed = await self.bus.call(ep.MEMORY_UNDO, MemoryUndo())
+        except RpcRemoteError as exc:
+            if exc.reply.reason not in (RejectReason.not_found, RejectReason.conflict):
+                raise Rejected(f"could not undo: {exc}") from exc
+            message = f"Nothing was undone: {exc.reply.message}."
+            self._emit(rec, "feedback", f"{req.utterance} -> {message}")
+            return self.public(rec, message, undo=True)
+        except RpcError as exc:
+            raise Rejected(f"could not undo: {exc}") from exc
+        message = changed.text
+        if rec.state is RunPhase.await_feedback:
+            message += " The ALERT still waits for an answer."
+        self._emit(rec, "feedback", f"{req.utterance} -> {message}")
+        return self.public(rec, message, changed.change, undo=True)
 
     async def status(self, req: RunQuery) -> RunPublic:
         return self.public(self._find(req.run_id))
@@ -869,10 +905,13 @@ class OrchestratorService:
             return ""
         return to_b64(encode_jpeg(np.asarray(frame.arrays["rgb"]), quality=70))
 
-    async def _apply_feedback(self, run: _Run, phase: PhaseKind, k: int, fb: Feedback) -> str:
-        """Journal the operator's answer; returns what was understood. A sentence with no
-        structured edits goes through the correction service; "not understood" changes
-        nothing and the run keeps waiting."""
+    async def _apply_feedback(
+        self, run: _Run, phase: PhaseKind, k: int, fb: Feedback
+    ) -> tuple[str, ChangeRecord | None]:
+        """Journal the operator's answer; returns what was understood and the memory change it
+        made. A sentence with no structured edits goes through the correction service (which
+        also reads a yes or no to a reading read back); "not understood" changes nothing and
+        the run keeps waiting."""
         rec = run.rec
         model = rec.create.human_time
         run.log(
@@ -882,20 +921,24 @@ class OrchestratorService:
         )
         data: dict[str, Any] = {"utterance": fb.utterance}
         message = "feedback applied; the phase resumes"
+        change: ChangeRecord | None = None
         structured = fb.collection_criterion or fb.reset_criterion or fb.physical_reset
         physical = fb.physical_reset
         if not structured:
             pending = rec.read_back
-            if pending is not None and YES.match(fb.utterance):
+            answer = AnswerKind.other
+            if pending is not None:
+                answer = await self._answer(pending.message, fb.utterance)
+            if pending is not None and answer is AnswerKind.yes:
                 # the operator confirmed the reading that was read back: apply it as understood
                 correction = pending.model_copy(
                     update={"kind": _confirmed_kind(pending), "message": "Confirmed: applied."}
                 )
                 data["utterance"] = rec.read_back_utterance
                 data["confirmed_by"] = fb.utterance
-            elif pending is not None and NO.match(fb.utterance):
+            elif pending is not None and answer is AnswerKind.no:
                 run.log("read_back_declined", phase=phase.value, k=k)
-                return "OK, nothing was changed; please say it again in other words."
+                return "OK, nothing was changed; please say it again in other words.", None
             else:
                 correction = await self._parse(run, phase, fb.utterance)
             message = correction.message
@@ -907,12 +950,12 @@ class OrchestratorService:
                     utterance=fb.utterance,
                     correction=correction.model_dump(mode="json"),
                 )
-                return message
+                return message, None
             if correction.kind is CorrectionKind.not_understood:
-                return message
+                return message, None
             if correction.entries or correction.edits:
                 try:
-                    await self.bus.call(
+                    changed = await self.bus.call(
                         ep.MEMORY_CHANGE,
                         MemoryChange(
                             add=correction.entries,
@@ -922,6 +965,11 @@ class OrchestratorService:
                     )
                 except RpcError as exc:
                     raise Rejected(f"could not store the correction: {exc}") from exc
+                # what memory did with it (the rule it replaced, if any), in the memory's words
+                change = changed.change
+                message = changed.text.removesuffix(".") + " (applies from the next round on)."
+                if correction.one_shot:
+                    message += f" {correction.message}"
                 groups = {e.group for e in correction.entries}
                 if "verification_prompts" in groups or correction.edits:
                     data["rejudge"] = [e.episode_id for e in rec.episodes]
@@ -944,7 +992,19 @@ class OrchestratorService:
                 data["verify_only"] = True
         run.log("feedback", phase=phase.value, k=k, **data)
         self._emit(rec, "feedback", f"{fb.utterance} -> {message}", phase=phase.value, k=k)
-        return message
+        return message, change
+
+    async def _answer(self, question: str, utterance: str) -> AnswerKind:
+        """The operator's yes or no to ``question``, as the correction service reads it; with
+        that service down, neither (the sentence then goes to the parser, which says so)."""
+        try:
+            reply = await self.bus.call(
+                ep.ANSWER, AnswerRequest(utterance=utterance, question=question)
+            )
+        except RpcError as exc:
+            log.warning("could not read the answer to the read-back: %s", exc)
+            return AnswerKind.other
+        return reply.kind
 
     async def _parse(self, run: _Run, phase: PhaseKind, utterance: str) -> Correction:
         rec = run.rec

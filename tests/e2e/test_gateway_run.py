@@ -396,6 +396,78 @@ async def test_an_unsure_reading_is_asked_back_on_the_phone_and_stored_only_afte
     await end_and_forget(api, run_id)
 
 
+TIGHTEN = "the objects must be completely inside"
+STRICT = "an object counts as inside only if it is fully inside"  # how memory says TIGHTEN
+
+
+async def test_a_stored_change_is_said_back_and_undo_on_the_same_channel_reverts_it(
+    api: httpx.AsyncClient, phone: PhoneServer
+) -> None:
+    """The webhook, Telegram and the page's reply (the feedback the page posts): each stored
+    change is said back in words, with the rule it replaces, and "undo" sent on the same
+    channel reverts exactly it and says what was undone. The segmenter misses the pepper, so
+    the run ALERTs again after every answer."""
+    run_id = await start_alerting_run(api, MISSED_PEPPER)
+    header = {"X-Telegram-Bot-Api-Secret-Token": TG_SECRET}
+
+    async def webhook(delivery: str, text: str) -> str:
+        raw, hdr = signed({"delivery_id": delivery, "sender": "ops-phone", "text": text})
+        r = await api.post("/webhooks/generic", content=raw, headers=hdr)
+        assert r.status_code == 200, r.text
+        return str(r.json()["reply"])
+
+    async def telegram(update: int, text: str) -> str:
+        r = await api.post("/webhooks/telegram", json=tg_update(update, text), headers=header)
+        assert r.json()["status"] == "applied", r.text
+        return str(r.json()["reply"])
+
+    async def page(text: str) -> dict[str, Any]:
+        r = await api.post(f"/runs/{run_id}/feedback", json={"utterance": text})
+        assert r.status_code == 200, r.text
+        return dict(r.json())
+
+    said = await webhook("undo-1", INSIDE)
+    assert said.startswith(f"Understood: Stored: {INSIDE}"), said
+    assert [e["source_utterance"] for e in await memory(api)] == [INSIDE]
+    said = await webhook("undo-2", "undo")  # while the run retries: undo needs no ALERT
+    assert said.startswith(f'Undone ("{INSIDE}"): {INSIDE} is no longer stored'), said
+    assert await memory(api) == []
+
+    await wait_state(api, run_id, {"AWAIT_FEEDBACK"})
+    assert (await telegram(300, INSIDE)).startswith(f"Understood: Stored: {INSIDE}")
+    before = await memory(api)
+    await wait_state(api, run_id, {"AWAIT_FEEDBACK"})
+    said = await telegram(301, TIGHTEN)
+    assert said.startswith(f"Understood: Stored: {STRICT} (replaces: {INSIDE})"), said
+    assert [(e["source_utterance"], e["active"]) for e in await memory(api)] == [
+        (INSIDE, False),
+        (TIGHTEN, True),
+    ]
+    said = await telegram(302, "undo")
+    assert said == f'Undone ("{TIGHTEN}"): {STRICT} is no longer stored; {INSIDE} applies again.'
+    assert await memory(api) == before
+    for _ in range(200):  # the chat was told too
+        if any(m["text"] == said for m in phone.messages):
+            break
+        await asyncio.sleep(0.05)
+    assert any(m["text"] == said and m["chat_id"] == CHAT for m in phone.messages)
+
+    await wait_state(api, run_id, {"AWAIT_FEEDBACK"})
+    run = await page("grip the pepper gently")
+    assert run["message"].startswith("Stored: grip gentle for the pepper"), run["message"]
+    stored = run["memory_change"]["id"]
+    (added,) = run["memory_change"]["entries"]
+    assert added["after"]["correction"] == {"kind": "grip", "grip": "gentle"}
+    run = await page("undo")
+    assert run["undo"] is True
+    assert run["message"].startswith(
+        'Undone ("grip the pepper gently"): grip gentle for the pepper is no longer stored.'
+    ), run["message"]
+    assert run["memory_change"]["id"] == stored  # exactly that change
+    assert await memory(api) == before
+    await end_and_forget(api, run_id)
+
+
 @pytest.fixture(scope="module")
 def browser() -> Iterator[Any]:
     from selenium import webdriver
@@ -477,8 +549,10 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
             log = browser.find_element(By.ID, "log").text[:500]
             raise AssertionError(f"no new attempt; reply {result!r}, state {state}: {log}") from exc
         browser.save_screenshot(str(tmp_path / "resumed.png"))
+        undone = send("undo")  # the reply box takes it whatever the run is doing
         assert asked.startswith(ASKED), asked
         assert "nothing was changed" in declined, declined
+        assert undone.startswith(f'Undone ("{INSIDE}"): {INSIDE} is no longer stored'), undone
         return f"{shown}\n{result}"
 
     text = await asyncio.to_thread(in_browser)
@@ -486,6 +560,7 @@ async def test_operator_page_shows_the_alert_and_a_reply_typed_there_resumes_the
     assert "Understood" in text
     run = (await api.get(f"/runs/{run_id}")).json()
     assert run["summary"]["attempted_episodes"] >= 2
-    assert run["summary"]["language_interventions"] == 3  # the unsure one, "no", the answer
-    assert [e["source_utterance"] for e in await memory(api)] == [INSIDE]
+    # the unsure one, "no", the answer, "undo"
+    assert run["summary"]["language_interventions"] == 4
+    assert await memory(api) == []  # undone
     await end_and_forget(api, run_id)

@@ -17,10 +17,14 @@ from schemas import endpoints as ep
 from schemas.criteria import CollectionCriterion, Containment, ResetMode
 from schemas.manipulation import TaskBatch, TaskBatchResult, TaskResult, TaskStatus
 from schemas.memory import (
+    Answer,
+    AnswerRequest,
+    ChangeRecord,
     Correction,
     CorrectionKind,
     CriterionEdit,
     MemoryChange,
+    MemoryChanged,
     MemoryList,
     MemoryQuery,
     NewEntry,
@@ -43,6 +47,7 @@ from schemas.sim import (
 )
 from schemas.verification import Verdict, VerdictValue, VerifyRequest
 from services.bus.memory import MemoryBus, MemoryNetwork
+from services.correction.answers import read_answer
 from services.orchestrator.config import OrchestratorSettings
 from services.orchestrator.service import OrchestratorService
 from z2s.robot.model import ARM_JOINTS
@@ -76,6 +81,7 @@ class ScriptedCell:
         memory.serve(ep.MEMORY_LIST, self.memory)
         memory.serve(ep.MEMORY_CHANGE, self.memory_change)
         memory.serve(ep.PARSE, self.parse)  # the correction service, in the memory's process
+        memory.serve(ep.ANSWER, self.answer)
         self.joints = sim.publisher(ep.JOINT_STATES)
 
     async def publish_joints(self) -> None:
@@ -145,9 +151,13 @@ class ScriptedCell:
     async def memory(self, _req: MemoryQuery) -> MemoryList:
         return MemoryList(entries=[], path="memory.md")
 
-    async def memory_change(self, req: MemoryChange) -> MemoryList:
+    async def memory_change(self, req: MemoryChange) -> MemoryChanged:
         self.memory_changes.append(req)
-        return MemoryList(entries=[], path="memory.md")
+        rec = ChangeRecord(id="c-1", at="2026-01-01T00:00:00Z", text="Stored: a rule.")
+        return MemoryChanged(entries=[], path="memory.md", change=rec, text=rec.text)
+
+    async def answer(self, req: AnswerRequest) -> Answer:
+        return read_answer(req)  # the correction service's own reading
 
     async def parse(self, req: ParseRequest) -> Correction:
         """An unsure parser: it reads every sentence back as 'partly inside counts'."""
