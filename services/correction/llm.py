@@ -30,8 +30,9 @@ SYSTEM_PROMPT = (
     "reading: it is asked back before anything changes. Never store a rule that says the "
     "opposite of the sentence. 'state' is the ALERT being answered (its phase, reasons, "
     "objects, containers and the arm each object's task used): resolve 'it', 'that one' and "
-    "'the other arm' from it. 'memory' holds the rules in force; a rule contradicting one of "
-    "them replaces it. Lengths are in metres. Reply with JSON only, matching the schema."
+    "'the other arm' from it. 'memory' holds the rules in force; a new rule that contradicts "
+    "or refines one of them needs only be given as a new entry: the memory folds it in. "
+    "Lengths are in metres. Reply with JSON only, matching the schema."
 )
 
 
