@@ -421,6 +421,13 @@ async def test_a_stored_change_is_said_back_and_undo_on_the_same_channel_reverts
         assert r.json()["status"] == "applied", r.text
         return str(r.json()["reply"])
 
+    async def alerting(run_id: str) -> str:
+        """The run if it ALERTs again, else a new one that does."""
+        states = {"AWAIT_FEEDBACK", "DONE", "ABORTED"}
+        if (await wait_state(api, run_id, states))["state"] == "AWAIT_FEEDBACK":
+            return run_id
+        return await start_alerting_run(api, MISSED_PEPPER)
+
     async def page(text: str) -> dict[str, Any]:
         r = await api.post(f"/runs/{run_id}/feedback", json={"utterance": text})
         assert r.status_code == 200, r.text
@@ -433,18 +440,19 @@ async def test_a_stored_change_is_said_back_and_undo_on_the_same_channel_reverts
     assert said.startswith(f'Undone ("{INSIDE}"): {INSIDE} is no longer stored'), said
     assert await memory(api) == []
 
-    await wait_state(api, run_id, {"AWAIT_FEEDBACK"})
-    assert (await telegram(300, INSIDE)).startswith(f"Understood: Stored: {INSIDE}")
+    # a strict rule keeps the pepper failing, so the run ALERTs again for the next answer
+    run_id = await alerting(run_id)
+    assert (await telegram(300, TIGHTEN)).startswith(f"Understood: Stored: {STRICT}")
     before = await memory(api)
-    await wait_state(api, run_id, {"AWAIT_FEEDBACK"})
-    said = await telegram(301, TIGHTEN)
-    assert said.startswith(f"Understood: Stored: {STRICT} (replaces: {INSIDE})"), said
+    run_id = await alerting(run_id)
+    said = await telegram(301, INSIDE)
+    assert said.startswith(f"Understood: Stored: {INSIDE} (replaces: {STRICT})"), said
     assert [(e["source_utterance"], e["active"]) for e in await memory(api)] == [
-        (INSIDE, False),
-        (TIGHTEN, True),
+        (TIGHTEN, False),
+        (INSIDE, True),
     ]
     said = await telegram(302, "undo")
-    assert said == f'Undone ("{TIGHTEN}"): {STRICT} is no longer stored; {INSIDE} applies again.'
+    assert said == f'Undone ("{INSIDE}"): {INSIDE} is no longer stored; {STRICT} applies again.'
     assert await memory(api) == before
     for _ in range(200):  # the chat was told too
         if any(m["text"] == said for m in phone.messages):
@@ -452,7 +460,7 @@ async def test_a_stored_change_is_said_back_and_undo_on_the_same_channel_reverts
         await asyncio.sleep(0.05)
     assert any(m["text"] == said and m["chat_id"] == CHAT for m in phone.messages)
 
-    await wait_state(api, run_id, {"AWAIT_FEEDBACK"})
+    run_id = await alerting(run_id)
     run = await page("grip the pepper gently")
     assert run["message"].startswith("Stored: grip gentle for the pepper"), run["message"]
     stored = run["memory_change"]["id"]
