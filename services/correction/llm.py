@@ -34,10 +34,11 @@ SYSTEM_PROMPT = (
     "reading: it is asked back before anything changes. Never store a rule that says the "
     "opposite of the sentence. 'state' is the ALERT being answered (its phase, reasons, "
     "objects, containers and the arm each object's task used): resolve 'it', 'that one' and "
-    "'the other arm' from it. 'memory' holds the rules in force; a rule contradicting one of "
-    "them replaces it. A containment rule for some objects only names them in its trigger's "
-    "objects. Lengths are in metres; give every number as the operator said it, never clipped "
-    "to a limit (one beyond its limit is refused). Reply with JSON only, matching the schema."
+    "'the other arm' from it. 'memory' holds the rules in force; a new rule that contradicts "
+    "or refines one of them needs only be given as a new entry: the memory folds it in. A "
+    "containment rule for some objects only names them in its trigger's objects. Lengths are "
+    "in metres; give every number as the operator said it, never clipped to a limit (one "
+    "beyond its limit is refused). Reply with JSON only, matching the schema."
 )
 
 

@@ -1,4 +1,6 @@
-"""The correction service: ``correction/rpc/parse`` (ParseRequest -> Correction).
+"""The correction service: ``correction/rpc/parse`` (ParseRequest -> Correction) and
+``correction/rpc/answer`` (AnswerRequest -> Answer: the operator's yes or no to a reading read
+back, see ``answers``).
 
 Whatever the backend says, its numbers are held to their schema's bounds (the workspace guards
 among them, :mod:`schemas.memory`): a reading with a value beyond one, from either backend, is
@@ -13,8 +15,9 @@ import logging
 from pydantic import ValidationError
 
 from schemas import endpoints as ep
-from schemas.memory import Correction, ParseRequest
+from schemas.memory import Answer, AnswerRequest, Correction, ParseRequest
 from services.bus import Bus
+from services.correction.answers import read_answer
 from services.correction.bounds import check_bounds, refusal
 from services.correction.config import CorrectionSettings
 from services.correction.llm import LLMFailed, LLMParser
@@ -45,9 +48,13 @@ class CorrectionService:
         # embedding model before declaring ourselves alive
         self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
         self.bus.serve(ep.PARSE, self.parse)
+        self.bus.serve(ep.ANSWER, self.answer)
 
     async def run(self) -> None:
         await asyncio.Event().wait()
+
+    async def answer(self, req: AnswerRequest) -> Answer:
+        return read_answer(req)
 
     async def parse(self, req: ParseRequest) -> Correction:
         if self.llm is not None:
