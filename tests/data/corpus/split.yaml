@@ -4,12 +4,14 @@
 # kinds), 30 % of each signature with at least 3 meanings held out as `eval`.
 # The `eval` meanings are read only to report figures. Every look at them is recorded under
 # `looks` (who, when, what was seen, what was changed because of it).
+# The extra_*.yaml files (213 meanings) were written after the split was drawn, by three
+# more writers who had not seen the reader, to widen the training data: all `train`.
 looks:
 - when: 2026-12-21 15:44 UTC
-  what: the first training's card printed one aggregate, the act-set accuracy of a frozen-encoder
-    head on the eval meanings (59 %); no eval sentence or per-meaning figure was read
-  changed: nothing because of it; the head was replaced by a fine-tuned one because the same
-    model fit only 80 % of its own training sentences
+  what: the first training's card printed one aggregate, the act-set accuracy of a frozen-encoder head
+    on the eval meanings (59 %); no eval sentence or per-meaning figure was read
+  changed: nothing because of it; the head was replaced by a fine-tuned one because the same model fit
+    only 80 % of its own training sentences
 splits:
   train:
   - arm_impossible
@@ -254,6 +256,219 @@ splits:
   - speed_slower_fruit_basket
   - speed_slower_swing
   - speed_slower_vegetable_basket
+  - x1_ctx_deeper_other_arm_pepper
+  - x1_ctx_firm_both_settle_2
+  - x1_ctx_firm_last_grape
+  - x1_ctx_partly_carambola_slow_basket
+  - x1_ctx_reset_anywhere_retry_3
+  - x1_deeper_1cm_left_pepper
+  - x1_deeper_banana_retry_4
+  - x1_firm_gourd_pepper_skip_chili
+  - x1_firm_right_chili
+  - x1_first_gentle_chili
+  - x1_first_grape_last_plate
+  - x1_fully_gentle_all
+  - x1_fully_gentle_banana
+  - x1_gentle_grape_last_plate_retry_3
+  - x1_gentle_grape_left_plate
+  - x1_higher_2cm_gentle_carambola
+  - x1_higher_plate_slow_all
+  - x1_left_all_slow_all
+  - x1_left_banana_right_pepper
+  - x1_neg_banana_as_is_last_grape
+  - x1_neg_firm_gourd_not_pepper
+  - x1_neg_grip_last_grape_slow_basket
+  - x1_neg_plate_any_arm_left_banana
+  - x1_neg_skip_gourd_not_avocado
+  - x1_neg_speed_retry_4
+  - x1_normal_speed_first_gourd
+  - x1_note_plate_flat_slow_basket
+  - x1_ok_avocado_first_chili_retry_2
+  - x1_ok_banana_deeper_pepper
+  - x1_ok_plate_gentle_grape
+  - x1_ok_speed_settle_2
+  - x1_once_away_left_plate
+  - x1_once_closer_deeper_banana
+  - x1_once_left_side_right_grape
+  - x1_once_reset_higher_1cm_avocado
+  - x1_once_reset_right_pepper
+  - x1_partly_all_settle_1_5
+  - x1_partly_banana_firm_pepper
+  - x1_reason_deeper_banana
+  - x1_reason_firm_chili
+  - x1_reason_slow_basket
+  - x1_reset_anywhere_last_grape
+  - x1_reset_exact_slow
+  - x1_reset_one_out_retry_2
+  - x1_retry_1_slow_basket
+  - x1_retry_2_right_gourd
+  - x1_retry_6_higher_gourd
+  - x1_right_deeper_firm_avocado
+  - x1_sarcasm_gentle_grape_slow_basket
+  - x1_seg_yellow_gentle_carambola
+  - x1_self_2cm_right_banana
+  - x1_self_gentle_carambola_only
+  - x1_self_last_pepper
+  - x1_self_retry_5
+  - x1_self_right_plate
+  - x1_self_skip_chili
+  - x1_settle_longer_retry_5
+  - x1_skip_avocado_retry_3
+  - x1_skip_banana_last_pepper
+  - x1_skip_carambola_slow_basket_settle_2
+  - x1_skip_gourd_first_plate
+  - x1_skip_grape_left_banana
+  - x1_slow_all_gentle_plate
+  - x1_slow_all_settle_3
+  - x1_sort_avocado_fruit_gentle_grape
+  - x1_sort_carambola_chili_retry_3
+  - x1_tb_basket_speed_grape_skip
+  - x1_tb_chili_arm_keep_grip
+  - x1_tb_gentle_ambiguous
+  - x1_tb_gourd_skip_keep_avocado
+  - x1_tb_order_ambiguous
+  - x1_tb_retry_settle_keep_depth
+  - x2_arm_other_avocado_to_right
+  - x2_arm_other_banana_to_right
+  - x2_arm_other_carambola_to_right
+  - x2_arm_other_chili_to_left
+  - x2_arm_other_gourd_to_left
+  - x2_arm_other_grape_to_left
+  - x2_arm_other_once_chili_to_right
+  - x2_arm_other_once_grape_to_left
+  - x2_arm_other_once_plate_to_right
+  - x2_arm_other_pepper_to_right
+  - x2_arm_other_plate_to_left
+  - x2_collect_note_plate_face_up
+  - x2_collect_settle_2
+  - x2_contain_partly_all_objects
+  - x2_contain_partly_banana
+  - x2_contain_partly_carambola
+  - x2_contain_partly_chili_sorting
+  - x2_contain_partly_gourd
+  - x2_contain_partly_pepper
+  - x2_contain_partly_plate
+  - x2_depth_once_deeper_1cm_gourd
+  - x2_depth_once_deeper_chili
+  - x2_depth_once_higher_plate
+  - x2_depth_persist_deeper_pepper
+  - x2_grip_firm_it_chili
+  - x2_grip_firm_it_plate
+  - x2_grip_firm_them_banana_grape
+  - x2_grip_gentle_it_carambola
+  - x2_grip_gentle_it_grape
+  - x2_nu_complaint
+  - x2_nu_ok_ack
+  - x2_nu_question_collect
+  - x2_nu_question_reset
+  - x2_nu_thinking_aloud
+  - x2_nu_try_again
+  - x2_nudge_away_left_carambola
+  - x2_nudge_away_pepper
+  - x2_nudge_away_right_plate
+  - x2_nudge_closer_banana
+  - x2_nudge_closer_right_avocado
+  - x2_nudge_left_grape
+  - x2_nudge_right_chili
+  - x2_physical_reset_by_hand
+  - x2_priority_first_it_banana
+  - x2_priority_last_it_gourd
+  - x2_reset_all_outside_anywhere
+  - x2_reset_any_outside
+  - x2_reset_exact_positions
+  - x2_reset_note_plate_face_up
+  - x2_reset_settle_3
+  - x2_reset_settle_longer
+  - x2_retry_limit_1
+  - x2_retry_limit_5
+  - x2_seg_avocado_dark_bumpy
+  - x2_seg_banana_green
+  - x2_seg_carambola_yellow_star
+  - x2_seg_chili_small_red
+  - x2_seg_gourd_long_green
+  - x2_seg_grape_purple
+  - x2_seg_pepper_big_yellow
+  - x2_seg_plate_white_round
+  - x2_skip_it_avocado
+  - x2_skip_it_gourd
+  - x2_skip_them_chili_pepper
+  - x2_takeback_arm_it_chili
+  - x2_takeback_containment_it_gourd
+  - x2_takeback_depth_it_plate
+  - x2_takeback_gentle_ask
+  - x2_takeback_gentle_it_grape
+  - x2_takeback_reset_mode
+  - x3_ask_arm_two
+  - x3_ask_criterion_two
+  - x3_ask_depth_two
+  - x3_ask_grip_two
+  - x3_ask_priority_two
+  - x3_ask_seg_two
+  - x3_ask_skip_two
+  - x3_ask_speed_two
+  - x3_new_arm_left_gourd_too
+  - x3_new_containment_gourd_too
+  - x3_new_containment_pron_avocado
+  - x3_new_depth_gourd_higher
+  - x3_new_grip_firm_banana
+  - x3_new_grip_gentle_grape_too
+  - x3_new_priority_banana_first
+  - x3_new_priority_plate_last
+  - x3_new_reset_any_outside
+  - x3_new_reset_phase_anywhere
+  - x3_new_retry_5
+  - x3_new_seg_pepper
+  - x3_new_settle_4
+  - x3_new_skip_plate_too
+  - x3_new_speed_everywhere
+  - x3_nu_avocado_q
+  - x3_nu_list_rules
+  - x3_nu_plate_arm_q
+  - x3_nu_praise_rules
+  - x3_nu_reset_q
+  - x3_nu_retry_q
+  - x3_nu_rules_no_setting
+  - x3_nu_skip_grape_q
+  - x3_nu_speed_q
+  - x3_nu_thinking_rules
+  - x3_oneshot_arm_right_plate
+  - x3_tb_arm_carambola_left_off
+  - x3_tb_arm_pepper_right_off
+  - x3_tb_arm_plate_left_off
+  - x3_tb_containment_all_partly_off
+  - x3_tb_containment_avocado_off
+  - x3_tb_depth_avocado_deeper_off
+  - x3_tb_depth_gourd_higher_off
+  - x3_tb_grip_all_normal
+  - x3_tb_grip_banana_gentle_off
+  - x3_tb_grip_chili_firm_off
+  - x3_tb_grip_gourd_firm_off
+  - x3_tb_grip_grape_gentle_off
+  - x3_tb_note_plate_face_down_off
+  - x3_tb_priority_banana_first_off
+  - x3_tb_priority_plate_last_off
+  - x3_tb_pron_banana_grip
+  - x3_tb_pron_chili_seg
+  - x3_tb_pron_gourd_depth
+  - x3_tb_pron_grape_grip_plural
+  - x3_tb_pron_plate_arm
+  - x3_tb_reset_any_outside_off
+  - x3_tb_reset_phase_check_strict
+  - x3_tb_reset_strict_again
+  - x3_tb_retry_limit_off
+  - x3_tb_retry_one_off
+  - x3_tb_seg_carambola_off
+  - x3_tb_seg_chili_off
+  - x3_tb_settle_off
+  - x3_tb_skip_avocado_off_two_skips
+  - x3_tb_skip_chili_pepper_off
+  - x3_tb_skip_grape_off
+  - x3_tb_skip_plate_off
+  - x3_tb_sorting_gourd_off
+  - x3_tb_speed_basket_off
+  - x3_tb_speed_both_baskets_off
+  - x3_tb_speed_fruit_basket_off
+  - x3_tb_speed_general_off
   eval:
   - arm_left_all
   - arm_left_banana
