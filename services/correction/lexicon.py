@@ -554,6 +554,9 @@ COUNT = re.compile(
 SECONDS = re.compile(r"\b" + NUM + r"(?:\s*(?:sec|secs|seconds?)\b|(?<=\d)\s*s\b)")
 
 
+# a count said in one word, looked for in this order, and the ordinals of attempts and failures
+TIMES = {"twice": 2, "thrice": 3, "once": 1}
+ORDINALS = ["first", "second", "third", "fourth", "fifth", "sixth"]
 ONE_SHOT = re.compile(
     r"\b(this time|just this once|this once|only now|for now|right now|just now|"
     r"this (?:attempt|try|round|pick|grasp) only|(?:on |for )?this (?:attempt|try|round)|"

@@ -12,10 +12,14 @@ from services.correction.lexicon import (
     ARM_NAMED,
     ARM_REFUSED,
     CONTAINER_WORDS,
+    COUNT,
     LEN,
+    NUM,
+    ORDINALS,
     OTHER_ARM,
     PERCENT,
     PRONOUN,
+    TIMES,
     UNITS,
     WORD_NUMBERS,
 )
@@ -23,6 +27,7 @@ from z2s.taxonomy import ALIASES, ATTRIBUTES, OBJECT_ATTRIBUTES
 
 __all__ = [
     "alert_objects",
+    "attempts",
     "bare_name",
     "container_negated",
     "container_word",
@@ -236,3 +241,46 @@ def mask(text: str) -> str:
     for n in names:
         out = re.sub(rf"\b{re.escape(n)}s?\b", "object", out)
     return out
+
+
+def attempts(low: str) -> float | None:
+    """How many attempts per phase the sentence allows, None when it says no number."""
+    # "three attempts is too few ... allow five": the number refused is not the limit
+    low = re.sub(
+        COUNT.pattern + r"\s+(?:is|are|was|were)\s+(?:too (?:few|many|much|little)|"
+        r"not enough|(?:way )?too low|(?:way )?too high)\b",
+        " ",
+        low,
+    )
+    m = COUNT.search(low) or re.search(
+        r"\b(?:allow|give it|make it|set it to|up to|max(?:imum)?)\s+" + NUM + r"\b"
+        r"(?!\s*(?:cm|mm|s|sec\w*|centimet\w*|millimet\w*|%))",
+        low,
+    )
+    n = number(m.group(1)) if m else next((k for w, k in TIMES.items() if w in low), None)
+    if n is None and (
+        m := re.search(
+            r"\b(?:retr\w*|attempts?|tries|budget|limit)\b\D{0,24}?\b"
+            r"(\d+|one|two|three|four|five|six|seven|eight|nine|ten)\b",
+            low,
+        )
+    ):
+        n = number(m.group(1))
+    if n is None and (
+        m := re.search(r"\b(second|third|fourth|fifth|sixth) (?:attempt|try|go|shot)\b", low)
+    ):  # "allow a second attempt, no more": that many in all
+        n = ORDINALS.index(m.group(1)) + 1
+    if n is None and (
+        m := re.search(
+            r"\b(?:after|on) the (first|second|third|fourth|fifth|sixth) "
+            r"(?:failure|fail|miss|failed (?:attempt|try)|(?:attempt|try) that "
+            r"fails)\b",
+            low,
+        )
+    ):  # "alert me after the first failure": that many attempts, then the ALERT
+        n = ORDINALS.index(m.group(1)) + 1
+    if n is None and re.search(
+        r"\b(?:no|without|zero) retr\w*|\b(?:don'?t|do not|never) retry\b", low
+    ):
+        n = 1  # no retry: the one attempt, then the ALERT
+    return n
