@@ -44,6 +44,7 @@ __all__ = [
     "and_clauses",
     "carry_objects",
     "completed",
+    "message_clauses",
     "said_outright",
     "self_corrected",
     "split_clauses",
@@ -168,3 +169,15 @@ def without_praise(utt: str) -> str:
         return utt
     kept = [", ".join(c.strip() for c in cs if not _praise_only(c)) for cs in pieces]
     return ". ".join(k for k in kept if k.strip(" .!,"))
+
+
+def message_clauses(utt: str) -> list[str]:
+    """The clauses of a message that may each be a correction: its clauses, else its
+    sentences, else the parts its "and"s join."""
+    clauses = split_clauses(utt)
+    if len(clauses) == 1:  # "gourd: 2 cm deeper. banana: 1 cm deeper."
+        clauses = [c.strip(" .") for c in SENTENCE.split(utt) if c.strip(" .")]
+    if len(clauses) == 1:  # "a centimetre lower on the chili and half a centimetre higher
+        # on the plate": each "and" a clause, kept only if each is a correction of its own
+        clauses = and_clauses(utt)
+    return clauses

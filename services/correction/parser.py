@@ -24,9 +24,9 @@ from schemas.memory import (
     ParseRequest,
 )
 from services.correction.clauses import (
-    and_clauses,
     carry_objects,
     completed,
+    message_clauses,
     said_outright,
     self_corrected,
     split_clauses,
@@ -159,46 +159,8 @@ class EmbeddedParser:
                 "it is. To change what the robot does, say what it should do differently.",
             )
         utt = kept
-        clauses = split_clauses(utt)
-        if len(clauses) == 1:  # "gourd: 2 cm deeper. banana: 1 cm deeper."
-            clauses = [c.strip(" .") for c in SENTENCE.split(utt) if c.strip(" .")]
-        if len(clauses) == 1:  # "a centimetre lower on the chili and half a centimetre higher
-            # on the plate": each "and" a clause, kept only if each is a correction of its own
-            clauses = and_clauses(utt)
-        if len(clauses) > 1:
-            clauses = carry_objects(clauses, req.context.objects)
-            parts = [self._parse_one(c, req) for c in clauses]
-            for i in range(1, len(clauses)):
-                # "2 cm deeper for the gourd, 1 for the banana": the verb, the unit or the
-                # direction left out is the clause before's
-                alone = parts[i].kind is CorrectionKind.persistent and said_outright(
-                    parts[i].intent, clauses[i]
-                )
-                if not alone and (
-                    whole := completed(clauses[i - 1], clauses[i], req.context.objects)
-                ):
-                    clauses[i], parts[i] = whole, self._parse_one(whole, req)
-            # each clause its own correction: the ones about objects name their own, and no
-            # two clauses set the same setting of the whole cell
-            named = [tuple(named_objects(c, req.context.objects)) for c in clauses]
-            about = [
-                (*n, p.intent) if n else (GROUPS.get(p.intent, p.intent),)
-                for n, p in zip(named, parts, strict=True)
-            ]
-            if (
-                all(p.kind is CorrectionKind.persistent for p in parts)
-                and all(said_outright(p.intent, c) for p, c in zip(parts, clauses, strict=True))
-                and all(n or p.intent in CELL_WIDE for n, p in zip(named, parts, strict=True))
-                and len(set(about)) == len(about)
-            ):
-                return Correction(
-                    kind=CorrectionKind.persistent,
-                    entries=one_sorting([e for p in parts for e in p.entries]),
-                    edits=[e for p in parts for e in p.edits],
-                    message=" ".join(p.message for p in parts),
-                    confidence=min(p.confidence for p in parts),
-                    intent="+".join(p.intent for p in parts),
-                )
+        if (compound := self._compound(utt, req)) is not None:
+            return compound
         out = self._parse_one(utt, req)
         if (
             out.kind is CorrectionKind.not_understood
@@ -209,6 +171,45 @@ class EmbeddedParser:
             # one past a setting's bounds is refused as a whole: "speed it up, double speed")
             return self._the_request_among(utt, req) or out
         return out
+
+    def _compound(self, utt: str, req: ParseRequest) -> Correction | None:
+        """The message read clause by clause, when each clause is a persistent correction of
+        its own; None when it is not."""
+        clauses = message_clauses(utt)
+        if len(clauses) < 2:
+            return None
+        clauses = carry_objects(clauses, req.context.objects)
+        parts = [self._parse_one(c, req) for c in clauses]
+        for i in range(1, len(clauses)):
+            # "2 cm deeper for the gourd, 1 for the banana": the verb, the unit or the
+            # direction left out is the clause before's
+            alone = parts[i].kind is CorrectionKind.persistent and said_outright(
+                parts[i].intent, clauses[i]
+            )
+            if not alone and (whole := completed(clauses[i - 1], clauses[i], req.context.objects)):
+                clauses[i], parts[i] = whole, self._parse_one(whole, req)
+        # each clause its own correction: the ones about objects name their own, and no
+        # two clauses set the same setting of the whole cell
+        named = [tuple(named_objects(c, req.context.objects)) for c in clauses]
+        about = [
+            (*n, p.intent) if n else (GROUPS.get(p.intent, p.intent),)
+            for n, p in zip(named, parts, strict=True)
+        ]
+        if not (
+            all(p.kind is CorrectionKind.persistent for p in parts)
+            and all(said_outright(p.intent, c) for p, c in zip(parts, clauses, strict=True))
+            and all(n or p.intent in CELL_WIDE for n, p in zip(named, parts, strict=True))
+            and len(set(about)) == len(about)
+        ):
+            return None
+        return Correction(
+            kind=CorrectionKind.persistent,
+            entries=one_sorting([e for p in parts for e in p.entries]),
+            edits=[e for p in parts for e in p.edits],
+            message=" ".join(p.message for p in parts),
+            confidence=min(p.confidence for p in parts),
+            intent="+".join(p.intent for p in parts),
+        )
 
     def _the_request_among(self, utt: str, req: ParseRequest) -> Correction | None:
         """ "The plate is too flat to pick. Don't try it any more.": of a message of several
