@@ -84,7 +84,17 @@ from services.correction.slots import (
 )
 from z2s.taxonomy import ATTRIBUTES, OBJECT_ATTRIBUTES, sorting_basket
 
-__all__ = ["FILL", "NOT_UNDERSTOOD", "Built", "Guessed", "Refused", "Said", "build", "note", "said"]
+__all__ = [
+    "FILL",
+    "NOT_UNDERSTOOD",
+    "Built",
+    "Guessed",
+    "Refused",
+    "Said",
+    "build",
+    "note",
+    "slots_of",
+]
 
 NOT_UNDERSTOOD = "I did not understand that; please rephrase the correction."
 
@@ -123,7 +133,8 @@ class Said:
         return self.req.context
 
 
-def said(intent: str, utt: str, req: ParseRequest) -> Said:
+def slots_of(intent: str, utt: str, req: ParseRequest) -> Said:
+    """The slots every intent reads, of the sentence ``utt`` read as ``intent``."""
     low = utt.lower()
     ctx = req.context
     objs = named_objects(utt, ctx.objects) or referred(low, ctx)
@@ -144,7 +155,7 @@ def build(intent: str, utt: str, req: ParseRequest) -> Built:
     fill = FILL.get(intent)
     if fill is None:
         return Refused(NOT_UNDERSTOOD)
-    return fill(said(intent, utt, req))
+    return fill(slots_of(intent, utt, req))
 
 
 def persistent(s: Said, trigger: Trigger, adj: object, scope: str, what: str) -> Correction:

@@ -134,15 +134,14 @@ __all__ = [
 ]
 
 
+# ------------------------------------------------------------------ containment polarity
 # negations, fused ones typed without the apostrophe, and "stop/quit doing" (stop accepting)
 NEG = (
     r"(?:\bnot\b|n't\b|\bnever\b|\bno\b|\bnothing\b|\bnor\b|\bstop\b|\bquit\b|"
     r"\b(?:dont|doesnt|isnt|arent|cant|shouldnt|wont|didnt|neednt|mustnt)\b)"
 )
 
-
 TOO = r"\b(?:too|so|that|very|way too|a bit too|overly)\s+"
-
 
 ACCEPT = re.compile(
     r"\b(fine|ok|okay|alright|all right|acceptable|accept(?:ed|s|ing)?|good enough|plenty|"
@@ -151,9 +150,7 @@ ACCEPT = re.compile(
     r"allowed|tolerable|mind|pass(?:es|ed|ing)?|success(?:ful)?|succeeds?|credit)\b"
 )
 
-
 REJECT = re.compile(r"\b(fail(?:s|ed|ing|ure)?|reject(?:s|ed|ing)?|wrong)\b")
-
 
 # the robot's verdict, disputed by what follows ("you passed that but half of it hung out")
 DISPUTED = re.compile(
@@ -165,7 +162,6 @@ DISPUTED = re.compile(
     r"(passing|accepting|counting|approving|failing|rejecting)\b"
 )
 
-
 # failing an object, itself called a mistake
 WRONG_TO_FAIL = re.compile(
     r"\b(?:fail\w*|reject\w*|marking (?:it|them) (?:as )?(?:failed|a fail\w*))\b.*\b(?:is|was|are)"
@@ -175,18 +171,15 @@ WRONG_TO_FAIL = re.compile(
     r"wrongly|by mistake)\b"
 )
 
-
 NO_MATTER = re.compile(
     r"\b(no|not a) (?:big )?(?:problem|deal|issue)\b|\bwho cares\b|"
     r"\b(?:does|do)(?:n't|nt| not) matter\b|\bdon'?t care\b"
 )
 
-
 STICK_OUT = (
     r"(?:stick|poke|hang|be outside|overhang|dangl\w*|jut|protrude|spill|"
     r"be (?:past|over|beyond) the (?:rim|edge|side))"
 )
-
 
 PROHIBIT = re.compile(
     r"\b(?:(?:may|must|should|can)(?:n't| not|nt)|can't|cannot|won't|mustn't) (?:\w+ )?"
@@ -199,7 +192,6 @@ PROHIBIT = re.compile(
     r"the (?:rim|edge|side)"
 )
 
-
 # a permission to stick out: "it can stick out", "may hang over the rim", "is allowed to poke"
 PERMIT = re.compile(
     r"(?<!nothing )(?<!no part )(?<!none of it )(?<!none of them )"
@@ -207,19 +199,16 @@ PERMIT = re.compile(
     r"(?:\w+ )?" + STICK_OUT
 )
 
-
 CONTACT = re.compile(
     r"\b(?:touch\w*|in contact with) the (?:inside|floor|bottom|base) of the "
     r"(?:basket|box|container|bin)\b"
 )
-
 
 OBLIGE = re.compile(
     r"\b(must|has to|have to|had to|needs? to|need for|required?|requires?|insist\w*|"
     r"only counts?|want every(?:thing)?|whole object|completely|entirely|fully|wholly|perfectly|"
     r"all the way|deep (?:inside|in)|right inside)\b"
 )
-
 
 RELAX_STRICT = re.compile(
     r"\b(too strict|so strict|that strict|this strict|less strict|picky|"
@@ -228,9 +217,7 @@ RELAX_STRICT = re.compile(
     r"less harsh|fussy)\b"
 )
 
-
 TIGHTEN_STRICT = re.compile(r"\b(stricter|more strict|tighten\w*|be strict|strictly in\w*)\b")
-
 
 # a complaint that the check lets too much through: tighten, negated or not ("don't be so
 # lenient", "you're not strict enough")
@@ -240,7 +227,6 @@ TOO_LAX = re.compile(
     + r"(?:\bnot|n't)\s+(?:\w+\s+)?strict enough\b"
 )
 
-
 CONTAINMENT_WORDS = re.compile(
     r"\b(inside|in the (?:basket|box|container)|into the (?:basket|box)|partly|partial\w*|"
     r"part of it|sticks? out|sticking out|pokes?|poking|hang\w* over|over the (?:rim|edge|side)|"
@@ -248,7 +234,6 @@ CONTAINMENT_WORDS = re.compile(
     r"containment|fully in|completely in|entirely in|half in|mostly in|outside|strict|picky|"
     r"on the (?:rim|edge)|lenient|harsh|contained|dangl\w*|jut\w*|brim)\b"
 )
-
 
 # a state between in and out, and a sentence saying whether it is in
 PARTIAL_STATE = re.compile(
@@ -258,7 +243,6 @@ PARTIAL_STATE = re.compile(
     r"majority|basically|pretty much|practically|essentially|more or less|as good as)\b"
 )
 
-
 IS_IN = re.compile(
     r"(?:(?:\b(?:is|are)|'s|'re|\bcounts? as|\bstill counts? as|\bcall (?:it|that|them|this))"
     r"( not|n't|nt)?(?: still| basically| pretty much| practically| essentially| more or less|"
@@ -267,13 +251,11 @@ IS_IN = re.compile(
     r"(?:in|inside)\b(?! (?:order|case)\b)"
 )
 
-
 # ... or that it is out: "mostly in is still out as far as I'm concerned"
 IS_OUT = re.compile(
     r"\b(?:partly|partially|half|halfway|mostly|most of it|majority|almost|nearly) (?:in|inside) "
     r"(?:is|counts as|=) (?:still )?(?:out|outside|a fail\w*)\b"
 )
-
 
 # a concession: whatever sticks out, it is in ("even if the tip sticks out", "even with a bit
 # hanging over the side")
@@ -283,6 +265,7 @@ EVEN_IF = re.compile(
 )
 
 
+# ------------------------------------------------------------------ grip and depth polarity
 GRIP_FIRM = re.compile(
     r"\b(firm\w*|tight(?:er|ly|en)?|hard(?:er)?|strong(?:er|ly)?|secure(?:ly)?|rough(?:ly)?|"
     r"solid(?:ly)?|hang on to|hold on to|hold onto|"
@@ -293,20 +276,15 @@ GRIP_FIRM = re.compile(
     r"(?:proper|good|real|solid|decent) (?:grip|hold|grasp)|like you mean it)\b"
 )
 
-
 GRIP_SQUEEZE = re.compile(r"\b(squeez\w*|clamp\w*|pinch\w*)\b")  # weak: "squeeze gently"
-
 
 # the grip's force turned up or down ("more force", "increase the clamping force", "lower the
 # grip strength")
 FORCE = r"(?:\s+(?:the|its|your))?(?:\s+\w+)?\s+(?:force|pressure|strength|power|grip)\b"
 
-
 GRIP_MORE = re.compile(r"\b(?:increase|raise|crank up|turn up|boost|more)" + FORCE)
 
-
 GRIP_LESS = re.compile(r"\b(?:reduce|lower|decrease|dial down|turn down|less)" + FORCE)
-
 
 GRIP_GENTLE = re.compile(
     r"\b(gentl\w*|soft(?:ly|er|en)|light(?:ly|er|en)|careful(?:ly)?|delicate(?:ly)?|tender\w*|"
@@ -317,12 +295,10 @@ GRIP_GENTLE = re.compile(
     r"fragile|breakable|bruises easily|like an egg|(?:made )?of glass)\b"
 )
 
-
 GRIP_AMOUNT = re.compile(
     r"\b(?:squeez\w*|grip\w*|press\w*|clamp\w*|pinch\w*)(?:\s+(?!than\b)\w+){0,3}?\s+(less|more)\b"
     r"(?!\s+(?:gently|softly|lightly|firmly|tightly))"
 )
-
 
 GRIP_HARM_FIRM = re.compile(
     # "drop the avocado" opening a sentence lets it go (a skip), "don't drop it" is a harm
@@ -330,7 +306,6 @@ GRIP_HARM_FIRM = re.compile(
     r"slid\w* out|lost (?:it|the)|loses? (?:it|the)|"
     r"barely (?:hold|grip|grab|touch)\w*|(?:too|so|way too) soft)\b"
 )
-
 
 GRIP_HARM_GENTLE = re.compile(
     r"\b(crush\w*|squash\w*|bruis\w*|damag\w*|dent\w*|deform\w*|break\w*|broke|squish\w*|"
@@ -340,20 +315,16 @@ GRIP_HARM_GENTLE = re.compile(
     r"(?:much|hard|tight\w*))\b"
 )
 
-
 # "get further under the avocado": the fingers go below it, deeper
 UNDER = re.compile(r"\b(?:further|farther|more|well|get|go|reach|slide|come) under(?:neath)?\b")
 
-
 # where on the object the fingers close: its bottom is deeper, its top higher
 NEAR = r"(?:closer|nearer)(?: to)? (?:the|its)"
-
 
 DEPTH_PLACE = re.compile(
     r"\b(?:" + NEAR + r" (?:table|bottom|top)|(?:bottom|underside|base) of|underside|"
     r"(?:further|farther) from the table|sink (?:in|down)|dig in)\b"
 )
-
 
 DEPTH_DEEPER = re.compile(
     r"\b(deeper|lower|further down|farther down|more down|down(?:wards?)?|below(?! where)|"
@@ -361,12 +332,10 @@ DEPTH_DEEPER = re.compile(
     r"sink (?:in|down)|dig in)\b|" + UNDER.pattern
 )
 
-
 DEPTH_HIGHER = re.compile(
     r"\b(higher|shallower|less deep|less depth|further up|farther up|up(?:wards?)?|less low|"
     r"rais(?:e|ed|ing)|(?:further|farther) from the table|" + NEAR + r" top)\b"
 )
-
 
 DEPTH_TOO_DEEP = re.compile(
     TOO
@@ -376,7 +345,6 @@ DEPTH_TOO_DEEP = re.compile(
     r"\b(?:so|too|way too) much of (?:it|them|the \w+)\b|\bless of (?:it|them|the \w+)\b|"
     r"\b(?:just|only) the (?:top|tip) (?:of (?:it|them|the \w+) )?is enough\b"
 )
-
 
 DEPTH_TOO_HIGH = re.compile(
     TOO + r"(shallow|high|far up|much up)\b|(?:\bnot|n'?t)\s+(?:\w+\s+)?(?:deep|low) enough\b|"
@@ -393,27 +361,23 @@ DEPTH_TOO_HIGH = re.compile(
     r"\bfuller (?:bite|grip|grasp|hold)\b"
 )
 
-
 PHRASAL_UP = re.compile(r"\b(pick|lift|pull|hold|raise|eas)\w*\s+(?:it\s+|them\s+|\w+\s+)?up\b")
 
-
 EASY_VERBS = ("take it", "go easy", "ease", "easy")  # phrases, not an adjective "too" can take
-
 
 # the words of a grip's strength, and of what a grip gets wrong ("it slipped", "crushed")
 GRIP_WORDS = re.compile(
     "|".join(p.pattern for p in (GRIP_FIRM, GRIP_GENTLE, GRIP_SQUEEZE, GRIP_MORE, GRIP_LESS))
 )
 
-
 # a complaint about a grasp's depth, either way ("so high", "too deep", "not low enough"); a
 # bare "up" or "down" is not one ("upside down", "end up")
 DEPTH_WORDS = re.compile("|".join(p.pattern for p in (DEPTH_TOO_DEEP, DEPTH_TOO_HIGH)))
 
-
 GRIP_TROUBLE = re.compile("|".join(p.pattern for p in (GRIP_HARM_FIRM, GRIP_HARM_GENTLE)))
 
 
+# ------------------------------------------------------------------ reset criterion
 EXACT = re.compile(
     r"\b(exact\w*|precise\w*|"
     r"(?:original|initial|starting|start|first) (?:spot|place|position|location|layout|"
@@ -425,7 +389,6 @@ EXACT = re.compile(
     r"(?:how|as) (?:it|they) (?:was|were) (?:at the start|before|originally))\b"
 )
 
-
 LOOSE = re.compile(
     r"\b(anywhere|any ?where|any (?:spot|place|position)|roughly|approximately|as long as|"
     r"(?:does|do)(?:n't|nt| not) matter|no matter|(?:don't|dont|do not) care|whatever spot|"
@@ -433,13 +396,13 @@ LOOSE = re.compile(
     r"(?:does|do)(?:n't|nt| not) (?:need|have) to|no need|needn't|need not)\b"
 )
 
-
 NEED_NOT = re.compile(
     r"\b(?:does|do)(?:n't|nt| not) (?:need|have to)|\bno need\b|\bneedn't|\bneed not\b|"
     r"\bnot necessary\b|\b(?:forget|ignore|disregard|never mind|don't worry about)\b"
 )
 
 
+# ------------------------------------------------------------------ speed near containers
 SLOWER = re.compile(
     r"\b(slow\w*|careful\w*|crawl\w*|creep\w*|steady|gentler (?:pace|moves?|motions?|speed)|"
     r"gentle (?:pace|moves?|motions?)|calm (?:it|things|the \w+) down|tone it down|ease off the "
@@ -448,20 +411,17 @@ SLOWER = re.compile(
     r"rush\w*|hurr\w*)\b"
 )
 
-
 FASTER = re.compile(
     r"\b(faster|quicker|speed (?:it |things |everything )?up|full speed|(?:normal|usual|regular|"
     r"full|old) (?:speed|pace)|(?:move|go|run)s? normally|back to (?:normal|full)|normal again|"
     r"hurry up)\b"
 )
 
-
 # a complaint of too much speed asks for less: "too fast", "too quickly", "jerky"
 TOO_FAST = re.compile(
     r"\b(?:too|so|way too|a bit too) (?:fast|quick\w*|rough\w*|abrupt\w*|jerky|hasty)\b|"
     r"\bjerky\b|\brush\w*|\bhurr\w*(?! up)"
 )
-
 
 # the slow mode dismissed: "drop the slow mode", "the careful approach can go", "stop crawling"
 DISMISSED_BEFORE = re.compile(
@@ -470,16 +430,15 @@ DISMISSED_BEFORE = re.compile(
     r"(?:\s+(?:the|your|that|this|all the|with the|so))?\s*$"
 )
 
-
 DISMISSED_AFTER = re.compile(
     r"^\W*(?:\w+\s+){0,2}?(?:(?:is|are)(?:n't| not) (?:needed|necessary|required)|"
     r"(?:can|may) (?:go|stop|end)|is over|(?:is|are) no longer needed)\b"
 )
 
-
 SPEED_WORDS = re.compile(SLOWER.pattern + "|" + FASTER.pattern + "|" + TOO_FAST.pattern)
 
 
+# ------------------------------------------------------------------ amounts, units, counts
 WORD_NUMBERS = {
     "a": 1,
     "an": 1,
@@ -510,7 +469,6 @@ WORD_NUMBERS = {
     "half": 0.5,
 }
 
-
 UNITS = {
     "mm": 0.001,
     "millimeter": 0.001,
@@ -525,18 +483,15 @@ UNITS = {
     "in": 0.0254,
 }
 
-
 # the number words of WORD_NUMBERS, longest first ("fifteen" before "five")
 WORDS = "|".join(
     sorted((w for w in WORD_NUMBERS if w.isalpha() and w not in ("a", "an", "half")), key=len)[::-1]
 )
 
-
 NUM = (
     r"((?:\d+|an?|" + WORDS + r") and a half|\d+/\d+|"
     r"\d+(?:[.,]\d+)?|half an?|half|a couple of|a couple|couple of|a few|an?|(?:" + WORDS + "))"
 )
-
 
 # a unit of one letter only after a digit ("2 m", "3s"; "I am" is no metre, "was" no second)
 LEN = re.compile(
@@ -544,15 +499,12 @@ LEN = re.compile(
     r"(?<=\d)\s*m|(?<=\d)\s*-\s*m|met(?:er|re)s?)\b"
 )
 
-
 COUNT = re.compile(
     r"\b" + NUM + r"\s+(?:(?:single|failed|more|bad|unsuccessful|extra)\s+)?"
     r"(?:times|attempts?|tries|try|retries|retry|shots?|goes|failures?|fails)\b"
 )
 
-
 SECONDS = re.compile(r"\b" + NUM + r"(?:\s*(?:sec|secs|seconds?)\b|(?<=\d)\s*s\b)")
-
 
 # a count said in one word, looked for in this order, and the ordinals of attempts and failures
 TIMES = {"twice": 2, "thrice": 3, "once": 1}
@@ -564,6 +516,7 @@ ONE_SHOT = re.compile(
 )
 
 
+# ---------------------------------------------------------- intents, clauses, slots, cue words
 # intents that set something of the whole cell, not of an object: a clause of a compound
 # sentence may say one without naming an object ("go deeper on the gourd, and allow 3 tries")
 CELL_WIDE = {
@@ -575,7 +528,6 @@ CELL_WIDE = {
     "settle_time",
     "speed",
 }
-
 
 GROUPS = {
     "relax_collection": "verification_prompts",
@@ -593,20 +545,17 @@ GROUPS = {
     "speed": "motion",
 }
 
-
 # "the left arm", "the right one", "use the left" (at a clause's end)
 ARM_NAMED = re.compile(
     r"\b(?:(?:arm|hand|gripper) on the (left|right)\b|(left|right)(?:-hand(?:ed)?)?"
     r"(?: (?:arm|hand|one|gripper|side arm|side)\b|(?=\s*(?:[,;.!?]|$))))"
 )
 
-
 # said right after the arm: it should not be used ("the right arm shouldn't pick the chili")
 ARM_REFUSED = re.compile(
     r"\s+(?:should ?n'?t|should not|must ?n'?t|must not|can'?t|cannot|can not|may not|"
     r"is not|isn'?t|won'?t|never|keeps? (?:missing|failing|fumbling|dropping|botching))\b"
 )
-
 
 # a question about what happened, not an instruction ("why did it fail?"); "how about ..."
 # and "can you ..." are requests
@@ -625,22 +574,18 @@ QUESTION = re.compile(
     r"|^\s*(?:did|does|do|is|was|were|are|has|have)\b.*\?\s*$"
 )
 
-
 SUGGESTION = re.compile(
     r"(?:^|(?<=[.!?;,]\s))\s*(?:why not|why don'?t (?:you|we)|how about you)\s+"
     r"(?=(?!(?:be|have|do|did|is|are)\b)[a-z])",
     re.IGNORECASE,
 )
 
-
 BY_HAND = re.compile(
     r"^(?:ok\w*,? |all good,? |done,? |right,? )?(?:i|i've|i have|i just|i've just)\b(?!.*\?)"
     r".*\b(?:myself|by hand|manually|with my hands?)\b"
 )
 
-
 UNDO = re.compile(r"\b(undo|like before|as before|revert (?:that|it|the last))\b")
-
 
 # words the speller corrects towards besides the intents' example words
 KEY_WORDS = [
@@ -698,7 +643,6 @@ KEY_WORDS = [
     "weaker",
 ]
 
-
 REQUIREMENT = re.compile(
     r"\b(make sure|ensure|has to|have to|must|should|needs? to|end up|ends up|may not|"
     r"must not|never|always|(?:don'?t|do not) let|not rest\w*|on top of|check that|verify that|"
@@ -706,16 +650,13 @@ REQUIREMENT = re.compile(
     r"face (?:up|down)|lying on|resting on|standing up|upright)\b"
 )
 
-
 CLAUSE = re.compile(
     r",\s*(?:and\s+|but\s+)?(?:then\s+)?|;\s*|\s+but\s+|\s+while\s+|,?\s+plus\s+|"
     r"\s+and\s+(?=(?:the|for|use|grasp|grab|grip|hold|squeeze|go|pick|also|be|skip|leave|"
     r"do|start|allow|give|wait|let|don'?t|never|always|retry|move|slow|put|make|try)\b)"
 )
 
-
 PERCENT = re.compile(r"\b(\d{1,3})\s*(?:%|percent)")
-
 
 # every object, said outright ("grip everything harder"), and objects of a kind ("long ones")
 EVERYTHING = re.compile(
@@ -723,18 +664,14 @@ EVERYTHING = re.compile(
     r"any object|in general|across the board|for all)\b"
 )
 
-
 OF_A_KIND = re.compile(r"\b([a-z]+) (?:ones|objects?|things|items|stuff)\b")
-
 
 # the other objects, as a whole ("everything else before the plate")
 THE_REST = r"\b(?:everything else|all the others|all the other \w+|the rest|anything else)"
 
-
 EXACT_WORDS = re.compile(
     r"\b(exact\w*|precise\w*|original|initial|same (?:spot|place|position)|recreat\w*|restor\w*)"
 )
-
 
 # a reset said as the container emptied: "just get everything out of the basket"
 EMPTIED = re.compile(
@@ -742,29 +679,23 @@ EMPTIED = re.compile(
     r"left in|fail\w*)\b"  # ... or a complaint: "the reset keeps failing because ..."
 )
 
-
 CONTAINER_WORDS = {"vegetable": r"veg\w*", "fruit": r"fruits?"}
-
 
 CONTAINER_NAMES = re.compile(
     r"\b(?:veg\w*|fruits?) (?:basket|box|bin|container|one|side)s?\b|\bthe other (?:basket|one)\b"
 )
 
-
 KIND_WORDS = re.compile(r"\b(veg\w*|fruits?)\b")
-
 
 # a sorting rule's words, for a runner-up only: a kind or a container ("wrong basket for the
 # chili, it's a veg"); as a cue of the classifier they would pull every basket sentence
 SORTING_CUE = re.compile(KIND_WORDS.pattern + r"|\b(?:basket|bin|box|belongs?)\b")
-
 
 # an operator taking back what they just typed: "2 cm deeper, no wait, higher"
 DEFINES = re.compile(
     r"^\s*(?:and\s+)?(?:by|when i say|if i say|whenever i say) (?:the |a |an )?[\w-]+,? i mean",
     re.IGNORECASE,
 )
-
 
 TAKE_BACK = re.compile(
     r"(?:^|[\s,;.!-])(?:no+,?\s*wait|wait,?\s*no|no,?\s*sorry|sorry,?\s*no|i mean|i meant|"
@@ -773,28 +704,22 @@ TAKE_BACK = re.compile(
     re.IGNORECASE,
 )
 
-
 COMPARED = re.compile(
     r"\b(?:than|the way you \w+|like you (?:do|did) (?:with )?|as you (?:do|did) (?:with )?)\s+"
     r"((?:(?:on|for|with) )?(?:the |your )?[\w-]+)"
 )
-
 
 # a clause whose subject is the object an earlier one named
 SUBJECT = re.compile(
     r"^(?:it|they|which|that|this)(?:'s|'re| is| are)\s+(?=(?:the|a|an)\b)", re.IGNORECASE
 )
 
-
 # the end of a sentence ("1.5 cm" is none)
 SENTENCE = re.compile(r"(?<=[.!?])\s+(?=[A-Za-z\"'])")
 
-
 BARE_AMOUNT = re.compile(r"\b(\d+(?:[.,]\d+)?|half|" + WORDS + r")\b")
 
-
 OPPOSITE = re.compile(r"\b(?:the )?(?:opposite|other way(?: round)?|reverse)\b")
-
 
 FLIP = {
     "deeper": "higher",
@@ -808,18 +733,14 @@ FLIP = {
     "looser": "tighter",
 }
 
-
 OF_OBJECT = re.compile(r"\b(?:for|on|of|with)?\s*(?:the\s+)?[a-z]+$")
 
-
 AND = re.compile(r"\s+and\s+(?!a half\b)")
-
 
 # approval of what was done: "the plate was perfect", "good on the plate", "nice work overall",
 # "the banana height is great"; said of a setting ("anywhere on the table is good", "a lighter
 # grip is good") it is a rule, not approval
 GOOD = r"(?:great|good|nice|excellent|fine|perfect(?:ly)?|well|right|nicely|spot on|fantastic)"
-
 
 PRAISE = re.compile(
     r"\b(?:(?:was|were|looked|seemed|went|worked|did)\b(?:\s+\w+){0,3}?\s+" + GOOD + r"|"
@@ -831,14 +752,12 @@ PRAISE = re.compile(
     r"|^(?:nice|great|perfect|good|cool|awesome|lovely|excellent|yay)[\s!.]*$"
 )
 
-
 # thinking aloud, not asking: "I wonder if ...", "we might have to ..., let's see"
 MUSING = re.compile(
     r"\bi wonder (?:if|whether)\b|\b(?:might|may) (?:have|need) to\b|\blet'?s see\b|"
     r"\bwe'?ll see\b|\bi'?ll (?:let you know|tell you)\b|\bnot sure (?:if|whether)\b|"
     r"\bmaybe later\b"
 )
-
 
 # "it's fine as it is, don't change it": nothing to change
 AS_IT_IS = re.compile(
@@ -848,12 +767,10 @@ AS_IT_IS = re.compile(
     r"\bno changes? (?:needed|necessary)\b"
 )
 
-
 # "that's exactly how hard it should be": approval, whatever words of a setting it has
 JUST_SO = re.compile(
     r"\b(?:that|this|it)(?:'s| is| was) (?:exactly|just|precisely) (?:how|right)\b"
 )
-
 
 # words that ask for a change or say a setting, which approval in the same clause does not
 # cancel
@@ -864,10 +781,8 @@ DIRECTIVE = re.compile(
     r"anywhere|tries|attempts|seconds?|times)\b|n't\b|\bnot\b|\d"
 )
 
-
 # a clause pointing back at another ("do the same for the gourd"): the other is no approval
 BACK = re.compile(r"\b(?:the same|likewise|similarly|like that|as before|what worked|go back)\b")
-
 
 FILLER = re.compile(
     r"^(?:also|and|plus|oh|ok|okay|so|then|too|as well|btw|by the way|anyway|oh and|and also)"
@@ -875,13 +790,10 @@ FILLER = re.compile(
     re.IGNORECASE,
 )
 
-
 CONTRAST = re.compile(r"(?:not|no|never|rather than|instead of|or)\b(?!\s*,)", re.IGNORECASE)
-
 
 # words that point at what the ALERT was about instead of naming it
 PRONOUN = re.compile(r"\b(it|its|that one|this one|that object|this object|the object|them)\b")
-
 
 # "on it", "grab that one": a pronoun standing for an object (not "make it 2 cm deeper")
 OF_AN_OBJECT = re.compile(
@@ -889,20 +801,16 @@ OF_AN_OBJECT = re.compile(
     r"them)\b"
 )
 
-
 OTHER_ARM = re.compile(
     r"\b(other|opposite|another|second) (arm|hand|one|side)\b|\b(?:switch|swap|change) arms\b|"
     r"\bthe other\b\s*[.!]*$"
 )
 
-
 # a look admired ("a lovely yellow") is a remark, unless the ALERT says the object was not found
 ADMIRED = re.compile(r"\b(?:nice|lovely|pretty|beautiful|gorgeous|cute|ugly|fun|cool)\b")
 
-
 # a segmentation prompt describes how the object looks: a colour, shape, size or likeness
 COLOUR = r"red|green|yellow|purple|violet|white|orange|brown|black|dark|light|pale|bright|pink"
-
 
 LOOK_ADJ = (  # how it looks, said of a thing: "green and bumpy"
     COLOUR + r"|round\w*|long|thin|skinny|slim|flat|curv\w*|bent|oval|small|big|large|little|"
@@ -910,16 +818,13 @@ LOOK_ADJ = (  # how it looks, said of a thing: "green and bumpy"
     r"glossy|matte"
 )
 
-
 LOOK_WORDS = (  # ... and the things it looks like: "a yellow star", "a green bottle"
     LOOK_ADJ + r"|star|ball|balls|disc|disk|dish|bunch|cluster|pod|bottle|shaped?|like|"
     r"crescent|egg|berr\w*|sphere|pear|cucumber|fruit|vegetable|plate|bowl|saucer|bell|stem|"
     r"skin|ceramic|plastic"
 )
 
-
 VISUAL = re.compile(r"\b(" + LOOK_WORDS + r")\b")
-
 
 # "small, thin and red": a comma inside a list of looks does not end the description
 DESC_END = (
@@ -927,17 +832,14 @@ DESC_END = (
     r"| when | while | if | so | because |$)"
 )
 
-
 # "the gourd is green and bumpy", "it's red and thin": a colour, and looks after it
 LOOKS_ONLY = re.compile(r"^(?:(?:" + LOOK_ADJ + r")(?:,\s*|\s+and\s+|\s+or\s+|\s+|$))+$")
-
 
 # an ALERT whose object the camera did not find: a description answering it is a look
 UNSEEN = re.compile(
     r"\b(?:not (?:found|detected|seen|visible|segmented)|found nothing|no mask|"
     r"could(?:n't| not) (?:find|see|detect|segment)|missing from the (?:image|view|picture))\b"
 )
-
 
 # where a segmentation prompt's description starts: "the gourd means the green bottle ...",
 # "call the gourd a green bottle gourd when you search for it", "the carambola is the ..."
@@ -966,9 +868,7 @@ SEGMENT_PHRASE = (
     r"\b(?:has|have|'s got|got) (?:a |an )?((?:" + LOOK_ADJ + r")\b.*?)" + DESC_END,
 )
 
-
 CONTAINMENT_INTENTS = {"relax_collection": "relax", "tighten_collection": "tighten"}
-
 
 # how an object lies, which the structured criterion cannot say (a note for the verifier) ...
 NOTE_STATE = re.compile(
@@ -981,7 +881,6 @@ NOTE_STATE = re.compile(
     r"against the (?:wall|side|rim|edge))\b"
 )
 
-
 # ... and the words that make a sentence about how far inside it is after all
 PARTLY_IN = re.compile(
     r"\b(sticks? out|sticking out|poke\w*|partly|partial\w*|overhang\w*|hang\w* over|"
@@ -992,14 +891,11 @@ PARTLY_IN = re.compile(
     r"(?<!touching the )(?<!touches the )(?<!touch the )(?<!against the )(?:rim|edge))\b"
 )
 
-
 MUST = re.compile(r"\b(?:must|has to|have to|had to|needs? to)\b")
-
 
 # intents a containment sentence is often mistaken for: "... still counts as in the basket"
 # (sorting), "don't be so strict about the banana" (skip), "make sure it is not ..." (grip)
 MISTAKEN_FOR_CONTAINMENT = {"sorting_rule", "skip_object", "grip", "verification_note"}
-
 
 # "hold off on the pepper" waits, "hold on" is no grip unless it holds on to something
 # ("the gripper" is the hand, not how hard it holds)
@@ -1008,13 +904,11 @@ GRIP_SAID = re.compile(
     r"clos\w* (?:more|less|tighter|harder|softer|gentler|firmer))\b|" + GRIP_WORDS.pattern
 )
 
-
 # the verifier's reason: an object partly in, failed for it
 PARTLY_OUT = re.compile(
     r"\b(partly|partially|half|not (?:entirely|fully|completely|all the way)|sticks? out|"
     r"sticking out|hang\w* over|over the (?:rim|edge))\b"
 )
-
 
 # the operator's verdict on it, against the verifier's: "that's fine, it's in", "come on, that
 # counts", "accept it" (not "count it as a fail", not "it's in the wrong basket")
@@ -1026,7 +920,6 @@ OVERRULED = re.compile(
     r"\b(?:accept|pass|count) (?:it|that|this)\b(?! as)"
 )
 
-
 # an object put off until the others are done: "can wait", "don't pick it until ..."
 LATER = (
     r"can wait|hold off|for later|until (?:the others|everything else|the rest|all the others)|"
@@ -1037,13 +930,11 @@ LATER = (
     r"close (?:out )?(?:with|on)"
 )
 
-
 # words that put an object at the order's start: "lead with the gourd", "the opener"
 SOONER = (
     r"lead\w* (?:off )?with|kick\w* off (?:\w+ ){0,2}?with|(?:the|as the) opener|"
     r"open (?:\w+ ){0,2}?with"
 )
-
 
 # "last" of the order, not of time ("the last few rounds", "last time")
 LAST = (
@@ -1051,7 +942,6 @@ LAST = (
     r"(?! (?:time|times|round|rounds|episode|episodes|run|runs|attempt|attempts|try|tries|night|"
     r"week|hour|one (?:was|were|went)|go)\b)"
 )
-
 
 CUES = {
     "relax_collection": re.compile(

@@ -6,6 +6,12 @@ it runs offline); below ``threshold`` the answer is "not understood". Slots: obj
 attributes, arms, containers, numbers with units (converted to metres and bounded by the
 workspace guards: an out-of-range value is refused, never clipped), counts, directions, and
 "this time" for one-shot fixes.
+
+The parts, each importing only those before it: :mod:`.lexicon` (words and patterns),
+:mod:`.slots` (slot extractors), :mod:`.polarity` (which way a sentence points),
+:mod:`.clauses` (a message cut into corrections), :mod:`.folding` (readings folded into
+memory), :mod:`.intents` (one fill function per intent), :mod:`.policy` (act, ask back or
+refuse), and this module, which classifies and reads a message clause by clause.
 """
 
 from __future__ import annotations
