@@ -43,18 +43,20 @@ from services.correction.lexicon import (
     EXACT_WORDS,
     GROUPS,
     KIND_WORDS,
-    LAST,
-    LATER,
     LOOKS_ONLY,
+    NOT_YET,
     NOTE_STATE,
+    NUDGE_X,
+    NUDGE_Y,
     NUM,
     OF_A_KIND,
     OF_AN_OBJECT,
+    ONE_OUT,
     ONE_SHOT,
+    RANKS,
     REQUIREMENT,
     SECONDS,
     SEGMENT_PHRASE,
-    SOONER,
     THE_REST,
     UNSEEN,
     VISUAL,
@@ -216,11 +218,7 @@ def _relax_reset(s: Said) -> Built:
         # word of where they go back to: a note for the reset check
         return note(utt, req)
     way = reset_polarity(low)
-    if re.search(
-        r"\b(at least one|any one|one of them|a single|just one|only one|"
-        r"one (?:thing|object|item))\b",
-        low,
-    ):
+    if ONE_OUT.search(low):
         mode = ResetMode.any_outside
     elif way == "exact":
         mode = ResetMode.exact_positions
@@ -442,11 +440,7 @@ def _skip_object(s: Said) -> Built:
     low, objs, alert = s.low, s.objs, s.alert
     if not objs and not alert:
         return Refused("Which object should I skip?")
-    if re.search(
-        r"\b(?:for|until|till) (?:later|the end|last)\b|\byet\b|"
-        r"\b(?:once|until|till|after) (?:everything|the rest|the others|all)\b",
-        low,
-    ):
+    if NOT_YET.search(low):
         return Refused("Should that object be picked last, or not at all?")
     return persistent(
         s,
@@ -466,19 +460,10 @@ def _priority(s: Said) -> Built:
         objs = named_objects(utt[: order.start()], ctx.objects) or objs
     rest = re.search(THE_REST + r"\s+(?:\w+\s+)?(before|ahead of|after)\b", low)
     if rest:  # "everything else before the plate": the plate last
-        rank = 0 if rest.group(1) == "after" else 99
-    elif re.search(
-        r"\b(" + LAST + r"|end|after|final\w*|later|yet|" + LATER + r")\b",
-        low,
-    ):
-        rank = 99
-    elif re.search(
-        r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*|"
-        r"front of the \w+|head of the \w+|jumps? the queue|" + SOONER + r")\b",
-        low,
-    ):
-        rank = 0
+        rank: int | None = 0 if rest.group(1) == "after" else 99
     else:
+        rank = next((r for words, r in RANKS if words.search(low)), None)
+    if rank is None:
         return Refused("Should that object be picked first or last?")
     return persistent(
         s,
@@ -509,14 +494,8 @@ def _nudge(s: Said) -> Built:
             f"Refused: a nudge of {d * 100:.0f} cm exceeds "
             f"{GUARDS.depth_offset_abs_max_m * 100:.0f} cm."
         )
-    dx = (
-        d
-        if re.search(r"\b(forward|further|farther|away)\b", low)
-        else -d
-        if re.search(r"\b(back|closer|nearer|toward\w*)\b", low)
-        else 0.0
-    )
-    dy = d if re.search(r"\bleft\b", low) else -d if re.search(r"\bright\b", low) else 0.0
+    dx = next((sign * d for words, sign in NUDGE_X if words.search(low)), 0.0)
+    dy = next((sign * d for words, sign in NUDGE_Y if words.search(low)), 0.0)
     if dx == 0 and dy == 0:
         return Refused("Which way should I nudge it: left, right, forward or back?")
     return Correction(

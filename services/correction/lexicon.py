@@ -84,12 +84,16 @@ __all__ = [
     "NEED_NOT",
     "NEG",
     "NOTE_STATE",
+    "NOT_YET",
     "NO_MATTER",
+    "NUDGE_X",
+    "NUDGE_Y",
     "NUM",
     "OBLIGE",
     "OF_AN_OBJECT",
     "OF_A_KIND",
     "OF_OBJECT",
+    "ONE_OUT",
     "ONE_SHOT",
     "OPPOSITE",
     "OTHER_ARM",
@@ -104,6 +108,7 @@ __all__ = [
     "PROHIBIT",
     "PRONOUN",
     "QUESTION",
+    "RANKS",
     "REJECT",
     "RELAX_STRICT",
     "REQUIREMENT",
@@ -1017,3 +1022,33 @@ CUES = {
         r"\bstill (?:moving|rolling|settling|wobbling|rocking)\b|\bcount to \w+ before\b"
     ),
 }
+
+# ------------------------------------------------------------------ the intents' own slots
+# a reset that one object out of the container passes
+ONE_OUT = re.compile(
+    r"\b(at least one|any one|one of them|a single|just one|only one|"
+    r"one (?:thing|object|item))\b"
+)
+# an object skipped only for now: later, or not at all? (asked)
+NOT_YET = re.compile(
+    r"\b(?:for|until|till) (?:later|the end|last)\b|\byet\b|"
+    r"\b(?:once|until|till|after) (?:everything|the rest|the others|all)\b"
+)
+# where a priority puts its object, looked for in this order: last (rank 99), first (rank 0)
+RANKS = (
+    (re.compile(r"\b(" + LAST + r"|end|after|final\w*|later|yet|" + LATER + r")\b"), 99),
+    (
+        re.compile(
+            r"\b(first|before|begin\w*|start\w*|earl\w*|ahead|opens?|priorit\w*|"
+            r"front of the \w+|head of the \w+|jumps? the queue|" + SOONER + r")\b"
+        ),
+        0,
+    ),
+)
+# which way a one-shot nudge goes, looked for in this order: away from the arms (+x) or toward
+# them (-x), to the left (+y) or the right (-y)
+NUDGE_X = (
+    (re.compile(r"\b(forward|further|farther|away)\b"), 1.0),
+    (re.compile(r"\b(back|closer|nearer|toward\w*)\b"), -1.0),
+)
+NUDGE_Y = ((re.compile(r"\bleft\b"), 1.0), (re.compile(r"\bright\b"), -1.0))
