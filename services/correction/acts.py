@@ -28,6 +28,7 @@ from schemas.memory import (
 
 __all__ = [
     "ACTS",
+    "EXCLUSIVE",
     "NO_ACT",
     "ONE_SHOT_ONLY",
     "Act",
@@ -82,6 +83,18 @@ NO_ACT = "O"  # a mention that is the target of no act ("not the pepper", a reas
 # acts that are never stored: the operator's help for this round
 ONE_SHOT_ONLY = frozenset(
     {"nudge_left", "nudge_right", "nudge_away", "nudge_toward", "physical_reset"}
+)
+# acts that say opposite things of one setting: one sentence makes one of them per object
+EXCLUSIVE = (
+    frozenset({"crit_partly", "crit_fully"}),
+    frozenset({"reset_exact_positions", "reset_all_outside", "reset_any_outside"}),
+    frozenset({"depth_deeper", "depth_higher"}),
+    frozenset({"grip_firm", "grip_gentle"}),
+    frozenset({"arm_left", "arm_right", "arm_other"}),
+    frozenset({"speed_slower", "speed_normal"}),
+    frozenset({"prio_first", "prio_last"}),
+    frozenset({"nudge_left", "nudge_right"}),
+    frozenset({"nudge_away", "nudge_toward"}),
 )
 _NUDGES = {("dy", 1): "nudge_left", ("dy", -1): "nudge_right"}
 _NUDGES |= {("dx", 1): "nudge_away", ("dx", -1): "nudge_toward"}

@@ -13,14 +13,16 @@ __all__ = ["CorrectionSettings"]
 class CorrectionSettings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="Z2S_CORRECTION_", extra="ignore")
 
-    # "embedded": sentence embeddings + slot rules, offline; "llm": an OpenAI-compatible LLM.
-    backend: Literal["embedded", "llm"] = "embedded"
+    # "learned": the trained reader (services/correction/weights), offline; "rules": the rule
+    # parser (sentence embeddings + hand rules), offline; "llm": an OpenAI-compatible LLM, with
+    # the learned reader behind it when it fails.
+    backend: Literal["learned", "rules", "llm"] = "learned"
     # Base URL of the OpenAI-compatible API (before /chat/completions), for backend=llm.
     llm_base_url: str | None = None
     llm_model: str = "gpt-4o-mini"
     llm_api_key: str | None = None
     llm_timeout_s: float = Field(default=30.0, gt=0)
-    # Below this intent similarity the embedded parser answers "not understood".
+    # Below this intent similarity the rule parser answers "not understood".
     threshold: float = Field(default=0.5, ge=0, le=1)
 
     @model_validator(mode="after")

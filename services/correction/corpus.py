@@ -94,7 +94,9 @@ def _examples(meanings: list[dict[str, Any]], source: str, splits: dict[str, str
     out: list[Example] = []
     for m in meanings:
         split = splits.get(m["id"], m.get("split", "unsplit"))
-        split = {"tune": "train", "eval": "old_eval"}.get(split, split) if source == "old" else split
+        split = (
+            {"tune": "train", "eval": "old_eval"}.get(split, split) if source == "old" else split
+        )
         ctx, memory, expect = m.get("context") or {}, m.get("memory") or [], m["expect"]
         for text in m["phrasings"]:
             acts, once, tags = _labels(str(text), ctx, memory, expect)
@@ -111,7 +113,7 @@ def load_examples(corpus: Path = CORPUS, old: Path | None = OLD_EVAL) -> list[Ex
     if split_file.exists():
         data = yaml.safe_load(split_file.read_text(encoding="utf-8")) or {}
         for name, ids in (data.get("splits") or {}).items():
-            splits |= {i: name for i in ids}
+            splits |= dict.fromkeys(ids, name)
     out: list[Example] = []
     for path in sorted(corpus.glob("*.yaml")):
         if path.name == "split.yaml":

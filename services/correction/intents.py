@@ -48,14 +48,12 @@ from services.correction.lexicon import (
     NOTE_STATE,
     NUDGE_X,
     NUDGE_Y,
-    NUM,
     OF_A_KIND,
     OF_AN_OBJECT,
     ONE_OUT,
     ONE_SHOT,
     RANKS,
     REQUIREMENT,
-    SECONDS,
     SEGMENT_PHRASE,
     THE_REST,
     UNSEEN,
@@ -77,10 +75,10 @@ from services.correction.slots import (
     named_attributes,
     named_objects,
     names_container,
-    number,
     other_arm,
     referred,
     said_arm,
+    seconds,
     speed_scale,
     there,
 )
@@ -507,10 +505,9 @@ def _nudge(s: Said) -> Built:
 
 def _settle_time(s: Said) -> Built:
     low, ctx = s.low, s.ctx
-    m = SECONDS.search(low) or re.search(r"\bcount to " + NUM + r"\b", low)
-    if not m:
+    secs = seconds(low)
+    if secs is None:
         return Refused("How many seconds should the scene settle before the check?")
-    secs = number(m.group(1))
     if not 0 <= secs <= 10:
         return Refused(f"Refused: {secs:g} s of settling is outside 0..10 s.")
     phase = "reset" if "reset" in low else ctx.phase or "collect"

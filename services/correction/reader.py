@@ -38,7 +38,7 @@ from schemas.memory import (
     Trigger,
 )
 from schemas.sim import Arm
-from services.correction.acts import ACTS, NO_ACT, ONE_SHOT_ONLY, act_of
+from services.correction.acts import ACTS, EXCLUSIVE, NO_ACT, act_of
 from services.correction.corpus import model_text
 from services.correction.mentions import Mention, containers_named, object_mentions
 from services.correction.model import Reader, TokenEncoder, load_reader, token_encoder
@@ -58,18 +58,30 @@ RANK = {"prio_first": 0, "prio_last": 99}
 
 @dataclass(frozen=True, slots=True)
 class ReadingPolicy:
-    """When a reading is acted on: an act is made at ``accept`` or above; any act between
-    ``doubt`` and ``sure`` (either way) makes the whole reading a read-back."""
+    """When a reading is acted on. An act is made at ``accept`` or above; of acts that say
+    opposite things, the likelier is made unless each has objects of its own ("go easy on the
+    avocado and grip the pepper harder"). The reading is read back, not acted on, when an act
+    made is below ``sure`` or one not made is above ``doubt``."""
 
     accept: float = 0.5
-    doubt: float = 0.15
-    sure: float = 0.85
+    doubt: float = 0.3
+    sure: float = 0.7
 
-    def unsure(self, probs: dict[str, float]) -> bool:
-        return any(self.doubt < p < self.sure for p in probs.values())
+    def acts(self, probs: dict[str, float], targets: dict[str, list[str]]) -> list[str]:
+        made = {a for a, p in probs.items() if p >= self.accept}
+        for group in EXCLUSIVE:
+            rivals = sorted(made & group, key=lambda a: -probs[a])
+            own = [set(targets.get(a, [])) for a in rivals]
+            apart = all(o for o in own) and sum(map(len, own)) == len(set().union(*own))
+            if len(rivals) > 1 and not apart:
+                made -= set(rivals[1:])
+        return sorted(made, key=_order)
+
+    def unsure(self, probs: dict[str, float], made: list[str]) -> bool:
+        return any((p < self.sure) if a in made else (p > self.doubt) for a, p in probs.items())
 
 
-class _Ask(Exception):  # noqa: N818 - a question back to the operator, not a failure
+class _Ask(Exception):
     pass
 
 
@@ -100,15 +112,14 @@ class LearnedReader:
         ctx = req.context
         shown, shift = model_text(text, {"phase": ctx.phase})
         enc = self.encoder.encode([shown])[0]
-        mentions = [m for m in object_mentions(text) if not ctx.objects or m.name in ctx.objects]
-        mentions = mentions or object_mentions(text)
+        mentions = object_mentions(text)
         r = self.reader.read(enc, [(m.start + shift, m.end + shift) for m in mentions])
-        acts = sorted((a for a, p in r.acts.items() if p >= self.policy.accept), key=_order)
         targets: dict[str, list[str]] = {}
         for m, tags in zip(mentions, r.tags, strict=True):
             best = max(tags, key=lambda t: tags[t])
             if best != NO_ACT and m.name not in targets.get(best, []):
                 targets.setdefault(best, []).append(m.name)
+        acts = self.policy.acts(r.acts, targets)
         s = _Sentence(text, ctx, list(req.memory), mentions, targets)
         try:
             c = self._correction(s, acts, r.once >= self.policy.accept)
@@ -116,7 +127,7 @@ class LearnedReader:
             return Correction(kind=CorrectionKind.not_understood, message=str(q), intent="ask")
         confidence = min([r.acts[a] for a in acts] or [1 - max(r.acts.values())])
         c = c.model_copy(update={"confidence": confidence, "intent": "+".join(acts)})
-        if c.kind is not CorrectionKind.not_understood and self.policy.unsure(r.acts):
+        if c.kind is not CorrectionKind.not_understood and self.policy.unsure(r.acts, acts):
             return _read_back(c)
         return c
 
@@ -319,7 +330,7 @@ def _take_back(s: _Sentence, acts: list[str]) -> Correction:
     return Correction(
         kind=CorrectionKind.persistent,
         edits=[EntryEdit(id=gone.id, active=False)],
-        message=f"Taken back: {_said(gone.correction, gone.trigger)} (\"{gone.source_utterance}\")"
+        message=f'Taken back: {_said(gone.correction, gone.trigger)} ("{gone.source_utterance}")'
         " is no longer applied.",
     )
 
@@ -352,7 +363,9 @@ def _said(adj: Adjustment | OneShot, trigger: Trigger | None = None) -> str:
         case CriterionEdit(reset_mode=m) if m is not None:
             return f"the reset succeeds with {str(m).replace('_', ' ')}"
         case CriterionEdit(assignments=a) if a:
-            return "sorting " + ", ".join(f"the {o} into the {c.replace('_', ' ')}" for o, c in a.items())
+            return "sorting " + ", ".join(
+                f"the {o} into the {c.replace('_', ' ')}" for o, c in a.items()
+            )
         case CriterionEdit(note=n, phase=p):
             return f"a note for the {p} check: '{n}'"
         case DepthOffset(offset_m=o):

@@ -22,6 +22,7 @@ from services.correction.bounds import check_bounds, refusal
 from services.correction.config import CorrectionSettings
 from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser
+from services.correction.reader import LearnedReader
 
 __all__ = ["CorrectionService"]
 
@@ -33,7 +34,7 @@ class CorrectionService:
         self.bus = bus
         self.settings = settings
         self.llm: LLMParser | None = None
-        self.embedded: EmbeddedParser | None = None
+        self.embedded: EmbeddedParser | LearnedReader | None = None
         if settings.backend == "llm":
             assert settings.llm_base_url is not None
             self.llm = LLMParser(
@@ -44,9 +45,12 @@ class CorrectionService:
             )
 
     async def setup(self) -> None:
-        # the embedded parser serves, or stands behind the LLM when it fails; load the
-        # embedding model before declaring ourselves alive
-        self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
+        # the embedded reader serves, or stands behind the LLM when it fails; load its model
+        # before declaring ourselves alive
+        if self.settings.backend == "rules":
+            self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
+        else:
+            self.embedded = await asyncio.to_thread(LearnedReader)
         self.bus.serve(ep.PARSE, self.parse)
         self.bus.serve(ep.ANSWER, self.answer)
 

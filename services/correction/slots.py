@@ -19,6 +19,7 @@ from services.correction.lexicon import (
     OTHER_ARM,
     PERCENT,
     PRONOUN,
+    SECONDS,
     TIMES,
     UNITS,
     WORD_NUMBERS,
@@ -43,6 +44,7 @@ __all__ = [
     "other_arm",
     "referred",
     "said_arm",
+    "seconds",
     "speed_scale",
     "there",
 ]
@@ -241,6 +243,12 @@ def mask(text: str) -> str:
     for n in names:
         out = re.sub(rf"\b{re.escape(n)}s?\b", "object", out)
     return out
+
+
+def seconds(low: str) -> float | None:
+    """The seconds a sentence says ("2 s", "two seconds", "count to three")."""
+    m = SECONDS.search(low) or re.search(r"\bcount to " + NUM + r"\b", low)
+    return number(m.group(1)) if m else None
 
 
 def attempts(low: str) -> float | None:

@@ -35,7 +35,8 @@ from services.correction.model import (
 
 __all__ = ["encode_examples", "fit", "main"]
 
-LR_TUNED, LR_HEADS = 1e-4, 2e-3  # the copied encoder layers move slowly, the new heads fast
+LR_TUNED, LR_HEADS = 1.5e-4, 3e-3  # the copied encoder layers move slowly, the new heads fast
+BATCH = 16
 ACT_NAMES = list(ACTS)
 TAG_NAMES = [NO_ACT, *ACTS]
 
@@ -92,12 +93,15 @@ def fit(
     torch.manual_seed(seed)
     net = ReaderNet(len(ACT_NAMES), len(TAG_NAMES))
     net.start_from_encoder(token_encoder())
+    with torch.no_grad():  # most acts are absent from most sentences: start from that prior
+        net.acts.bias.fill_(-3.0)
+        net.once.bias.fill_(-2.0)
     acts, once, tags = _targets(examples, encoded)
     tuned = list(net.layers.parameters())
     heads = [p for n, p in net.named_parameters() if not n.startswith("layers.")]
     groups = [{"params": tuned, "lr": LR_TUNED}, {"params": heads, "lr": LR_HEADS}]
     opt = torch.optim.AdamW(groups, weight_decay=1e-2)
-    steps = epochs * ((len(examples) + 31) // 32)
+    steps = epochs * ((len(examples) + BATCH - 1) // BATCH)
     sched = torch.optim.lr_scheduler.OneCycleLR(
         opt, max_lr=[LR_TUNED, LR_HEADS], total_steps=steps, pct_start=0.1
     )
@@ -106,8 +110,8 @@ def fit(
     net.train()
     for _ in range(epochs):
         random.shuffle(order)
-        for b in range(0, len(order), 32):
-            idx = order[b : b + 32]
+        for b in range(0, len(order), BATCH):
+            idx = order[b : b + BATCH]
             states, mask = pad([encoded[i].states for i in idx])
             tag_t = torch.full(mask.shape, -100, dtype=torch.long)
             for r, i in enumerate(idx):

@@ -29,9 +29,13 @@ def reader() -> LearnedReader:
     return LearnedReader()
 
 
-def read(r: LearnedReader, text: str, memory: list[dict[str, object]] | None = None, **ctx: object) -> Correction:
+def read(
+    r: LearnedReader, text: str, memory: list[dict[str, object]] | None = None, **ctx: object
+) -> Correction:
     context = CorrectionContext(objects=list(CATEGORIES), containers=["basket"], **ctx)  # type: ignore[arg-type]
-    return r.parse(ParseRequest(utterance=text, context=context, memory=memory_entries(memory or [])))
+    return r.parse(
+        ParseRequest(utterance=text, context=context, memory=memory_entries(memory or []))
+    )
 
 
 def test_a_negated_clause_is_no_request(reader: LearnedReader) -> None:
@@ -56,7 +60,9 @@ MEMORY = [
         ("drop the arm rule for the plate", "m3"),
     ],
 )
-def test_taking_a_rule_back_deactivates_the_one_meant(reader: LearnedReader, text: str, gone: str) -> None:
+def test_taking_a_rule_back_deactivates_the_one_meant(
+    reader: LearnedReader, text: str, gone: str
+) -> None:
     c = read(reader, text, MEMORY)
     assert c.kind is CorrectionKind.persistent
     assert not c.entries, "taking back stores no new rule"
@@ -70,7 +76,8 @@ def test_taking_back_with_two_rules_that_match_asks_which(reader: LearnedReader)
         {"id": "m2", "kind": "grip", "grip": "firm", "objects": ["plate"]},
     ]
     c = read(reader, "forget the grip rule", two)
-    assert c.kind is not CorrectionKind.persistent and not c.edits
+    assert c.kind is not CorrectionKind.persistent
+    assert not c.edits
     assert "which" in c.message.lower()
 
 
