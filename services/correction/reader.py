@@ -316,6 +316,8 @@ def _take_back(s: _Sentence, acts: list[str]) -> Correction:
         kinds = {ACTS[a].kind for a in acts}
         candidates = [e for e in active if e.correction.kind in kinds]
     named = {o for objs in s.targets.values() for o in objs} | {m.name for m in s.mentions}
+    if not named and PRONOUN.search(s.text.lower()):  # "cancel the depth change for it"
+        named = set(_about_one(s.ctx))
     if named and len(candidates) > 1:
         candidates = [e for e in candidates if named & set(e.trigger.objects)] or candidates
     if not acts and not named:
@@ -337,6 +339,7 @@ def _take_back(s: _Sentence, acts: list[str]) -> Correction:
 
 def _read_back(c: Correction) -> Correction:
     said = c.message.removeprefix("Stored: ").removeprefix("This round only: ")
+    said = said.replace("Taken back: ", "take back ")
     return c.model_copy(
         update={
             "kind": CorrectionKind.read_back,

@@ -91,3 +91,19 @@ def test_the_hardware_drivers_import_no_service_and_no_simulator() -> None:
         or (m.split(".")[0] == "sim" and m != "sim.model")
     ]
     assert not bad, "\n".join(bad)
+
+
+def test_the_correction_reader_is_small_pieces() -> None:
+    """One owner per decision: no function of the correction service over 80 lines and a
+    parser of at most 400, so a reading can be followed from its call."""
+    package = REPO / "services" / "correction"
+    long = [
+        f"{p.name}:{n.name} ({n.end_lineno - n.lineno + 1} lines)"
+        for p in sorted(package.glob("*.py"))
+        for n in ast.walk(ast.parse(p.read_text(encoding="utf-8")))
+        if isinstance(n, ast.FunctionDef | ast.AsyncFunctionDef)
+        and n.end_lineno is not None
+        and n.end_lineno - n.lineno + 1 > 80
+    ]
+    assert not long
+    assert len((package / "parser.py").read_text(encoding="utf-8").splitlines()) <= 400
