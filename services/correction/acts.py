@@ -87,6 +87,7 @@ ONE_SHOT_ONLY = frozenset(
 # acts that say opposite things of one setting: one sentence makes one of them per object
 EXCLUSIVE = (
     frozenset({"crit_partly", "crit_fully"}),
+    frozenset({"note", "reset_note"}),
     frozenset({"reset_exact_positions", "reset_all_outside", "reset_any_outside"}),
     frozenset({"depth_deeper", "depth_higher"}),
     frozenset({"grip_firm", "grip_gentle"}),

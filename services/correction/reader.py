@@ -40,6 +40,7 @@ from schemas.memory import (
 from schemas.sim import Arm
 from services.correction.acts import ACTS, EXCLUSIVE, NO_ACT, act_of
 from services.correction.corpus import model_text
+from services.correction.crosscheck import contradicted
 from services.correction.mentions import Mention, containers_named, object_mentions
 from services.correction.model import Reader, TokenEncoder, load_reader, token_encoder
 from services.correction.numbers import count_of, length_m, seconds_of, speed_scale
@@ -48,6 +49,11 @@ from z2s.taxonomy import sorting_basket
 __all__ = ["LearnedReader", "ReadingPolicy"]
 
 PRONOUN = re.compile(r"\b(it|its|it's|that one|this one|them|they|those|these|that|this)\b")
+# a question asks about the cell; a suggestion put as one ("why not go deeper?") does not
+QUESTION = re.compile(
+    r"^\s*(?:what|what's|whats|how|when|where|which|who|is there|are there|do you|does|did|"
+    r"are you|is it|why(?! not| don'?t))\b"
+)
 EVERY = re.compile(r"\b(everything|every\w*|all|anything|any object|each|whatever)\b")
 ONCE_KINDS = {"depth_offset", "arm", "nudge", "physical_reset"}
 DEFAULT_DEPTH_M = 0.01
@@ -127,7 +133,14 @@ class LearnedReader:
             return Correction(kind=CorrectionKind.not_understood, message=str(q), intent="ask")
         confidence = min([r.acts[a] for a in acts] or [1 - max(r.acts.values())])
         c = c.model_copy(update={"confidence": confidence, "intent": "+".join(acts)})
-        if c.kind is not CorrectionKind.not_understood and self.policy.unsure(r.acts, acts):
+        acting = c.kind in (CorrectionKind.persistent, CorrectionKind.one_shot)
+        if acting and (
+            self.policy.unsure(r.acts, acts)
+            or any(a not in acts for a in targets)  # the heads disagree on what it asks
+            or (QUESTION.match(text.lower()) and not c.edits)  # "how long is the pause?"
+            or _already(c, s.memory)
+            or contradicted(acts, text)  # the polarity words say the opposite
+        ):
             return _read_back(c)
         return c
 
@@ -191,6 +204,8 @@ def _objects_of(s: _Sentence, act: str) -> list[str]:
     (or an object rule that names none), the one object of the ALERT; else every object."""
     if tagged := s.targets.get(act):
         return tagged
+    if act in ("note", "reset_note"):  # a requirement is about the objects it names
+        return sorted({m.name for m in s.mentions})
     low = s.text.lower()
     spec = ACTS[act]
     if spec.cell_wide and EVERY.search(low):
@@ -199,7 +214,8 @@ def _objects_of(s: _Sentence, act: str) -> list[str]:
         about = _about(s.ctx)
         if len(about) == 1:
             return about
-        if spec.takes_objects and not spec.cell_wide:
+        said_it = PRONOUN.search(low) is not None and len(about) > 1
+        if spec.takes_objects and (said_it or not spec.cell_wide):
             raise _Ask(f"Nothing was changed: which object is that about? ({_what(act)})")
     return []
 
@@ -311,10 +327,13 @@ def _prompt(text: str, obj: str) -> str:
 
 def _take_back(s: _Sentence, acts: list[str]) -> Correction:
     active = [e for e in s.memory if e.active]
-    candidates = [e for e in active if act_of(e.correction) in acts]
-    if not candidates and acts:  # the same kind of rule, said the other way round
-        kinds = {ACTS[a].kind for a in acts}
-        candidates = [e for e in active if e.correction.kind in kinds]
+    # the kind of rule meant ("scrap the priority one" is either order); its direction only
+    # breaks a tie ("drop the deeper grasp" where a deeper and a higher rule are active)
+    kinds = {ACTS[a].kind for a in acts}
+    candidates = [e for e in active if e.correction.kind in kinds]
+    same_way = [e for e in candidates if act_of(e.correction) in acts]
+    if len(candidates) > 1 and len(same_way) == 1:
+        candidates = same_way
     named = {o for objs in s.targets.values() for o in objs} | {m.name for m in s.mentions}
     if not named and PRONOUN.search(s.text.lower()):  # "cancel the depth change for it"
         named = set(_about_one(s.ctx))
@@ -335,6 +354,19 @@ def _take_back(s: _Sentence, acts: list[str]) -> Correction:
         message=f'Taken back: {_said(gone.correction, gone.trigger)} ("{gone.source_utterance}")'
         " is no longer applied.",
     )
+
+
+def _already(c: Correction, memory: list[MemoryEntry]) -> bool:
+    """Whether every rule of a reading is one already in force (more likely a rule taken back,
+    or a mis-reading, than a new one)."""
+    if not c.entries:
+        return False
+
+    def key(adj: Adjustment, objs: list[str]) -> tuple[str, tuple[str, ...]]:
+        return adj.model_dump_json(), tuple(sorted(objs))
+
+    active = {key(e.correction, e.trigger.objects) for e in memory if e.active}
+    return all(key(e.correction, e.trigger.objects) in active for e in c.entries)
 
 
 def _read_back(c: Correction) -> Correction:

@@ -248,7 +248,10 @@ def mask(text: str) -> str:
 def seconds(low: str) -> float | None:
     """The seconds a sentence says ("2 s", "two seconds", "count to three")."""
     m = SECONDS.search(low) or re.search(r"\bcount to " + NUM + r"\b", low)
-    return number(m.group(1)) if m else None
+    if m is None:
+        return None
+    half = low[m.end() :].startswith(" and a half")  # "a second and a half"
+    return number(m.group(1)) + (0.5 if half else 0.0)
 
 
 def attempts(low: str) -> float | None:

@@ -168,7 +168,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     for name, exs in held.items() if args.report_held_out else ():
         metrics[f"{name}_act_set_accuracy"] = act_accuracy(net, exs, encode_examples(exs))
     card = {
-        "model": "joint act + mention-tag head on frozen all-MiniLM-L6-v2 token states",
+        "model": "joint act + mention-tag head (JointBERT / DIET recipe) on all-MiniLM-L6-v2: its "
+        "first four layers frozen, its last two fine-tuned, fp16",
         "date": dt.datetime.now(dt.UTC).strftime("%Y-%m-%d"),
         "command": "python -m services.correction.train " + f"--seed {args.seed} "
         f"--epochs {args.epochs}",
