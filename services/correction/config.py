@@ -13,10 +13,10 @@ __all__ = ["CorrectionSettings"]
 class CorrectionSettings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="Z2S_CORRECTION_", extra="ignore")
 
-    # "learned": the trained reader (services/correction/weights), offline; "rules": the rule
-    # parser (sentence embeddings + hand rules), offline; "llm": an OpenAI-compatible LLM, with
-    # the learned reader behind it when it fails.
-    backend: Literal["learned", "rules", "llm"] = "learned"
+    # "rules": the rule parser (sentence embeddings + hand rules), offline; "learned": the
+    # trained reader (services/correction/weights), offline; "llm": an OpenAI-compatible LLM,
+    # with the rule parser behind it when it fails.
+    backend: Literal["rules", "learned", "llm"] = "rules"
     # Base URL of the OpenAI-compatible API (before /chat/completions), for backend=llm.
     llm_base_url: str | None = None
     llm_model: str = "gpt-4o-mini"

@@ -139,7 +139,7 @@ class LearnedReader:
             or any(a not in acts for a in targets)  # the heads disagree on what it asks
             or (QUESTION.match(text.lower()) and not c.edits)  # "how long is the pause?"
             or _already(c, s.memory)
-            or contradicted(acts, text)  # the polarity words say the opposite
+            or (contradicted(acts, text) and not c.edits)  # the polarity words disagree
         ):
             return _read_back(c)
         return c
@@ -371,7 +371,8 @@ def _already(c: Correction, memory: list[MemoryEntry]) -> bool:
 
 def _read_back(c: Correction) -> Correction:
     said = c.message.removeprefix("Stored: ").removeprefix("This round only: ")
-    said = said.replace("Taken back: ", "take back ")
+    if said.startswith("Taken back: "):  # 'Taken back: the left arm for the plate ("...") ...'
+        said = "take back " + said.removeprefix("Taken back: ").split(' ("')[0]
     return c.model_copy(
         update={
             "kind": CorrectionKind.read_back,

@@ -47,10 +47,10 @@ class CorrectionService:
     async def setup(self) -> None:
         # the embedded reader serves, or stands behind the LLM when it fails; load its model
         # before declaring ourselves alive
-        if self.settings.backend == "rules":
-            self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
-        else:
+        if self.settings.backend == "learned":
             self.embedded = await asyncio.to_thread(LearnedReader)
+        else:
+            self.embedded = await asyncio.to_thread(EmbeddedParser, None, self.settings.threshold)
         self.bus.serve(ep.PARSE, self.parse)
         self.bus.serve(ep.ANSWER, self.answer)
 
