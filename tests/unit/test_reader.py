@@ -119,3 +119,22 @@ def test_looking_too_early_is_a_wait_not_a_slower_arm(reader: LearnedReader) -> 
     kinds = [type(e.correction) for e in c.entries]
     assert Speed not in kinds
     assert c.kind is not CorrectionKind.persistent or kinds == [SettleTime]
+
+
+async def test_the_correction_service_serves_the_learned_reader_when_chosen() -> None:
+    from schemas import endpoints as ep
+    from services.bus.memory import MemoryNetwork
+    from services.correction.config import CorrectionSettings
+    from services.correction.service import CorrectionService
+
+    net = MemoryNetwork("learned")
+    async with net.bus("correction") as bus, net.bus("orchestrator") as client:
+        service = CorrectionService(bus, CorrectionSettings(backend="learned"))
+        await service.setup()
+        assert isinstance(service.embedded, LearnedReader)
+        req = ParseRequest(
+            utterance="not the pepper, skip the gourd instead",
+            context=CorrectionContext(objects=list(CATEGORIES), containers=["basket"]),
+        )
+        c = await client.call(ep.PARSE, req)
+        assert [e.trigger.objects for e in c.entries] == [["gourd"]]
