@@ -6,6 +6,8 @@ encoder."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import pytest
 
 from bench.parser_eval import memory_entries
@@ -30,9 +32,9 @@ def reader() -> LearnedReader:
 
 
 def read(
-    r: LearnedReader, text: str, memory: list[dict[str, object]] | None = None, **ctx: object
+    r: LearnedReader, text: str, memory: list[dict[str, Any]] | None = None, **ctx: Any
 ) -> Correction:
-    context = CorrectionContext(objects=list(CATEGORIES), containers=["basket"], **ctx)  # type: ignore[arg-type]
+    context = CorrectionContext(objects=list(CATEGORIES), containers=["basket"], **ctx)
     return r.parse(
         ParseRequest(utterance=text, context=context, memory=memory_entries(memory or []))
     )
@@ -44,7 +46,7 @@ def test_a_negated_clause_is_no_request(reader: LearnedReader) -> None:
     assert [(type(e.correction), e.trigger.objects) for e in c.entries] == [(Skip, ["gourd"])]
 
 
-MEMORY = [
+MEMORY: list[dict[str, Any]] = [
     {"id": "m1", "kind": "speed", "slower": True},
     {"id": "m2", "kind": "skip", "objects": ["grape"]},
     {"id": "m3", "kind": "arm", "arm": "left", "objects": ["plate"]},
@@ -71,7 +73,7 @@ def test_taking_a_rule_back_deactivates_the_one_meant(
 
 
 def test_taking_back_with_two_rules_that_match_asks_which(reader: LearnedReader) -> None:
-    two = [
+    two: list[dict[str, Any]] = [
         {"id": "m1", "kind": "grip", "grip": "gentle", "objects": ["banana"]},
         {"id": "m2", "kind": "grip", "grip": "firm", "objects": ["plate"]},
     ]
