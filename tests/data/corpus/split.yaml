@@ -12,6 +12,12 @@ looks:
     on the eval meanings (59 %); no eval sentence or per-meaning figure was read
   changed: nothing because of it; the head was replaced by a fine-tuned one because the same model fit
     only 80 % of its own training sentences
+- when: 2026-12-21 16:50 UTC
+  what: "`python -m bench parser` on the final weights: the eval split's totals and its per-kind table
+    (intent + slots per expected reading) for the learned reader and the rule parser; no eval
+    sentence was read"
+  changed: nothing; these are the figures in README. The reading policy (0.3 / 0.7) and every
+    rule of the reader were set on a dev fifth of the train meanings before this look
 splits:
   train:
   - arm_impossible
