@@ -34,6 +34,7 @@ from schemas.memory import (
     Trigger,
 )
 from schemas.sim import Arm
+from services.correction.corpus import split_of
 from z2s.taxonomy import CATEGORIES
 
 __all__ = [
@@ -79,13 +80,12 @@ def load_meanings(path: Path = EVAL_PATH) -> list[dict[str, Any]]:
 
 def load_corpus(path: Path = CORPUS_PATH) -> list[dict[str, Any]]:
     """The correction corpus's meanings, each with its split from ``split.yaml``."""
-    splits = yaml.safe_load((path / "split.yaml").read_text(encoding="utf-8"))["splits"]
-    split_of = {i: name for name, ids in splits.items() for i in ids}
+    splits = split_of(path)
     out: list[dict[str, Any]] = []
     for f in sorted(path.glob("*.yaml")):
         if f.name != "split.yaml":
             for m in yaml.safe_load(f.read_text(encoding="utf-8"))["meanings"]:
-                out.append({**m, "split": split_of.get(m["id"], "unsplit"), "corpus": True})
+                out.append({**m, "split": splits.get(m["id"], "unsplit"), "corpus": True})
     return out
 
 

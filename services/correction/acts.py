@@ -30,11 +30,9 @@ __all__ = [
     "ACTS",
     "EXCLUSIVE",
     "NO_ACT",
-    "ONE_SHOT_ONLY",
     "Act",
     "act_of",
     "act_of_entry",
-    "group_of",
 ]
 
 
@@ -80,10 +78,6 @@ _ROWS = (
 )
 ACTS: dict[str, Act] = {a.name: a for a in _ROWS}
 NO_ACT = "O"  # a mention that is the target of no act ("not the pepper", a reason's object)
-# acts that are never stored: the operator's help for this round
-ONE_SHOT_ONLY = frozenset(
-    {"nudge_left", "nudge_right", "nudge_away", "nudge_toward", "physical_reset"}
-)
 # acts that say opposite things of one setting: one sentence makes one of them per object
 EXCLUSIVE = (
     frozenset({"crit_partly", "crit_fully"}),
@@ -99,10 +93,6 @@ EXCLUSIVE = (
 )
 _NUDGES = {("dy", 1): "nudge_left", ("dy", -1): "nudge_right"}
 _NUDGES |= {("dx", 1): "nudge_away", ("dx", -1): "nudge_toward"}
-
-
-def group_of(act: str) -> str:
-    return ACTS[act].group
 
 
 def act_of_entry(entry: dict[str, object]) -> str:

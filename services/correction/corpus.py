@@ -20,7 +20,7 @@ import yaml
 from services.correction.acts import NO_ACT, act_of_entry
 from services.correction.mentions import object_mentions
 
-__all__ = ["CORPUS", "OLD_EVAL", "Example", "load_examples", "model_text"]
+__all__ = ["CORPUS", "OLD_EVAL", "Example", "load_examples", "split_of"]
 
 ROOT = Path(__file__).resolve().parents[2]
 CORPUS = ROOT / "tests" / "data" / "corpus"
@@ -39,14 +39,6 @@ class Example:
     acts: frozenset[str] = field(default_factory=frozenset)
     once: bool = False
     tags: tuple[tuple[int, int, str], ...] = ()  # (start, end, act or NO_ACT) per mention
-
-
-def model_text(text: str, context: dict[str, Any] | None) -> tuple[str, int]:
-    """The text the network reads: the ALERT's phase, then the sentence; and where the sentence
-    starts in it."""
-    phase = (context or {}).get("phase")
-    prefix = f"({phase} check) " if phase else ""
-    return prefix + text, len(prefix)
 
 
 def _said_arm(text: str, arm: str) -> bool:
@@ -106,14 +98,16 @@ def _examples(meanings: list[dict[str, Any]], source: str, splits: dict[str, str
     return out
 
 
+def split_of(corpus: Path = CORPUS) -> dict[str, str]:
+    """Each meaning's split, from ``split.yaml`` (a meaning it lacks is in no split)."""
+    path = corpus / "split.yaml"
+    data = yaml.safe_load(path.read_text(encoding="utf-8")) if path.exists() else None
+    return {i: name for name, ids in ((data or {}).get("splits") or {}).items() for i in ids}
+
+
 def load_examples(corpus: Path = CORPUS, old: Path | None = OLD_EVAL) -> list[Example]:
     """Every sentence of the corpus (with its split) and of the older evaluation file."""
-    split_file = corpus / "split.yaml"
-    splits: dict[str, str] = {}
-    if split_file.exists():
-        data = yaml.safe_load(split_file.read_text(encoding="utf-8")) or {}
-        for name, ids in (data.get("splits") or {}).items():
-            splits |= dict.fromkeys(ids, name)
+    splits = split_of(corpus)
     out: list[Example] = []
     for path in sorted(corpus.glob("*.yaml")):
         if path.name == "split.yaml":

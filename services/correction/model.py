@@ -28,6 +28,7 @@ __all__ = [
     "Reading",
     "TokenEncoder",
     "load_reader",
+    "model_text",
     "token_encoder",
 ]
 
@@ -78,6 +79,14 @@ class TokenEncoder:
                 spans = [(int(a), int(b)) for a, b in offsets[j][:n]]
                 out.append(Encoded(states[j, :n].astype(np.float32), spans))
         return out
+
+
+def model_text(text: str, context: dict[str, Any] | None) -> tuple[str, int]:
+    """The text the network reads: the ALERT's phase, then the sentence; and where the sentence
+    starts in it."""
+    phase = (context or {}).get("phase")
+    prefix = f"({phase} check) " if phase else ""
+    return prefix + text, len(prefix)
 
 
 @cache

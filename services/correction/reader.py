@@ -39,12 +39,18 @@ from schemas.memory import (
 )
 from schemas.sim import Arm
 from services.correction.acts import ACTS, EXCLUSIVE, NO_ACT, act_of
-from services.correction.corpus import model_text
 from services.correction.crosscheck import contradicted
 from services.correction.mentions import Mention, containers_named, object_mentions
-from services.correction.model import Reader, TokenEncoder, load_reader, token_encoder
-from services.correction.numbers import count_of, length_m, seconds_of, speed_scale
+from services.correction.model import (
+    Reader,
+    TokenEncoder,
+    load_reader,
+    model_text,
+    token_encoder,
+)
+from services.correction.slots import attempts, extract_length_m, seconds, speed_scale
 from z2s.taxonomy import sorting_basket
+from z2s.words import describe_rule
 
 __all__ = ["LearnedReader", "ReadingPolicy"]
 
@@ -241,7 +247,7 @@ def _adjustment(s: _Sentence, act: str, objs: list[str]) -> tuple[Adjustment, Tr
     if act == "sorting":
         return _sorting(s, objs), Trigger(phase="collect")
     if act.startswith("depth_"):
-        d = length_m(low) or DEFAULT_DEPTH_M
+        d = extract_length_m(low) or DEFAULT_DEPTH_M
         return DepthOffset(offset_m=d if act == "depth_deeper" else -d), on
     if act.startswith("grip_"):
         return Grip(grip="firm" if act == "grip_firm" else "gentle"), on
@@ -252,18 +258,18 @@ def _adjustment(s: _Sentence, act: str, objs: list[str]) -> tuple[Adjustment, Tr
     if act in RANK:
         return Priority(rank=RANK[act]), on
     if act == "retry_limit":
-        n = count_of(low)
+        n = None if (said := attempts(low)) is None else int(said)
         if n is None or not 1 <= n <= 20:
             raise _Ask("Nothing was changed: how many attempts per phase (1 to 20)?")
         return RetryLimit(limit=n), Trigger()
     if act == "settle_time":
-        secs = seconds_of(low)
+        secs = seconds(low)
         secs = DEFAULT_SETTLE_S if secs is None else secs
         if not 0 <= secs <= 10:
             raise _Ask(f"Refused: {secs:g} s of settling is outside 0..10 s. Nothing changed.")
         return SettleTime(seconds=secs), Trigger(phase=s.ctx.phase or None)
     if act.startswith("speed_"):
-        scale = (speed_scale(low) or 0.5) if act == "speed_slower" else 1.0
+        scale = (speed_scale(low, "slower") or 0.5) if act == "speed_slower" else 1.0
         near = next(iter(containers_named(low, s.ctx.containers or ["basket"])), None)
         return Speed(scale=min(scale, 1.0), near=near), Trigger()
     if act == "seg_prompt":
@@ -300,7 +306,7 @@ def _once(s: _Sentence, act: str) -> OneShot:
 
 
 def _nudge(s: _Sentence, acts: list[str]) -> Nudge:
-    d = length_m(s.text.lower()) or DEFAULT_NUDGE_M
+    d = extract_length_m(s.text.lower()) or DEFAULT_NUDGE_M
     dx = d if "nudge_away" in acts else -d if "nudge_toward" in acts else 0.0
     dy = d if "nudge_left" in acts else -d if "nudge_right" in acts else 0.0
     objs = sorted({o for a in acts for o in s.targets.get(a, [])}) or _about_one(s.ctx)
@@ -385,46 +391,12 @@ def _what(act: str) -> str:
     return act.replace("_", " ")
 
 
-def _whom(objs: list[str]) -> str:
-    return "the " + " and the ".join(objs) if objs else "every object"
-
-
 def _said(adj: Adjustment | OneShot, trigger: Trigger | None = None) -> str:
-    """A change in plain words, with the objects it is for."""
-    objs = list(trigger.objects) if trigger else list(getattr(adj, "objects", []) or [])
+    """A change in plain words, with the objects it is for (a rule in the memory's words)."""
     match adj:
-        case CriterionEdit(containment=c) if c is not None:
-            how = "partly inside counts" if c == "partly" else "must be fully inside"
-            return f"{_whom(objs) if objs else 'every object'} {how}"
-        case CriterionEdit(reset_mode=m) if m is not None:
-            return f"the reset succeeds with {str(m).replace('_', ' ')}"
-        case CriterionEdit(assignments=a) if a:
-            return "sorting " + ", ".join(
-                f"the {o} into the {c.replace('_', ' ')}" for o, c in a.items()
-            )
-        case CriterionEdit(note=n, phase=p):
-            return f"a note for the {p} check: '{n}'"
-        case DepthOffset(offset_m=o):
-            return f"grasp {abs(o) * 100:.1f} cm {'deeper' if o > 0 else 'higher'} on {_whom(objs)}"
-        case Grip(grip=g):
-            return f"a {'firmer' if g == 'firm' else 'gentler'} grip on {_whom(objs)}"
-        case ArmChoice(arm=a):
-            return f"the {a.value} arm for {_whom(objs)}"
-        case Skip():
-            return f"skip {_whom(objs)}"
-        case Priority(rank=r):
-            return f"{_whom(objs)} {'first' if r < 50 else 'last'}"
-        case RetryLimit(limit=n):
-            return f"alert after {n} failed attempts"
-        case SettleTime(seconds=t):
-            return f"wait {t:g} s after the motion before the check looks"
-        case Speed(scale=sc, near=near):
-            where = f" near the {near.replace('_', ' ')}" if near else ""
-            return f"move at {sc:.0%} speed{where}"
-        case SegmentationPrompt(prompt=p):
-            return f"look for {_whom(objs)} as '{p}'"
-        case Nudge(dx_m=dx, dy_m=dy):
-            return f"shift the grasp of {_whom(objs)} by ({dx * 100:+.0f}, {dy * 100:+.0f}) cm"
+        case Nudge(dx_m=dx, dy_m=dy, objects=objs):
+            whom = " and the ".join(objs) or "every object"
+            return f"shift the grasp of the {whom} by ({dx * 100:+.0f}, {dy * 100:+.0f}) cm"
         case PhysicalIntervention():
             return "you reset the scene by hand; resuming"
-    return str(adj.kind)
+    return describe_rule(adj, trigger or Trigger())

@@ -15,7 +15,6 @@ import hashlib
 import random
 import time
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -23,10 +22,11 @@ import torch
 from torch import nn
 
 from services.correction.acts import ACTS, NO_ACT
-from services.correction.corpus import Example, load_examples, model_text
+from services.correction.corpus import ROOT, Example, load_examples
 from services.correction.model import (
     Encoded,
     ReaderNet,
+    model_text,
     pad,
     save_reader,
     token_encoder,
@@ -41,7 +41,7 @@ ACT_NAMES = list(ACTS)
 TAG_NAMES = [NO_ACT, *ACTS]
 
 
-CACHE = Path("var/cache/reader_states_l4")
+CACHE = ROOT / "var" / "cache" / "reader_states_l4"
 
 
 def encode_examples(examples: Sequence[Example]) -> list[Encoded]:

@@ -49,8 +49,8 @@ from schemas.memory import (
     Situation,
 )
 from services.memory.fold import fold
-from services.memory.words import describe, describe_change, describe_undo
 from z2s.rules import matches
+from z2s.words import describe, describe_change, describe_undo
 
 __all__ = [
     "CorrectiveMemory",

@@ -1,4 +1,5 @@
-"""Corrective Memory entries and changes in plain words, for the operator's reply:
+"""Corrective Memory entries and changes in plain words, for the operator's reply (the memory
+service's, and a reader's read-back):
 ``grip gentle for the grape``, ``Stored: grip gentle for the grape (replaces: grip firm for the
 grape)``, ``Undone: ...``."""
 
@@ -21,7 +22,7 @@ from schemas.memory import (
     Trigger,
 )
 
-__all__ = ["describe", "describe_change", "describe_undo"]
+__all__ = ["describe", "describe_change", "describe_rule", "describe_undo"]
 
 DEFAULT_RANK = 50  # a task with no priority rule (schemas.memory.Priority)
 
@@ -83,13 +84,17 @@ def _trigger(t: Trigger) -> str:
     return " ".join(out)
 
 
+def describe_rule(correction: Adjustment, trigger: Trigger) -> str:
+    """A rule in words, stored or not yet: what it does, then when."""
+    t = trigger
+    if isinstance(correction, CriterionEdit) and t.phase == correction.phase:
+        t = t.model_copy(update={"phase": None})  # a criterion of that phase says so
+    return f"{_correction(correction)} {_trigger(t)}".strip()
+
+
 def describe(e: MemoryEntry) -> str:
     """One rule in words: what it does, then when (``grip gentle for the grape``)."""
-    t = e.trigger
-    if isinstance(e.correction, CriterionEdit) and t.phase == e.correction.phase:
-        t = t.model_copy(update={"phase": None})  # a criterion of that phase says so
-    when = _trigger(t)
-    return f"{_correction(e.correction)} {when}".strip()
+    return describe_rule(e.correction, e.trigger)
 
 
 def describe_change(rec: ChangeRecord, replaces: dict[str, str]) -> str:
