@@ -163,8 +163,21 @@ class PhysicalIntervention(Wire):
     kind: Literal["physical_reset"] = "physical_reset"
 
 
+class DepthOffsetOnce(DepthOffset):
+    """A depth fix for this round only, for the objects named (none named: every object). A
+    rule's objects live in its trigger; a one-shot fix has no trigger, so it carries them."""
+
+    objects: list[str] = Field(default_factory=list)
+
+
+class ArmChoiceOnce(ArmChoice):
+    """An arm for this round only, for the objects named (none named: every object)."""
+
+    objects: list[str] = Field(default_factory=list)
+
+
 OneShot = Annotated[
-    Nudge | PhysicalIntervention | DepthOffset | ArmChoice, Field(discriminator="kind")
+    Nudge | PhysicalIntervention | DepthOffsetOnce | ArmChoiceOnce, Field(discriminator="kind")
 ]
 
 

@@ -12,11 +12,13 @@ from dataclasses import dataclass
 from schemas.criteria import Containment, ResetMode
 from schemas.memory import (
     ArmChoice,
+    ArmChoiceOnce,
     Correction,
     CorrectionContext,
     CorrectionKind,
     CriterionEdit,
     DepthOffset,
+    DepthOffsetOnce,
     EntryEdit,
     Grip,
     NewEntry,
@@ -347,7 +349,7 @@ def _depth_offset(s: Said) -> Built:
     if one_shot or (not objs and not attrs):
         return Correction(
             kind=CorrectionKind.one_shot,
-            one_shot=[adj],
+            one_shot=[DepthOffsetOnce(offset_m=d, objects=objs)],
             message=f"This round only: grasp {abs(d) * 100:.1f} cm "
             f"{'deeper' if d > 0 else 'higher'}.",
         )
@@ -422,7 +424,7 @@ def _arm_selection(s: Said) -> Built:
     if one_shot:
         return Correction(
             kind=CorrectionKind.one_shot,
-            one_shot=[ArmChoice(arm=arm)],
+            one_shot=[ArmChoiceOnce(arm=arm, objects=objs)],
             message=f"This round only: the {arm.value} arm.",
         )
     return persistent(

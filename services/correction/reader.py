@@ -16,11 +16,13 @@ from schemas.criteria import Containment, ResetMode
 from schemas.memory import (
     Adjustment,
     ArmChoice,
+    ArmChoiceOnce,
     Correction,
     CorrectionContext,
     CorrectionKind,
     CriterionEdit,
     DepthOffset,
+    DepthOffsetOnce,
     EntryEdit,
     Grip,
     MemoryEntry,
@@ -61,6 +63,10 @@ QUESTION = re.compile(
     r"are you|is it|why(?! not| don'?t))\b"
 )
 EVERY = re.compile(r"\b(everything|every\w*|all|anything|any object|each|whatever)\b")
+EVERYWHERE = re.compile(
+    r"\b(?:everywhere|whole (?:way|motion|move|time|run)|all the time|general\w*|overall|"
+    r"not (?:just|only) (?:near|at|by|around|close to|next to))\b"
+)
 ONCE_KINDS = {"depth_offset", "arm", "nudge", "physical_reset"}
 DEFAULT_DEPTH_M = 0.01
 DEFAULT_NUDGE_M = 0.01
@@ -176,6 +182,8 @@ class LearnedReader:
                     "Nothing was changed: that can only be kept as a rule from now on, not for "
                     "this round alone. Say it again without 'this time' to store it."
                 )
+            elif act == "seg_prompt" and len(s.targets.get(act, [])) > 1:
+                entries += _prompt_entries(s)
             else:
                 entries.append(_entry(s, act))
         if entries and fixes:
@@ -271,6 +279,8 @@ def _adjustment(s: _Sentence, act: str, objs: list[str]) -> tuple[Adjustment, Tr
     if act.startswith("speed_"):
         scale = (speed_scale(low, "slower") or 0.5) if act == "speed_slower" else 1.0
         near = next(iter(containers_named(low, s.ctx.containers or ["basket"])), None)
+        if EVERYWHERE.search(low):  # "slow down everywhere, not just near the basket"
+            near = None
         return Speed(scale=min(scale, 1.0), near=near), Trigger()
     if act == "seg_prompt":
         if not objs:
@@ -300,9 +310,12 @@ def _arm(s: _Sentence, act: str, objs: list[str]) -> Arm:
 
 
 def _once(s: _Sentence, act: str) -> OneShot:
-    adj, _ = _adjustment(s, act, _objects_of(s, act))
-    assert isinstance(adj, DepthOffset | ArmChoice)
-    return adj
+    objs = _objects_of(s, act)
+    adj, _ = _adjustment(s, act, objs)
+    if isinstance(adj, DepthOffset):
+        return DepthOffsetOnce(offset_m=adj.offset_m, objects=objs)
+    assert isinstance(adj, ArmChoice)
+    return ArmChoiceOnce(arm=adj.arm, objects=objs)
 
 
 def _nudge(s: _Sentence, acts: list[str]) -> Nudge:
@@ -331,35 +344,61 @@ def _prompt(text: str, obj: str) -> str:
     return phrase if obj.split("_")[0] in phrase else f"{phrase} {obj}".strip()
 
 
+CLAUSE_BREAK = re.compile(r"[.;,]\s|\s(?:and|&|\+)\s|\s-\s")
+
+
+def _prompt_entries(s: _Sentence) -> list[NewEntry]:
+    """One description per object ("the star fruit is the yellow star and the chili is the
+    small red one"): each object's prompt is the part of the sentence that names it alone."""
+    out: list[NewEntry] = []
+    parts = CLAUSE_BREAK.split(s.text)
+    for obj in s.targets["seg_prompt"]:
+        mine = [p for p in parts if {m.name for m in object_mentions(p)} == {obj}]
+        if len(mine) != 1:
+            raise _Ask(f"Nothing was changed: which words describe the {obj}?")
+        prompt = SegmentationPrompt(prompt=_prompt(mine[0], obj))
+        trigger = Trigger(objects=[obj])
+        out.append(NewEntry(group="segmentation_prompts", trigger=trigger, correction=prompt))
+    return out
+
+
 def _take_back(s: _Sentence, acts: list[str]) -> Correction:
+    """The active rules a sentence takes back: one per kind of rule it names ("forget the
+    slowdown at the basket and stop skipping the grapes" takes back two), or the one active rule
+    that matches what it names; it asks where one kind matches two rules."""
     active = [e for e in s.memory if e.active]
-    # the kind of rule meant ("scrap the priority one" is either order); its direction only
-    # breaks a tie ("drop the deeper grasp" where a deeper and a higher rule are active)
-    kinds = {ACTS[a].kind for a in acts}
-    candidates = [e for e in active if e.correction.kind in kinds]
-    same_way = [e for e in candidates if act_of(e.correction) in acts]
-    if len(candidates) > 1 and len(same_way) == 1:
-        candidates = same_way
     named = {o for objs in s.targets.values() for o in objs} | {m.name for m in s.mentions}
     if not named and PRONOUN.search(s.text.lower()):  # "cancel the depth change for it"
         named = set(_about_one(s.ctx))
-    if named and len(candidates) > 1:
-        candidates = [e for e in candidates if named & set(e.trigger.objects)] or candidates
-    if not acts and not named:
-        candidates = active
-    if len(candidates) != 1:
-        listed = "; ".join(_said(e.correction, e.trigger) for e in candidates)
-        raise _Ask(
-            "Nothing was changed: which rule should I take back? "
-            + (f"These match: {listed}." if candidates else "No active rule matches that.")
-        )
-    (gone,) = candidates
+    kinds = list(dict.fromkeys(ACTS[a].kind for a in acts))
+    pools = [[e for e in active if e.correction.kind == k] for k in kinds] if kinds else [active]
+    gone: list[MemoryEntry] = []
+    for pool in pools:
+        candidates = _narrowed(pool, acts, named)
+        if len(candidates) != 1:
+            listed = "; ".join(_said(e.correction, e.trigger) for e in candidates)
+            raise _Ask(
+                "Nothing was changed: which rule should I take back? "
+                + (f"These match: {listed}." if candidates else "No active rule matches that.")
+            )
+        gone += [e for e in candidates if e not in gone]
+    said = "; ".join(f'{_said(e.correction, e.trigger)} ("{e.source_utterance}")' for e in gone)
     return Correction(
         kind=CorrectionKind.persistent,
-        edits=[EntryEdit(id=gone.id, active=False)],
-        message=f'Taken back: {_said(gone.correction, gone.trigger)} ("{gone.source_utterance}")'
-        " is no longer applied.",
+        edits=[EntryEdit(id=e.id, active=False) for e in gone],
+        message=f"Taken back: {said}; no longer applied.",
     )
+
+
+def _narrowed(pool: list[MemoryEntry], acts: list[str], named: set[str]) -> list[MemoryEntry]:
+    """Of the active rules of one kind, those meant: the kind's direction breaks a tie ("drop
+    the deeper grasp" where a deeper and a higher rule are active), then the objects named."""
+    same_way = [e for e in pool if act_of(e.correction) in acts]
+    if len(pool) > 1 and len(same_way) == 1:
+        return same_way
+    if named and len(pool) > 1:
+        return [e for e in pool if named & set(e.trigger.objects)] or pool
+    return pool
 
 
 def _already(c: Correction, memory: list[MemoryEntry]) -> bool:
@@ -378,7 +417,10 @@ def _already(c: Correction, memory: list[MemoryEntry]) -> bool:
 def _read_back(c: Correction) -> Correction:
     said = c.message.removeprefix("Stored: ").removeprefix("This round only: ")
     if said.startswith("Taken back: "):  # 'Taken back: the left arm for the plate ("...") ...'
-        said = "take back " + said.removeprefix("Taken back: ").split(' ("')[0]
+        gone = said.removeprefix("Taken back: ").removesuffix("; no longer applied.")
+        said = "take back " + " and ".join(
+            re.sub(r' \("[^"]*"\)$', "", g) for g in gone.split("; ")
+        )
     return c.model_copy(
         update={
             "kind": CorrectionKind.read_back,
@@ -399,4 +441,6 @@ def _said(adj: Adjustment | OneShot, trigger: Trigger | None = None) -> str:
             return f"shift the grasp of the {whom} by ({dx * 100:+.0f}, {dy * 100:+.0f}) cm"
         case PhysicalIntervention():
             return "you reset the scene by hand; resuming"
+        case DepthOffsetOnce(objects=objs) | ArmChoiceOnce(objects=objs):
+            return describe_rule(adj, Trigger(objects=objs))
     return describe_rule(adj, trigger or Trigger())

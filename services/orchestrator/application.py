@@ -143,7 +143,9 @@ def apply_memory(
             if e.id not in applied:
                 applied.append(e.id)
         for adj in one_shot:
-            if isinstance(adj, Nudge) and (not adj.objects or obj in adj.objects):
+            if getattr(adj, "objects", None) and obj not in getattr(adj, "objects", []):
+                continue  # a fix for another object
+            if isinstance(adj, Nudge):
                 t = t.model_copy(update={"nudge_xy_m": (adj.dx_m, adj.dy_m)})
             elif isinstance(adj, DepthOffset):
                 t = t.model_copy(update={"depth_offset_m": t.depth_offset_m + adj.offset_m})

@@ -24,11 +24,13 @@ from schemas.criteria import (
 from schemas.manipulation import PickPlaceTask
 from schemas.memory import (
     ArmChoice,
+    ArmChoiceOnce,
     Correction,
     CorrectionContext,
     CorrectionKind,
     CriterionEdit,
     DepthOffset,
+    DepthOffsetOnce,
     Grip,
     NewEntry,
     Nudge,
@@ -157,7 +159,9 @@ def test_intent_accuracy_on_held_out_phrasings(parser: EmbeddedParser, held_out:
         (
             "this time grasp one centimeter deeper",
             lambda c: (
-                c.kind is CorrectionKind.one_shot and c.one_shot[0] == DepthOffset(offset_m=0.01)
+                c.kind is CorrectionKind.one_shot
+                and isinstance(c.one_shot[0], DepthOffsetOnce)
+                and c.one_shot[0].offset_m == 0.01
             ),
         ),
     ],
@@ -506,6 +510,35 @@ def _two_object_plan() -> Plan:
             ),
         }
     )
+
+
+def test_a_one_shot_fix_for_one_object_leaves_the_others_alone() -> None:
+    """ "Just this once go a centimetre deeper on the pepper, and use the other arm for it":
+    the banana's grasp and arm are as planned."""
+    plan = _two_object_plan()
+    arm_of = {t.object: t.arm for t in plan.collection}
+    other = Arm.right if arm_of["pepper"] is Arm.left else Arm.left
+    fixes = [
+        DepthOffsetOnce(offset_m=0.01, objects=["pepper"]),
+        ArmChoiceOnce(arm=other, objects=["pepper"]),
+    ]
+    r = apply_memory(
+        plan, PhaseKind.collect, plan.collection_criterion, plan.reset_criterion, [], fixes
+    )
+    by = {t.object: t for t in r.tasks}
+    assert by["pepper"].depth_offset_m == pytest.approx(0.01)
+    assert by["pepper"].arm is other
+    assert by["banana"].depth_offset_m == pytest.approx(0.0)
+    assert by["banana"].arm is arm_of["banana"]
+    everyone = apply_memory(
+        plan,
+        PhaseKind.collect,
+        plan.collection_criterion,
+        plan.reset_criterion,
+        [],
+        [DepthOffsetOnce(offset_m=0.01)],
+    )
+    assert all(t.depth_offset_m == pytest.approx(0.01) for t in everyone.tasks)
 
 
 def _criteria_round(plan: Plan, mem: CorrectiveMemory) -> Round:

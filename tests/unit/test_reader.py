@@ -17,7 +17,9 @@ from schemas.memory import (
     CorrectionContext,
     CorrectionKind,
     CriterionEdit,
+    DepthOffsetOnce,
     ParseRequest,
+    SegmentationPrompt,
     SettleTime,
     Skip,
     Speed,
@@ -140,3 +142,52 @@ async def test_the_correction_service_serves_the_learned_reader_when_chosen() ->
         )
         c = await client.call(ep.PARSE, req)
         assert [e.trigger.objects for e in c.entries] == [["gourd"]]
+
+
+def test_one_message_can_take_back_two_rules(reader: LearnedReader) -> None:
+    c = read(reader, "forget the slowdown and stop skipping the grapes", MEMORY)
+    assert c.kind is CorrectionKind.persistent, c.message
+    assert not c.entries
+    assert sorted((e.id, e.active) for e in c.edits) == [("m1", False), ("m2", False)]
+
+
+def test_two_objects_described_in_one_message_get_a_prompt_each(reader: LearnedReader) -> None:
+    c = read(
+        reader,
+        "the star fruit is the yellow star and the chili is the small red one",
+        phase="collect",
+        reasons=["the carambola was not found", "the chili was not found"],
+    )
+    assert c.kind is CorrectionKind.persistent, c.message
+    prompts = {
+        e.trigger.objects[0]: e.correction.prompt
+        for e in c.entries
+        if isinstance(e.correction, SegmentationPrompt)
+    }
+    assert set(prompts) == {"carambola", "chili"}
+    assert "yellow" in prompts["carambola"] and "red" not in prompts["carambola"]
+    assert "red" in prompts["chili"] and "yellow" not in prompts["chili"]
+
+
+def test_a_fix_for_this_round_is_for_the_object_the_alert_is_about(
+    reader: LearnedReader,
+) -> None:
+    c = read(
+        reader,
+        "just this once grab it a centimetre deeper",
+        phase="collect",
+        reasons=["the pepper grasp failed 3 times"],
+    )
+    assert c.kind is CorrectionKind.one_shot, c.message
+    (fix,) = c.one_shot
+    assert isinstance(fix, DepthOffsetOnce)
+    assert fix.offset_m == pytest.approx(0.01)
+    assert fix.objects == ["pepper"]
+
+
+def test_slowing_down_everywhere_is_not_a_rule_for_one_container(reader: LearnedReader) -> None:
+    c = read(reader, "slow down everywhere, not just near the basket")
+    assert c.kind is CorrectionKind.persistent, c.message
+    (e,) = c.entries
+    assert isinstance(e.correction, Speed)
+    assert e.correction.near is None
