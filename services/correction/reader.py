@@ -149,6 +149,7 @@ class LearnedReader:
         if acting and (
             self.policy.unsure(r.acts, acts)
             or any(a not in acts for a in targets)  # the heads disagree on what it asks
+            or _unbound(acts, targets)
             or (QUESTION.match(text.lower()) and not c.edits)  # "how long is the pause?"
             or _already(c, s.memory)
             or (contradicted(acts, text) and not c.edits)  # the polarity words disagree
@@ -399,6 +400,16 @@ def _narrowed(pool: list[MemoryEntry], acts: list[str], named: set[str]) -> list
     if named and len(pool) > 1:
         return [e for e in pool if named & set(e.trigger.objects)] or pool
     return pool
+
+
+def _unbound(acts: list[str], targets: dict[str, list[str]]) -> bool:
+    """Whether a reading of several requests leaves one about objects with none while another
+    has several ("hold the banana tighter and use the left arm for the plate" read as the left
+    arm for both and a firm grip for every object): which object goes with which is unsure."""
+    if len(acts) < 2:
+        return False
+    bare = any(ACTS[a].takes_objects and not targets.get(a) for a in acts)
+    return bare and any(len(set(objs)) > 1 for objs in targets.values())
 
 
 def _already(c: Correction, memory: list[MemoryEntry]) -> bool:
