@@ -13,7 +13,6 @@ from schemas.memory import (
     CriterionEdit,
     ParseRequest,
 )
-from services.correction.folding import as_edits
 from services.correction.intents import NOT_UNDERSTOOD, Guessed, Refused, build
 from services.correction.lexicon import (
     BY_HAND,
@@ -177,7 +176,7 @@ def read(
     if overrules_partly_out(utt.lower(), req.context):  # "that counts", to "partly out"
         out = _rule("relax_collection", utt, req)
         out.confidence, out.intent = max(conf, threshold), "relax_collection"
-        return as_edits(out, req.memory)
+        return out
     close_call = conf - other_conf < CLOSE_CALL_MARGIN
     if undoes(utt.lower()):  # "like before", "undo": whatever the phrasing resembles
         intent, conf, close_call = "undo", max(conf, threshold), False
@@ -243,7 +242,7 @@ def _which_way(
                 raise GuessNotAsked(out)
             if alt_intent not in ("verification_note", "sorting_rule", *CONTAINMENT_INTENTS):
                 out.confidence, out.intent = conf, alt_intent
-                return as_edits(out, req.memory)
+                return out
     return _nothing(conf, intent, WHICH_WAY)
 
 
@@ -262,7 +261,7 @@ def _in_band(
     built = build(intent, utt, req)
     if isinstance(built, Refused):
         return None
-    guess = as_edits(built.correction if isinstance(built, Guessed) else built, req.memory)
+    guess = built.correction if isinstance(built, Guessed) else built
     if guess.kind is not CorrectionKind.not_understood:
         return read_back(guess, conf, intent)
     return None
@@ -288,17 +287,16 @@ def _acted_on(
         if alt is None:
             return _nothing(conf, intent, built.message)
         if isinstance(alt[1], Guessed):  # asked back as the best reading
-            return read_back(as_edits(alt[1].correction, req.memory), conf, intent)
+            return read_back(alt[1].correction, conf, intent)
         intent, built = alt[0], alt[1]
         still_close = False  # the best reading was refused: no two readings remain
     if isinstance(built, Guessed):  # the object came from the ALERT, not the sentence: ask
-        return read_back(as_edits(built.correction, req.memory), conf, intent)
+        return read_back(built.correction, conf, intent)
     out = built
     first = out.entries[0].correction if out.entries else None
     if isinstance(first, CriterionEdit) and first.note:
         intent = "verification_note"
     out.confidence, out.intent = conf, intent
-    out = as_edits(out, req.memory)
     if intent == "verification_note" and NOTE_STATE.search(utt.lower()):
         still_close = False  # how an object must lie: a note, whatever else it resembles
     return intent, out, still_close

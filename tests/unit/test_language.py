@@ -197,8 +197,10 @@ def test_a_repeated_correction_edits_the_existing_entry(
     again = parser.parse(
         ParseRequest(utterance="go 1 cm deeper on the chili", context=CTX, memory=mem.entries)
     )
-    assert not again.entries
-    assert again.edits[0].id == mem.entries[0].id
+    rec = mem.change(again.entries, "go 1 cm deeper on the chili", again.edits, [])
+    assert rec.refined == [first_id := mem.entries[0].id]
+    assert [e.id for e in mem.entries] == [first_id]
+    assert mem.entries[0].correction == DepthOffset(offset_m=0.01)
 
 
 @pytest.fixture(scope="module")

@@ -154,9 +154,8 @@ def test_a_contradicting_rule_replaces_the_active_one(
     first = parse(parser, "partly inside is fine")
     mem.change(first.entries, "partly inside is fine", first.edits, [])
     second = parse(parser, "it's NOT ok if the banana sticks out", mem)
-    assert [e.active for e in second.edits] == [False]
-    assert "replaces the earlier rule" in second.message
-    mem.change(second.entries, "it's NOT ok if the banana sticks out", second.edits, [])
+    rec = mem.change(second.entries, "it's NOT ok if the banana sticks out", second.edits, [])
+    assert rec.replaced == [mem.entries[0].id]  # the memory's reply names the rule replaced
     active = [e for e in mem.entries if e.active]
     assert len(active) == 1
     assert isinstance(active[0].correction, CriterionEdit)
@@ -167,15 +166,17 @@ def test_a_contradicting_rule_replaces_the_active_one(
 
 def test_a_refinement_still_edits_in_place(parser: EmbeddedParser, tmp_path: Path) -> None:
     mem = CorrectiveMemory(tmp_path / "m.md")
-    first = parse(parser, "go 8 mm deeper on the chili")
-    mem.change(first.entries, "go 8 mm deeper on the chili", first.edits, [])
-    again = parse(parser, "go 1 cm deeper on the chili", mem)
-    assert not again.entries
-    assert again.edits[0].id == mem.entries[0].id
-    assert again.edits[0].active is None
+    for text in ("go 8 mm deeper on the chili", "go 1 cm deeper on the chili"):
+        c = parse(parser, text, mem)
+        mem.change(c.entries, text, c.edits, [])
+    (only,) = mem.entries
+    assert isinstance(only.correction, DepthOffset)
+    assert only.correction.offset_m == pytest.approx(0.01)
     higher = parse(parser, "grasp the chili 5 mm higher", mem)  # the opposite direction
-    assert [e.active for e in higher.edits] == [False]
-    assert len(higher.entries) == 1
+    mem.change(higher.entries, "grasp the chili 5 mm higher", higher.edits, [])
+    assert [e.active for e in mem.entries] == [False, True]
+    assert isinstance(mem.entries[1].correction, DepthOffset)
+    assert mem.entries[1].correction.offset_m < 0
 
 
 def test_a_compound_sentence_gives_one_entry_per_correction(parser: EmbeddedParser) -> None:

@@ -165,8 +165,10 @@ def test_two_objects_described_in_one_message_get_a_prompt_each(reader: LearnedR
         if isinstance(e.correction, SegmentationPrompt)
     }
     assert set(prompts) == {"carambola", "chili"}
-    assert "yellow" in prompts["carambola"] and "red" not in prompts["carambola"]
-    assert "red" in prompts["chili"] and "yellow" not in prompts["chili"]
+    assert "yellow" in prompts["carambola"]
+    assert "red" not in prompts["carambola"]
+    assert "red" in prompts["chili"]
+    assert "yellow" not in prompts["chili"]
 
 
 def test_a_fix_for_this_round_is_for_the_object_the_alert_is_about(
