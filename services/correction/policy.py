@@ -37,7 +37,6 @@ __all__ = [
     "READ_BACK",
     "READ_BACK_BAND",
     "RUNNER_UP_MARGIN",
-    "GuessNotAsked",
     "a_note_after_all",
     "overrules_partly_out",
     "read",
@@ -156,16 +155,6 @@ WHICH_WAY = (
 )
 
 
-class GuessNotAsked(Exception):
-    """A runner-up reading that took its object from the ALERT, found where no reading is asked
-    back (a containment sentence with no word of how far in): it leaves the parser as an
-    error, as the exception that carried such a guess always did."""
-
-    def __init__(self, guess: Guessed) -> None:
-        super().__init__(guess.correction.message)
-        self.correction = guess.correction
-
-
 def read(
     ranked: list[tuple[str, float]], utt: str, req: ParseRequest, threshold: float
 ) -> Correction:
@@ -238,8 +227,8 @@ def _which_way(
         alt = runner_up(ranked, True, utt, req, threshold)
         if alt is not None:
             alt_intent, out = alt
-            if isinstance(out, Guessed):
-                raise GuessNotAsked(out)
+            if isinstance(out, Guessed):  # its object came from the ALERT: asked back
+                return read_back(out.correction, conf, alt_intent)
             if alt_intent not in ("verification_note", "sorting_rule", *CONTAINMENT_INTENTS):
                 out.confidence, out.intent = conf, alt_intent
                 return out
