@@ -31,8 +31,8 @@ from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
 from schemas.sim import Arm, FailureKnobs, ObjectPlacement, ObjectState, SceneReset
 from services.motion.tasks import TaskRunner
-from services.orchestrator.planner import EASY_REACH_M, nearest_arm, reset_legs
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
+from z2s.embedded_planner import EASY_REACH_M, nearest_arm, reset_legs
 from z2s.stats import wilson
 from z2s.taxonomy import CATEGORIES
 

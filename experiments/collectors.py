@@ -24,13 +24,14 @@ from pathlib import Path
 from experiments.teleop import teleoperate
 from schemas import endpoints as ep
 from schemas.criteria import ResetMode
+from schemas.journal import AttemptStarted, HumanTime, HumanWork, VerdictRecorded
 from schemas.run import PhaseKind, Plan, episode_id
 from schemas.sim import GroundTruthRequest, ObjectPlacement, PlaceRequest, SettleRequest
 from schemas.verification import Verdict, VerdictValue
 from services.bus import Bus, RpcError
 from services.orchestrator.collectors import CollectorContext, CommandOutcome
-from services.orchestrator.layout import layout_seed, scatter_reset, scattered
 from z2s.journal import RunRecord
+from z2s.reset_layout import layout_seed, scatter_reset, scattered
 
 __all__ = ["SCRIPTED", "TELEOP", "ScriptedCollector", "TeleopCollector"]
 
@@ -54,13 +55,14 @@ async def _demonstrate(
     assert rec.plan is not None
     ctx.at(PhaseKind.collect, attempt)
     ctx.log(
-        "attempt_started",
-        phase=PhaseKind.collect.value,
-        k=k,
-        attempt=attempt,
-        applied=[],
-        collection=rec.plan.collection_criterion.model_dump(mode="json"),
-        reset=rec.plan.reset_criterion.model_dump(mode="json"),
+        AttemptStarted(
+            phase=PhaseKind.collect,
+            k=k,
+            attempt=attempt,
+            applied=[],
+            collection=rec.plan.collection_criterion,
+            reset=rec.plan.reset_criterion,
+        )
     )
     ctx.emit(
         "attempt",
@@ -90,14 +92,15 @@ def _record(
     episode = ctx.episode_result(k, attempt, out, verdict, started)
     episode = episode.model_copy(update={"counted": counted})
     ctx.log(
-        "verdict",
-        phase="collect",
-        k=k,
-        attempt=attempt,
-        collected=counted,
-        timing={"robot_s": out.robot_s},
-        verdict=verdict.model_dump(mode="json"),
-        episode=episode.model_dump(mode="json"),
+        VerdictRecorded(
+            phase=PhaseKind.collect,
+            k=k,
+            attempt=attempt,
+            collected=counted,
+            timing={"robot_s": out.robot_s},
+            verdict=verdict,
+            episode=episode,
+        )
     )
     ctx.emit(
         "episode",
@@ -160,24 +163,26 @@ class ScriptedCollector:
             if any(o.container or not o.on_table for o in truth.objects):
                 await ctx.restore_by_hand()
                 ctx.log(
-                    "human",
-                    what="physical",
-                    duration_s=rec.create.human_time.physical_intervention_s,
+                    HumanTime(
+                        what=HumanWork.physical,
+                        duration_s=rec.create.human_time.physical_intervention_s,
+                    )
                 )
                 fixed = True
         except RpcError as exc:
             log.warning("the monitor could not see the scene: %s", exc)
         ctx.log(
-            "verdict",
-            phase="reset",
-            k=k,
-            attempt=1,
-            collected=True,
-            timing={"robot_s": reset.robot_s},
-            verdict=_unverified(
-                "not verified; " + ("restored by hand" if fixed else "left as the routine did")
-            ).model_dump(mode="json"),
-            episode=None,
+            VerdictRecorded(
+                phase=PhaseKind.reset,
+                k=k,
+                attempt=1,
+                collected=True,
+                timing={"robot_s": reset.robot_s},
+                verdict=_unverified(
+                    "not verified; " + ("restored by hand" if fixed else "left as the routine did")
+                ),
+                episode=None,
+            )
         )
 
 
@@ -202,8 +207,8 @@ class TeleopCollector:
                 "not verified (teleop collector)"
                 + ("" if done else "; the demonstrator saw it fail and does it again")
             )
-            ctx.log("human", what="teleoperation", duration_s=out.robot_s)
-            ctx.log("human", what="physical", duration_s=model.teleop_overhead_s)
+            ctx.log(HumanTime(what=HumanWork.teleoperation, duration_s=out.robot_s))
+            ctx.log(HumanTime(what=HumanWork.physical, duration_s=model.teleop_overhead_s))
             await _final_taken(ctx, _record(ctx, k, attempt, out, verdict, started, done))
             if done:
                 return

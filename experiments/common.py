@@ -29,8 +29,8 @@ from schemas.sim import (
 )
 from schemas.verification import Verdict, VerifyRequest
 from services.bus import Bus
-from services.orchestrator.application import Round, apply_memory
-from services.orchestrator.planner import Observation, embedded_plan
+from z2s.embedded_planner import Observation, embedded_plan
+from z2s.plan_memory import Round, apply_memory
 
 __all__ = [
     "EpisodeLabel",

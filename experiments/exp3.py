@@ -5,7 +5,7 @@ Each source's delivered episodes are exported as a LeRobot training set
 each by behaviour cloning (``services.policy.model``), and each policy is deployed through the
 policy service with no agent, verifier or memory: ``trials`` fresh scenes from the placement
 distribution the collection covered (episode 0's layout with each object scattered within the
-scenario's ``reset_scatter_m``, ``services.orchestrator.layout``; seeds never used for
+scenario's ``reset_scatter_m``, ``z2s.reset_layout``; seeds never used for
 collection), success by the human criterion.
 """
 
@@ -31,10 +31,10 @@ from schemas.sim import (
     SceneInfoRequest,
 )
 from services.bus import Bus
-from services.orchestrator.layout import scattered
 from services.policy.model import KeyframePolicy, extract_samples, load_policy, save_policy, train
 from services.recording.consolidate import Selection, write_dataset
 from z2s.dataset import data_file
+from z2s.reset_layout import scattered
 from z2s.robot.ik import ArmIK
 from z2s.stats import wilson
 

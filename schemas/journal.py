@@ -3,12 +3,14 @@
 The orchestrator writes them (``z2s.journal.Journal``); the run's state is their fold
 (``z2s.journal.apply``); recording, rejudging, consolidation and the report read them. Every
 entry carries ``t_ns`` (wall clock, ns) and ``kind``; ``phase``/``k``/``attempt`` name the
-phase of episode ``k`` an entry belongs to. An entry that does not validate is a corrupt
-journal, reported with its line.
+phase of episode ``k`` an entry belongs to. Writers build the typed entry (``t_ns`` defaults
+to now); an entry that does not validate is a corrupt journal, reported with its line.
 """
 
 from __future__ import annotations
 
+import time
+from enum import StrEnum
 from typing import Annotated, Any, Literal
 
 from pydantic import Field, TypeAdapter
@@ -26,6 +28,9 @@ __all__ = [
     "Executed",
     "FeedbackApplied",
     "HumanTime",
+    "HumanWork",
+    "InfrastructureAlert",
+    "InfrastructureCleared",
     "JournalEntry",
     "Paused",
     "PlanConfirmed",
@@ -41,7 +46,7 @@ __all__ = [
 
 
 class _Entry(Wire):
-    t_ns: int
+    t_ns: int = Field(default_factory=time.time_ns)
 
 
 class _PhaseEntry(_Entry):
@@ -113,9 +118,23 @@ class FeedbackApplied(_PhaseEntry):
     one_shot: list[dict[str, Any]] = Field(default_factory=list)  # applied to the next round
     collection_criterion: CollectionCriterion | None = None  # edited directly
     reset_criterion: ResetCriterion | None = None
-    retry_limit: int | None = None
     rejudge: list[str] = Field(default_factory=list)  # episodes to re-judge offline
     verify_only: bool = False  # a person did the reset: check it, do not redo it
+
+
+class InfrastructureAlert(_PhaseEntry):
+    """The cell itself needs a person before phase ``phase`` of episode ``k`` may start (a
+    full disk): no attempt is spent, no sentence is asked for, and the run goes on by itself
+    once it is fixed (:class:`InfrastructureCleared`)."""
+
+    kind: Literal["infrastructure_alert"] = "infrastructure_alert"
+    alert: AlertInfo
+
+
+class InfrastructureCleared(_Entry):
+    """What the open infrastructure ALERT waited for is fixed: the run goes on."""
+
+    kind: Literal["infrastructure_cleared"] = "infrastructure_cleared"
 
 
 class ReadBack(_PhaseEntry):
@@ -130,11 +149,20 @@ class ReadBackDeclined(_PhaseEntry):
     kind: Literal["read_back_declined"] = "read_back_declined"
 
 
+class HumanWork(StrEnum):
+    """What the operator's time was spent on (the summary's TpHM counts each)."""
+
+    plan_confirmation = "plan_confirmation"
+    language = "language"
+    physical = "physical"
+    teleoperation = "teleoperation"
+
+
 class HumanTime(_Entry):
-    """Operator time spent (plan confirmation, language, physical, teleoperation)."""
+    """Operator time spent on one interaction."""
 
     kind: Literal["human"] = "human"
-    what: str
+    what: HumanWork
     duration_s: float = Field(ge=0)
 
 
@@ -163,6 +191,8 @@ JournalEntry = Annotated[
     | Executed
     | VerdictRecorded
     | Alert
+    | InfrastructureAlert
+    | InfrastructureCleared
     | FeedbackApplied
     | ReadBack
     | ReadBackDeclined

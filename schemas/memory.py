@@ -11,10 +11,11 @@ from __future__ import annotations
 from enum import StrEnum
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import BeforeValidator, Field
 
 from schemas.base import Wire
 from schemas.criteria import Containment, ResetMode
+from schemas.retry import RetryCount
 from schemas.sim import Arm
 from schemas.workspace import GUARDS
 
@@ -34,9 +35,11 @@ __all__ = [
     "EntryChange",
     "EntryEdit",
     "Grip",
+    "GroupName",
     "MemoryChange",
     "MemoryChanged",
     "MemoryEntry",
+    "MemoryGroup",
     "MemoryList",
     "MemoryQuery",
     "MemoryUndo",
@@ -56,6 +59,28 @@ __all__ = [
     "Trigger",
     "asks_undo",
 ]
+
+
+class MemoryGroup(StrEnum):
+    """The components Corrective Memory groups its entries by (a ``##`` heading of the file)."""
+
+    verification_prompts = "verification_prompts"  # what the verifier is asked: criteria
+    segmentation_prompts = "segmentation_prompts"
+    grasp_policies = "grasp_policies"
+    arm_selection = "arm_selection"
+    object_priorities = "object_priorities"
+    retry_limits = "retry_limits"
+
+
+def _known_group(v: object) -> object:
+    try:
+        return MemoryGroup(v) if isinstance(v, str) else v
+    except ValueError:
+        return v  # a group of the operator's own: kept by its name
+
+
+# an entry's group: one of :class:`MemoryGroup`, or any other name (more groups need no code)
+GroupName = Annotated[MemoryGroup | str, BeforeValidator(_known_group)]
 
 
 # an operator's shift of a grasp (deeper, higher) or of where it grasps (a nudge), in metres:
@@ -118,7 +143,7 @@ class Priority(Wire):
 
 class RetryLimit(Wire):
     kind: Literal["retry_limit"] = "retry_limit"
-    limit: int = Field(ge=1, le=20)
+    limit: RetryCount
 
 
 class SettleTime(Wire):
@@ -170,7 +195,7 @@ OneShot = Annotated[
 
 class MemoryEntry(Wire):
     id: str
-    group: str
+    group: GroupName
     trigger: Trigger
     correction: Adjustment
     scope: str
@@ -180,7 +205,7 @@ class MemoryEntry(Wire):
 
 
 class NewEntry(Wire):
-    group: str
+    group: GroupName
     trigger: Trigger = Field(default_factory=Trigger)
     correction: Adjustment
     scope: str = ""

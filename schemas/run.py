@@ -14,14 +14,16 @@ from typing import Literal
 from pydantic import Field
 
 from schemas.base import Message, Wire
-from schemas.criteria import CollectionCriterion, ResetCriterion
+from schemas.criteria import CollectionCriterion, ResetCriterion, ResetMode
 from schemas.manipulation import PickPlaceTask, ScheduleMode
 from schemas.memory import ChangeRecord
+from schemas.retry import RETRY_LIMIT_DEFAULT, RetryCount
 from schemas.sim import SceneReset
 from schemas.verification import Verdict, VerdictValue
 
 __all__ = [
     "AlertInfo",
+    "Collector",
     "EpisodeList",
     "EpisodeResult",
     "EventData",
@@ -69,6 +71,14 @@ class PhaseKind(StrEnum):
     reset = "reset"
 
 
+class Collector(StrEnum):
+    """The collectors of the verified loop itself; any other name is a collector registered
+    with the orchestrator (``Z2S_ORCHESTRATOR_COLLECTORS``), outside that loop."""
+
+    zero2skill = "zero2skill"  # the cell's own routine, verified, retried, corrected
+    policy = "policy"  # the policy service runs the collection phase inside that loop
+
+
 class HumanTimeModel(Wire):
     """What each operator interaction costs, in seconds; the same model charges baselines."""
 
@@ -98,18 +108,32 @@ class Plan(Wire):
     # where it started, a fresh layout every episode (diverse training data; 0: where it was)
     reset_scatter_m: float = Field(default=0.0, ge=0.0, le=0.15)
 
+    def contradiction(self) -> str | None:
+        """Why the operator cannot confirm the plan as it stands (None: it can). A plan may be
+        drafted with a contradiction (the operator edits it before confirming); a run starts
+        only from one without."""
+        if self.reset_scatter_m > 0 and self.reset_criterion.mode is ResetMode.exact_positions:
+            return (
+                f"the plan asks the reset to lay the objects out afresh (reset_scatter_m "
+                f"{self.reset_scatter_m:g}) and its reset criterion wants every object back "
+                "exactly where it started (exact_positions): those contradict, so the scatter "
+                "would never apply. Set reset_criterion.mode to all_outside (or any_outside) "
+                "to scatter, or reset_scatter_m to 0 to put things back exactly."
+            )
+        return None
+
 
 class RunCreate(Wire):
     instruction: str = Field(default="learn to tidy the tabletop", min_length=3)
     target_episodes: int = Field(default=5, ge=1, le=10000)
-    retry_limit: int = Field(default=3, ge=1, le=20)
+    retry_limit: RetryCount = RETRY_LIMIT_DEFAULT
     # simulation only: reset the sim to this scenario before planning (None: use the scene as is)
     scenario: SceneReset | None = None
     auto_confirm: bool = False  # confirm the plan without waiting (charged as a confirmation)
-    # Who collects: "zero2skill", the verified loop (retries, ALERT, language, memory);
-    # "policy", the policy service runs the collection phase inside that loop; or the name of
-    # a collector registered with the orchestrator (Z2S_ORCHESTRATOR_COLLECTORS).
-    collector: str = Field(default="zero2skill", pattern=r"^[a-z][a-z0-9_]{0,39}$")
+    # Who collects: a :class:`Collector` of the verified loop (retries, ALERT, language,
+    # memory), or the name of a collector registered with the orchestrator
+    # (Z2S_ORCHESTRATOR_COLLECTORS).
+    collector: str = Field(default=Collector.zero2skill.value, pattern=r"^[a-z][a-z0-9_]{0,39}$")
     human_time: HumanTimeModel = Field(default_factory=HumanTimeModel)
 
 

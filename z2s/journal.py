@@ -30,6 +30,9 @@ from schemas.journal import (
     Executed,
     FeedbackApplied,
     HumanTime,
+    HumanWork,
+    InfrastructureAlert,
+    InfrastructureCleared,
     JournalEntry,
     Paused,
     PlanConfirmed,
@@ -43,6 +46,7 @@ from schemas.journal import (
     VerdictRecorded,
 )
 from schemas.memory import Correction
+from schemas.retry import RETRY_LIMIT_DEFAULT
 from schemas.run import AlertInfo, EpisodeResult, PhaseKind, Plan, RunCreate, RunPhase
 
 __all__ = [
@@ -77,12 +81,10 @@ class Journal:
         self.path = path
         path.parent.mkdir(parents=True, exist_ok=True)
 
-    def append(self, kind: str, **data: Any) -> JournalEntry:
-        """Validate and write one entry of ``kind``; it counts once this returns (fsynced)."""
-        try:
-            entry = parse_entry({"kind": kind, **data})
-        except ValidationError as exc:
-            raise JournalError(f"not a valid {kind!r} journal entry: {exc}") from exc
+    def append(self, entry: JournalEntry) -> JournalEntry:
+        """Write one entry (validated when it was built); it counts once this returns
+        (fsynced)."""
+        kind = entry.kind
         line = (entry.model_dump_json(exclude_none=True) + "\n").encode()
         fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         try:
@@ -131,7 +133,7 @@ class RunRecord:
     confirmed: bool = False
     collection_criterion: CollectionCriterion | None = None
     reset_criterion: ResetCriterion | None = None
-    retry_limit: int = 3
+    retry_limit: int = RETRY_LIMIT_DEFAULT
     passed: set[tuple[str, int]] = field(default_factory=set)
     # verdicts since the last feedback, per (phase, k): the spent retry budget
     spent: dict[tuple[str, int], int] = field(default_factory=dict)
@@ -142,7 +144,9 @@ class RunRecord:
     episodes: list[EpisodeResult] = field(default_factory=list)
     alert: AlertInfo | None = None
     alerts: int = 0
-    human: list[tuple[str, float]] = field(default_factory=list)
+    # an open infrastructure ALERT (a full disk): the run waits, spending nothing, until cleared
+    infrastructure_alert: AlertInfo | None = None
+    human: list[tuple[HumanWork, float]] = field(default_factory=list)
     rules_applied: list[str] = field(default_factory=list)  # in force at the latest round
     # the criteria as planned and as edited directly by the operator; memory applies on top
     base_collection: CollectionCriterion | None = None
@@ -240,11 +244,13 @@ def apply(rec: RunRecord, e: JournalEntry) -> None:
             if e.reset_criterion is not None:
                 rec.reset_criterion = rec.base_reset = e.reset_criterion
             rec.pending_one_shot.extend(e.one_shot)
-            if e.retry_limit:
-                rec.retry_limit = e.retry_limit
             rec.rejudge_queue.extend(e.rejudge)
             rec.verify_only = e.verify_only
             rec.state = RunPhase.collect if e.phase is PhaseKind.collect else RunPhase.reset
+        case InfrastructureAlert():
+            rec.infrastructure_alert = e.alert
+        case InfrastructureCleared():
+            rec.infrastructure_alert = None
         case ReadBack():
             rec.read_back = e.correction
             rec.read_back_utterance = e.utterance

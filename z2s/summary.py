@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import time
 
+from schemas.journal import HumanWork
 from schemas.run import OutcomeLabel, RunSummary
 from z2s.journal import RunRecord
 
@@ -37,10 +38,10 @@ def summarize(rec: RunRecord, now_ns: int | None = None) -> RunSummary:
         wall_time_s=wall,
         robot_time_s=rec.robot_time_s,
         human_time_s=human,
-        teleoperation_time_s=sum(d for w, d in rec.human if w == "teleoperation"),
+        teleoperation_time_s=sum(d for w, d in rec.human if w is HumanWork.teleoperation),
         alerts=rec.alerts,
-        language_interventions=sum(w == "language" for w, _ in rec.human),
-        physical_interventions=sum(w == "physical" for w, _ in rec.human),
+        language_interventions=sum(w is HumanWork.language for w, _ in rec.human),
+        physical_interventions=sum(w is HumanWork.physical for w, _ in rec.human),
         collection_success_rate=successful / len(eps) if eps else 0.0,
         tphm=successful / (human / 60.0) if human > 0 else 0.0,
     )

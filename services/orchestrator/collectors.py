@@ -12,14 +12,14 @@ collector's internals.
 from __future__ import annotations
 
 import importlib
-from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
 from schemas.journal import JournalEntry
-from schemas.manipulation import PickPlaceTask, TaskBatchResult
+from schemas.manipulation import PickPlaceTask
 from schemas.run import EpisodeResult, PhaseKind
 from schemas.verification import Verdict
 from services.bus import Bus
+from services.orchestrator.outcome import CommandOutcome
 from z2s.journal import RunRecord
 
 __all__ = [
@@ -35,23 +35,13 @@ class CollectorError(ValueError):
     """A collector import path that does not name an :class:`EpisodeCollector`."""
 
 
-@dataclass(frozen=True, slots=True)
-class CommandOutcome:
-    """One phase command: the batch result (None when the command never ran), the
-    infrastructure error that stopped it, and the cell's seconds it took (settling included)."""
-
-    batch: TaskBatchResult | None
-    error: str | None
-    robot_s: float
-
-
 class CollectorContext(Protocol):
     """What the orchestrator lends a collector for one episode."""
 
     bus: Bus
     rec: RunRecord
 
-    def log(self, kind: str, **data: Any) -> JournalEntry:
+    def log(self, entry: JournalEntry) -> JournalEntry:
         """Journal one entry (the run's state changes only through here)."""
 
     def emit(self, kind: str, text: str = "", **data: Any) -> None:

@@ -12,8 +12,8 @@ from pydantic import ValidationError
 
 from schemas.run import Plan
 from schemas.workspace import GUARDS
-from services.orchestrator.planner import Observation, embedded_plan
 from z2s.chat import ChatClient, ChatError
+from z2s.embedded_planner import Observation, embedded_plan
 
 __all__ = ["LLMPlanner", "PlanningError"]
 

@@ -10,14 +10,23 @@ The report's Algorithm 1: PLANNING -> AWAIT_CONFIRM -> (COLLECT -> VERIFY) x <= 
 (RESET -> VERIFY_RESET) x <= N -> next episode; a phase whose retry budget is spent -> ALERT ->
 AWAIT_FEEDBACK -> the phase resumes with a fresh budget; DONE / ABORTED end a run. A run
 whose collector is not the verified loop hands each episode to that collector.
+
+Besides "what comes next", the machine owns the run's other decisions: which service runs a
+phase (:func:`runner`), when the cell itself needs a person (a full disk, :func:`room_problem`:
+an infrastructure ALERT that spends no attempt and resumes by itself), what an ALERT says
+(:func:`retry_alert`, :func:`room_alert`). What an attempt's outcome means is
+:mod:`services.orchestrator.outcome`.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
+from enum import StrEnum
 
-from schemas.journal import JournalEntry
-from schemas.run import PhaseKind, RunPhase
+from schemas.health import StorageHealth
+from schemas.journal import Alert, InfrastructureAlert, JournalEntry, VerdictRecorded
+from schemas.run import AlertInfo, Collector, PhaseKind, RunPhase
 from z2s.journal import RunRecord, apply
 
 __all__ = [
@@ -25,17 +34,32 @@ __all__ = [
     "Attempt",
     "AwaitConfirm",
     "AwaitFeedback",
+    "AwaitRoom",
     "CollectEpisode",
     "Command",
     "Finish",
     "MakePlan",
     "RaiseAlert",
+    "RaiseInfrastructureAlert",
+    "Runner",
     "WaitUnpaused",
+    "alert_site",
     "next_command",
+    "retry_alert",
+    "room_alert",
+    "room_problem",
+    "runner",
     "step",
 ]
 
-VERIFIED = ("zero2skill", "policy")  # collectors that run inside the verified loop
+VERIFIED = frozenset(c.value for c in Collector)  # collectors of the verified loop
+
+
+class Runner(StrEnum):
+    """Which service runs a phase's tasks."""
+
+    motion = "motion"  # the cell's scripted routine (grasp planning, IK, the phase chain)
+    policy = "policy"  # the learned policy
 
 
 @dataclass(frozen=True, slots=True)
@@ -83,6 +107,23 @@ class AwaitFeedback:
 
 
 @dataclass(frozen=True, slots=True)
+class RaiseInfrastructureAlert:
+    """The cell itself needs a person before the phase may start (``problem``): journal an
+    infrastructure ALERT (no attempt spent) and notify."""
+
+    phase: PhaseKind
+    k: int
+    problem: str
+
+
+@dataclass(frozen=True, slots=True)
+class AwaitRoom:
+    """An infrastructure ALERT is open: wait until what it needs is fixed, then clear it."""
+
+    alert: AlertInfo
+
+
+@dataclass(frozen=True, slots=True)
 class CollectEpisode:
     """Episode ``k`` belongs to a registered collector outside the verified loop."""
 
@@ -101,14 +142,17 @@ Command = (
     | WaitUnpaused
     | Attempt
     | RaiseAlert
+    | RaiseInfrastructureAlert
+    | AwaitRoom
     | AwaitFeedback
     | CollectEpisode
     | Finish
 )
 
 
-def next_command(rec: RunRecord) -> Command | None:
-    """What the run needs next; None once it has ended (DONE or ABORTED)."""
+def next_command(rec: RunRecord, room: str | None = None) -> Command | None:
+    """What the run needs next; None once it has ended (DONE or ABORTED). ``room``: why the
+    cell cannot record an episode now (:func:`room_problem`), None when it can."""
     if rec.finished:
         return None
     if rec.plan is None:
@@ -117,6 +161,8 @@ def next_command(rec: RunRecord) -> Command | None:
         return AwaitConfirm(auto=rec.create.auto_confirm)
     if rec.state is RunPhase.await_feedback and rec.alert is not None:
         return AwaitFeedback(rec.alert.phase, rec.alert.episode_index)
+    if rec.infrastructure_alert is not None:
+        return AwaitRoom(rec.infrastructure_alert)
     collector = rec.create.collector
     for k in range(rec.create.target_episodes):
         if collector not in VERIFIED:
@@ -131,6 +177,8 @@ def next_command(rec: RunRecord) -> Command | None:
                 return RaiseAlert(phase, k)
             if rec.paused:
                 return WaitUnpaused()
+            if room is not None:
+                return RaiseInfrastructureAlert(phase, k, room)
             return Attempt(
                 phase,
                 k,
@@ -140,7 +188,76 @@ def next_command(rec: RunRecord) -> Command | None:
     return Finish()
 
 
-def step(rec: RunRecord, entry: JournalEntry) -> tuple[RunRecord, Command | None]:
+def step(
+    rec: RunRecord, entry: JournalEntry, room: str | None = None
+) -> tuple[RunRecord, Command | None]:
     """Fold one journal entry into the state and say what comes next."""
     apply(rec, entry)
-    return rec, next_command(rec)
+    return rec, next_command(rec, room)
+
+
+def runner(rec: RunRecord, phase: PhaseKind) -> Runner:
+    """The policy replaces the collection routine only; resets stay scripted."""
+    if rec.create.collector == Collector.policy and phase is PhaseKind.collect:
+        return Runner.policy
+    return Runner.motion
+
+
+def retry_alert(
+    rec: RunRecord, phase: PhaseKind, k: int, entries: Iterable[JournalEntry], now_ns: int
+) -> Alert:
+    """The ALERT of a phase out of retries: the reasons of its last ``retry_limit`` verdicts."""
+    reasons = [
+        e.verdict.justification
+        for e in entries
+        if isinstance(e, VerdictRecorded) and e.phase is phase and e.k == k
+    ]
+    info = AlertInfo(
+        phase=phase,
+        episode_index=k,
+        attempts=rec.spent.get((phase.value, k), 0),
+        reasons=reasons[-rec.retry_limit :],
+        raised_ns=now_ns,
+    )
+    return Alert(phase=phase, k=k, alert=info)
+
+
+def room_alert(phase: PhaseKind, k: int, problem: str, now_ns: int) -> InfrastructureAlert:
+    """The infrastructure ALERT of a cell that cannot record (no attempt is spent on it)."""
+    info = AlertInfo(
+        phase=phase,
+        episode_index=k,
+        attempts=0,
+        reasons=[f"infrastructure: {problem}"],
+        raised_ns=now_ns,
+        infrastructure=True,
+    )
+    return InfrastructureAlert(phase=phase, k=k, alert=info)
+
+
+def alert_site(rec: RunRecord, cmd: Command, phase: PhaseKind | None) -> tuple[PhaseKind, int]:
+    """Where an infrastructure ALERT raised while carrying out ``cmd`` belongs: the command's
+    own phase and episode, else the phase the run is at and the next episode."""
+    match cmd:
+        case Attempt() | RaiseAlert() | RaiseInfrastructureAlert() | AwaitFeedback():
+            return cmd.phase, cmd.k
+        case CollectEpisode():
+            return PhaseKind.collect, cmd.k
+    return phase or PhaseKind.collect, rec.episodes_done
+
+
+def room_problem(
+    free_mb: float, data_dir: str, health: StorageHealth | None, need_mb: float
+) -> str | None:
+    """Why an episode cannot be recorded now, or None: less than ``need_mb`` free under the
+    orchestrator's ``data_dir`` (``free_mb``) or the recorder's, or a recorder write error."""
+    if free_mb < need_mb:
+        return f"disk full: {free_mb:.0f} MB free under {data_dir} (a run needs {need_mb:.0f} MB)"
+    if health is not None and health.write_error:
+        return f"recording: {health.write_error}"
+    if health is not None and health.free_mb < need_mb:
+        return (
+            f"disk full: the recorder has {health.free_mb:.0f} MB free under {health.data_dir}"
+            f" (a run needs {need_mb:.0f} MB)"
+        )
+    return None

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import asyncio
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -15,6 +16,7 @@ import pytest
 from bench.inprocess import WorldExecutor, WorldGrasps
 from bench.reliability import reset_trial, soak_cycle
 from schemas.criteria import ResetCriterion, ResetMode
+from schemas.journal import JournalEntry
 from schemas.manipulation import (
     GraspFailure,
     GraspPlan,
@@ -30,13 +32,18 @@ from services.grasp.planner import SLIDE_M, _roomiest
 from services.motion.tasks import TaskRunner
 from services.verification.judge import judge
 from sim.world import HOME_RAD, SimWorld
-from z2s.journal import FREE_CELL_FAULTS, Journal, replay
+from z2s.journal import FREE_CELL_FAULTS, Journal, parse_entry, replay
 from z2s.robot.camera import backproject, project
 from z2s.robot.ik import ArmIK
 from z2s.robot.model import WRIST_SELF_DEPTH_M
 from z2s.robot.phases import IKCache, PhaseName, plan_look, plan_phase_chain
 
 pytestmark = pytest.mark.unit
+
+
+def _add(journal: Journal, kind: str, **data: Any) -> JournalEntry:
+    """Journal one entry given in its JSON form."""
+    return journal.append(parse_entry({"kind": kind, **data}))
 
 
 def test_a_thrown_object_is_a_sim_fault_and_the_sim_restores_the_scene() -> None:
@@ -128,11 +135,11 @@ def test_verifier_never_calls_an_object_off_the_table_still_in_the_basket() -> N
 
 def test_a_cell_fault_is_not_charged_to_the_retry_budget_unless_it_recurs(tmp_path: Path) -> None:
     j = Journal(tmp_path / "r1" / "journal.jsonl")
-    j.append("run_created", run_id="r1", create=RunCreate(retry_limit=2).model_dump(mode="json"))
+    _add(j, "run_created", run_id="r1", create=RunCreate(retry_limit=2).model_dump(mode="json"))
     verdict = {"verdict": "UNKNOWN", "prompt": "p", "justification": "infrastructure: fault"}
     for a in range(1, FREE_CELL_FAULTS + 2):
-        j.append("attempt_started", phase="collect", k=0, attempt=a)
-        j.append("verdict", phase="collect", k=0, attempt=a, verdict=verdict, cell_fault=True)
+        _add(j, "attempt_started", phase="collect", k=0, attempt=a)
+        _add(j, "verdict", phase="collect", k=0, attempt=a, verdict=verdict, cell_fault=True)
     rec = replay(j.entries(), j.path.parent)
     assert rec.attempts_total[("collect", 0)] == FREE_CELL_FAULTS + 1
     assert rec.spent[("collect", 0)] == 1  # only the fault past the free ones is charged

@@ -46,9 +46,9 @@ from services.correction.bounds import check_bounds, refusal
 from services.correction.llm import LLMFailed, LLMParser
 from services.correction.parser import EmbeddedParser, extract_length_m
 from services.memory.store import CorrectiveMemory
-from services.orchestrator.application import Round, apply_memory
 from tests.chat_server import ChatServer, chat_server
 from tests.conftest import REPO
+from z2s.plan_memory import Round, apply_memory
 
 pytestmark = pytest.mark.unit
 

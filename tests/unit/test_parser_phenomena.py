@@ -36,9 +36,9 @@ from schemas.sim import Arm, SceneReset
 from services.correction.parser import EmbeddedParser
 from services.correction.polarity import depth_polarity, grip_polarity, reset_polarity
 from services.correction.spelling import Speller, edit_distance
-from services.orchestrator.application import apply_memory
-from services.orchestrator.planner import Observation, embedded_plan
 from sim.world import SimWorld
+from z2s.embedded_planner import Observation, embedded_plan
+from z2s.plan_memory import apply_memory
 
 pytestmark = pytest.mark.unit
 

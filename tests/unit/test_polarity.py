@@ -29,10 +29,10 @@ from schemas.sim import Arm, GroundTruth, ObjectState
 from services.correction.parser import EmbeddedParser
 from services.correction.polarity import containment_polarity, depth_polarity, grip_polarity
 from services.memory.store import CorrectiveMemory
-from services.orchestrator.application import apply_memory
-from services.orchestrator.planner import Observation, embedded_plan
 from services.verification.judge import judge
 from tests.conftest import REPO
+from z2s.embedded_planner import Observation, embedded_plan
+from z2s.plan_memory import apply_memory
 
 pytestmark = pytest.mark.unit
 

@@ -6,32 +6,39 @@ import contextlib
 import json
 import subprocess
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 
 from bench.chaos import can_mount_tmpfs
 from schemas.criteria import Containment, ResetMode
+from schemas.journal import JournalEntry
 from schemas.manipulation import PickPlaceTask
 from schemas.run import PhaseKind, RunCreate, RunPhase
 from schemas.sim import Arm
-from services.orchestrator.layout import (
-    CONTAINER_KEEP_OUT_M,
-    OBJECT_SPACING_M,
-    scatter_reset,
-    scattered,
-)
-from services.orchestrator.planner import (
+from z2s.embedded_planner import (
     EASY_REACH_M,
     Observation,
     embedded_plan,
     load_plan,
     save_plan,
 )
-from z2s.journal import Journal, JournalWriteError, replay
+from z2s.journal import Journal, JournalWriteError, parse_entry, replay
+from z2s.reset_layout import (
+    CONTAINER_KEEP_OUT_M,
+    OBJECT_SPACING_M,
+    scatter_reset,
+    scattered,
+)
 from z2s.summary import summarize
 
 pytestmark = pytest.mark.unit
+
+
+def _add(journal: Journal, kind: str, **data: Any) -> JournalEntry:
+    """Journal one entry given in its JSON form."""
+    return journal.append(parse_entry({"kind": kind, **data}))
 
 
 def _verdict(v: str) -> dict[str, object]:
@@ -40,16 +47,17 @@ def _verdict(v: str) -> dict[str, object]:
 
 def _journal(tmp_path: Path) -> Journal:
     j = Journal(tmp_path / "r1" / "journal.jsonl")
-    j.append("run_created", run_id="r1", create=RunCreate(retry_limit=2).model_dump(mode="json"))
+    _add(j, "run_created", run_id="r1", create=RunCreate(retry_limit=2).model_dump(mode="json"))
     return j
 
 
 def test_replay_counts_spent_attempts_and_resets_them_on_feedback(tmp_path: Path) -> None:
     j = _journal(tmp_path)
     for a in (1, 2):
-        j.append("attempt_started", phase="collect", k=0, attempt=a)
-        j.append("verdict", phase="collect", k=0, attempt=a, verdict=_verdict("NO"))
-    j.append(
+        _add(j, "attempt_started", phase="collect", k=0, attempt=a)
+        _add(j, "verdict", phase="collect", k=0, attempt=a, verdict=_verdict("NO"))
+    _add(
+        j,
         "alert",
         phase="collect",
         k=0,
@@ -64,8 +72,8 @@ def test_replay_counts_spent_attempts_and_resets_them_on_feedback(tmp_path: Path
     rec = replay(j.entries(), j.path.parent)
     assert rec.state is RunPhase.await_feedback
     assert rec.spent[("collect", 0)] == 2
-    j.append("feedback", phase="collect", k=0, utterance="go on")
-    j.append("attempt_started", phase="collect", k=0, attempt=3)  # killed before its verdict
+    _add(j, "feedback", phase="collect", k=0, utterance="go on")
+    _add(j, "attempt_started", phase="collect", k=0, attempt=3)  # killed before its verdict
     rec = replay(j.entries(), j.path.parent)
     assert rec.spent[("collect", 0)] == 0
     assert rec.attempts_total[("collect", 0)] == 2
@@ -75,7 +83,7 @@ def test_replay_counts_spent_attempts_and_resets_them_on_feedback(tmp_path: Path
 
 def test_torn_last_line_is_ignored(tmp_path: Path) -> None:
     j = _journal(tmp_path)
-    j.append("attempt_started", phase="collect", k=0, attempt=1)
+    _add(j, "attempt_started", phase="collect", k=0, attempt=1)
     with j.path.open("a") as f:
         f.write('{"t_ns": 5, "kind": "verdict", "phase": "coll')  # killed mid-write
     rec = replay(j.entries(), j.path.parent)
@@ -99,10 +107,10 @@ def test_a_full_disk_leaves_the_journal_as_it_was(tmp_path: Path) -> None:
         before = j.path.read_bytes()
         reason = "x" * 20000  # more than the few bytes a full tmpfs may still take
         with pytest.raises(JournalWriteError, match="No space left"):
-            j.append("run_aborted", reason=reason)
+            _add(j, "run_aborted", reason=reason)
         assert j.path.read_bytes() == before  # no torn line, nothing counted
         (disk / "filler").unlink()
-        j.append("run_aborted", reason="disk freed")
+        _add(j, "run_aborted", reason="disk freed")
         assert [e.kind for e in j.entries()] == ["run_created", "run_aborted"]
     finally:
         subprocess.run(["umount", "-l", str(disk)], check=False)
@@ -110,9 +118,9 @@ def test_a_full_disk_leaves_the_journal_as_it_was(tmp_path: Path) -> None:
 
 def test_summary_tphm_is_successes_per_human_minute(tmp_path: Path) -> None:
     j = _journal(tmp_path)
-    j.append("human", what="plan_confirmation", duration_s=60)
-    j.append("human", what="language", duration_s=30)
-    j.append("human", what="physical", duration_s=90)
+    _add(j, "human", what="plan_confirmation", duration_s=60)
+    _add(j, "human", what="language", duration_s=30)
+    _add(j, "human", what="physical", duration_s=90)
     rec = replay(j.entries(), j.path.parent)
     rec.passed.add((PhaseKind.collect.value, 0))
     s = summarize(rec)

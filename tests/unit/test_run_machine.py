@@ -23,7 +23,7 @@ from services.orchestrator.machine import (
     next_command,
     step,
 )
-from services.orchestrator.planner import Observation, embedded_plan
+from z2s.embedded_planner import Observation, embedded_plan
 from z2s.journal import FREE_CELL_FAULTS, RunRecord, parse_entry, replay
 
 pytestmark = pytest.mark.unit

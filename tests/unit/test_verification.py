@@ -6,6 +6,7 @@ from __future__ import annotations
 import base64
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -18,18 +19,24 @@ from schemas.criteria import (
     ResetMode,
     render_prompt,
 )
+from schemas.journal import JournalEntry
 from schemas.run import RunCreate
 from schemas.sim import Arm, GroundTruth, ObjectState
 from schemas.verification import VerdictValue
-from services.orchestrator.planner import Observation, embedded_plan
 from services.recording.rejudge import final_criterion, override
 from services.verification.judge import judge
 from services.verification.verdict import PREAMBLE, parse_verdict
 from services.verification.vlm import VLMClient
 from tests.chat_server import ChatServer, chat_server
-from z2s.journal import Journal
+from z2s.embedded_planner import Observation, embedded_plan
+from z2s.journal import Journal, parse_entry
 
 pytestmark = pytest.mark.unit
+
+
+def _add(journal: Journal, kind: str, **data: Any) -> JournalEntry:
+    """Journal one entry given in its JSON form."""
+    return journal.append(parse_entry({"kind": kind, **data}))
 
 
 @pytest.mark.parametrize(
@@ -179,13 +186,14 @@ def test_rejudge_keeps_one_objects_containment_unless_overridden(tmp_path: Path)
     obs = Observation("basket", ["banana", "pepper"], start, {"basket": (0.3, 0.0)}, T)
     plan = embedded_plan("tidy up", obs)
     journal = Journal(tmp_path / "journal.jsonl")
-    journal.append("run_created", t_ns=1, run_id="r1", create=RunCreate().model_dump(mode="json"))
-    journal.append("plan_confirmed", t_ns=2, plan=plan.model_dump(mode="json"))
+    _add(journal, "run_created", t_ns=1, run_id="r1", create=RunCreate().model_dump(mode="json"))
+    _add(journal, "plan_confirmed", t_ns=2, plan=plan.model_dump(mode="json"))
     # the round's criterion, memory applied: "the pepper may hang over the edge"
     relaxed = plan.collection_criterion.model_copy(
         update={"containment_by_object": {"pepper": Containment.partly}}
     )
-    journal.append(
+    _add(
+        journal,
         "attempt_started",
         t_ns=3,
         phase="collect",

@@ -19,7 +19,7 @@ from schemas.criteria import CollectionCriterion, Containment, ResetCriterion, R
 from schemas.manipulation import PickPlaceTask
 from schemas.run import Plan
 from schemas.sim import Arm
-from services.orchestrator.layout import CONTAINER_KEEP_OUT_M, OBJECT_SPACING_M
+from z2s.reset_layout import CONTAINER_KEEP_OUT_M, OBJECT_SPACING_M
 from z2s.taxonomy import sorting_basket
 
 __all__ = [
