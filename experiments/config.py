@@ -8,6 +8,7 @@ import yaml
 from pydantic import Field
 
 from schemas.base import Wire
+from schemas.retry import RETRY_LIMIT_DEFAULT, RetryCount
 from schemas.run import PhaseKind
 
 __all__ = ["ExperimentConfig", "load_config"]
@@ -18,7 +19,7 @@ CONFIG_DIR = Path(__file__).resolve().parent / "configs"
 class Exp1Config(Wire):
     scenario: str
     episodes: int = Field(ge=1)
-    retry_limit: int = Field(default=3, ge=1)
+    retry_limit: RetryCount = RETRY_LIMIT_DEFAULT
 
 
 class VerifierSetting(Wire):

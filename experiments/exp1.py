@@ -20,6 +20,7 @@ import httpx
 from experiments.cell import Cell
 from experiments.common import EpisodeLabel, label_episodes
 from experiments.operator import SimulatedOperator
+from schemas.retry import RETRY_LIMIT_DEFAULT
 from schemas.run import EpisodeResult, RunCreate
 from schemas.scenario import Scenario
 from services.recording.episode import load_stats
@@ -166,7 +167,7 @@ async def collect(
     scenario: Scenario,
     source: str,
     episodes: int,
-    retry_limit: int = 3,
+    retry_limit: int = RETRY_LIMIT_DEFAULT,
     instruction: str | None = None,
     max_alerts: int | None = None,
 ) -> SourceRun:

@@ -31,6 +31,7 @@ from schemas.memory import (
     Speed,
     Trigger,
 )
+from schemas.retry import RETRY_LIMIT_MAX, RETRY_LIMIT_MIN
 from schemas.workspace import GUARDS
 from services.correction.lexicon import (
     ADMIRED,
@@ -476,8 +477,10 @@ def _retry_limit(s: Said) -> Built:
     n = attempts(s.low)
     if n is None:
         return Refused("How many attempts per phase?")
-    if not 1 <= int(n) <= 20:
-        return Refused(f"Refused: {int(n)} attempts is outside 1..20.")
+    if not RETRY_LIMIT_MIN <= int(n) <= RETRY_LIMIT_MAX:
+        return Refused(
+            f"Refused: {int(n)} attempts is outside {RETRY_LIMIT_MIN}..{RETRY_LIMIT_MAX}."
+        )
     return persistent(
         s, Trigger(), RetryLimit(limit=int(n)), "every phase", f"retry limit {int(n)}"
     )
