@@ -8,6 +8,8 @@ from typing import Any
 import numpy as np
 import pytest
 
+from schemas.base import Header
+from schemas.health import StorageHealth
 from schemas.journal import JournalEntry
 from schemas.run import AlertInfo, PhaseKind, RunCreate, RunPhase
 from schemas.sim import Arm
@@ -15,12 +17,19 @@ from services.orchestrator.machine import (
     Attempt,
     AwaitConfirm,
     AwaitFeedback,
+    AwaitRoom,
     CollectEpisode,
     Finish,
     MakePlan,
     RaiseAlert,
+    RaiseInfrastructureAlert,
+    Runner,
     WaitUnpaused,
     next_command,
+    retry_alert,
+    room_alert,
+    room_problem,
+    runner,
     step,
 )
 from z2s.embedded_planner import Observation, embedded_plan
@@ -45,11 +54,14 @@ class Run:
         self.rec: RunRecord = replay(self.entries, Path("/nonexistent/r1"))
         self.t = 1
 
-    def feed(self, kind: str, **data: Any) -> object:
+    def feed(self, kind: str, room: str | None = None, **data: Any) -> object:
         self.t += 1
         entry = parse_entry({"t_ns": self.t, "kind": kind, **data})
+        return self.add(entry, room)
+
+    def add(self, entry: JournalEntry, room: str | None = None) -> object:
         self.entries.append(entry)
-        self.rec, cmd = step(self.rec, entry)
+        self.rec, cmd = step(self.rec, entry, room)
         return cmd
 
     def plan_and_confirm(self) -> object:
@@ -187,3 +199,81 @@ def test_an_aborted_run_has_nothing_left_to_do() -> None:
     run = Run()
     run.plan_and_confirm()
     assert run.feed("run_aborted", reason="operator") is None
+
+
+def test_a_full_disk_raises_an_infrastructure_alert_that_spends_no_attempt() -> None:
+    run = Run(retry_limit=1)
+    run.plan_and_confirm()
+    full = "disk full: 3 MB free under /var (a run needs 64 MB)"
+    assert next_command(run.rec, full) == RaiseInfrastructureAlert(C, 0, full)
+    entry = room_alert(C, 0, full, now_ns=7)
+    assert entry.alert.infrastructure
+    assert entry.alert.attempts == 0
+    assert entry.alert.reasons == [f"infrastructure: {full}"]
+    cmd = run.add(entry)
+    assert isinstance(cmd, AwaitRoom)
+    assert cmd.alert == entry.alert
+    assert run.rec.alerts == 0  # not an ALERT of the routine: no sentence is asked for
+    restarted = replay(run.entries, Path("/nonexistent/r1"))
+    assert isinstance(next_command(restarted), AwaitRoom)  # it survives a restart
+    assert run.feed("infrastructure_cleared") == Attempt(C, 0, 1)  # the same attempt, unspent
+    assert run.rec.spent.get(("collect", 0), 0) == 0
+
+
+def test_a_full_disk_does_not_hold_an_open_alert_or_a_paused_run() -> None:
+    run = Run(retry_limit=1)
+    run.plan_and_confirm()
+    assert run.feed("paused", room="disk full") == WaitUnpaused()
+    run.feed("resumed")
+    run.verdict(C, 0, "NO")
+    assert next_command(run.rec, "disk full") == RaiseAlert(C, 0)
+
+
+def _storage(free_mb: float, write_error: str | None = None) -> StorageHealth:
+    header = Header(cell="cell0", source="recording")
+    return StorageHealth(header=header, data_dir="/rec", free_mb=free_mb, write_error=write_error)
+
+
+@pytest.mark.parametrize(
+    ("free_mb", "health", "expected"),
+    [
+        (100.0, None, None),
+        (10.0, None, "disk full: 10 MB free under /data (a run needs 64 MB)"),
+        (
+            100.0,
+            _storage(free_mb=5.0),
+            "disk full: the recorder has 5 MB free under /rec (a run needs 64 MB)",
+        ),
+        (100.0, _storage(free_mb=500.0, write_error="EIO"), "recording: EIO"),
+        (100.0, _storage(free_mb=500.0), None),
+    ],
+    ids=["room", "own-disk-full", "recorder-disk-full", "recorder-write-error", "recorder-room"],
+)
+def test_room_problem_says_why_an_episode_cannot_be_recorded(
+    free_mb: float, health: StorageHealth | None, expected: str | None
+) -> None:
+    assert room_problem(free_mb, "/data", health, need_mb=64.0) == expected
+
+
+def test_the_policy_runs_the_collection_phase_only() -> None:
+    policy = Run(collector="policy").rec
+    assert runner(policy, C) is Runner.policy
+    assert runner(policy, R) is Runner.motion
+    assert runner(Run().rec, C) is Runner.motion
+
+
+def test_an_alert_gives_the_reasons_of_the_last_retry_limit_verdicts() -> None:
+    run = Run(retry_limit=2)
+    run.plan_and_confirm()
+    for why in ("first", "second"):
+        attempt = run.rec.attempts_total.get(("collect", 0), 0) + 1
+        verdict = {"verdict": "NO", "justification": why, "prompt": "p"}
+        run.feed("verdict", phase="collect", k=0, attempt=attempt, verdict=verdict)
+    run.feed("feedback", phase="collect", k=0, utterance="again")
+    verdict = {"verdict": "NO", "justification": "third", "prompt": "p"}
+    run.feed("verdict", phase="collect", k=0, attempt=3, verdict=verdict)
+    entry = retry_alert(run.rec, C, 0, run.entries, now_ns=9)
+    assert entry.alert.reasons == ["second", "third"]
+    assert entry.alert.attempts == 1  # spent since the feedback
+    assert entry.alert.raised_ns == 9
+    assert not entry.alert.infrastructure
