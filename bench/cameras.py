@@ -13,7 +13,7 @@ from bench.harness import print_table
 from schemas.base import Header
 from schemas.bindings import load_bindings
 from schemas.sensors import CameraFrameMeta, CameraIntrinsics
-from services.bus.codec import Frame, decode_frame, encode_frame
+from services.bus.api import Frame, decode_frame, encode_frame
 from sim.world import SimWorld
 
 TICK_S = 0.1

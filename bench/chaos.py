@@ -31,8 +31,8 @@ from bench.harness import REPO, child_env, print_table
 from schemas.memory import NewEntry, SettleTime
 from schemas.run import RunCreate
 from schemas.sim import FailureKnobs, SceneReset
-from services.memory.store import CorrectiveMemory
-from services.recording.mcap_log import read_messages
+from services.memory.api import CorrectiveMemory
+from services.recording.api import read_messages
 from z2s.cell import load_cell
 from z2s.journal import Journal, replay
 

@@ -11,9 +11,8 @@ import numpy as np
 from schemas.manipulation import GraspPlan, GraspRequest
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, ExecutionResult, JointTrajectory
-from services.grasp.planner import plan_grasp
-from services.perception.pipeline import perception_frame
-from services.perception.segmentation import VocabularySegmenter
+from services.grasp.api import plan_grasp
+from services.perception.api import VocabularySegmenter, perception_frame
 from sim.config import SimSettings
 from sim.world import HOME_RAD, SimWorld
 from z2s.robot.ik import ArmIK

@@ -19,7 +19,7 @@ from schemas import endpoints as ep
 from schemas.manipulation import GraspRequest, PickPlaceTask, TaskBatch, TaskStatus
 from schemas.sim import Arm, GroundTruthRequest, SceneReset
 from services.bus import Bus, BusSettings
-from services.motion.tasks import TaskRunner
+from services.motion.api import TaskRunner
 from sim.world import HOME_RAD, SimWorld
 from z2s.robot.ik import ArmIK
 from z2s.robot.model import joint_limits

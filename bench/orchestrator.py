@@ -116,7 +116,7 @@ async def main(k: int = 20) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         st, wall, sim = await _cell_run(k, tmp)
         entries = Journal(Path(st.folder) / "journal.jsonl").entries()
-        from services.recording.consolidate import consolidate
+        from services.recording.api import consolidate
 
         t_exp = time.perf_counter()
         sel = consolidate([Path(st.folder)], Path(tmp) / "dataset")

@@ -15,9 +15,8 @@ import numpy as np
 from bench.harness import print_table
 from schemas.base import Header
 from schemas.sensors import CameraFrameMeta, CameraIntrinsics, JointState
-from services.bus.codec import Frame
-from services.recording.episode import EpisodeRecorder
-from services.recording.quality import episode_stats
+from services.bus.api import Frame
+from services.recording.api import EpisodeRecorder, episode_stats
 
 CAMERAS = ("head", "left_wrist", "right_wrist")
 

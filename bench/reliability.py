@@ -30,7 +30,7 @@ from bench.harness import print_table
 from bench.inprocess import WorldExecutor, WorldGrasps
 from schemas.manipulation import PickPlaceTask, TaskBatch, TaskResult, TaskStatus
 from schemas.sim import Arm, FailureKnobs, ObjectPlacement, ObjectState, SceneReset
-from services.motion.tasks import TaskRunner
+from services.motion.api import TaskRunner
 from sim.world import HOME_RAD, PLACE_X_M, PLACE_Y_M, SimWorld
 from z2s.embedded_planner import EASY_REACH_M, nearest_arm, reset_legs
 from z2s.stats import wilson
@@ -39,7 +39,18 @@ from z2s.taxonomy import CATEGORIES
 _T = TypeVar("_T")
 _R = TypeVar("_R")
 
-__all__ = ["CONTEXTS", "TrialResult", "reset_trial", "soak_cycle", "trial", "wilson"]
+__all__ = [
+    "CONTEXTS",
+    "TrialResult",
+    "container_centre",
+    "place_task",
+    "reset_trial",
+    "run_tasks",
+    "soak_cycle",
+    "trial",
+    "wilson",
+    "world_nearest_arm",
+]
 
 # context -> (scene, container the object starts in; None: the open table)
 CONTEXTS: dict[str, tuple[str, str | None]] = {
@@ -71,7 +82,7 @@ def _bases(world: SimWorld) -> dict[Arm, np.ndarray]:
     return {a: world.T_world_base(a) for a in Arm}
 
 
-def _nearest_arm(world: SimWorld, xy: tuple[float, float]) -> Arm:
+def world_nearest_arm(world: SimWorld, xy: tuple[float, float]) -> Arm:
     return nearest_arm(_bases(world), xy)
 
 
@@ -164,7 +175,7 @@ def _table_spot(
     raise RuntimeError(f"no free table spot for {name}")
 
 
-def _centre(world: SimWorld, container: str) -> tuple[float, float]:
+def container_centre(world: SimWorld, container: str) -> tuple[float, float]:
     c = world.containers[container]
     return (c.x[0] + c.x[1]) / 2, (c.y[0] + c.y[1]) / 2
 
@@ -178,7 +189,7 @@ def _scene_problem(world: SimWorld, names: list[str]) -> str | None:
     return None
 
 
-async def _run(
+async def run_tasks(
     world: SimWorld, tasks: list[PickPlaceTask], teleop: bool = False
 ) -> list[TaskResult]:
     """The tasks on the world: the cell's own perception and grasping, or (``teleop``) the
@@ -201,7 +212,7 @@ def _why(results: list[TaskResult]) -> str:
     return "; ".join(f"{r.task.text_prompt}: {r.failed_phase}: {r.reason}" for r in bad)
 
 
-def _task(world: SimWorld, name: str, arm: Arm, goal: tuple[float, float]) -> PickPlaceTask:
+def place_task(world: SimWorld, name: str, arm: Arm, goal: tuple[float, float]) -> PickPlaceTask:
     px, py = _in_base(world, arm, goal)
     return PickPlaceTask(text_prompt=name, object=name, arm=arm, x_place_m=px, y_place_m=py)
 
@@ -226,7 +237,7 @@ def trial(
         if start_in is not None:
             x, y, yaw = _inside_spot(world, start_in, category, rng)
             world.place_objects([ObjectPlacement(name=category, x_m=x, y_m=y, yaw_rad=yaw)])
-            arm = _nearest_arm(world, (x, y))  # the arm nearest to where it is picked
+            arm = world_nearest_arm(world, (x, y))  # the arm nearest to where it is picked
             goal = _table_spot(world, category, rng, [], arm)
             want: str | None = None
         else:
@@ -266,14 +277,14 @@ def trial(
                     ]
                 )
             xy0 = world.data.body(category).xpos
-            arm = _nearest_arm(world, (float(xy0[0]), float(xy0[1])))
-            goal = _centre(world, SCENE_CONTAINER[scene])
+            arm = world_nearest_arm(world, (float(xy0[0]), float(xy0[1])))
+            goal = container_centre(world, SCENE_CONTAINER[scene])
             want = SCENE_CONTAINER[scene]
         t0 = time.perf_counter()
-        task = _task(world, category, arm, goal).model_copy(
+        task = place_task(world, category, arm, goal).model_copy(
             update={"depth_offset_m": depth_offset_m}
         )
-        results = asyncio.run(_run(world, [task], teleop))
+        results = asyncio.run(run_tasks(world, [task], teleop))
         wall = time.perf_counter() - t0
         fault = any(r.status is TaskStatus.fault for r in results)
         reason = _scene_problem(world, names) or _why(results)
@@ -323,21 +334,21 @@ def reset_trial(scene: str, seed: int, n_objects: int = 2, attempts: int = 1) ->
         goals: list[tuple[float, float]] = []
         for n in names:
             goals.append(_table_spot(world, n, rng, goals))
-        centres = {c: _centre(world, c) for c in world.containers}
+        centres = {c: container_centre(world, c) for c in world.containers}
         tasks = []
         for n, (sx, sy), goal in zip(names, spots, goals, strict=True):
             # the embedded planner's legs: one arm, or a hand-over between the two
             for arm, to in reset_legs(_bases(world), (sx, sy), goal, centres, goals):
-                tasks.append(_task(world, n, arm, to or goal))
+                tasks.append(place_task(world, n, arm, to or goal))
         t0 = time.perf_counter()
-        results = asyncio.run(_run(world, tasks))
+        results = asyncio.run(run_tasks(world, tasks))
         rounds = 1
         for _ in range(attempts - 1):
             again = [t for t in tasks if world.object_state(t.text_prompt).container is not None]
             if not again:
                 break
             rounds += 1
-            results += asyncio.run(_run(world, again))
+            results += asyncio.run(run_tasks(world, again))
         wall = time.perf_counter() - t0
         gone = [n for n in names if _scene_problem(world, [n])]
         still = [n for n in names if world.object_state(n).container is not None]
@@ -364,10 +375,19 @@ def soak_cycle(index: int) -> CycleResult:
         cont = list(world.containers)[index % len(world.containers)]
         t0 = time.perf_counter()
         results = asyncio.run(
-            _run(world, [_task(world, name, _nearest_arm(world, start), _centre(world, cont))])
+            run_tasks(
+                world,
+                [
+                    place_task(
+                        world, name, world_nearest_arm(world, start), container_centre(world, cont)
+                    )
+                ],
+            )
         )
         goal = _table_spot(world, name, rng, [])
-        results += asyncio.run(_run(world, [_task(world, name, _nearest_arm(world, goal), goal)]))
+        results += asyncio.run(
+            run_tasks(world, [place_task(world, name, world_nearest_arm(world, goal), goal)])
+        )
         wall = time.perf_counter() - t0
         gone = _scene_problem(world, [name])
         faults = sum(r.status is TaskStatus.fault for r in results)

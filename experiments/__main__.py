@@ -43,7 +43,7 @@ from schemas.policy import PolicyLoad
 from schemas.run import RunPhase
 from schemas.scenario import Scenario, load_scenario
 from services.bus import Bus
-from services.bus.config import REPO_ROOT
+from services.bus.api import REPO_ROOT
 from services.launch import cell_services
 
 SERVICES = set(cell_services())
@@ -302,7 +302,7 @@ def downstream(stage: str) -> set[str]:
     return out
 
 
-def _forget(results: dict[str, Any], stages: list[str]) -> None:
+def forget_stages(results: dict[str, Any], stages: list[str]) -> None:
     """Drop ``stages`` and what is built on them from a saved run, so a resumed run makes them
     again; an unknown stage name is refused."""
     known = {f"exp1:{s}" for s in SOURCES} | {f"exp3:{s}" for s in (*SOURCES, EQUAL_MINUTES)}
@@ -364,7 +364,7 @@ def main(argv: list[str] | None = None) -> int:
                 del results["stages"][k]
             results.pop("flywheel", None)
         if args.rerun:
-            _forget(results, args.rerun)
+            forget_stages(results, args.rerun)
         _say(f"resuming {out}: {', '.join(results['stages']) or 'no stage'} done")
     elif args.redeploy or args.rerun:
         raise SystemExit("--redeploy and --rerun go with --resume: they change a saved run")

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from services.bus import BusSettings
-from services.bus.config import REPO_ROOT
+from services.bus.api import REPO_ROOT
 
 __all__ = ["Cell", "cpu_by_service", "running_cell"]
 

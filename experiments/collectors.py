@@ -29,7 +29,7 @@ from schemas.run import PhaseKind, Plan, episode_id
 from schemas.sim import GroundTruthRequest, ObjectPlacement, PlaceRequest, SettleRequest
 from schemas.verification import Verdict, VerdictValue
 from services.bus import Bus, RpcError
-from services.orchestrator.collectors import CollectorContext, CommandOutcome
+from services.orchestrator.api import CollectorContext, CommandOutcome
 from z2s.journal import RunRecord
 from z2s.reset_layout import layout_seed, scatter_reset, scattered
 

@@ -23,9 +23,7 @@ from experiments.operator import SimulatedOperator
 from schemas.retry import RETRY_LIMIT_DEFAULT
 from schemas.run import EpisodeResult, RunCreate
 from schemas.scenario import Scenario
-from services.recording.episode import load_stats
-from services.recording.quality import aggregate
-from services.recording.report import METRICS
+from services.recording.api import METRICS, aggregate, load_stats
 
 __all__ = ["SourceRun", "collect", "quality_row", "table1_row"]
 

@@ -31,8 +31,8 @@ from schemas.sim import (
     SceneInfoRequest,
 )
 from services.bus import Bus
-from services.policy.model import KeyframePolicy, extract_samples, load_policy, save_policy, train
-from services.recording.consolidate import Selection, write_dataset
+from services.policy.api import KeyframePolicy, extract_samples, load_policy, save_policy, train
+from services.recording.api import Selection, write_dataset
 from z2s.dataset import data_file
 from z2s.reset_layout import scattered
 from z2s.robot.ik import ArmIK

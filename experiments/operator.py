@@ -18,7 +18,7 @@ from tqdm import tqdm
 from experiments.cell import Cell
 from schemas.run import PhaseKind
 from schemas.scenario import Scenario
-from services.gateway.signing import sign
+from services.gateway.api import sign
 
 __all__ = ["AlertLog", "SimulatedOperator"]
 

@@ -28,8 +28,8 @@ from schemas.sim import (
     SettleRequest,
 )
 from services.bus import Bus, RpcError
-from services.motion.tasks import Executor, TaskRunner
-from services.orchestrator.collectors import CommandOutcome
+from services.motion.api import Executor, TaskRunner
+from services.orchestrator.api import CommandOutcome
 from z2s.robot.ik import ArmIK
 from z2s.robot.model import ARM_JOINTS, FINGERTIP_M, GRIPPER_MAX_M, JAW_FLIP
 from z2s.robot.phases import PRE_GRASP_BACKOFF_M, ready_seed

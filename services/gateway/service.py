@@ -18,12 +18,12 @@ import uvicorn
 
 from schemas import endpoints as ep
 from services.bus import Bus
-from services.gateway.api import create_app
 from services.gateway.cluster import ClusterClient
 from services.gateway.config import GatewaySettings
 from services.gateway.hub import EventHub
 from services.gateway.notify import Outbox, notifiers_from
 from services.gateway.phone import DeliveryLog
+from services.gateway.rest import create_app
 from z2s.imaging import encode_jpeg
 
 __all__ = ["GatewayService"]

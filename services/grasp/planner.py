@@ -29,7 +29,7 @@ from z2s.robot.phases import (
     straight_path,
 )
 
-__all__ = ["plan_grasp", "tcp_to_flange"]
+__all__ = ["SLIDE_M", "plan_grasp", "slide_direction", "tcp_to_flange"]
 
 MAX_IK_CHECKS = 20
 # the shoulder (joint 2's origin) from the arm model; Piper reach is ~0.63 m shoulder to flange
@@ -144,7 +144,7 @@ def _slide_clear(
     away /= np.linalg.norm(away)
     walls = np.concatenate([rest, hidden.astype(rest.dtype)])
     far = np.linalg.norm(walls[:, :2] - centre, axis=1) < radius + SLIDE_M + CROWD_M
-    away = _roomiest(target, walls[far & (walls[:, 2] > bottom + 0.01)], away)
+    away = slide_direction(target, walls[far & (walls[:, 2] > bottom + 0.01)], away)
     # press where the top is highest near the centre, so the pads bear on the object
     near = target[np.linalg.norm(target[:, :2] - centre, axis=1) < 0.4 * radius + 0.005]
     z_top = float(np.percentile(near[:, 2], 90)) if len(near) >= 5 else top
@@ -160,7 +160,7 @@ SLIDE_DIRECTIONS = 16
 SLIDE_ROOM_GAIN_M = 0.005
 
 
-def _roomiest(target: np.ndarray, walls: np.ndarray, away: np.ndarray) -> np.ndarray:
+def slide_direction(target: np.ndarray, walls: np.ndarray, away: np.ndarray) -> np.ndarray:
     """The slide direction (unit, xy): ``away`` from what crowds it, unless a direction within
     90 deg of it leaves the target's footprint, moved by ``SLIDE_M``, clearly farther from every
     raised point ``walls`` (seen walls and neighbours, and the space they hide) or ``away``

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import ast
+import importlib
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 
@@ -107,3 +109,128 @@ def test_the_correction_reader_is_small_pieces() -> None:
     ]
     assert not long
     assert len((package / "parser.py").read_text(encoding="utf-8").splitlines()) <= 400
+
+
+# --- public surfaces ----------------------------------------------------------------------
+SERVICES = REPO / "services"
+# what experiments, benchmarks and tests may import of a service package: its api module
+API = "api"
+
+
+def _service_packages() -> list[str]:
+    return sorted(p.parent.name for p in SERVICES.glob("*/__init__.py"))
+
+
+def _api(package: str) -> ModuleType:
+    return importlib.import_module(f"services.{package}.{API}")
+
+
+def _public(module: str) -> list[str]:
+    return list(getattr(importlib.import_module(module), "__all__", []))
+
+
+def _surface_violations(
+    path: Path, own: str | None = None, private_only: bool = False
+) -> list[str]:
+    """The names ``path`` imports that a service package does not offer: a private
+    (underscore) name of another package of the cell, or (unless ``private_only``) a name of a
+    service package other than ``own`` that its api module does not declare."""
+    bad = []
+    rel = path.relative_to(REPO) if path.is_relative_to(REPO) else path
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                parts = a.name.split(".")
+                service = parts[0] == "services" and len(parts) > 2 and parts[1] != own
+                if service and parts[2] != API and not private_only:
+                    bad.append(f"{rel} imports the module {a.name}")
+            continue
+        if not isinstance(node, ast.ImportFrom) or not node.module or node.level:
+            continue
+        parts = node.module.split(".")
+        if parts[0] not in (
+            "services",
+            "experiments",
+            "bench",
+            "sim",
+            "hardware",
+            "z2s",
+            "schemas",
+        ):
+            continue
+        names = [a.name for a in node.names]
+        theirs = parts[0] != rel.parts[0] or (parts[0] == "services" and parts[1:2] != [own])
+        if theirs:  # a package's own private names are its own business
+            bad += [f"{rel} imports the private {node.module}.{n}" for n in names if n[0] == "_"]
+        if private_only or parts[0] != "services" or len(parts) < 2 or parts[1] == own:
+            continue
+        if not (SERVICES / parts[1] / "__init__.py").exists():  # services/<module>.py
+            public = _public(f"services.{parts[1]}")
+            bad += [
+                f"{rel} imports {node.module}.{n}, not in its __all__"
+                for n in names
+                if n not in public
+            ]
+            continue
+        api = _api(parts[1])
+        source = importlib.import_module(node.module)
+        for n in names:
+            if n.startswith("_"):
+                continue
+            if n not in api.__all__:
+                bad.append(f"{rel} imports {node.module}.{n}: not in services.{parts[1]}.{API}")
+            elif getattr(source, n, None) is not getattr(api, n):
+                bad.append(f"{rel} imports {node.module}.{n}: not the {API}'s {n}")
+    return bad
+
+
+def test_every_service_package_declares_its_public_surface() -> None:
+    bad = []
+    for package in _service_packages():
+        if not (SERVICES / package / f"{API}.py").exists():
+            bad.append(f"services/{package} has no {API}.py")
+            continue
+        api = _api(package)
+        bad += [
+            f"services.{package}.{API} lists {n}, which it lacks"
+            for n in api.__all__
+            if not hasattr(api, n)
+        ]
+    assert not bad, "\n".join(bad)
+
+
+def test_experiments_and_benchmarks_use_only_public_surfaces() -> None:
+    bad = [v for p in _sources("experiments", "bench") for v in _surface_violations(p)]
+    assert not bad, "\n".join(bad)
+
+
+def test_no_test_imports_a_private_name() -> None:
+    bad = [v for p in _sources("tests") for v in _surface_violations(p, private_only=True)]
+    assert not bad, "\n".join(bad)
+
+
+def test_the_surface_check_catches_private_and_non_api_names(tmp_path: Path) -> None:
+    probe = tmp_path / "probe.py"
+    probe.write_text(
+        "from services.orchestrator.machine import next_command\n"
+        "from services.orchestrator.api import CollectorContext\n"
+        "from services.correction.parser import EmbeddedParser\n"
+        "from bench.reliability import _bases\n"
+        "import services.motion.tasks\n"
+    )
+    found = _surface_violations(probe)
+    assert len(found) == 3, found  # the api's name, and the correction api's parser, pass
+    assert "next_command: not in services.orchestrator.api" in found[0]
+    assert "the private bench.reliability._bases" in found[1]
+    assert "the module services.motion.tasks" in found[2]
+    assert _surface_violations(probe, private_only=True) == found[1:2]
+    assert _surface_violations(probe, own="orchestrator") == found[1:]
+
+
+def test_no_orchestrator_module_is_over_400_lines() -> None:
+    long = [
+        f"{p.name}: {n} lines"
+        for p in sorted((SERVICES / "orchestrator").glob("*.py"))
+        if (n := len(p.read_text(encoding="utf-8").splitlines())) > 400
+    ]
+    assert not long

@@ -28,7 +28,7 @@ from schemas.manipulation import (
 from schemas.run import RunCreate
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, JointTrajectory, ObjectPlacement, SceneReset, SimFaultKind
-from services.grasp.planner import SLIDE_M, _roomiest
+from services.grasp.planner import SLIDE_M, slide_direction
 from services.motion.tasks import TaskRunner
 from services.verification.judge import judge
 from sim.world import HOME_RAD, SimWorld
@@ -241,7 +241,7 @@ def test_a_slide_goes_where_there_is_room_not_into_the_next_wall() -> None:
             np.column_stack([xs, np.full(200, 0.1), np.full(200, 0.06)]),
         ]
     )
-    d = _roomiest(target, walls, np.array([0.0, 1.0]))
+    d = slide_direction(target, walls, np.array([0.0, 1.0]))
     moved = target[:, :2] + d * SLIDE_M
     room = np.min(np.linalg.norm(walls[:, None, :2] - moved[None, :, :], axis=2))
     assert room > 0.015, (d, room)

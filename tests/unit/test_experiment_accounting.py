@@ -65,7 +65,7 @@ def test_a_source_with_nothing_to_train_on_scores_no_policy_success() -> None:
 
 
 def test_running_a_source_again_runs_again_what_was_built_on_it() -> None:
-    from experiments.__main__ import _forget
+    from experiments.__main__ import forget_stages
 
     stages = [
         "exp1:zero2skill",
@@ -85,10 +85,10 @@ def test_running_a_source_again_runs_again_what_was_built_on_it() -> None:
         "exp3": {part: {n: {} for n in names} for part in ("datasets", "training", "deploy")},
         "flywheel": {"round1": {}},
     }
-    _forget(results, ["exp1:scripted", "exp1:zero2skill"])
+    forget_stages(results, ["exp1:scripted", "exp1:zero2skill"])
     assert set(results["stages"]) == {"exp1:teleop", "exp2", "exp3:teleop"}
     assert set(results["sources"]) == {"teleop"}
     assert set(results["exp3"]["training"]) == {"teleop"}
     assert "flywheel" not in results
     with pytest.raises(SystemExit, match="no stage exp1:robot"):
-        _forget(results, ["exp1:robot"])
+        forget_stages(results, ["exp1:robot"])

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bench.reliability import _centre, _nearest_arm, _run, _task
+from bench.reliability import container_centre, place_task, run_tasks, world_nearest_arm
 from schemas.criteria import Containment, ResetMode
 from schemas.manipulation import TaskStatus
 from schemas.memory import (
@@ -226,10 +226,10 @@ def test_a_slowed_task_takes_longer_near_the_object_and_still_succeeds() -> None
         world = SimWorld(SceneReset(scene="basket", objects=["avocado"], seed=3))
         try:
             xy = world.data.body("avocado").xpos
-            arm = _nearest_arm(world, (float(xy[0]), float(xy[1])))
-            task = _task(world, "avocado", arm, _centre(world, "basket"))
+            arm = world_nearest_arm(world, (float(xy[0]), float(xy[1])))
+            task = place_task(world, "avocado", arm, container_centre(world, "basket"))
             t0 = float(world.data.time)
-            (res,) = asyncio.run(_run(world, [task.model_copy(update={"speed_scale": scale})]))
+            (res,) = asyncio.run(run_tasks(world, [task.model_copy(update={"speed_scale": scale})]))
             assert res.status is TaskStatus.completed, res.reason
             assert world.object_state("avocado").container == "basket"
             times[scale] = float(world.data.time) - t0

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from bench.inprocess import WorldExecutor, WorldGrasps
-from bench.reliability import _centre, _nearest_arm, _task, trial
+from bench.reliability import container_centre, place_task, trial, world_nearest_arm
 from experiments.teleop import HUMAN_PACE, GroundTruthGrasps, human_runner
 from schemas.manipulation import GraspRequest, TaskBatch, TaskStatus
 from schemas.sim import ObjectState, SceneReset
@@ -32,8 +32,11 @@ def test_the_teleoperator_moves_slower_than_the_scripted_chain() -> None:
     for who in ("robot", "person"):
         world = SimWorld(SceneReset(scene="basket", objects=["avocado"], seed=3))
         xy = world.data.body("avocado").xpos[:2]
-        task = _task(
-            world, "avocado", _nearest_arm(world, (xy[0], xy[1])), _centre(world, "basket")
+        task = place_task(
+            world,
+            "avocado",
+            world_nearest_arm(world, (xy[0], xy[1])),
+            container_centre(world, "basket"),
         )
 
         async def look(name: str, w: SimWorld = world) -> ObjectState | None:

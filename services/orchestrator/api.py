@@ -1,0 +1,22 @@
+"""What other packages may import from the orchestrator: the collector interface a
+registered collector implements (experiments' baselines), and the service itself."""
+
+from services.orchestrator.collectors import (
+    CollectorContext,
+    CollectorError,
+    EpisodeCollector,
+    load_collectors,
+)
+from services.orchestrator.config import OrchestratorSettings
+from services.orchestrator.outcome import CommandOutcome
+from services.orchestrator.service import OrchestratorService
+
+__all__ = [
+    "CollectorContext",
+    "CollectorError",
+    "CommandOutcome",
+    "EpisodeCollector",
+    "OrchestratorService",
+    "OrchestratorSettings",
+    "load_collectors",
+]
