@@ -33,7 +33,7 @@ from schemas.run import RunCreate
 from schemas.sim import FailureKnobs, SceneReset
 from services.memory.api import CorrectiveMemory
 from services.recording.api import read_messages
-from z2s.cell import load_cell
+from z2s.cell_file import load_cell
 from z2s.journal import Journal, replay
 
 __all__ = [

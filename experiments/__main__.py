@@ -34,9 +34,9 @@ from typing import Any
 import httpx
 
 from experiments import exp1, exp2, exp3
-from experiments.cell import Cell, running_cell
 from experiments.common import label_episodes
 from experiments.config import ExperimentConfig, load_config
+from experiments.launched_cell import Cell, running_cell
 from experiments.report import render, summary
 from schemas import endpoints as ep
 from schemas.policy import PolicyLoad

@@ -17,8 +17,8 @@ from typing import Any
 
 import httpx
 
-from experiments.cell import Cell
 from experiments.common import EpisodeLabel, label_episodes
+from experiments.launched_cell import Cell
 from experiments.operator import SimulatedOperator
 from schemas.retry import RETRY_LIMIT_DEFAULT
 from schemas.run import EpisodeResult, RunCreate

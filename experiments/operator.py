@@ -15,7 +15,7 @@ from typing import Any
 import httpx
 from tqdm import tqdm
 
-from experiments.cell import Cell
+from experiments.launched_cell import Cell
 from schemas.run import PhaseKind
 from schemas.scenario import Scenario
 from services.gateway.api import sign

@@ -254,7 +254,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     import os
 
-    from hardware.cell import Layout
+    from hardware.cell_driver import Layout
     from schemas.sim import Arm
 
     bindings = args.bindings or Path(os.environ.get("Z2S_BINDINGS", ""))

@@ -45,7 +45,7 @@ from services.bus import Bus, BusSettings, load_settings
 from services.bus.config import REPO_ROOT
 from services.gateway.config import DEV_TOKEN, GatewaySettings
 from services.supervision import Supervisor, Watchdog
-from z2s.cell import CELL_FILE, load_cell
+from z2s.cell_file import CELL_FILE, load_cell
 
 __all__ = ["cell_services", "main"]
 

@@ -33,7 +33,7 @@ from typing import Any, cast
 
 from supervisor.xmlrpc import SupervisorTransport
 
-from z2s.cell import CellFile
+from z2s.cell_file import CellFile
 
 __all__ = ["BUDGET", "BUDGET_WINDOW_S", "ProcessState", "Supervisor", "Watchdog"]
 

@@ -10,7 +10,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from tests.conftest import REPO
-from z2s.cell import load_cell
+from z2s.cell_file import load_cell
 
 MODULES = {n: load_cell().processes[n].module for n in load_cell().services}
 

@@ -43,7 +43,7 @@ from cryptography.x509.oid import ExtendedKeyUsageOID, NameOID
 
 from schemas import endpoints as ep
 from schemas import topics
-from z2s.cell import CELL_FILE, CellFile, load_cell
+from z2s.cell_file import CELL_FILE, CellFile, load_cell
 
 __all__ = [
     "LAUNCHER",

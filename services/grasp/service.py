@@ -17,8 +17,8 @@ from schemas.manipulation import GraspPlan, GraspRequest, PerceiveRequest
 from schemas.sim import Arm, SceneInfo, SceneInfoRequest
 from services.bus import Bus, Rejected, RpcError
 from services.grasp.config import GraspSettings
+from services.grasp.grasp_planner import plan_grasp
 from services.grasp.http_backend import GraspBackendError, HttpGraspBackend
-from services.grasp.planner import plan_grasp
 from services.grasp.sampler import SamplerConfig
 from z2s.robot.ik import ArmIK
 

@@ -9,7 +9,7 @@ from pydantic import AliasChoices, Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from services.bus.config import REPO_ROOT
-from z2s.cell import load_cell
+from z2s.cell_file import load_cell
 
 __all__ = ["OrchestratorSettings"]
 

@@ -12,7 +12,7 @@ import pytest
 from schemas import endpoints
 from schemas.bindings import BINDINGS_FILE, load_bindings
 from schemas.endpoints import ENDPOINTS, TOPICS, Endpoint, FrameEndpoint, Topic
-from z2s.cell import CellFileError, load_cell
+from z2s.cell_file import CellFileError, load_cell
 
 pytestmark = pytest.mark.unit
 

@@ -28,7 +28,7 @@ from schemas.manipulation import (
 from schemas.run import RunCreate
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, JointTrajectory, ObjectPlacement, SceneReset, SimFaultKind
-from services.grasp.planner import SLIDE_M, slide_direction
+from services.grasp.grasp_planner import SLIDE_M, slide_direction
 from services.motion.tasks import TaskRunner
 from services.verification.judge import judge
 from sim.world import HOME_RAD, SimWorld

@@ -10,7 +10,7 @@ import pytest
 
 from services.cli import COMMANDS, main
 from tests.conftest import REPO, child_env
-from z2s.cell import load_cell
+from z2s.cell_file import load_cell
 
 pytestmark = pytest.mark.unit
 

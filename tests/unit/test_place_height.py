@@ -8,7 +8,7 @@ import pytest
 
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, SceneReset
-from services.grasp.planner import plan_grasp
+from services.grasp.grasp_planner import plan_grasp
 from services.perception.pipeline import perception_frame
 from services.perception.segmentation import Segment
 from sim.world import HOME_RAD, SimWorld

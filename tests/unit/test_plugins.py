@@ -13,13 +13,13 @@ from fastapi import FastAPI
 
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, SceneReset
+from services.grasp.grasp_planner import plan_grasp
 from services.grasp.http_backend import (
     GraspBackendError,
     HttpGraspBackend,
     candidates_to_wire,
     decode_request,
 )
-from services.grasp.planner import plan_grasp
 from services.grasp.sampler import sample_grasps
 from services.perception.pipeline import perception_frame
 from services.perception.segmentation import HttpSegmenter, SegmentationError

@@ -11,7 +11,7 @@ import pytest
 
 from schemas import topics
 from services.bus.secure import SecureCellError, cell_acl, main, make_secure_cell
-from z2s.cell import load_cell
+from z2s.cell_file import load_cell
 
 pytestmark = pytest.mark.unit
 

@@ -114,7 +114,7 @@ def running_cell(data_dir: Path, name: str = "exp", timeout_s: float = 300) -> I
         Z2S_RECORDING_LIVE_PORT="0",
         # the baselines plug into the orchestrator's collector interface
         Z2S_ORCHESTRATOR_COLLECTORS=json.dumps(
-            ["experiments.collectors:SCRIPTED", "experiments.collectors:TELEOP"]
+            ["experiments.baselines:SCRIPTED", "experiments.baselines:TELEOP"]
         ),
         Z2S_LOG_LEVEL=env.get("Z2S_LOG_LEVEL", "WARNING"),
     )

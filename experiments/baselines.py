@@ -1,6 +1,6 @@
 """The experiments' baseline collectors, registered with the orchestrator by import path
-(``Z2S_ORCHESTRATOR_COLLECTORS='["experiments.collectors:SCRIPTED",
-"experiments.collectors:TELEOP"]'``, which :mod:`experiments.cell` sets).
+(``Z2S_ORCHESTRATOR_COLLECTORS='["experiments.baselines:SCRIPTED",
+"experiments.baselines:TELEOP"]'``, which :mod:`experiments.launched_cell` sets).
 
 - ``scripted``: the plan's collection and reset routines looped once per episode with no
   verification, no retries and no language; the monitoring operator restores by hand what a
