@@ -1,7 +1,7 @@
 # The cell, declared once: its processes, the endpoints and topics each serves and uses, and
 # what preflight requires before the arm may move. `make run` / `make up` start these processes
 # (services.launch), the orchestrator's preflight defaults come from `preflight`, and the test
-# cluster starts them by the same names. tests/unit/test_cell_file.py holds every list below to
+# cluster starts them by the same names. tests/unit/z2s/test_cell_file.py holds every list below to
 # what the services' code really serves, calls, publishes and subscribes to.
 #
 # Endpoint and topic names are <service>/<method> and <service>/<topic> from schemas/endpoints.py

@@ -17,7 +17,7 @@ sample. Two set-ups:
 ``python -m hardware.hand_eye --camera head --arm left`` runs it on a live cell (the arm moves
 through :func:`calibration_joints`, slowly; keep the workspace clear), prints the residuals and
 writes ``extrinsics`` of the camera in the bindings file (the previous file kept as ``.bak``).
-``tests/unit/test_hand_eye.py`` verifies it in the simulator: the board rendered on the sim
+``tests/unit/hardware/test_hand_eye.py`` verifies it in the simulator: the board rendered on the sim
 gripper, the recovered extrinsics within 5 mm and 0.5 degree of the sim's own.
 """
 

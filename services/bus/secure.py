@@ -18,7 +18,7 @@ uses, publish and subscribe to its topics, declare its own liveliness token and 
 others'. So only the process that lists ``sim/execute`` under ``uses`` (motion; the policy
 goes through ``motion/execute``) can move the arm, and only the gateway can start a run. The
 cell file is the one source of truth: a service that calls something its entry does not list
-is refused on a secure cell (and ``tests/unit/test_cell_file.py`` holds each entry to the code).
+is refused on a secure cell (and ``tests/unit/z2s/test_cell_file.py`` holds each entry to the code).
 
 Errors: :class:`SecureCellError` (a ``ValueError``) for a bad endpoint or identity.
 """

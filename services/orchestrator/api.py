@@ -1,5 +1,6 @@
 """What other packages may import from the orchestrator: the collector interface a
-registered collector implements (experiments' baselines), and the service itself."""
+registered collector implements (experiments' baselines), the plug-in LLM planner, and the
+service itself."""
 
 from services.orchestrator.collectors import (
     CollectorContext,
@@ -8,6 +9,7 @@ from services.orchestrator.collectors import (
     load_collectors,
 )
 from services.orchestrator.config import OrchestratorSettings
+from services.orchestrator.llm_planner import LLMPlanner, PlanningError
 from services.orchestrator.outcome import CommandOutcome
 from services.orchestrator.service import OrchestratorService
 
@@ -16,7 +18,9 @@ __all__ = [
     "CollectorError",
     "CommandOutcome",
     "EpisodeCollector",
+    "LLMPlanner",
     "OrchestratorService",
     "OrchestratorSettings",
+    "PlanningError",
     "load_collectors",
 ]

@@ -1,6 +1,6 @@
 # Polarity: does the stored rule say what the operator said? Written as an operator would type
 # them, before the parser's polarity rules existed, and not used to tune them (a separate,
-# smaller development list lives in tests/unit/test_polarity.py). Each sentence answers an
+# smaller development list lives in tests/unit/correction/test_polarity.py). Each sentence answers an
 # ALERT about containment; the expected reading:
 #   relax   -> "an object counts as inside if any part of it is inside" (partial containment ok)
 #   tighten -> "objects must be entirely inside"

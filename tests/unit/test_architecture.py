@@ -204,8 +204,44 @@ def test_experiments_and_benchmarks_use_only_public_surfaces() -> None:
     assert not bad, "\n".join(bad)
 
 
-def test_no_test_imports_a_private_name() -> None:
-    bad = [v for p in _sources("tests") for v in _surface_violations(p, private_only=True)]
+def _tested_package(path: Path) -> str | None:
+    """The service package a test's path says it tests: ``tests/unit/<package>/...``."""
+    rel = path.relative_to(REPO / "tests").parts
+    if len(rel) > 2 and rel[0] == "unit" and (SERVICES / rel[1] / "__init__.py").exists():
+        return rel[1]
+    return None
+
+
+def test_unit_tests_mirror_the_packages() -> None:
+    """``tests/unit/<package>/test_<module>.py``: a module's tests are found from its path."""
+    bad = [
+        str(p.relative_to(REPO))
+        for p in sorted((REPO / "tests" / "unit").rglob("test_*.py"))
+        if p.parent != REPO / "tests" / "unit" or p.name != "test_architecture.py"
+        if not _mirrors(p.relative_to(REPO / "tests" / "unit"))
+    ]
+    assert not bad, "\n".join(bad)
+
+
+def _mirrors(rel: Path) -> bool:
+    *package, name = rel.parts
+    if not package:
+        return False
+    roots = [REPO / "services" / Path(*package), REPO / Path(*package)]
+    if package == ["services"]:
+        roots = [REPO / "services"]
+    module = name.removeprefix("test_").removesuffix(".py")
+    return any(
+        (root / f"{module}.py").exists() or (root / f"{module.split('_')[0]}.py").exists()
+        for root in roots
+    )
+
+
+def test_tests_use_only_the_public_surface_of_packages_they_do_not_test() -> None:
+    """A test of a service package may use that package's modules; of any other service it
+    imports only what the service's api module declares, and no test imports another
+    package's private names."""
+    bad = [v for p in _sources("tests") for v in _surface_violations(p, own=_tested_package(p))]
     assert not bad, "\n".join(bad)
 
 

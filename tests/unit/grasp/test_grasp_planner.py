@@ -8,7 +8,7 @@ import pytest
 
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, SceneReset
-from services.grasp.grasp_planner import plan_grasp
+from services.grasp.grasp_planner import SLIDE_M, plan_grasp, slide_direction
 from services.perception.pipeline import perception_frame
 from services.perception.segmentation import Segment
 from sim.world import HOME_RAD, SimWorld
@@ -51,3 +51,22 @@ def test_a_long_object_is_let_go_above_the_rim_a_short_one_on_the_floor(world: S
     # the walls if lowered to the floor a little off; the chili (11 cm) fits either way
     assert abs(_place_surface_z(world, "banana") - RIM_Z_M) < 0.01
     assert abs(_place_surface_z(world, "chili") - FLOOR_Z_M) < 0.01
+
+
+def test_a_slide_goes_where_there_is_room_not_into_the_next_wall() -> None:
+    """An object 5 mm from one wall with another wall 7.5 cm across: pushing straight away
+    would end 5 mm from the other wall; the slide goes diagonally, into the open."""
+    a = np.linspace(0, 2 * np.pi, 60)
+    target = np.column_stack([0.02 * np.cos(a), 0.025 + 0.02 * np.sin(a), np.full(60, 0.03)])
+    xs = np.linspace(-0.1, 0.1, 200)
+    walls = np.concatenate(
+        [
+            np.column_stack([xs, np.zeros(200), np.full(200, 0.06)]),
+            np.column_stack([xs, np.full(200, 0.1), np.full(200, 0.06)]),
+        ]
+    )
+    d = slide_direction(target, walls, np.array([0.0, 1.0]))
+    moved = target[:, :2] + d * SLIDE_M
+    room = np.min(np.linalg.norm(walls[:, None, :2] - moved[None, :, :], axis=2))
+    assert room > 0.015, (d, room)
+    assert abs(d[0]) > 0.3  # not straight across

@@ -28,7 +28,6 @@ from schemas.manipulation import (
 from schemas.run import RunCreate
 from schemas.sensors import CameraIntrinsics
 from schemas.sim import Arm, JointTrajectory, ObjectPlacement, SceneReset, SimFaultKind
-from services.grasp.grasp_planner import SLIDE_M, slide_direction
 from services.motion.tasks import TaskRunner
 from services.verification.judge import judge
 from sim.world import HOME_RAD, SimWorld
@@ -227,25 +226,6 @@ def test_a_pepper_standing_in_a_basket_corner_is_picked_without_a_jaw_over_the_w
     assert state.on_table, state
     assert state.container is None, state
     world.close()
-
-
-def test_a_slide_goes_where_there_is_room_not_into_the_next_wall() -> None:
-    """An object 5 mm from one wall with another wall 7.5 cm across: pushing straight away
-    would end 5 mm from the other wall; the slide goes diagonally, into the open."""
-    a = np.linspace(0, 2 * np.pi, 60)
-    target = np.column_stack([0.02 * np.cos(a), 0.025 + 0.02 * np.sin(a), np.full(60, 0.03)])
-    xs = np.linspace(-0.1, 0.1, 200)
-    walls = np.concatenate(
-        [
-            np.column_stack([xs, np.zeros(200), np.full(200, 0.06)]),
-            np.column_stack([xs, np.full(200, 0.1), np.full(200, 0.06)]),
-        ]
-    )
-    d = slide_direction(target, walls, np.array([0.0, 1.0]))
-    moved = target[:, :2] + d * SLIDE_M
-    room = np.min(np.linalg.norm(walls[:, None, :2] - moved[None, :, :], axis=2))
-    assert room > 0.015, (d, room)
-    assert abs(d[0]) > 0.3  # not straight across
 
 
 def _hidden_plate(world: SimWorld, where: str) -> Arm:
