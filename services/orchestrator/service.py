@@ -79,6 +79,10 @@ class OrchestratorService:
 
     # --- wiring --------------------------------------------------------------------------
     async def setup(self) -> None:
+        self.calls.setup()
+        self.events = RunEvents(self.bus.publisher(ep.RUN_EVENTS))
+        self.loop = RunLoop(self.settings, self.calls, self.events, self.hands, self.collectors)
+        self.desk = FeedbackDesk(self.bus, self.calls, self.hands, self.events)
         self.bus.serve(ep.RUN_START, self.start)
         self.bus.serve(ep.RUN_CONFIRM, self.confirm)
         self.bus.serve(ep.RUN_FEEDBACK, self.give_feedback)
@@ -89,10 +93,6 @@ class OrchestratorService:
         self.bus.serve(ep.RUN_RESUME, self.resume)
         self.bus.serve(ep.RUN_EPISODES, self.episodes)
         self.bus.serve(ep.RUN_RULES, self.rules)
-        self.calls.setup()
-        self.events = RunEvents(self.bus.publisher(ep.RUN_EVENTS))
-        self.loop = RunLoop(self.settings, self.calls, self.events, self.hands, self.collectors)
-        self.desk = FeedbackDesk(self.bus, self.calls, self.hands, self.events)
 
     async def run(self) -> None:
         for rec in self._load_all():
