@@ -82,10 +82,15 @@ class Journal:
         path.parent.mkdir(parents=True, exist_ok=True)
 
     def append(self, entry: JournalEntry) -> JournalEntry:
-        """Write one entry (validated when it was built); it counts once this returns
+        """Write one entry, validated as it will be read; it counts once this returns
         (fsynced)."""
         kind = entry.kind
-        line = (entry.model_dump_json(exclude_none=True) + "\n").encode()
+        text = entry.model_dump_json(exclude_none=True)
+        try:
+            ENTRY.validate_json(text)  # what a reader gets back (an edit by model_copy included)
+        except ValidationError as exc:
+            raise JournalError(f"not a valid {kind!r} journal entry: {exc}") from exc
+        line = (text + "\n").encode()
         fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         try:
             size = os.fstat(fd).st_size
