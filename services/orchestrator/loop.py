@@ -102,6 +102,7 @@ class RunLoop:
                     log.error("run %s: %s", rec.run_id, exc)
                     phase, k = alert_site(rec, cmd, run.phase)
                     self._raise_room_alert(run, RaiseInfrastructureAlert(phase, k, str(exc)))
+                    await asyncio.sleep(1.0)  # a write that fails with room to spare: not hot
         except asyncio.CancelledError:
             raise
         except Exception as exc:
