@@ -17,14 +17,13 @@ from typing import Any
 
 import httpx
 
-from experiments.cell import Cell
 from experiments.common import EpisodeLabel, label_episodes
+from experiments.launched_cell import Cell
 from experiments.operator import SimulatedOperator
+from schemas.retry import RETRY_LIMIT_DEFAULT
 from schemas.run import EpisodeResult, RunCreate
 from schemas.scenario import Scenario
-from services.recording.episode import load_stats
-from services.recording.quality import aggregate
-from services.recording.report import METRICS
+from services.recording.api import METRICS, aggregate, load_stats
 
 __all__ = ["SourceRun", "collect", "quality_row", "table1_row"]
 
@@ -166,7 +165,7 @@ async def collect(
     scenario: Scenario,
     source: str,
     episodes: int,
-    retry_limit: int = 3,
+    retry_limit: int = RETRY_LIMIT_DEFAULT,
     instruction: str | None = None,
     max_alerts: int | None = None,
 ) -> SourceRun:

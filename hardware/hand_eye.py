@@ -17,7 +17,7 @@ sample. Two set-ups:
 ``python -m hardware.hand_eye --camera head --arm left`` runs it on a live cell (the arm moves
 through :func:`calibration_joints`, slowly; keep the workspace clear), prints the residuals and
 writes ``extrinsics`` of the camera in the bindings file (the previous file kept as ``.bak``).
-``tests/unit/test_hand_eye.py`` verifies it in the simulator: the board rendered on the sim
+``tests/unit/hardware/test_hand_eye.py`` verifies it in the simulator: the board rendered on the sim
 gripper, the recovered extrinsics within 5 mm and 0.5 degree of the sim's own.
 """
 
@@ -254,7 +254,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     import os
 
-    from hardware.cell import Layout
+    from hardware.cell_driver import Layout
     from schemas.sim import Arm
 
     bindings = args.bindings or Path(os.environ.get("Z2S_BINDINGS", ""))
