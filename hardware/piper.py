@@ -13,6 +13,15 @@ than ``FEEDBACK_TIMEOUT_S``) is read by ``fault()``; ``command()`` refuses to mo
 arm with :class:`ArmFault`, which the cell driver turns into a halt of both arms and an
 infrastructure error on the trajectory's reply.
 
+Silence is judged on the bus, not on this process's scheduling. The SDK's reader thread stamps
+each frame with its kernel receive time, but on a busy host it can be kept from the CPU (or the
+GIL) for longer than the timeout while the arm keeps talking: the newest *parsed* frame is then
+old although newer ones wait in the socket. So feedback older than the timeout is a fault only
+when no frame waits unread (the bus really went quiet); frames waiting mean the reader is late,
+which is tolerated up to ``READER_STALL_S`` and then reported as a stalled reader. On a bus
+with no file descriptor to look at (python-can interfaces without ``fileno()``) the age alone
+decides, as before.
+
 Errors::
 
     HardwareError
@@ -27,6 +36,7 @@ import json
 import logging
 import math
 import os
+import select
 import threading
 import time
 from collections.abc import Iterator
@@ -39,11 +49,15 @@ from hardware.errors import ArmFault
 from schemas.bindings import PiperArm
 from schemas.sim import Arm
 
-__all__ = ["FEEDBACK_TIMEOUT_S", "ArmReading", "ArmState", "PiperDriver"]
+__all__ = ["FEEDBACK_TIMEOUT_S", "READER_STALL_S", "ArmReading", "ArmState", "PiperDriver"]
 
 log = logging.getLogger("z2s.hardware.piper")
 
 FEEDBACK_TIMEOUT_S = 0.25  # joint feedback older than this: the link or the arm is down
+# Frames waiting unread while the newest parsed one is this old: the SDK's reader is stalled
+# (a host this overloaded must not drive an arm on feedback that old). Measured here with both
+# cores busy, the reader's lag (kernel stamp to parse) peaked at ~70 ms.
+READER_STALL_S = 1.0
 # The joints arrive in three frames (0x2A5-0x2A7), the gripper and the status in others: the
 # first frame heard says the arm is there, not that every field has been heard. ``connect()``
 # returns once feedback has kept coming this long (twenty cycles of the arm's 200 Hz).
@@ -173,7 +187,7 @@ class PiperDriver:
             return
         sdk = self._api()
         try:
-            if self.state is ArmState.enabled and self._age_s() < FEEDBACK_TIMEOUT_S:
+            if self.state is ArmState.enabled and not self._silent():
                 self.halt()
                 deadline = time.monotonic() + timeout_s
                 while any(sdk.GetArmEnableStatus()) and time.monotonic() < deadline:
@@ -201,7 +215,14 @@ class PiperDriver:
         sdk = self._api()
         age = self._age_s()
         if age > FEEDBACK_TIMEOUT_S:
-            return f"no feedback for {age:.1f} s (CAN link lost or arm powered off)"
+            waiting = self._frames_waiting()
+            if not waiting:
+                return f"no feedback for {age:.1f} s (CAN link lost or arm powered off)"
+            if age > READER_STALL_S:
+                return (
+                    f"feedback unread for {age:.1f} s (the CAN reader is stalled: the host is"
+                    " overloaded)"
+                )
         status = _code(sdk.GetArmStatus().arm_status.arm_status)
         if status in ARM_STATUS:
             return f"arm status: {ARM_STATUS[status]}"
@@ -246,6 +267,28 @@ class PiperDriver:
     def _age_s(self) -> float:
         stamp = self._stamp()
         return math.inf if stamp <= 0 else max(0.0, time.time() - stamp)
+
+    def _frames_waiting(self) -> bool | None:
+        """Whether frames wait in the bus's receive queue that the SDK's reader has not taken
+        yet; None where the bus has no descriptor to look at."""
+        port = self._api().GetCanBus()
+        bus: Any = getattr(port, "recv_bus", None)  # the SDK reader's own bus (0.6: rx, tx apart)
+        if bus is None:
+            bus = getattr(port, "bus", None)  # older SDKs: one bus both ways
+        try:
+            fd = int(bus.fileno())
+        except (AttributeError, NotImplementedError, OSError, ValueError):
+            return None
+        if fd < 0:
+            return None
+        try:
+            readable, _, _ = select.select([fd], [], [], 0.0)
+        except (OSError, ValueError):  # closed under us: nothing can be waiting
+            return False
+        return bool(readable)
+
+    def _silent(self) -> bool:
+        return self._age_s() > FEEDBACK_TIMEOUT_S and not self._frames_waiting()
 
     def _mode(self) -> None:
         rate = max(1, min(100, round(100 * self.binding.speed_scale)))

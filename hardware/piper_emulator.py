@@ -17,7 +17,7 @@ collision protection trips: the arm stops and reports it), :meth:`clear_fault` (
 it), :meth:`power_off` (the feedback goes silent), :meth:`press_estop`.
 
 ``python -m hardware.piper_emulator --interface udp_multicast --channel 239.74.163.2`` runs one
-as a process (Ctrl-C stops it).
+as a process (Ctrl-C stops it; it prints one line once it answers on the bus).
 """
 
 from __future__ import annotations
@@ -248,13 +248,21 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m hardware.piper_emulator", description=__doc__)
     p.add_argument("--interface", default="udp_multicast", help="python-can interface")
     p.add_argument("--channel", default="239.74.163.2", help="python-can channel")
+    p.add_argument("--port", type=int, default=None, help="UDP port (udp_multicast only)")
     args = p.parse_args(argv)
+    options = {"port": args.port} if args.port is not None else {}
     stop = threading.Event()
     signal.signal(signal.SIGINT, lambda *_: stop.set())
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    with can.Bus(interface=args.interface, channel=args.channel) as bus, PiperEmulator(bus):
+    with (
+        can.Bus(interface=args.interface, channel=args.channel, **options) as bus,
+        PiperEmulator(bus),
+    ):
         print(f"emulated Piper on {args.interface}:{args.channel}", flush=True)
-        stop.wait()
+        # woken now and then: a signal taken by another thread runs its handler only once the
+        # main thread is back in Python, which an untimed wait never is
+        while not stop.wait(0.2):
+            pass
     return 0
 
 

@@ -10,13 +10,14 @@ cannot start keeps the driver from coming up, saying which; Ctrl-C disables the 
 
 from __future__ import annotations
 
+import asyncio
 import random
 import signal
 import socket
 import subprocess
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import can
@@ -28,7 +29,7 @@ from hardware.piper_emulator import PiperEmulator
 from hardware.realsense import record_playback
 from schemas import endpoints as ep
 from schemas.sensors import CameraIntrinsics
-from schemas.sim import Arm, JointTrajectory
+from schemas.sim import Arm, ExecutionResult, JointTrajectory
 from services.bus import Bus, BusSettings, RpcRemoteError
 from services.driver_contract import check_driver
 from tests.conftest import REPO
@@ -158,6 +159,31 @@ async def test_conformance_the_piper_realsense_driver_meets_the_contract(
     assert np.abs(arms.emulators[Arm.right].joints() - HOME_RAD).max() < 1e-3
 
 
+async def _until(cond: Callable[[], bool], what: str, timeout_s: float = 60.0) -> None:
+    """Wait for a condition on the emulated arms (a generous bound: a limit, not a target)."""
+    deadline = time.monotonic() + timeout_s
+    while not cond():
+        assert time.monotonic() < deadline, f"timed out waiting for {what}"
+        await asyncio.sleep(0.01)
+
+
+def _moved(emulator: PiperEmulator, by_rad: float) -> bool:
+    return float(np.abs(emulator.joints() - HOME_RAD).max()) > by_rad
+
+
+async def _execute_once_cleared(bus: Bus, traj: JointTrajectory) -> ExecutionResult:
+    """Send ``traj`` as soon as the driver has heard the cleared fault: until then it refuses
+    (naming the collision), and how soon it hears depends on the host, not on the cell."""
+    deadline = time.monotonic() + 60.0
+    while True:
+        try:
+            return await bus.call(ep.SIM_EXECUTE, traj)
+        except RpcRemoteError as exc:
+            if "collision" not in str(exc) or time.monotonic() > deadline:
+                raise
+        await asyncio.sleep(0.02)
+
+
 def _sweep(arm: Arm, delta: float, seconds: float) -> JointTrajectory:
     start = np.asarray(HOME_RAD)
     end = start.copy()
@@ -174,13 +200,12 @@ def _sweep(arm: Arm, delta: float, seconds: float) -> JointTrajectory:
 async def test_piper_collision_halts_both_arms_and_fails_the_trajectory(
     driver: subprocess.Popen[bytes], arms: Arms, bus_settings: BusSettings
 ) -> None:
-    import asyncio
-
     async with Bus(bus_settings, "test", declare_alive=False) as bus:
         await _wait_alive(bus)
         right = asyncio.ensure_future(bus.call(ep.SIM_EXECUTE, _sweep(Arm.right, -0.5, 4.0)))
         left = asyncio.ensure_future(bus.call(ep.SIM_EXECUTE, _sweep(Arm.left, 0.5, 4.0)))
-        await asyncio.sleep(1.5)
+        # both arms under way (not a time that a loaded host may not keep)
+        await _until(lambda: all(_moved(e, 0.05) for e in arms.emulators.values()), "motion")
         arms.emulators[Arm.left].inject_collision(motor=2)
         with pytest.raises(RpcRemoteError, match="collision"):
             await left
@@ -193,12 +218,10 @@ async def test_piper_collision_halts_both_arms_and_fails_the_trajectory(
         with pytest.raises(RpcRemoteError, match="collision"):  # stays refused until cleared
             await bus.call(ep.SIM_EXECUTE, _sweep(Arm.right, 0.1, 0.5))
         arms.emulators[Arm.left].clear_fault()  # a person at the arm clears it
-        await asyncio.sleep(0.1)
         q = arms.emulators[Arm.left].joints()
         back = np.linspace(q, HOME_RAD, 15)
-        out = await bus.call(
-            ep.SIM_EXECUTE,
-            JointTrajectory(arm=Arm.left, positions_rad=back.tolist(), gripper_m=[0.03] * 15),
+        out = await _execute_once_cleared(
+            bus, JointTrajectory(arm=Arm.left, positions_rad=back.tolist(), gripper_m=[0.03] * 15)
         )
         assert np.abs(np.asarray(out.final_rad) - HOME_RAD).max() < 0.02
 
@@ -209,10 +232,10 @@ async def test_piper_that_loses_power_is_reported_not_waited_for(
     async with Bus(bus_settings, "test", declare_alive=False) as bus:
         await _wait_alive(bus)
         arms.emulators[Arm.left].power_off()
-        t0 = time.monotonic()
+        # a 60 s trajectory (at the binding's half speed) asked to answer within 30 s: an
+        # answer at all says the driver did not wait for the arm (that would time the call out)
         with pytest.raises(RpcRemoteError, match="no feedback"):
-            await bus.call(ep.SIM_EXECUTE, _sweep(Arm.left, 0.2, 1.0))
-        assert time.monotonic() - t0 < 5.0
+            await bus.call(ep.SIM_EXECUTE, _sweep(Arm.left, 0.2, 30.0), timeout_s=30.0)
 
 
 def test_realsense_that_cannot_start_keeps_the_driver_down_naming_it(

@@ -4,7 +4,10 @@
 from __future__ import annotations
 
 import random
+import signal
 import socket
+import subprocess
+import sys
 import threading
 import time
 from collections.abc import Iterator
@@ -19,6 +22,7 @@ from hardware.piper import FEEDBACK_TIMEOUT_S, ArmState, PiperDriver
 from hardware.piper_emulator import JOINT_FB, PiperEmulator
 from schemas.bindings import PiperArm
 from schemas.sim import Arm
+from tests.conftest import REPO, child_env
 from z2s.robot.model import HOME_RAD
 
 pytestmark = [pytest.mark.hardware, pytest.mark.timeout(60)]
@@ -129,7 +133,80 @@ def test_piper_fault_stops_commands_naming_it(
 def test_piper_silent_feedback_is_a_fault(arm: PiperDriver, emulator: PiperEmulator) -> None:
     arm.enable()
     emulator.power_off()
-    time.sleep(FEEDBACK_TIMEOUT_S + 0.1)
+    _until(lambda: arm.fault() is not None)
+    assert "no feedback" in (arm.fault() or "")
+    with pytest.raises(ArmFault, match="no feedback"):
+        arm.command(np.asarray(HOME_RAD), 0.0)
+
+
+@pytest.fixture
+def arm_elsewhere(binding: PiperArm) -> Iterator[tuple[PiperDriver, subprocess.Popen[str]]]:
+    """The driver here, the emulated arm in its own process: it keeps talking on the bus while
+    this process is starved."""
+    where = ["--channel", binding.can_interface, "--port", str(binding.udp_port)]
+    emu = subprocess.Popen(
+        [sys.executable, "-m", "hardware.piper_emulator", *where],
+        env=child_env(),
+        cwd=REPO,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert emu.stdout is not None
+        assert "emulated Piper" in emu.stdout.readline()  # it answers on the bus
+        drv = PiperDriver(Arm.left, binding)
+        drv.connect()
+        yield drv, emu
+        drv.close()
+    finally:
+        if emu.poll() is None:
+            emu.send_signal(signal.SIGCONT)
+            emu.terminate()
+        emu.wait(timeout=20)
+        if emu.stdout is not None:
+            emu.stdout.close()
+
+
+def _starve_the_reader(seconds: float) -> None:
+    """Hold the GIL in this thread for this long: the SDK's reader thread gets no turn (with a
+    switch interval this long the GIL changes hands only where a thread blocks, which the
+    reader does outside the SDK's locks)."""
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        pass
+
+
+def test_piper_whose_reader_is_starved_is_not_silent(
+    arm_elsewhere: tuple[PiperDriver, subprocess.Popen[str]],
+) -> None:
+    arm, _emu = arm_elsewhere
+    arm.enable()
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(30.0)
+    try:
+        time.sleep(0.05)  # the reader drains the queue and blocks; then this thread holds on
+        _starve_the_reader(3 * FEEDBACK_TIMEOUT_S)
+        r = arm.read()
+    finally:
+        sys.setswitchinterval(interval)
+    assert time.time() - r.stamp_s > FEEDBACK_TIMEOUT_S  # the newest frame read is that old,
+    assert r.fault is None  # yet the arm kept talking: its frames wait in the queue
+    arm.command(np.asarray(HOME_RAD), 0.0)
+
+
+def test_piper_silent_bus_is_a_fault_even_while_the_reader_is_starved(
+    arm_elsewhere: tuple[PiperDriver, subprocess.Popen[str]],
+) -> None:
+    arm, emu = arm_elsewhere
+    arm.enable()
+    emu.send_signal(signal.SIGSTOP)  # the arm goes quiet mid-stream
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(30.0)
+    try:
+        _starve_the_reader(3 * FEEDBACK_TIMEOUT_S)
+    finally:
+        sys.setswitchinterval(interval)
+    _until(lambda: arm.fault() is not None)
     assert "no feedback" in (arm.fault() or "")
 
 
