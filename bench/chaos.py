@@ -353,7 +353,7 @@ def _trial(victim: str, fault: Fault, data_dir: Path, k: int, timeout_s: float) 
 
 
 def main(argv: list[str] | None = None) -> None:
-    p = argparse.ArgumentParser(prog="bench chaos")
+    p = argparse.ArgumentParser(prog="python -m bench chaos", description=__doc__)
     p.add_argument("--episodes", type=int, default=2)
     p.add_argument("--only", default="", help="comma-separated processes (default: all)")
     p.add_argument("--json", action="store_true")
