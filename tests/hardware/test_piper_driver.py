@@ -162,7 +162,12 @@ def arm_elsewhere(binding: PiperArm) -> Iterator[tuple[PiperDriver, subprocess.P
         if emu.poll() is None:
             emu.send_signal(signal.SIGCONT)
             emu.terminate()
-        emu.wait(timeout=20)
+        try:
+            emu.wait(timeout=20)
+        finally:
+            if emu.poll() is None:  # never left behind on the bus
+                emu.kill()
+                emu.wait()
         if emu.stdout is not None:
             emu.stdout.close()
 
