@@ -96,6 +96,19 @@ async def wait_state(
         await asyncio.sleep(0.25)
 
 
+async def until_recorded(run_folder: str | Path, timeout_s: float = 120) -> None:
+    """Wait until the recorder has closed every episode the journal knows: ``result.json`` is
+    the last file it writes (atomically, after the MCAP, the final observations, the rating)."""
+    folder = Path(run_folder)
+    rec = replay(Journal(folder / "journal.jsonl").entries(), folder)
+    loop = asyncio.get_running_loop()
+    deadline = loop.time() + timeout_s
+    for e in rec.episodes:
+        while not (folder / "episodes" / e.episode_id / "result.json").exists():
+            assert loop.time() < deadline, f"the recorder never closed {e.episode_id}"
+            await asyncio.sleep(0.05)
+
+
 def scenario(
     scene: str = "basket", objects: list[str] | None = None, **knobs: object
 ) -> SceneReset:
@@ -150,7 +163,7 @@ async def test_run_of_three_episodes_completes_each_with_a_passing_verdict(bus: 
     assert all(
         e.verdict.verdict == "YES" and e.outcome_label is OutcomeLabel.success for e in counted
     )
-    await asyncio.sleep(2.0)  # the recorder finishes the last episode's folder
+    await until_recorded(run.folder)
     for e in rec.episodes:
         folder = Path(run.folder) / "episodes" / e.episode_id
         result = EpisodeResult.model_validate_json((folder / "result.json").read_text())
@@ -326,7 +339,7 @@ async def test_rejudge_relabels_and_consolidation_is_reproducible(bus: Bus, tmp_
         ),
     )
     assert (await finish(bus, run.run_id)).state is RunPhase.done
-    await asyncio.sleep(2.0)
+    await until_recorded(run.folder)
     run_dir = Path(run.folder)
     # the strict-era episodes carry labels from a criterion the operator since changed
     sel = select([run_dir])

@@ -11,14 +11,17 @@ from pathlib import Path
 
 import pytest
 
+from experiments.config import load_config
 from tests.conftest import REPO, child_env
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(1500)]
 
+CONFIG = "small"  # every step once, on the fewest episodes and trials that exercise it
+
 
 def _experiments(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "experiments", "--config", "small", "--out", str(out), *extra],
+        [sys.executable, "-m", "experiments", "--config", CONFIG, "--out", str(out), *extra],
         cwd=REPO,
         env=child_env(Z2S_LOG_LEVEL="WARNING"),
         capture_output=True,
@@ -28,6 +31,8 @@ def _experiments(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
 
 
 def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_path: Path) -> None:
+    cfg = load_config(CONFIG)
+    k = cfg.exp1.episodes
     out = tmp_path / "exp"
     proc = _experiments(out)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
@@ -41,33 +46,35 @@ def test_small_configuration_runs_every_experiment_and_its_tables_add_up(tmp_pat
         assert (folder / "journal.jsonl").exists()
         episodes = list((folder / "episodes").glob("*/result.json"))
         assert row["collection_attempts"] == len(episodes)
-        assert row["attempted"] == 2  # the K target episodes
+        assert row["attempted"] == k  # the K target episodes
         assert row["successful"] + row["failed"] == row["attempted"]
         if row["human_time_s"] > 0:
             assert row["tphm"] == pytest.approx(row["successful"] / (row["human_time_s"] / 60))
         assert row["collection_success"] == pytest.approx(row["successful"] / row["attempted"])
-    assert rows["scripted"]["collection_attempts"] == 2  # no retries: one attempt per episode
+    assert rows["scripted"]["collection_attempts"] == k  # no retries: one attempt per episode
     # each source's run showed a progress bar on stderr that ended at its target
     for source in rows:
-        assert re.search(rf"\b{source}: 100%.*\b2/2 \[", proc.stderr), proc.stderr[-2000:]
+        assert re.search(rf"\b{source}: 100%.*\b{k}/{k} \[", proc.stderr), proc.stderr[-2000:]
     assert rows["teleop"]["teleoperation_time_s"] > 0
     assert rows["scripted"]["human_time_s"] >= rows["scripted"]["robot_time_s"]  # watched
 
     # Table 2: accuracy = agreements / cases, recomputed from the cases
     for v in r["exp2"]["verifier"]:
-        assert v["cases"] == len(v["rows"]) == 3
+        assert v["cases"] == len(v["rows"]) == cfg.exp2.verifier_cases
         for key in ("before", "after"):
             agree = sum((c[key] == "YES") == c["human"] for c in v["rows"])
             assert v[f"agree_{key}"] == agree
     objects = r["exp2"]["objects"]
-    assert all(len(x) == 1 for per in objects["success"].values() for x in per.values())
+    assert all(
+        len(x) == cfg.exp2.attempts for per in objects["success"].values() for x in per.values()
+    )
 
     # Exp 3: a policy trained per source that delivered episodes, deployed for its trials
     assert r["exp3"]["deploy"], r["exp3"]
     for name, d in r["exp3"]["deploy"].items():
-        assert d["trials"] == len(d["rows"]) == 2
+        assert d["trials"] == len(d["rows"]) == cfg.exp3.trials
         assert d["success"] == sum(row["success"] for row in d["rows"])
-        assert r["exp3"]["training"][name]["iterations"] == 30
+        assert r["exp3"]["training"][name]["iterations"] == cfg.exp3.iterations
         assert Path(d["policy"]).exists()
         # the training set carries the head camera's calibration and the arm bases the
         # policy's grasp pixel is turned into a point with
