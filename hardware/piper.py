@@ -13,14 +13,16 @@ than ``FEEDBACK_TIMEOUT_S``) is read by ``fault()``; ``command()`` refuses to mo
 arm with :class:`ArmFault`, which the cell driver turns into a halt of both arms and an
 infrastructure error on the trajectory's reply.
 
-Silence is judged on the bus, not on this process's scheduling. The SDK's reader thread stamps
-each frame with its kernel receive time, but on a busy host it can be kept from the CPU (or the
-GIL) for longer than the timeout while the arm keeps talking: the newest *parsed* frame is then
-old although newer ones wait in the socket. So feedback older than the timeout is a fault only
-when no frame waits unread (the bus really went quiet); frames waiting mean the reader is late,
-which is tolerated up to ``READER_STALL_S`` and then reported as a stalled reader. On a bus
-with no file descriptor to look at (python-can interfaces without ``fileno()``) the age alone
-decides, as before.
+Silence is judged on the bus's timeline, not on this process's scheduling. Every frame carries
+its kernel receive stamp, but the SDK's reader thread can be kept from the CPU (or the GIL) on a
+busy host for longer than the timeout while the arm keeps talking: the newest *parsed* feedback
+is then old although newer frames wait in the socket. So the driver also keeps the stamp of the
+newest frame of any kind the reader has taken (the bus is known up to there). Feedback older
+than the timeout is a fault when the bus carried other frames (this driver's own commands, say)
+for longer than the timeout after it, or when no frame waits unread (the reader is up to date
+and the bus is quiet); otherwise the reader is only late, which is tolerated up to
+``READER_STALL_S`` and then reported as a stalled reader. On a bus with no file descriptor to
+look at (python-can interfaces without ``fileno()``) the age alone decides, as before.
 
 Errors::
 
@@ -133,6 +135,7 @@ class PiperDriver:
         self.state = ArmState.closed
         self._sdk: Any = None  # the vendor's C_PiperInterface_V2 (untyped)
         self._held: str | None = None  # a stop this driver commanded, kept until close
+        self._heard_s = 0.0  # receive stamp of the newest frame of any id the reader has taken
 
     # --- lifecycle -----------------------------------------------------------------------
     def connect(self, timeout_s: float = 5.0) -> None:
@@ -148,6 +151,7 @@ class PiperDriver:
                 sdk.CreateCanBus(
                     b.can_interface, bustype=b.bustype, judge_flag=b.bustype == "socketcan"
                 )
+            self._follow_the_reader(sdk)
             sdk.ConnectPort()
         except (ConnectionError, ValueError, RuntimeError, OSError) as exc:
             raise ArmFault(f"{self.arm.value} arm: cannot open {b.can_interface}: {exc}") from exc
@@ -187,7 +191,7 @@ class PiperDriver:
             return
         sdk = self._api()
         try:
-            if self.state is ArmState.enabled and not self._silent():
+            if self.state is ArmState.enabled and self._silence() is None:
                 self.halt()
                 deadline = time.monotonic() + timeout_s
                 while any(sdk.GetArmEnableStatus()) and time.monotonic() < deadline:
@@ -213,16 +217,8 @@ class PiperDriver:
         if self._held is not None:
             return self._held
         sdk = self._api()
-        age = self._age_s()
-        if age > FEEDBACK_TIMEOUT_S:
-            waiting = self._frames_waiting()
-            if not waiting:
-                return f"no feedback for {age:.1f} s (CAN link lost or arm powered off)"
-            if age > READER_STALL_S:
-                return (
-                    f"feedback unread for {age:.1f} s (the CAN reader is stalled: the host is"
-                    " overloaded)"
-                )
+        if (why := self._silence()) is not None:
+            return why
         status = _code(sdk.GetArmStatus().arm_status.arm_status)
         if status in ARM_STATUS:
             return f"arm status: {ARM_STATUS[status]}"
@@ -268,6 +264,33 @@ class PiperDriver:
         stamp = self._stamp()
         return math.inf if stamp <= 0 else max(0.0, time.time() - stamp)
 
+    def _follow_the_reader(self, sdk: Any) -> None:
+        """Keep the receive stamp of every frame the SDK's reader takes, whatever its id."""
+        port = sdk.GetCanBus()
+        parse = port.callback_function
+
+        def stamped(msg: Any) -> None:
+            self._heard_s = float(msg.timestamp)
+            parse(msg)
+
+        port.callback_function = stamped
+
+    def _silence(self) -> str | None:
+        """Why the arm's feedback counts as silent now; None while it does not."""
+        joint = self._stamp()
+        now = time.time()
+        age = math.inf if joint <= 0 else max(0.0, now - joint)
+        if age <= FEEDBACK_TIMEOUT_S:
+            return None
+        if self._heard_s - joint > FEEDBACK_TIMEOUT_S or not self._frames_waiting():
+            return f"no feedback for {age:.1f} s (CAN link lost or arm powered off)"
+        if now - self._heard_s > READER_STALL_S:
+            return (
+                f"feedback unread for {now - self._heard_s:.1f} s (the CAN reader is stalled:"
+                " the host is overloaded)"
+            )
+        return None  # frames wait unread: the reader is late, the arm may well be talking
+
     def _frames_waiting(self) -> bool | None:
         """Whether frames wait in the bus's receive queue that the SDK's reader has not taken
         yet; None where the bus has no descriptor to look at."""
@@ -286,9 +309,6 @@ class PiperDriver:
         except (OSError, ValueError):  # closed under us: nothing can be waiting
             return False
         return bool(readable)
-
-    def _silent(self) -> bool:
-        return self._age_s() > FEEDBACK_TIMEOUT_S and not self._frames_waiting()
 
     def _mode(self) -> None:
         rate = max(1, min(100, round(100 * self.binding.speed_scale)))

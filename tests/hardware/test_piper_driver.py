@@ -227,3 +227,24 @@ def test_piper_close_disables_the_motors(arm: PiperDriver, emulator: PiperEmulat
     arm.close()
     assert not emulator.state.enabled.any()
     assert arm.state is ArmState.closed
+
+
+def test_piper_silent_arm_is_a_fault_while_the_drivers_own_commands_fill_the_bus(
+    arm_elsewhere: tuple[PiperDriver, subprocess.Popen[str]],
+) -> None:
+    """The driver's own commands come back to its reader (a CAN bus echoes every frame to the
+    host's other sockets): frames waiting unread are then no sign that the arm still talks."""
+    arm, emu = arm_elsewhere
+    arm.enable()
+    emu.send_signal(signal.SIGSTOP)
+
+    def commanding_is_refused() -> bool:
+        if arm.fault() is not None:
+            return True
+        arm.command(np.asarray(HOME_RAD), 0.0)
+        return arm.read().fault is not None  # read at once after sending, as a trajectory does
+
+    _until(commanding_is_refused)
+    assert "no feedback" in (arm.fault() or "")
+    with pytest.raises(ArmFault, match="no feedback"):
+        arm.command(np.asarray(HOME_RAD), 0.0)
