@@ -68,6 +68,13 @@ BENCHES = (
         "orchestrator",
     ),
     Bench(
+        "session",
+        "one verified session over REST on the whole cell: wall and CPU per episode, by stage",
+        "session",
+        own_options=True,
+        by_name_only=True,
+    ),
+    Bench(
         "speed",
         "the loop's wall time with depth in the motion frames and without (two cells)",
         "orchestrator",
