@@ -65,7 +65,7 @@ bench: setup
 	$(BIN)/python -m bench
 
 # The report's experiments in sim, regenerated with fixed seeds (hours: see README);
-# CONFIG=small runs every step on a few episodes; RESUME=1 goes on with a stopped run;
+# CONFIG=small runs every step once on one episode per source; RESUME=1 goes on with a stopped run;
 # REDEPLOY=1 with it deploys the saved policies again (their training kept); RERUN="exp1:scripted"
 # with it runs those stages again and what is built on them.
 CONFIG ?= full
