@@ -267,7 +267,9 @@ class PiperDriver:
     def _follow_the_reader(self, sdk: Any) -> None:
         """Keep the receive stamp of every frame the SDK's reader takes, whatever its id."""
         port = sdk.GetCanBus()
-        parse = port.callback_function
+        parse = getattr(port, "callback_function", None)
+        if parse is None:  # an SDK that parses otherwise: the queue alone tells a late reader
+            return
 
         def stamped(msg: Any) -> None:
             self._heard_s = float(msg.timestamp)
