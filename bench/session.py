@@ -29,7 +29,7 @@ from typing import Any
 import httpx
 
 from bench.harness import print_table
-from experiments.cell import Cell, running_cell
+from experiments.launched_cell import Cell, running_cell
 from schemas.run import RunCreate
 from schemas.sim import SceneReset
 

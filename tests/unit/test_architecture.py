@@ -231,6 +231,7 @@ def _mirrors(rel: Path) -> bool:
     if package == ["services"]:
         roots = [REPO / "services"]
     module = name.removeprefix("test_").removesuffix(".py")
+    module = "__main__" if module == "main" else module  # a package's entry point
     return any(
         (root / f"{module}.py").exists() or (root / f"{module.split('_')[0]}.py").exists()
         for root in roots
