@@ -84,7 +84,7 @@ def fit(
     examples: Sequence[Example],
     encoded: Sequence[Encoded],
     seed: int = 0,
-    epochs: int = 6,
+    epochs: int = 14,
 ) -> ReaderNet:
     """The joint head trained on these sentences (seeded: the same data gives the same net)."""
     random.seed(seed)
@@ -151,7 +151,7 @@ def _digest(examples: Sequence[Example]) -> str:
 def main(argv: Sequence[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--epochs", type=int, default=6)
+    ap.add_argument("--epochs", type=int, default=14)
     ap.add_argument(
         "--report-held-out",
         action="store_true",

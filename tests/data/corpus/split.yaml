@@ -18,6 +18,13 @@ looks:
     sentence was read"
   changed: nothing; these are the figures in README. The reading policy (0.3 / 0.7) and every
     rule of the reader were set on a dev fifth of the train meanings before this look
+- when: 2026-12-21 19:49 UTC
+  what: "the corpus_tables of `python -m bench parser` (the eval split's totals and per-kind table,
+    intent + slots, for both readers) after the one-shot fixes gained their objects and the reader
+    was retrained for 14 epochs; no eval sentence was read"
+  changed: nothing; these are README's figures. Every change before it (one-shot objects, taking
+    back one rule per kind, a prompt per described object, the unbound-objects read-back, 14
+    epochs) was chosen on the train meanings and a dev fifth of them (md5(id) % 5 == 0)
 splits:
   train:
   - arm_impossible
