@@ -13,6 +13,7 @@ naming the file and line.
 from __future__ import annotations
 
 import contextlib
+import errno
 import json
 import os
 import time
@@ -102,7 +103,10 @@ class Journal:
             except OSError as exc:  # a full disk: take back the torn line, count nothing
                 with contextlib.suppress(OSError):
                     os.ftruncate(fd, size)
-                raise JournalWriteError(f"{self.path}: {kind} not written: {exc}") from exc
+                cause = "disk full" if exc.errno == errno.ENOSPC else "journal write failed"
+                raise JournalWriteError(
+                    f"{cause}: {kind} not written to {self.path}: {exc.strerror or exc}"
+                ) from exc
         finally:
             os.close(fd)
         return entry

@@ -106,7 +106,7 @@ def test_a_full_disk_leaves_the_journal_as_it_was(tmp_path: Path) -> None:
                 f.flush()
         before = j.path.read_bytes()
         reason = "x" * 20000  # more than the few bytes a full tmpfs may still take
-        with pytest.raises(JournalWriteError, match="No space left"):
+        with pytest.raises(JournalWriteError, match=r"^disk full: .*No space left"):
             _add(j, "run_aborted", reason=reason)
         assert j.path.read_bytes() == before  # no torn line, nothing counted
         (disk / "filler").unlink()
