@@ -143,7 +143,8 @@ def apply_memory(
             if e.id not in applied:
                 applied.append(e.id)
         for adj in one_shot:
-            if getattr(adj, "objects", None) and obj not in getattr(adj, "objects", []):
+            fixed: list[str] = getattr(adj, "objects", [])  # none named: every object
+            if fixed and obj not in fixed:
                 continue  # a fix for another object
             if isinstance(adj, Nudge):
                 t = t.model_copy(update={"nudge_xy_m": (adj.dx_m, adj.dy_m)})
